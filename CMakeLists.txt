@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.25)
+project(telos VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(TELOS_BUILD_TESTS "Build the test suite" ON)
+option(TELOS_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+
+find_program(TELOS_CCACHE ccache)
+if(TELOS_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${TELOS_CCACHE})
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(TelosDependencies)
+include(TelosHelpers)
+
+add_subdirectory(core)
+add_subdirectory(models)
+add_subdirectory(planners)
+add_subdirectory(hardware)
+add_subdirectory(scenarios)
+add_subdirectory(tools)
+
+if(TELOS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TELOS_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,36 @@
+# telos_warnings(target): the project's own warning set, private to each target.
+function(telos_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+endfunction()
+
+# telos_library(name): one static library per top-level folder, aliased telos::<name>,
+# with its public headers under <folder>/include.
+function(telos_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(telos_${name} STATIC ${ARG_SOURCES})
+  add_library(telos::${name} ALIAS telos_${name})
+  target_include_directories(telos_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(telos_${name} PUBLIC ${ARG_DEPS})
+  set_target_properties(telos_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  telos_warnings(telos_${name})
+endfunction()
+
+# telos_test(name SOURCES ... DEPS ...): one GoogleTest binary, discovered by ctest.
+function(telos_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} rapidcheck_gtest rapidcheck GTest::gmock
+                                        GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  telos_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "TELOS_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endfunction()
+
+# telos_benchmark(name SOURCES ... DEPS ...): one Google Benchmark binary under bench/.
+function(telos_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} benchmark::benchmark benchmark::benchmark_main)
+  telos_warnings(${name})
+endfunction()

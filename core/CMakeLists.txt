@@ -1,0 +1,15 @@
+telos_library(core
+  SOURCES
+    src/boltzmann_direction.cpp
+    src/check.cpp
+    src/clock.cpp
+    src/component.cpp
+    src/csv_trace_writer.cpp
+    src/input_error.cpp
+    src/memory_trace_sink.cpp
+    src/random_stream.cpp
+    src/rate.cpp
+    src/trace_sink.cpp
+  DEPS
+    Eigen3::Eigen
+)

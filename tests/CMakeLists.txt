@@ -1,0 +1,14 @@
+include(GoogleTest)
+
+# One test binary per area; each area's list lives beside its tests.
+add_subdirectory(core)
+foreach(area models/robot models/world models/operator models/inference models/assist
+             models/metrics planners hardware scenarios tools)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()
+
+# No global, implementation-defined or clock-seeded randomness anywhere in our sources.
+add_test(NAME lint.no_global_randomness
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint_randomness.sh ${PROJECT_SOURCE_DIR})

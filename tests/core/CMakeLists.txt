@@ -1,0 +1,13 @@
+telos_test(telos_core_tests
+  SOURCES
+    boltzmann_direction_test.cpp
+    clock_test.cpp
+    csv_trace_writer_test.cpp
+    input_error_test.cpp
+    kernel_test.cpp
+    random_stream_test.cpp
+    rate_test.cpp
+  DEPS telos::core
+)
+# Its own binary: it replaces the global operator new to count allocations.
+telos_test(telos_core_allocation_tests SOURCES kernel_allocation_test.cpp DEPS telos::core)

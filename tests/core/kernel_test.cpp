@@ -1,0 +1,151 @@
+#include "telos/core/kernel.hpp"
+
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <algorithm>
+#include <memory>
+#include <tuple>
+
+#include "core/toy_system.hpp"
+#include "telos/core/memory_trace_sink.hpp"
+
+namespace telos {
+namespace {
+
+using testing::make_walks;
+using testing::RandomWalk;
+using testing::ToyState;
+
+// Components run exactly on their (period, offset) schedule and in phase order (then in the
+// order they were added), for random sets of components.
+RC_GTEST_PROP(KernelSchedule, RunsOnRateAndInPhaseOrder, ()) {
+  const int n = *rc::gen::inRange(1, 16);
+  struct Spec {
+    Phase phase;
+    Rate rate;
+  };
+  std::vector<Spec> specs;
+  Kernel<ToyState> kernel;
+  for (int i = 0; i < n; ++i) {
+    const auto phase = static_cast<Phase>(*rc::gen::inRange(0, kPhaseCount));
+    const auto period = *rc::gen::inRange<std::int64_t>(1, 12);
+    const auto offset = *rc::gen::inRange<std::int64_t>(0, period);
+    specs.push_back({phase, Rate::every(period, offset)});
+    kernel.add(std::make_unique<RandomWalk>(i, phase, specs.back().rate));
+  }
+  ToyState initial;
+  initial.keep_log = true;
+  auto ctx = kernel.make_context(initial);
+  const std::int64_t ticks = *rc::gen::inRange<std::int64_t>(1, 60);
+  const auto status = kernel.run_until(ctx, ticks);
+  RC_ASSERT(status.running());
+  RC_ASSERT(ctx.tick() == ticks);
+
+  // The expected log: for each tick, components sorted stably by phase, filtered by rate.
+  std::vector<int> order(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) order[static_cast<std::size_t>(i)] = i;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return specs[static_cast<std::size_t>(a)].phase < specs[static_cast<std::size_t>(b)].phase;
+  });
+  std::vector<std::int64_t> expected;
+  for (std::int64_t t = 0; t < ticks; ++t) {
+    for (const int id : order) {
+      const Rate r = specs[static_cast<std::size_t>(id)].rate;
+      if (t % r.period() == r.offset()) expected.push_back(t * 64 + id);
+    }
+  }
+  RC_ASSERT(ctx.state().log == expected);
+}
+
+std::vector<std::vector<std::string>> run_trace(const Kernel<ToyState>& kernel,
+                                                Context<ToyState> ctx, std::int64_t ticks) {
+  MemoryTraceSink sink;
+  kernel.begin_trace(sink);
+  kernel.run_until(ctx, ctx.tick() + ticks, &sink);
+  return sink.rows();
+}
+
+TEST(KernelDeterminism, TwoContextsFromOneSeedGiveIdenticalTraces) {
+  const auto kernel = make_walks(5);
+  const auto a = run_trace(kernel, kernel.make_context({}, {42, 0}), 500);
+  const auto b = run_trace(kernel, kernel.make_context({}, {42, 0}), 500);
+  ASSERT_EQ(a.size(), 500u);
+  EXPECT_EQ(a, b);
+}
+
+TEST(KernelDeterminism, CopyingAContextMidRunReplaysTheRest) {
+  const auto kernel = make_walks(5);
+  auto ctx = kernel.make_context({}, {7, 3});
+  kernel.run_until(ctx, 250);
+  const Context<ToyState> snapshot = ctx;  // a copy is a snapshot
+  const auto continued = run_trace(kernel, ctx, 250);
+  const auto replayed = run_trace(kernel, snapshot, 250);
+  ASSERT_EQ(continued.size(), 250u);
+  EXPECT_EQ(continued, replayed);
+  EXPECT_EQ(continued.front()[0], "2.5");  // t of tick 250 at dt 0.01
+}
+
+TEST(KernelDeterminism, DifferentRootSeedOrTrialGivesADifferentTrace) {
+  const auto kernel = make_walks(3);
+  const auto a = run_trace(kernel, kernel.make_context({}, {42, 0}), 100);
+  const auto b = run_trace(kernel, kernel.make_context({}, {43, 0}), 100);
+  const auto c = run_trace(kernel, kernel.make_context({}, {42, 1}), 100);
+  EXPECT_NE(a, b);
+  EXPECT_NE(a, c);
+}
+
+class Stopper final : public Component<ToyState> {
+ public:
+  Stopper(std::int64_t at, bool fail)
+      : Component<ToyState>("stopper", Phase::kRecord), at_(at), fail_(fail) {}
+  UpdateStatus update(const Context<ToyState>& ctx, ToyState*, RandomStream*) const override {
+    if (ctx.tick() != at_) return UpdateStatus::ok();
+    return fail_ ? UpdateStatus::fail("broke") : UpdateStatus::terminate("done");
+  }
+
+ private:
+  std::int64_t at_;
+  bool fail_;
+};
+
+TEST(KernelStatus, TerminationCompletesTheTickAndFailureDoesNot) {
+  auto kernel = make_walks(1);
+  kernel.add(std::make_unique<Stopper>(9, false));
+  auto ctx = kernel.make_context({});
+  auto status = kernel.run_until(ctx, 100);
+  EXPECT_EQ(status.kind, KernelStatus::Kind::kReachedTermination);
+  EXPECT_EQ(status.tick, 9);
+  EXPECT_EQ(status.message, "stopper: done");
+  EXPECT_EQ(ctx.tick(), 10);
+
+  Kernel<ToyState> failing = make_walks(1);
+  failing.add(std::make_unique<Stopper>(4, true));
+  auto fctx = failing.make_context({});
+  status = failing.run_until(fctx, 100);
+  EXPECT_EQ(status.kind, KernelStatus::Kind::kFailed);
+  EXPECT_EQ(status.message, "stopper: broke");
+  EXPECT_EQ(fctx.tick(), 4);
+}
+
+TEST(KernelStatus, PredicateStopsTheRun) {
+  const auto kernel = make_walks(1);
+  auto ctx = kernel.make_context({});
+  const auto status = kernel.run_until(ctx, 1000, nullptr,
+                                       [](const Context<ToyState>& c) { return c.tick() == 30; });
+  EXPECT_EQ(status.kind, KernelStatus::Kind::kReachedTermination);
+  EXPECT_EQ(ctx.tick(), 30);
+}
+
+TEST(KernelTrace, ColumnsAreTimeThenEachComponentsInRunOrder) {
+  Kernel<ToyState> kernel;
+  kernel.add(std::make_unique<RandomWalk>(1, Phase::kEstimation, Rate()));
+  kernel.add(std::make_unique<RandomWalk>(0, Phase::kPlant, Rate()));
+  ASSERT_EQ(kernel.columns().size(), 3u);
+  EXPECT_EQ(kernel.columns()[0].name, "t");
+  EXPECT_EQ(kernel.columns()[1].name, "walk0");
+  EXPECT_EQ(kernel.columns()[2].name, "walk1");
+}
+
+}  // namespace
+}  // namespace telos

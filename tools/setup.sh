@@ -1,0 +1,31 @@
+#!/bin/sh
+# Installs the Debian 12 packages telos needs to build, test and plot. Idempotent: when every
+# package is already installed it does nothing (and never calls apt-get).
+set -eu
+
+PACKAGES="
+  build-essential cmake ninja-build ccache pkg-config
+  libeigen3-dev libfcl-dev libompl-dev
+  libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+  librapidcheck-dev googletest libgtest-dev libgmock-dev libbenchmark-dev
+  libyaml-cpp-dev libcli11-dev libsqlite3-dev sqlite3 nlohmann-json3-dev
+  python3-matplotlib python3-numpy python3-scipy
+"
+
+missing=""
+for p in $PACKAGES; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing="$missing $p"
+  fi
+done
+
+if [ -z "$missing" ]; then
+  exit 0
+fi
+
+echo "telos setup: installing$missing" >&2
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+$SUDO apt-get update -qq
+# shellcheck disable=SC2086
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends $missing >&2
