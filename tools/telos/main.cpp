@@ -1,17 +1,17 @@
-// The telos command-line tool: one binary, one subcommand per job.
+// The telos command-line tool: one binary, one subcommand per job (see command_registry.hpp).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 
+#include "telos/command_registry.hpp"
 #include "telos/core/input_error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"telos: shared-autonomy intent inference for a Kinova MICO arm"};
   app.require_subcommand(1);
   app.set_version_flag("--version", TELOS_VERSION);
-
-  auto* version = app.add_subcommand("version", "print the telos version");
-  version->callback([] { std::printf("telos %s\n", TELOS_VERSION); });
+  int exit_code = 0;
+  for (const auto& command : telos::cli::registered_commands()) command.add(app, &exit_code);
 
   try {
     app.parse(argc, argv);
@@ -24,5 +24,5 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "telos: error: %s\n", e.what());
     return 1;
   }
-  return 0;
+  return exit_code;
 }

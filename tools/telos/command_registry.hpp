@@ -1,0 +1,28 @@
+#pragma once
+// Subcommands of the telos tool register themselves here, one per command_<name>.cpp:
+//
+//   const bool registered = telos::cli::register_command({"infer", 20, add_infer_command});
+//
+// `main` adds them to the CLI in order of `rank` (then name), so `telos --help` is stable.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace telos::cli {
+
+struct CommandEntry {
+  std::string name;
+  int rank = 100;  ///< position in `telos --help`: lower first
+  /// Adds the subcommand to `app`. Its callback throws `telos::InputError` for bad input and
+  /// sets `*exit_code` for any other non-zero outcome.
+  std::function<void(CLI::App& app, int* exit_code)> add;
+};
+
+/// Registers a subcommand; returns true (for use in a namespace-scope initialiser).
+bool register_command(CommandEntry entry);
+/// Every registered subcommand, sorted by rank then name.
+std::vector<CommandEntry> registered_commands();
+
+}  // namespace telos::cli
