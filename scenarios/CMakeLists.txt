@@ -1,4 +1,11 @@
-# telos::scenarios — its code lands with its issue; until then an interface target keeps the layering.
-add_library(telos_scenarios INTERFACE)
-add_library(telos::scenarios ALIAS telos_scenarios)
-target_link_libraries(telos_scenarios INTERFACE telos::planners telos::models yaml-cpp)
+# telos::scenarios — scenario files, their strict loader, and the simulation they compose.
+# Each area lists its sources in src/<area>.cmake (target_sources on telos_scenarios).
+telos_library(scenarios
+  SOURCES
+    src/yaml_node.cpp
+  DEPS
+    telos::planners telos::models telos::core yaml-cpp
+)
+foreach(area inference_section scenario simulation sweep study)
+  include(src/${area}.cmake OPTIONAL)
+endforeach()

@@ -1,0 +1,330 @@
+#include "telos/scenarios/yaml_node.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace telos::scenarios {
+
+namespace {
+
+std::string join(std::initializer_list<std::string_view> items) {
+  std::string out;
+  for (const auto item : items) {
+    if (!out.empty()) out += ", ";
+    out += item;
+  }
+  return out;
+}
+
+// Splits "a.b[2].c" into {"a", "b", "[2]", "c"}.
+std::vector<std::string> split_path(std::string_view path) {
+  std::vector<std::string> parts;
+  std::string current;
+  for (const char c : path) {
+    if (c == '.') {
+      if (!current.empty()) parts.push_back(current);
+      current.clear();
+    } else if (c == '[') {
+      if (!current.empty()) parts.push_back(current);
+      current = "[";
+    } else if (c == ']') {
+      current += ']';
+      parts.push_back(current);
+      current.clear();
+    } else {
+      current += c;
+    }
+  }
+  if (!current.empty()) parts.push_back(current);
+  return parts;
+}
+
+void apply_override(YAML::Node& root, const Override& o) {
+  const auto parts = split_path(o.path);
+  if (parts.empty()) throw InputError({"--set"}, "an override needs a key path before '='");
+  YAML::Node value;
+  try {
+    value = YAML::Load(o.value);
+  } catch (const YAML::Exception& e) {
+    throw InputError({"--set " + o.path}, "the value is not valid YAML: " + e.msg);
+  }
+  YAML::Node cur;
+  cur.reset(root);
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const std::string& part = parts[i];
+    const bool last = i + 1 == parts.size();
+    if (part.front() == '[') {
+      if (!cur.IsSequence()) {
+        throw InputError({"--set " + o.path},
+                         "'" + part + "' indexes something that is not a list");
+      }
+      std::size_t index = 0;
+      try {
+        index = std::stoul(part.substr(1, part.size() - 2));
+      } catch (const std::exception&) {
+        throw InputError({"--set " + o.path}, "'" + part + "' is not a list index");
+      }
+      if (index >= cur.size()) {
+        throw InputError({"--set " + o.path}, "index " + std::to_string(index) +
+                                                  " is past the end of a list of " +
+                                                  std::to_string(cur.size()));
+      }
+      if (last) {
+        cur[index] = value;
+      } else {
+        YAML::Node next = cur[index];
+        cur.reset(next);
+      }
+    } else {
+      if (!cur.IsMap() && !cur.IsNull()) {
+        throw InputError({"--set " + o.path},
+                         "'" + part + "' is a key of something that is not a map");
+      }
+      if (last) {
+        cur[part] = value;
+      } else {
+        YAML::Node next = cur[part];
+        cur.reset(next);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+Override parse_override(std::string_view text, std::string_view source) {
+  const auto eq = text.find('=');
+  if (eq == std::string_view::npos || eq == 0) {
+    throw InputError({std::string(source)},
+                     "expected key.path=value, got '" + std::string(text) + "'");
+  }
+  return {std::string(text.substr(0, eq)), std::string(text.substr(eq + 1))};
+}
+
+YamlNode::YamlNode(std::shared_ptr<const Document> doc, YAML::Node node, std::string path,
+                   YAML::Mark mark)
+    : doc_(std::move(doc)), node_(std::move(node)), path_(std::move(path)), mark_(mark) {}
+
+YamlNode YamlNode::load_file(const std::filesystem::path& path,
+                             const std::vector<Override>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({path.string()}, "cannot open the file for reading");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return load_string(ss.str(), path.string(), overrides);
+}
+
+YamlNode YamlNode::load_string(const std::string& text, const std::string& source_name,
+                               const std::vector<Override>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError({source_name, e.mark.line + 1, e.mark.column + 1}, "invalid YAML: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    throw InputError({source_name}, "invalid YAML: " + e.msg);
+  }
+  if (!root || root.IsNull()) throw InputError({source_name}, "the file is empty");
+  auto doc = std::make_shared<Document>();
+  doc->file = source_name;
+  for (const auto& o : overrides) {
+    apply_override(root, o);
+    doc->overridden.push_back(o.path);
+  }
+  const YAML::Mark mark = root.Mark();
+  return YamlNode(std::move(doc), root, "", mark);
+}
+
+const std::string& YamlNode::file() const { return doc_->file; }
+
+InputLocation YamlNode::location() const {
+  for (const auto& o : doc_->overridden) {
+    if (path_ == o || path_.starts_with(o + ".") || path_.starts_with(o + "[")) {
+      return InputLocation("--set " + o);
+    }
+  }
+  if (mark_.is_null()) return InputLocation(doc_->file);
+  return InputLocation(doc_->file, mark_.line + 1, mark_.column + 1);
+}
+
+void YamlNode::fail(const std::string& what) const {
+  throw InputError(location(), (path_.empty() ? std::string("(top level)") : path_) + ": " + what);
+}
+
+std::string YamlNode::child_path(std::string_view key) const {
+  return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+}
+
+std::string YamlNode::describe_scalar() const {
+  if (is_null()) return "nothing";
+  if (node_.IsMap()) return "a map";
+  if (node_.IsSequence()) return "a list";
+  return "'" + node_.Scalar() + "'";
+}
+
+bool YamlNode::has(std::string_view key) const {
+  if (!node_.IsMap()) return false;
+  for (const auto& kv : node_) {
+    if (kv.first.Scalar() == key) return true;
+  }
+  return false;
+}
+
+std::optional<YamlNode> YamlNode::find(std::string_view key) const {
+  if (!node_.IsMap())
+    fail("expected a map with key '" + std::string(key) + "', got " + describe_scalar());
+  for (const auto& kv : node_) {
+    if (kv.first.Scalar() == key) {
+      const YAML::Mark mark = kv.second.IsNull() ? kv.first.Mark() : kv.second.Mark();
+      return YamlNode(doc_, kv.second, child_path(key), mark);
+    }
+  }
+  return std::nullopt;
+}
+
+YamlNode YamlNode::at(std::string_view key) const {
+  auto child = find(key);
+  if (!child) fail("missing required key '" + std::string(key) + "'");
+  return *child;
+}
+
+std::size_t YamlNode::size() const {
+  if (!node_.IsSequence()) fail("expected a list, got " + describe_scalar());
+  return node_.size();
+}
+
+YamlNode YamlNode::at(std::size_t i) const {
+  if (i >= size()) fail("expected at least " + std::to_string(i + 1) + " elements");
+  const YAML::Node child = node_[i];
+  return YamlNode(doc_, child, path_ + "[" + std::to_string(i) + "]", child.Mark());
+}
+
+std::vector<YamlNode> YamlNode::elements() const {
+  std::vector<YamlNode> out;
+  const std::size_t n = size();
+  out.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) out.push_back(at(i));
+  return out;
+}
+
+std::vector<std::string> YamlNode::keys() const {
+  if (!node_.IsMap()) fail("expected a map, got " + describe_scalar());
+  std::vector<std::string> out;
+  for (const auto& kv : node_) out.push_back(kv.first.Scalar());
+  return out;
+}
+
+void YamlNode::expect_keys(std::initializer_list<std::string_view> allowed) const {
+  if (!node_.IsMap()) fail("expected a map, got " + describe_scalar());
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.Scalar();
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      YamlNode(doc_, kv.second, child_path(key), kv.first.Mark())
+          .fail("unknown key; expected one of: " + join(allowed));
+    }
+  }
+}
+
+void YamlNode::require_keys(std::initializer_list<std::string_view> required) const {
+  for (const auto key : required) {
+    if (!has(key)) fail("missing required key '" + std::string(key) + "'");
+  }
+}
+
+double YamlNode::as_double() const {
+  if (!node_.IsScalar()) fail("expected a number, got " + describe_scalar());
+  double v = 0.0;
+  try {
+    v = node_.as<double>();
+  } catch (const YAML::Exception&) {
+    fail("expected a number, got " + describe_scalar());
+  }
+  if (!std::isfinite(v)) fail("expected a finite number, got " + describe_scalar());
+  return v;
+}
+
+std::int64_t YamlNode::as_int() const {
+  if (!node_.IsScalar()) fail("expected an integer, got " + describe_scalar());
+  try {
+    return node_.as<long long>();
+  } catch (const YAML::Exception&) {
+    fail("expected an integer, got " + describe_scalar());
+  }
+}
+
+std::uint64_t YamlNode::as_uint() const {
+  if (!node_.IsScalar() || node_.Scalar().starts_with('-')) {
+    fail("expected a non-negative integer, got " + describe_scalar());
+  }
+  try {
+    return node_.as<unsigned long long>();
+  } catch (const YAML::Exception&) {
+    fail("expected a non-negative integer, got " + describe_scalar());
+  }
+}
+
+bool YamlNode::as_bool() const {
+  if (node_.IsScalar()) {
+    if (node_.Scalar() == "true") return true;
+    if (node_.Scalar() == "false") return false;
+  }
+  fail("expected true or false, got " + describe_scalar());
+}
+
+std::string YamlNode::as_string() const {
+  if (!node_.IsScalar()) fail("expected a string, got " + describe_scalar());
+  return node_.Scalar();
+}
+
+std::vector<double> YamlNode::as_doubles(std::optional<std::size_t> n) const {
+  if (!node_.IsSequence()) {
+    fail(n ? "expected a list of " + std::to_string(*n) + " numbers, got " + describe_scalar()
+           : "expected a list of numbers, got " + describe_scalar());
+  }
+  if (n && node_.size() != *n) {
+    fail("expected a list of " + std::to_string(*n) + " numbers, got " +
+         std::to_string(node_.size()));
+  }
+  std::vector<double> out;
+  for (const auto& e : elements()) out.push_back(e.as_double());
+  return out;
+}
+
+Vec3 YamlNode::as_vec3() const {
+  const auto v = as_doubles(3);
+  return {v[0], v[1], v[2]};
+}
+
+double YamlNode::as_double_in(double lo, double hi) const {
+  const double v = as_double();
+  if (v < lo || v > hi) {
+    std::ostringstream os;
+    os << "expected a number in [" << lo << ", " << hi << "], got " << node_.Scalar();
+    fail(os.str());
+  }
+  return v;
+}
+
+double YamlNode::as_positive() const {
+  const double v = as_double();
+  if (!(v > 0.0)) fail("expected a positive number, got " + node_.Scalar());
+  return v;
+}
+
+double YamlNode::as_non_negative() const {
+  const double v = as_double();
+  if (v < 0.0) fail("expected a number >= 0, got " + node_.Scalar());
+  return v;
+}
+
+std::string YamlNode::as_choice(std::initializer_list<std::string_view> choices) const {
+  const std::string v = as_string();
+  if (std::find(choices.begin(), choices.end(), v) == choices.end()) {
+    fail("expected one of: " + join(choices) + "; got '" + v + "'");
+  }
+  return v;
+}
+
+}  // namespace telos::scenarios

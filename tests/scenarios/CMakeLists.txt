@@ -1,0 +1,5 @@
+telos_test(telos_scenarios_tests
+  SOURCES
+    yaml_node_test.cpp
+  DEPS telos::scenarios
+)
