@@ -1,0 +1,36 @@
+#pragma once
+
+#include <cstddef>
+
+#include "telos/models/inference/observation_source.hpp"
+
+namespace telos::models {
+
+/// Boltzmann-rational action (SPEC §4.2, Eq. 7): `log P(u_h | g) = −β ā(g)`, ā the mean of the
+/// valid angle samples of the last `window_s` seconds. No sample in the window: no observation.
+class ActionSource final : public ObservationSource {
+ public:
+  /// `expected_samples` sizes the window so that a step never allocates at that rate (e.g.
+  /// ceil(W · rate_hz) + 2). @pre beta >= 0, window_s > 0, both finite.
+  ActionSource(double beta, double window_s, std::size_t expected_samples);
+
+  [[nodiscard]] std::string_view name() const override { return "action"; }
+  void reset(std::size_t n_goals, SourceState* state) const override;
+  [[nodiscard]] bool log_likelihood(const StepFeatures& features, SourceState* state,
+                                    std::span<double> out) const override;
+
+  /// Advances the window by one step and writes ā(g) into `mean_out`; false when the window is
+  /// empty. The β-free half of `log_likelihood`, shared with β fitting.
+  static bool update_mean(const StepFeatures& features, double window_s, AngleWindow* window,
+                          std::span<double> mean_out);
+
+ private:
+  double beta_;
+  double window_s_;
+  std::size_t expected_samples_;
+};
+
+/// The window capacity that covers `window_s` at `rate_hz` without growing.
+[[nodiscard]] std::size_t expected_window_samples(double window_s, double rate_hz);
+
+}  // namespace telos::models

@@ -1,0 +1,45 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace telos::models {
+
+/// The moving average of SPEC §4.2: the per-goal mean of the action samples whose time lies in
+/// `(t − W, t]`. Samples are kept in a ring buffer; per-goal sums are held in 64-bit fixed point
+/// (2^−40 rad) so adding and dropping samples is exact and the mean never drifts over a long run.
+/// A sample's angle is therefore rounded to 2^−40 rad (about 1e−12).
+class AngleWindow {
+ public:
+  /// Sizes for `n_goals` and room for `capacity` samples, and empties the window.
+  /// @pre n_goals >= 1, capacity >= 1.
+  void reset(std::size_t n_goals, std::size_t capacity);
+  /// Drops samples with `t − time >= window_s` (no longer in `(t − W, t]`).
+  void evict(double t, double window_s);
+  /// Adds the samples `angles` (one per goal, each in [0, π]) taken at time `t`.
+  /// Allocates only when the window already holds `capacity` samples (the capacity doubles).
+  /// @pre t is not earlier than the newest sample; angles.size() == goal count.
+  void push(double t, std::span<const double> angles);
+  /// Writes the mean angle per goal. @pre !empty().
+  void mean(std::span<double> out) const;
+
+  [[nodiscard]] bool empty() const { return count_ == 0; }
+  [[nodiscard]] std::size_t count() const { return count_; }
+  [[nodiscard]] std::size_t capacity() const { return times_.size(); }
+  [[nodiscard]] std::size_t goal_count() const { return sums_.size(); }
+
+  friend bool operator==(const AngleWindow&, const AngleWindow&) = default;
+
+ private:
+  void grow();
+
+  std::vector<double> times_;          // ring of sample times
+  std::vector<std::int64_t> samples_;  // ring of capacity × n fixed-point angles
+  std::vector<std::int64_t> sums_;     // per-goal sum of the samples in the window
+  std::size_t head_ = 0;               // index of the oldest sample
+  std::size_t count_ = 0;
+};
+
+}  // namespace telos::models

@@ -1,0 +1,59 @@
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace telos::models {
+
+/// A probability vector over goals, held in log space (SPEC §2). Both the normalised logs
+/// `l(g) = log b(g)` and the probabilities `b(g)` are kept, so MAP, confidence and the
+/// transition read them without recomputing. An entry may be `-inf` (probability 0); none is
+/// ever NaN or `+inf`, and at least one is finite.
+///
+/// Storage is sized once by `resize`; `normalise`, `assign_log` and `assign_weights` never
+/// allocate afterwards.
+class Belief {
+ public:
+  /// An empty belief; call `resize` before use.
+  Belief() = default;
+  /// A uniform belief over `n_goals`. @pre n_goals >= 1.
+  explicit Belief(std::size_t n_goals);
+
+  /// Resizes to `n_goals` goals and sets the belief uniform. @pre n_goals >= 1.
+  void resize(std::size_t n_goals);
+  /// Sets the belief uniform without changing its size.
+  void set_uniform();
+
+  [[nodiscard]] std::size_t size() const { return log_.size(); }
+  /// The normalised log-probabilities, one per goal.
+  [[nodiscard]] std::span<const double> log_values() const { return log_; }
+  /// The probabilities, one per goal: finite, in [0, 1], summing to 1 within n·1e-16.
+  [[nodiscard]] std::span<const double> probabilities() const { return prob_; }
+  [[nodiscard]] double probability(std::size_t goal) const { return prob_[goal]; }
+
+  /// The log buffer, for an update that writes unnormalised logs in place; call `normalise`
+  /// afterwards. Entries must not be NaN or `+inf`, and at least one must be finite.
+  [[nodiscard]] std::span<double> mutable_log_values() { return log_; }
+  /// Normalises the log buffer with log-sum-exp and recomputes the probabilities.
+  /// @pre the buffer holds no NaN or `+inf` and some finite entry (aborts otherwise).
+  void normalise();
+  /// Sets the belief from unnormalised logs. @pre as for `normalise`; `logs.size() == size()`.
+  void assign_log(std::span<const double> logs);
+  /// Sets the belief proportional to non-negative `weights`, or uniform when they sum to 0
+  /// (the amnesic rule of SPEC §5). @pre finite non-negative weights, one per goal.
+  void assign_weights(std::span<const double> weights);
+
+  /// The MAP goal (Eq. 5): the highest probability, ties to the lowest index.
+  [[nodiscard]] std::size_t map_index() const;
+  /// Confidence (Eq. 6): b(g*) − max over g ≠ g* of b(g), in [0, 1]; 1 when there is one goal.
+  [[nodiscard]] double confidence() const;
+
+  friend bool operator==(const Belief&, const Belief&) = default;
+
+ private:
+  std::vector<double> log_;
+  std::vector<double> prob_;
+};
+
+}  // namespace telos::models

@@ -1,0 +1,142 @@
+#include "telos/models/inference/beta_fit.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "telos/core/check.hpp"
+#include "telos/models/inference/action_source.hpp"
+#include "telos/models/inference/belief.hpp"
+#include "telos/models/inference/transition.hpp"
+#include "telos/models/metrics/estimator_metrics.hpp"
+
+namespace telos::models {
+
+BetaObjective::BetaObjective(const InferenceConfig& config, std::size_t n_goals)
+    : config_(config), n_(n_goals) {
+  config_.validate(n_goals);
+  log_prior_.resize(n_goals);
+  log_prior(config_, log_prior_);
+  mean_scratch_.resize(n_goals);
+  window_.reset(n_goals, expected_window_samples(config_.window_s, config_.rate_hz));
+}
+
+void BetaObjective::begin_trajectory() {
+  if (!starts_.empty() && starts_.back() == true_goal_.size()) return;  // the last one is empty
+  starts_.push_back(true_goal_.size());
+  window_.reset(n_, window_.capacity());
+}
+
+std::size_t BetaObjective::trajectory_count() const {
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < starts_.size(); ++i) {
+    const std::size_t end = i + 1 < starts_.size() ? starts_[i + 1] : true_goal_.size();
+    if (end > starts_[i]) ++k;
+  }
+  return k;
+}
+
+void BetaObjective::add_step(const StepFeatures& features, std::size_t true_goal) {
+  TELOS_CHECK(!starts_.empty(), "begin_trajectory before add_step");
+  TELOS_CHECK(features.size() == n_ && true_goal < n_, "one feature per goal, goal in range");
+  // The same arithmetic as ProximitySource and fuse_log_likelihood, done once.
+  const std::size_t base = proximity_.size();
+  proximity_.resize(base + n_);
+  double m = -std::numeric_limits<double>::infinity();
+  for (std::size_t g = 0; g < n_; ++g) {
+    proximity_[base + g] = -config_.kappa * features.distance[g];
+    m = std::max(m, proximity_[base + g]);
+  }
+  for (std::size_t g = 0; g < n_; ++g) proximity_[base + g] -= m;
+  const bool has = ActionSource::update_mean(features, config_.window_s, &window_, mean_scratch_);
+  mean_angle_.insert(mean_angle_.end(), mean_scratch_.begin(), mean_scratch_.end());
+  has_action_.push_back(has ? 1 : 0);
+  true_goal_.push_back(true_goal);
+}
+
+double BetaObjective::mean_log_loss(double beta) const {
+  TELOS_CHECK(std::isfinite(beta) && beta >= 0.0, "beta >= 0");
+  Belief belief(n_);
+  std::vector<double> fused(n_);
+  std::vector<double> action(n_);
+  double total = 0.0;
+  std::size_t trajectories = 0;
+  for (std::size_t t = 0; t < starts_.size(); ++t) {
+    const std::size_t begin = starts_[t];
+    const std::size_t end = t + 1 < starts_.size() ? starts_[t + 1] : true_goal_.size();
+    if (end == begin) continue;
+    double loss = 0.0;
+    for (std::size_t i = begin; i < end; ++i) {
+      const double* prox = &proximity_[i * n_];
+      std::copy_n(prox, n_, fused.begin());
+      if (has_action_[i] != 0) {
+        const double* mean = &mean_angle_[i * n_];
+        for (std::size_t g = 0; g < n_; ++g) action[g] = mean[g] * -beta;
+        fuse_log_likelihood(action, fused);
+      }
+      rbii_update(fused, config_.delta, log_prior_, i == begin, &belief);
+      loss += step_log_loss(belief.probability(true_goal_[i]));
+    }
+    total += loss / static_cast<double>(end - begin);
+    ++trajectories;
+  }
+  TELOS_CHECK(trajectories > 0, "the objective needs a labelled step");
+  return total / static_cast<double>(trajectories);
+}
+
+namespace {
+double reflect(double x, double lo, double hi) {
+  if (hi <= lo) return lo;
+  // Reflect at the bounds until inside (a proposal is at most a few ranges away).
+  for (int i = 0; i < 64 && (x < lo || x > hi); ++i) x = x < lo ? 2.0 * lo - x : 2.0 * hi - x;
+  return std::clamp(x, lo, hi);
+}
+}  // namespace
+
+BetaFitResult fit_beta_annealing(const BetaObjective& objective, const AnnealingOptions& o,
+                                 RandomStream& rng) {
+  TELOS_CHECK(o.beta_min <= o.start_beta && o.start_beta <= o.beta_max, "start in range");
+  TELOS_CHECK(o.iterations >= 1, "at least one proposal");
+  TELOS_CHECK(o.initial_step > 0.0 && o.final_step > 0.0, "positive proposal steps");
+  TELOS_CHECK(o.initial_temperature > 0.0 && o.final_temperature > 0.0, "positive temperatures");
+  double x = o.start_beta;
+  double fx = objective.mean_log_loss(x);
+  BetaFitResult best{x, fx, 1};
+  for (int k = 0; k < o.iterations; ++k) {
+    const double frac = o.iterations == 1 ? 1.0 : static_cast<double>(k) / (o.iterations - 1);
+    const double step = o.initial_step * std::pow(o.final_step / o.initial_step, frac);
+    const double temperature =
+        o.initial_temperature * std::pow(o.final_temperature / o.initial_temperature, frac);
+    const double y = reflect(x + step * rng.normal(), o.beta_min, o.beta_max);
+    const double fy = objective.mean_log_loss(y);
+    ++best.evaluations;
+    const double u = rng.uniform();  // drawn every time so the stream's use is fixed
+    if (fy <= fx || u < std::exp(-(fy - fx) / temperature)) {
+      x = y;
+      fx = fy;
+    }
+    if (fy < best.mean_log_loss) {
+      best.beta = y;
+      best.mean_log_loss = fy;
+    }
+  }
+  return best;
+}
+
+BetaFitResult fit_beta_grid(const BetaObjective& objective, double beta_min, double beta_max,
+                            double step) {
+  TELOS_CHECK(step > 0.0 && beta_min <= beta_max, "a non-empty grid");
+  BetaFitResult best{beta_min, objective.mean_log_loss(beta_min), 0};
+  int evaluations = 1;
+  for (long k = 1;; ++k) {
+    const double b = beta_min + static_cast<double>(k) * step;
+    if (b > beta_max * (1.0 + 1e-12)) break;
+    const double f = objective.mean_log_loss(std::min(b, beta_max));
+    ++evaluations;
+    if (f < best.mean_log_loss) best = {std::min(b, beta_max), f, 0};
+  }
+  best.evaluations = evaluations;
+  return best;
+}
+
+}  // namespace telos::models

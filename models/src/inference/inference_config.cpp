@@ -1,0 +1,125 @@
+#include "telos/models/inference/inference_config.hpp"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+
+#include "telos/core/check.hpp"
+#include "telos/core/input_error.hpp"
+
+namespace telos::models {
+
+namespace {
+
+constexpr std::array<InferenceParameter, 10> kParameters = {{
+    {"delta", &InferenceConfig::delta},
+    {"beta", &InferenceConfig::beta},
+    {"kappa", &InferenceConfig::kappa},
+    {"max_distance", &InferenceConfig::max_distance},
+    {"window", &InferenceConfig::window_s},
+    {"memory_cost_scale", &InferenceConfig::memory_cost_scale},
+    {"delta1", &InferenceConfig::delta1},
+    {"delta2", &InferenceConfig::delta2},
+    {"delta3", &InferenceConfig::delta3},
+    {"rate_hz", &InferenceConfig::rate_hz},
+}};
+
+// The shortest decimal text that reads back as `x` ("0.5", "1e-06", "inf", "nan").
+std::string number_text(double x) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  std::array<char, 32> buf{};
+  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), x);
+  return std::string(buf.data(), r.ptr);
+}
+
+InferenceConfig::Problem problem(std::string_view key, const std::string& expected, double got) {
+  const std::string full = "inference." + std::string(key);
+  return {full, full + ": expected " + expected + ", got " + number_text(got)};
+}
+
+}  // namespace
+
+std::string_view action_subspace_name(ActionSubspace subspace) {
+  return subspace == ActionSubspace::kFull ? "full" : "active-mode";
+}
+
+std::optional<ActionSubspace> parse_action_subspace(std::string_view name) {
+  if (name == "full") return ActionSubspace::kFull;
+  if (name == "active-mode") return ActionSubspace::kActiveMode;
+  return std::nullopt;
+}
+
+std::span<const InferenceParameter> inference_parameters() { return kParameters; }
+
+std::optional<InferenceParameter> find_inference_parameter(std::string_view key) {
+  for (const auto& p : kParameters) {
+    if (p.key == key) return p;
+  }
+  return std::nullopt;
+}
+
+std::optional<InferenceConfig::Problem> InferenceConfig::find_problem(std::size_t n_goals) const {
+  const double n = static_cast<double>(n_goals);
+  if (n_goals == 0) {
+    if (!(delta >= 0.0 && delta < 1.0)) return problem("delta", "a value in [0, 1)", delta);
+  } else if (const double delta_max = (n - 1.0) / n; !(delta >= 0.0 && delta <= delta_max)) {
+    return problem("delta",
+                   "a value in [0, " + number_text(delta_max) + "] for " + std::to_string(n_goals) +
+                       (n_goals == 1 ? " goal" : " goals"),
+                   delta);
+  }
+  const auto finite_at_least = [](double v, double lo) { return std::isfinite(v) && v >= lo; };
+  const auto finite_positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (!finite_at_least(beta, 0.0)) return problem("beta", "a finite value >= 0", beta);
+  if (!finite_at_least(kappa, 0.0)) return problem("kappa", "a finite value >= 0 (1/m)", kappa);
+  if (!finite_positive(max_distance)) {
+    return problem("max_distance", "a finite distance > 0 (m)", max_distance);
+  }
+  if (!finite_positive(window_s)) return problem("window", "a finite time > 0 (s)", window_s);
+  if (!finite_at_least(memory_cost_scale, 0.0)) {
+    return problem("memory_cost_scale", "a finite value >= 0 (1/m)", memory_cost_scale);
+  }
+  if (!(delta1 >= 0.0 && delta1 < 1.0)) return problem("delta1", "a value in [0, 1)", delta1);
+  if (!(delta2 > delta1 && delta2 <= 1.0)) {
+    return problem("delta2", "a value in (delta1, 1] = (" + number_text(delta1) + ", 1]", delta2);
+  }
+  if (!(delta3 >= 0.0 && delta3 <= 1.0)) return problem("delta3", "a value in [0, 1]", delta3);
+  if (!finite_positive(rate_hz)) return problem("rate_hz", "a finite rate > 0 (Hz)", rate_hz);
+  if (n_goals > 0 && !prior.empty()) {
+    if (prior.size() != n_goals) {
+      return Problem{"inference.prior", "inference.prior: expected " + std::to_string(n_goals) +
+                                            " weights (one per goal), got " +
+                                            std::to_string(prior.size())};
+    }
+    for (std::size_t i = 0; i < prior.size(); ++i) {
+      if (!finite_positive(prior[i])) {
+        return Problem{"inference.prior", "inference.prior[" + std::to_string(i) +
+                                              "]: expected a finite weight > 0, got " +
+                                              number_text(prior[i])};
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+void InferenceConfig::validate(std::size_t n_goals) const {
+  if (const auto p = find_problem(n_goals)) throw InputError(p->message);
+}
+
+void log_prior(const InferenceConfig& config, std::span<double> out) {
+  const std::size_t n = out.size();
+  TELOS_CHECK(n >= 1, "a prior over at least one goal");
+  if (config.prior.empty()) {
+    const double l = -std::log(static_cast<double>(n));
+    for (double& v : out) v = l;
+    return;
+  }
+  TELOS_CHECK(config.prior.size() == n, "the prior has one weight per goal");
+  double total = 0.0;
+  for (const double w : config.prior) total += w;
+  const double log_total = std::log(total);
+  for (std::size_t i = 0; i < n; ++i) out[i] = std::log(config.prior[i]) - log_total;
+}
+
+}  // namespace telos::models

@@ -1,0 +1,64 @@
+#include "telos/models/inference/rbii_estimator.hpp"
+
+#include <algorithm>
+#include <utility>
+
+#include "telos/core/check.hpp"
+#include "telos/models/inference/action_source.hpp"
+#include "telos/models/inference/proximity_source.hpp"
+#include "telos/models/inference/transition.hpp"
+
+namespace telos::models {
+
+RbiiEstimator::RbiiEstimator(std::string name, const InferenceConfig& config,
+                             std::vector<std::unique_ptr<const ObservationSource>> sources)
+    : name_(std::move(name)), config_(config), sources_(std::move(sources)) {
+  for (const auto& s : sources_) TELOS_CHECK(s != nullptr, "a null observation source");
+}
+
+void RbiiEstimator::reset(std::size_t n_goals, EstimatorState* state) const {
+  state->belief.resize(n_goals);
+  state->log_prior.resize(n_goals);
+  log_prior(config_, state->log_prior);
+  state->belief.assign_log(state->log_prior);
+  state->sources.resize(sources_.size());
+  for (std::size_t i = 0; i < sources_.size(); ++i) sources_[i]->reset(n_goals, &state->sources[i]);
+  state->fused.assign(n_goals, 0.0);
+  state->source_out.assign(n_goals, 0.0);
+  state->map = state->belief.map_index();
+  state->confidence = state->belief.confidence();
+  state->started = false;
+}
+
+void RbiiEstimator::step(const StepFeatures& features, EstimatorState* state) const {
+  const std::size_t n = features.size();
+  TELOS_CHECK(state->belief.size() == n && state->fused.size() == n &&
+                  state->sources.size() == sources_.size(),
+              "state reset for this estimator and goal count");
+  std::fill(state->fused.begin(), state->fused.end(), 0.0);
+  for (std::size_t i = 0; i < sources_.size(); ++i) {
+    if (sources_[i]->log_likelihood(features, &state->sources[i], state->source_out)) {
+      fuse_log_likelihood(state->source_out, state->fused);
+    }
+  }
+  rbii_update(state->fused, config_.delta, state->log_prior, !state->started, &state->belief);
+  state->started = true;
+  state->map = state->belief.map_index();
+  state->confidence = state->belief.confidence();
+}
+
+RbiiEstimator make_rbii1(const InferenceConfig& config) {
+  std::vector<std::unique_ptr<const ObservationSource>> sources;
+  sources.push_back(std::make_unique<ProximitySource>(config.kappa));
+  return RbiiEstimator("rbii-1", config, std::move(sources));
+}
+
+RbiiEstimator make_rbii2(const InferenceConfig& config) {
+  std::vector<std::unique_ptr<const ObservationSource>> sources;
+  sources.push_back(std::make_unique<ProximitySource>(config.kappa));
+  sources.push_back(std::make_unique<ActionSource>(
+      config.beta, config.window_s, expected_window_samples(config.window_s, config.rate_hz)));
+  return RbiiEstimator("rbii-2", config, std::move(sources));
+}
+
+}  // namespace telos::models

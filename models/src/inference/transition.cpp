@@ -1,0 +1,86 @@
+#include "telos/models/inference/transition.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "telos/core/check.hpp"
+#include "telos/models/inference/log_space.hpp"
+
+namespace telos::models {
+
+namespace {
+constexpr double kNegInf = -std::numeric_limits<double>::infinity();
+// Below this the linear form a·b + c loses relative precision in c (subnormal range).
+constexpr double kSmallestLinearFloor = 1e-290;
+}  // namespace
+
+void predict_transition(const Belief& belief, double delta, std::span<double> log_out) {
+  const std::size_t n = belief.size();
+  TELOS_CHECK(log_out.size() == n, "one output per goal");
+  const auto logs = belief.log_values();
+  if (n == 1 || delta == 0.0) {
+    if (log_out.data() != logs.data()) std::copy(logs.begin(), logs.end(), log_out.begin());
+    return;
+  }
+  const double nd = static_cast<double>(n);
+  TELOS_CHECK(delta > 0.0 && delta <= (nd - 1.0) / nd * (1.0 + 1e-15), "delta out of range");
+  // b̄ = (1 − Δ) b + Δ/(n−1) (1 − b) = a b + c with a = 1 − Δ n/(n−1) >= 0, c = Δ/(n−1) > 0.
+  const double c = delta / (nd - 1.0);
+  const double a = std::max(0.0, 1.0 - delta * nd / (nd - 1.0));
+  const auto probs = belief.probabilities();
+  if (c >= kSmallestLinearFloor) {
+    // c dominates whenever b underflows, so log(a b + c) stays exact to rounding.
+    for (std::size_t i = 0; i < n; ++i) log_out[i] = std::log(a * probs[i] + c);
+    return;
+  }
+  const double log_a = a > 0.0 ? std::log(a) : kNegInf;
+  const double log_c = std::log(c);
+  for (std::size_t i = 0; i < n; ++i) log_out[i] = log_add_exp(log_a + logs[i], log_c);
+}
+
+Eigen::MatrixXd transition_matrix(std::size_t n_goals, double delta) {
+  TELOS_CHECK(n_goals >= 1, "at least one goal");
+  const auto n = static_cast<Eigen::Index>(n_goals);
+  if (n_goals == 1) return Eigen::MatrixXd::Identity(1, 1);
+  Eigen::MatrixXd t = Eigen::MatrixXd::Constant(n, n, delta / static_cast<double>(n - 1));
+  t.diagonal().setConstant(1.0 - delta);
+  return t;
+}
+
+bool fuse_log_likelihood(std::span<const double> source, std::span<double> fused) {
+  TELOS_CHECK(source.size() == fused.size(), "one log-likelihood per goal");
+  double m = kNegInf;
+  for (const double v : source) {
+    TELOS_CHECK(!std::isnan(v) && v != std::numeric_limits<double>::infinity(),
+                "a log-likelihood is never NaN or +inf");
+    m = v > m ? v : m;
+  }
+  if (m == kNegInf) return false;
+  for (std::size_t i = 0; i < source.size(); ++i) fused[i] += source[i] - m;
+  return true;
+}
+
+void rbii_update(std::span<const double> fused, double delta, std::span<const double> log_prior,
+                 bool first, Belief* belief) {
+  const std::size_t n = belief->size();
+  TELOS_CHECK(fused.size() == n && log_prior.size() == n, "one entry per goal");
+  const auto l = belief->mutable_log_values();
+  if (first) {
+    std::copy(log_prior.begin(), log_prior.end(), l.begin());
+  } else {
+    predict_transition(*belief, delta, l);
+  }
+  double m = kNegInf;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double v = l[i] + fused[i];
+    m = v > m ? v : m;
+  }
+  // Evidence that rules out every goal the prediction allows is ignored for this step.
+  if (m != kNegInf) {
+    for (std::size_t i = 0; i < n; ++i) l[i] += fused[i];
+  }
+  belief->normalise();
+}
+
+}  // namespace telos::models
