@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "telos/core/random_stream.hpp"
+
 namespace telos::scenarios {
 
 namespace {
@@ -148,6 +150,14 @@ InputLocation YamlNode::location() const {
   if (mark_.is_null()) return InputLocation(doc_->file);
   return InputLocation(doc_->file, mark_.line + 1, mark_.column + 1);
 }
+
+std::string YamlNode::emit() const {
+  YAML::Emitter out;
+  out << node_;
+  return out.c_str();
+}
+
+std::uint64_t YamlNode::content_hash() const { return hash_name(emit()); }
 
 void YamlNode::fail(const std::string& what) const {
   throw InputError(location(), (path_.empty() ? std::string("(top level)") : path_) + ": " + what);

@@ -1,5 +1,6 @@
 telos_test(telos_scenarios_tests
   SOURCES
+    inference_section_test.cpp
     yaml_node_test.cpp
   DEPS telos::scenarios
 )

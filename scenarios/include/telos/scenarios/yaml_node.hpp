@@ -91,6 +91,12 @@ class YamlNode {
   /// One of `choices`.
   [[nodiscard]] std::string as_choice(std::initializer_list<std::string_view> choices) const;
 
+  /// A 64-bit hash of this node's content as yaml-cpp emits it (comments and layout aside):
+  /// the same document with the same overrides hashes the same on every machine.
+  [[nodiscard]] std::uint64_t content_hash() const;
+  /// The node's content emitted as YAML text.
+  [[nodiscard]] std::string emit() const;
+
   /// Throws `telos::InputError` at this node: "<location>: <path>: <what>".
   [[noreturn]] void fail(const std::string& what) const;
 

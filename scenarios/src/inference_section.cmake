@@ -1,0 +1,1 @@
+target_sources(telos_scenarios PRIVATE ${CMAKE_CURRENT_LIST_DIR}/inference_section.cpp)

@@ -1,0 +1,95 @@
+#include "telos/scenarios/inference_section.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace telos::scenarios {
+
+Quat read_orientation(const YamlNode& node) {
+  const auto q = node.find("orientation");
+  const auto rpy = node.find("rpy");
+  if (q && rpy) rpy->fail("give either orientation (a quaternion) or rpy, not both");
+  if (q) {
+    const auto v = q->as_doubles(4);
+    const Quat quat(v[0], v[1], v[2], v[3]);
+    if (std::abs(quat.norm() - 1.0) > 1e-6) {
+      q->fail("expected a unit quaternion [qw, qx, qy, qz], got norm " +
+              std::to_string(quat.norm()));
+    }
+    return quat.normalized();
+  }
+  if (rpy) {
+    const auto v = rpy->as_doubles(3);
+    const Quat quat = Eigen::AngleAxisd(v[2], Vec3::UnitZ()) *
+                      Eigen::AngleAxisd(v[1], Vec3::UnitY()) *
+                      Eigen::AngleAxisd(v[0], Vec3::UnitX());
+    return quat.normalized();
+  }
+  return Quat::Identity();
+}
+
+models::Goal read_goal(const YamlNode& node, std::initializer_list<std::string_view> extra_keys) {
+  if (!node.is_map()) node.fail("expected a goal: a map with name and position");
+  for (const auto& key : node.keys()) {
+    const bool known = key == "name" || key == "position" || key == "orientation" || key == "rpy";
+    bool extra = false;
+    for (const auto e : extra_keys) extra = extra || key == e;
+    if (!known && !extra) {
+      node.at(key).fail("unknown key; expected name, position, orientation or rpy");
+    }
+  }
+  models::Goal g;
+  g.name = node.at("name").as_string();
+  if (g.name.empty()) node.at("name").fail("expected a non-empty goal name");
+  g.pose.position = node.at("position").as_vec3();
+  g.pose.orientation = read_orientation(node);
+  return g;
+}
+
+std::vector<models::Goal> read_goals(const YamlNode& list,
+                                     std::initializer_list<std::string_view> extra_keys) {
+  std::vector<models::Goal> goals;
+  const auto items = list.elements();
+  if (items.empty()) list.fail("expected at least one goal");
+  for (const auto& item : items) {
+    goals.push_back(read_goal(item, extra_keys));
+    for (std::size_t i = 0; i + 1 < goals.size(); ++i) {
+      if (goals[i].name == goals.back().name) {
+        item.at("name").fail("duplicate goal name '" + goals.back().name + "'");
+      }
+    }
+  }
+  return goals;
+}
+
+models::InferenceConfig read_inference(const YamlNode& node, std::size_t n_goals) {
+  if (!node.is_map()) node.fail("expected a map of inference parameters");
+  models::InferenceConfig config;
+  for (const auto& key : node.keys()) {
+    const auto value = node.at(key);
+    if (key == "subspace") {
+      config.subspace = *models::parse_action_subspace(value.as_choice({"active-mode", "full"}));
+    } else if (key == "prior") {
+      config.prior = value.as_doubles(n_goals);
+    } else if (const auto p = models::find_inference_parameter(key)) {
+      config.*(p->member) = value.as_double();
+    } else {
+      std::string allowed = "subspace, prior";
+      for (const auto& param : models::inference_parameters()) {
+        allowed += ", " + std::string(param.key);
+      }
+      value.fail("unknown key; expected one of: " + allowed);
+    }
+  }
+  if (const auto problem = config.find_problem(n_goals)) {
+    // Point at the offending key's value when the file has it, else at the section.
+    const std::string_view prefix = "inference.";
+    std::string key = problem->key;
+    if (key.starts_with(prefix)) key = key.substr(prefix.size());
+    const auto at = node.find(key);
+    (at ? *at : node).fail(problem->message);
+  }
+  return config;
+}
+
+}  // namespace telos::scenarios

@@ -1,0 +1,83 @@
+#include "telos/scenarios/inference_section.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+namespace telos::scenarios {
+namespace {
+
+using ::testing::HasSubstr;
+
+template <class F>
+std::string error_of(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(InferenceSection, ReadsGoalsWithQuaternionOrRpy) {
+  const auto root = YamlNode::load_string(
+      "goals:\n"
+      "  - {name: cup, position: [0.4, -0.2, 0.1], orientation: [0, 0, 1, 0]}\n"
+      "  - {name: jar, position: [0.5, 0.0, 0.1], rpy: [0, 0, 1.5707963267948966]}\n"
+      "  - {name: box, position: [0.3, 0.1, 0.05]}\n",
+      "g.yaml");
+  const auto goals = read_goals(root.at("goals"));
+  ASSERT_EQ(goals.size(), 3u);
+  EXPECT_EQ(goals[0].name, "cup");
+  EXPECT_EQ(goals[0].pose.position, Vec3(0.4, -0.2, 0.1));
+  // [0, 0, 1, 0] is a half turn about y: x maps to -x.
+  EXPECT_NEAR((goals[0].pose.rotation() * Vec3::UnitX() - Vec3(-1, 0, 0)).norm(), 0.0, 1e-12);
+  // yaw = π/2 turns x onto y.
+  EXPECT_NEAR((goals[1].pose.rotation() * Vec3::UnitX() - Vec3(0, 1, 0)).norm(), 0.0, 1e-12);
+  EXPECT_TRUE(goals[2].pose.orientation.isApprox(Quat::Identity()));
+}
+
+TEST(InferenceSection, GoalErrorsPointAtTheEntry) {
+  const auto root = YamlNode::load_string(
+      "goals:\n"
+      "  - {name: cup, position: [0.4, -0.2, 0.1]}\n"
+      "  - {name: cup, position: [0.5, 0.0, 0.1]}\n",
+      "dup.yaml");
+  EXPECT_THAT(error_of([&] { (void)read_goals(root.at("goals")); }),
+              HasSubstr("dup.yaml:3:12: goals[1].name: duplicate goal name 'cup'"));
+  const auto bad = YamlNode::load_string(
+      "goals:\n  - {name: a, position: [0, 0, 0], orientation: [1, 1, 0, 0]}\n"
+      "  - {name: b, position: [0, 0], colour: red}\n",
+      "bad.yaml");
+  EXPECT_THAT(error_of([&] { (void)read_goal(bad.at("goals").at(0)); }),
+              HasSubstr("goals[0].orientation: expected a unit quaternion"));
+  EXPECT_THAT(error_of([&] { (void)read_goal(bad.at("goals").at(1)); }),
+              HasSubstr("goals[1].colour: unknown key"));
+  EXPECT_THAT(error_of([&] {
+                (void)read_goals(YamlNode::load_string("goals: []\n", "e.yaml").at("goals"));
+              }),
+              HasSubstr("goals: expected at least one goal"));
+}
+
+TEST(InferenceSection, ReadsAndChecksInferenceParameters) {
+  const auto root = YamlNode::load_string(
+      "inference:\n  delta: 0.05\n  beta: 3\n  subspace: full\n  prior: [1, 3]\n", "i.yaml");
+  const auto config = read_inference(root.at("inference"), 2);
+  EXPECT_EQ(config.delta, 0.05);
+  EXPECT_EQ(config.beta, 3.0);
+  EXPECT_EQ(config.subspace, models::ActionSubspace::kFull);
+  EXPECT_EQ(config.prior, (std::vector<double>{1, 3}));
+  EXPECT_EQ(config.kappa, 2.0);  // untouched: SPEC §4.1's default
+
+  // With 3 goals Δ may be at most (n-1)/n = 2/3; 0.7 is out of range, reported at its line.
+  const auto bad = YamlNode::load_string("inference:\n  delta: 0.7\n", "b.yaml");
+  EXPECT_THAT(error_of([&] { (void)read_inference(bad.at("inference"), 3); }),
+              HasSubstr("b.yaml:2:10: inference.delta: "));
+  const auto unknown = YamlNode::load_string("inference:\n  betta: 1\n", "u.yaml");
+  EXPECT_THAT(error_of([&] { (void)read_inference(unknown.at("inference"), 3); }),
+              HasSubstr("u.yaml:2:10: inference.betta: unknown key"));
+}
+
+}  // namespace
+}  // namespace telos::scenarios
