@@ -55,6 +55,15 @@ struct RunSeed {
   std::uint64_t trial = 0;
 };
 
+/// Called around every component update of `Kernel::step`, for profilers. The kernel never reads
+/// a clock itself.
+class StepObserver {
+ public:
+  virtual ~StepObserver() = default;
+  virtual void before_update(std::size_t component) = 0;
+  virtual void after_update(std::size_t component) = 0;
+};
+
 template <class State>
 class Kernel {
  public:
@@ -101,9 +110,11 @@ class Kernel {
     return ctx;
   }
 
-  /// Runs one tick. `sink`, if given, receives the tick's row (call `begin_trace` first).
+  /// Runs one tick. `sink`, if given, receives the tick's row (call `begin_trace` first);
+  /// `observer`, if given, is told before and after each update.
   /// @pre `ctx` was made by this kernel.
-  KernelStatus step(Context<State>& ctx, TraceSink* sink = nullptr) const {
+  KernelStatus step(Context<State>& ctx, TraceSink* sink = nullptr,
+                    StepObserver* observer = nullptr) const {
     TELOS_CHECK(ctx.streams_.size() == components_.size(), "context made by another kernel");
     const std::int64_t tick = ctx.tick_;
     bool terminate = false;
@@ -111,7 +122,9 @@ class Kernel {
     for (std::size_t i = 0; i < components_.size(); ++i) {
       const Component<State>& c = *components_[i];
       if (!c.rate().fires(tick)) continue;
+      if (observer != nullptr) observer->before_update(i);
       UpdateStatus s = c.update(ctx, &ctx.state_, &ctx.streams_[i]);
+      if (observer != nullptr) observer->after_update(i);
       if (s.kind == UpdateStatus::Kind::kFail) {
         return {KernelStatus::Kind::kFailed, c.name() + ": " + s.message, tick};
       }
