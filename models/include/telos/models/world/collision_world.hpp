@@ -1,0 +1,177 @@
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string_view>
+
+#include "telos/core/eigen.hpp"
+#include "telos/models/robot/mico_kinematics.hpp"
+#include "telos/models/robot/mico_link_shapes.hpp"
+#include "telos/models/robot/resolved_rate_controller.hpp"
+#include "telos/models/world/scene.hpp"
+
+namespace telos::models {
+
+/// One body of a collision world: an arm body (`MicoLinkShapes` index), the table, or a scene
+/// object (index into `Scene::objects()`).
+struct BodyRef {
+  enum class Kind : std::uint8_t { kNone, kArm, kTable, kObject };
+  Kind kind = Kind::kNone;
+  int index = -1;
+
+  friend bool operator==(const BodyRef&, const BodyRef&) = default;
+};
+
+/// Two bodies, with their names (views into the model, valid while it lives).
+struct BodyPair {
+  BodyRef a;  ///< always an arm body when set
+  BodyRef b;  ///< another arm body (self-collision) or a scene body
+  std::string_view name_a;
+  std::string_view name_b;
+};
+
+/// What a collision query looks at.
+struct CollisionRequest {
+  bool scene = true;  ///< arm against the table and the objects
+  bool self = true;   ///< arm against itself (non-adjacent bodies only)
+  /// A scene object left out (e.g. the one being grasped), by index into `Scene::objects()`.
+  std::optional<std::size_t> ignore_object;
+};
+
+/// The answer of `CollisionWorld::collide`.
+struct CollisionResult {
+  bool in_collision = false;
+  BodyPair pair;  ///< the first colliding pair found, when in collision
+};
+
+/// The answer of `CollisionWorld::distance`. `distance >= 0` exactly when there is no collision.
+struct DistanceResult {
+  /// Smallest distance over the pairs requested (m); +inf when nothing was checked. When in
+  /// collision it is negative: FCL's penetration depth where it computes one, else −1e−9.
+  double distance = std::numeric_limits<double>::infinity();
+  bool in_collision = false;
+  BodyPair pair;                ///< the closest (or a colliding) pair
+  Vec3 point_a = Vec3::Zero();  ///< nearest point on `pair.a` (base frame, m), when not colliding
+  Vec3 point_b = Vec3::Zero();  ///< nearest point on `pair.b`
+};
+
+/// Options of `CollisionWorld::check_motion`.
+struct MotionCheckOptions {
+  /// Largest displacement (m) of any arm point between two checked samples, bounded with
+  /// `MicoLinkShapes::sweep_radius`. 5 mm cannot step a link through a 2 cm object.
+  double resolution_m = 0.005;
+  CollisionRequest request;
+};
+
+/// The answer of `CollisionWorld::check_motion`.
+struct MotionCheckResult {
+  bool in_collision = false;
+  double fraction = 1.0;  ///< the first colliding sample's fraction of the motion (1 when free)
+  BodyPair pair;          ///< the colliding pair
+  int samples = 0;        ///< configurations checked
+};
+
+/// A tick whose motion was rejected because it would have collided.
+struct CollisionEvent {
+  std::int64_t tick = 0;
+  BodyPair pair;
+};
+
+/// The immutable part of a collision world: the scene, the arm's shapes and the FCL geometry
+/// built from them. Built once per scene and shared (`shared_ptr<const CollisionModel>`) by
+/// every `CollisionWorld`, on any number of threads.
+class CollisionModel {
+ public:
+  /// Builds the FCL geometry of `scene` and of the MICO.
+  explicit CollisionModel(Scene scene);
+  ~CollisionModel();
+  CollisionModel(const CollisionModel&) = delete;
+  CollisionModel& operator=(const CollisionModel&) = delete;
+
+  /// `std::make_shared<const CollisionModel>(scene)`.
+  [[nodiscard]] static std::shared_ptr<const CollisionModel> make(Scene scene);
+
+  [[nodiscard]] const Scene& scene() const { return scene_; }
+  [[nodiscard]] const MicoLinkShapes& arm() const { return arm_; }
+  [[nodiscard]] const MicoKinematics& kinematics() const { return kinematics_; }
+  /// The name of a body ("" for kNone).
+  [[nodiscard]] std::string_view name(BodyRef body) const;
+
+  struct Geometry;  ///< FCL shapes; defined in the implementation
+  [[nodiscard]] const Geometry& geometry() const { return *geometry_; }
+
+ private:
+  Scene scene_;
+  MicoLinkShapes arm_;
+  MicoKinematics kinematics_;
+  std::unique_ptr<Geometry> geometry_;
+};
+
+/// The arm in its scene, for collision and distance queries at a configuration. It holds one
+/// FCL collision object per body (sharing the model's immutable geometry) and two broadphase
+/// managers (arm, scene); a new configuration updates poses, never rebuilds.
+///
+/// Threads: a world is mutable (its arm poses) and must be used by one thread at a time; make
+/// one per trial or thread. Copying is cheap (a few dozen small allocations, no geometry is
+/// rebuilt) and gives an independent world over the same shared model.
+class CollisionWorld {
+ public:
+  /// A world over `model`, with the arm at q = 0, gripper open. @pre `model` is not null.
+  explicit CollisionWorld(std::shared_ptr<const CollisionModel> model);
+  /// A world over a new model of `scene`.
+  explicit CollisionWorld(Scene scene);
+  ~CollisionWorld();
+  CollisionWorld(const CollisionWorld& other);
+  CollisionWorld& operator=(const CollisionWorld& other);
+  CollisionWorld(CollisionWorld&& other) noexcept;
+  CollisionWorld& operator=(CollisionWorld&& other) noexcept;
+
+  [[nodiscard]] const CollisionModel& model() const { return *model_; }
+  [[nodiscard]] const std::shared_ptr<const CollisionModel>& shared_model() const { return model_; }
+
+  /// Moves the arm bodies to `state` (forward kinematics, then pose updates).
+  /// @pre `state` is finite (aborts otherwise).
+  void set_state(const ArmState& state);
+  /// The arm state the bodies are at.
+  [[nodiscard]] const ArmState& state() const { return state_; }
+  /// The arm bodies' poses for the current state.
+  [[nodiscard]] const ArmBodyPoses& body_poses() const { return poses_; }
+
+  /// Whether the arm, at its current state, collides (stops at the first colliding pair).
+  [[nodiscard]] CollisionResult collide(const CollisionRequest& request = {}) const;
+  /// `set_state(state)`, then `collide(request)`.
+  [[nodiscard]] CollisionResult collide(const ArmState& state,
+                                        const CollisionRequest& request = {});
+
+  /// The minimum distance over the requested pairs at the current state, with the pair named.
+  [[nodiscard]] DistanceResult distance(const CollisionRequest& request = {}) const;
+  /// `set_state(state)`, then `distance(request)`.
+  [[nodiscard]] DistanceResult distance(const ArmState& state,
+                                        const CollisionRequest& request = {});
+
+  /// Checks the straight joint-space motion `from` → `to` (continuous joints the short way, the
+  /// gripper linearly) at samples no more than `options.resolution_m` apart for any arm point,
+  /// excluding `from` itself. Leaves the world at the last sample checked.
+  [[nodiscard]] MotionCheckResult check_motion(const ArmState& from, const ArmState& to,
+                                               const MotionCheckOptions& options = {});
+
+  /// One tick of simulation: checks the motion `from` → `to` and returns the collision event if
+  /// it collides (the simulation then keeps `from`: the tick's motion is rejected).
+  [[nodiscard]] std::optional<CollisionEvent> check_tick(const ArmState& from, const ArmState& to,
+                                                         std::int64_t tick,
+                                                         const MotionCheckOptions& options = {});
+
+ private:
+  struct Objects;  // FCL collision objects and managers
+  BodyPair make_pair(BodyRef a, BodyRef b) const;
+
+  std::shared_ptr<const CollisionModel> model_;
+  std::unique_ptr<Objects> objects_;
+  ArmState state_;
+  LinkFrames frames_;
+  ArmBodyPoses poses_;
+};
+
+}  // namespace telos::models

@@ -1,0 +1,166 @@
+#include "telos/models/robot/mico_link_shapes.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "telos/core/check.hpp"
+
+namespace telos::models {
+
+namespace {
+
+using K = MicoKinematics;
+
+// Base and shoulder: two cylinders of Kinova's base mesh radius, split at the first actuator.
+constexpr double kBaseRadius = 0.0413;
+constexpr double kBaseHeight = 0.15;
+constexpr double kUpperArmRadius = 0.047;
+constexpr double kForearmRadius = 0.045;
+constexpr double kWristRadius = 0.039;
+// The hand box spans kHandLength from joint 6 toward the fingers.
+constexpr double kHandX = 0.063;
+constexpr double kHandY = 0.109;
+constexpr double kHandLength = 0.120;
+constexpr double kProximalRadius = 0.017;
+constexpr double kDistalRadius = 0.015;
+constexpr double kProximalLength = 0.035;
+constexpr double kDistalLength = 0.025;
+constexpr double kFingerBaseY = 0.040;  // finger knuckle offset from the hand axis (m)
+constexpr double kFingerOpen = -0.20;   // proximal inward tilt when open (rad)
+constexpr double kFingerClosed = 0.30;  // proximal inward tilt when closed (rad)
+constexpr double kDistalBend = 0.44;    // distal phalanx bends further in (rad)
+
+// The pose of a segment a→b's centre with local z along it.
+Eigen::Isometry3d segment_pose(const Vec3& a, const Vec3& b) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Quat::FromTwoVectors(Vec3::UnitZ(), (b - a).normalized()).toRotationMatrix();
+  t.translation() = 0.5 * (a + b);
+  return t;
+}
+
+LinkShape capsule(std::string_view name, double radius, double length, int parent) {
+  return {name, ShapeKind::kCapsule, radius, length, Vec3::Zero(), parent};
+}
+
+}  // namespace
+
+MicoLinkShapes::MicoLinkShapes() {
+  const double k = K::kWristK;
+  const double sa = std::sin(std::numbers::pi / 3.0);
+  const double ca = std::cos(std::numbers::pi / 3.0);
+
+  shapes_[kBase] = {"base", ShapeKind::kCylinder, kBaseRadius, kBaseHeight, Vec3::Zero(), -1};
+  frame_[kBase] = 0;
+  local_[kBase] = Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.0, kBaseHeight / 2.0));
+
+  shapes_[kShoulder] = {"shoulder",           ShapeKind::kCylinder, kBaseRadius,
+                        K::kD1 - kBaseHeight, Vec3::Zero(),         kBase};
+  frame_[kShoulder] = 0;  // symmetric about joint 1's axis: its pose never changes
+  local_[kShoulder] =
+      Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.0, 0.5 * (kBaseHeight + K::kD1)));
+
+  // Upper arm: frame 1's origin to frame 2's, along x2 (a2 = D2).
+  shapes_[kUpperArm] = capsule("upper_arm", kUpperArmRadius, K::kD2, kShoulder);
+  frame_[kUpperArm] = 2;
+  local_[kUpperArm] = segment_pose(Vec3(-K::kD2, 0.0, 0.0), Vec3::Zero());
+
+  // Forearm: frame 3's origin to actuator 4, D3 along -z3.
+  shapes_[kForearm] = capsule("forearm", kForearmRadius, K::kD3, kUpperArm);
+  frame_[kForearm] = 3;
+  local_[kForearm] = segment_pose(Vec3::Zero(), Vec3(0.0, 0.0, -K::kD3));
+
+  // Wrist links: actuator 4 to 5 and 5 to 6. Each actuator sits k·D from the DH origin where the
+  // two joint axes meet, on its own axis (z_{i-1} expressed in frame i is (0, sin α, cos α)).
+  shapes_[kWrist1] = capsule("wrist_1", kWristRadius, K::kD4, kForearm);
+  frame_[kWrist1] = 4;
+  local_[kWrist1] = segment_pose(k * K::kD4 * Vec3(0.0, sa, ca), Vec3(0.0, 0.0, -k * K::kD4));
+
+  shapes_[kWrist2] = capsule("wrist_2", kWristRadius, K::kD5, kWrist1);
+  frame_[kWrist2] = 5;
+  local_[kWrist2] = segment_pose(k * K::kD5 * Vec3(0.0, sa, ca), Vec3(0.0, 0.0, -k * K::kD5));
+
+  // Hand: from actuator 6 (D6 behind the end effector on -z6) toward the fingers.
+  shapes_[kHand] = {"hand", ShapeKind::kBox, 0.0, 0.0, Vec3(kHandX, kHandY, kHandLength), kWrist2};
+  frame_[kHand] = 6;
+  local_[kHand] = Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.0, -K::kD6 + kHandLength / 2.0));
+
+  shapes_[kFinger1Proximal] = capsule("finger_1_proximal", kProximalRadius, kProximalLength, kHand);
+  shapes_[kFinger1Distal] =
+      capsule("finger_1_distal", kDistalRadius, kDistalLength, kFinger1Proximal);
+  shapes_[kFinger2Proximal] = capsule("finger_2_proximal", kProximalRadius, kProximalLength, kHand);
+  shapes_[kFinger2Distal] =
+      capsule("finger_2_distal", kDistalRadius, kDistalLength, kFinger2Proximal);
+  for (int i = kFinger1Proximal; i <= kFinger2Distal; ++i) {
+    frame_[static_cast<std::size_t>(i)] = 6;
+    local_[static_cast<std::size_t>(i)].setIdentity();  // set per closure in poses()
+  }
+
+  // Tree distance by walking up to the common ancestor.
+  auto depth_path = [this](int body) {
+    std::array<int, kArmBodyCount> path{};
+    int n = 0;
+    for (int b = body; b >= 0; b = shapes_[static_cast<std::size_t>(b)].parent) path[n++] = b;
+    return std::pair{path, n};
+  };
+  for (int a = 0; a < kArmBodyCount; ++a) {
+    for (int b = 0; b < kArmBodyCount; ++b) {
+      const auto [pa, na] = depth_path(a);
+      const auto [pb, nb] = depth_path(b);
+      int distance = kArmBodyCount * 2;
+      for (int i = 0; i < na; ++i) {
+        for (int j = 0; j < nb; ++j) {
+          if (pa[static_cast<std::size_t>(i)] == pb[static_cast<std::size_t>(j)]) {
+            distance = std::min(distance, i + j);
+          }
+        }
+      }
+      const bool both_fingers = a >= kFinger1Proximal && b >= kFinger1Proximal;
+      adjacent_[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] =
+          distance <= 2 || both_fingers;
+    }
+  }
+}
+
+void MicoLinkShapes::poses(const LinkFrames& frames, double gripper, ArmBodyPoses* out) const {
+  ArmBodyPoses& p = *out;
+  for (int i = 0; i < kFinger1Proximal; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    p[ui] = frames[static_cast<std::size_t>(frame_[ui])] * local_[ui];
+  }
+  const double c = std::clamp(gripper, 0.0, 1.0);
+  const double tilt = kFingerOpen + c * (kFingerClosed - kFingerOpen);
+  const Eigen::Isometry3d& hand_frame = frames[6];
+  for (int finger = 0; finger < 2; ++finger) {
+    // Finger 1 on +y6, finger 2 on -y6; both close toward the hand axis.
+    const double side = finger == 0 ? 1.0 : -1.0;
+    const Vec3 knuckle(0.0, side * kFingerBaseY, -K::kD6 + kHandLength);
+    // Rx(side * angle) turns z to (0, -side sin angle, cos angle): inward for both fingers.
+    const Mat3 r1 = Eigen::AngleAxisd(side * tilt, Vec3::UnitX()).toRotationMatrix();
+    const Mat3 r2 =
+        Eigen::AngleAxisd(side * (tilt + kDistalBend), Vec3::UnitX()).toRotationMatrix();
+    const Vec3 joint = knuckle + kProximalLength * r1.col(2);
+    Eigen::Isometry3d proximal_local = Eigen::Isometry3d::Identity();
+    proximal_local.linear() = r1;
+    proximal_local.translation() = knuckle + 0.5 * kProximalLength * r1.col(2);
+    Eigen::Isometry3d distal_local = Eigen::Isometry3d::Identity();
+    distal_local.linear() = r2;
+    distal_local.translation() = joint + 0.5 * kDistalLength * r2.col(2);
+    const auto proximal = static_cast<std::size_t>(kFinger1Proximal + 2 * finger);
+    p[proximal] = hand_frame * proximal_local;
+    p[proximal + 1] = hand_frame * distal_local;
+  }
+}
+
+bool MicoLinkShapes::adjacent(int a, int b) const {
+  TELOS_CHECK(a >= 0 && a < kArmBodyCount && b >= 0 && b < kArmBodyCount, "body out of range");
+  return adjacent_[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)];
+}
+
+Joints MicoLinkShapes::sweep_radius() {
+  // Farthest arm point from each joint's axis, rounded up: j1/j2 the full reach plus the hand's
+  // half-width, j3 elbow to fingertips, j4 and j5 the wrist to fingertips, j6 the hand's
+  // half-diagonal and open fingers.
+  return (Joints() << 0.85, 0.85, 0.65, 0.45, 0.35, 0.12).finished();
+}
+
+}  // namespace telos::models

@@ -1,0 +1,11 @@
+telos_test(telos_models_robot_tests
+  SOURCES
+    joint_limits_test.cpp
+    mico_kinematics_test.cpp
+    mico_link_shapes_test.cpp
+    resolved_rate_controller_test.cpp
+  DEPS telos::models
+)
+# Its own binary: it replaces the global operator new to count allocations.
+telos_test(telos_models_robot_allocation_tests SOURCES resolved_rate_allocation_test.cpp
+           DEPS telos::models)
