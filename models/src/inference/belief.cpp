@@ -38,11 +38,12 @@ void Belief::normalise() {
     prob_[i] = std::exp(log_[i] - m);
     s += prob_[i];
   }
-  // s >= 1 (the maximum contributes e^0), so its log and the divisions are safe.
-  const double shift = m + std::log(s);
+  // s >= 1 (the maximum contributes e^0), so its log and the divisions are safe. Subtracting
+  // m first keeps the logs exact near the maximum even when m is large (1e6).
+  const double log_s = std::log(s);
   const double inv = 1.0 / s;
   for (std::size_t i = 0; i < n; ++i) {
-    log_[i] -= shift;
+    log_[i] = (log_[i] - m) - log_s;
     prob_[i] *= inv;
   }
 }
@@ -87,7 +88,9 @@ double Belief::confidence() const {
   for (std::size_t i = 0; i < prob_.size(); ++i) {
     if (i != best) second = std::max(second, prob_[i]);
   }
-  return std::clamp(prob_[best] - second, 0.0, 1.0);
+  const double c = std::clamp(prob_[best] - second, 0.0, 1.0);
+  // 1 only when every other goal has probability 0 exactly (1 − 1e−17 would round to 1).
+  return second > 0.0 ? std::min(c, std::nextafter(1.0, 0.0)) : c;
 }
 
 }  // namespace telos::models

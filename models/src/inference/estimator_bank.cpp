@@ -59,6 +59,7 @@ BankState EstimatorBank::make_state(std::size_t n_goals) const {
 
 void EstimatorBank::reset(std::size_t n_goals, BankState* state) const {
   config_.validate(n_goals);
+  state->features = StepFeatures{};
   state->features.resize(n_goals);
   for (const EstimatorKind k : kAllEstimators) {
     estimator(k).reset(n_goals, &state->estimators[static_cast<std::size_t>(k)]);

@@ -12,8 +12,8 @@ void MemoryEstimator::reset(std::size_t n_goals, EstimatorState* state) const {
   state->log_prior.resize(n_goals);
   log_prior(config_, state->log_prior);
   state->belief.assign_log(state->log_prior);
+  state->memory = PathMemory{};
   state->memory.start_distance.assign(n_goals, 0.0);
-  state->memory.path_length = 0.0;
   state->map = state->belief.map_index();
   state->confidence = state->belief.confidence();
   state->started = false;

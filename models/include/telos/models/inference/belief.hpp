@@ -46,7 +46,8 @@ class Belief {
 
   /// The MAP goal (Eq. 5): the highest probability, ties to the lowest index.
   [[nodiscard]] std::size_t map_index() const;
-  /// Confidence (Eq. 6): b(g*) − max over g ≠ g* of b(g), in [0, 1]; 1 when there is one goal.
+  /// Confidence (Eq. 6): b(g*) − max over g ≠ g* of b(g), in [0, 1]; exactly 1 only when every
+  /// other goal has probability 0 (and when there is one goal).
   [[nodiscard]] double confidence() const;
 
   friend bool operator==(const Belief&, const Belief&) = default;

@@ -21,6 +21,8 @@ struct StepFeatures {
   /// Sizes the per-goal vectors. Allocates only when `n_goals` grows.
   void resize(std::size_t n_goals);
   [[nodiscard]] std::size_t size() const { return distance.size(); }
+
+  friend bool operator==(const StepFeatures&, const StepFeatures&) = default;
 };
 
 /// Norms below this count as "no command" (SPEC §4.2).

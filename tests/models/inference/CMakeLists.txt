@@ -1,0 +1,13 @@
+telos_test(telos_models_inference_tests
+  SOURCES
+    angle_window_test.cpp
+    beta_fit_test.cpp
+    estimator_bank_test.cpp
+    inference_config_test.cpp
+    rbii_update_property_test.cpp
+    worked_examples_test.cpp
+  DEPS telos::models
+)
+# Its own binary: it replaces the global operator new to count allocations.
+telos_test(telos_models_inference_allocation_tests SOURCES bank_allocation_test.cpp
+           DEPS telos::models)

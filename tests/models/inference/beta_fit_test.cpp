@@ -1,0 +1,110 @@
+#include "telos/models/inference/beta_fit.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "models/inference/synthetic_log.hpp"
+#include "telos/models/inference/estimator_bank.hpp"
+#include "telos/models/metrics/estimator_metrics.hpp"
+
+namespace telos::models {
+namespace {
+
+std::vector<Goal> goals() {
+  std::vector<Goal> g(3);
+  const Vec3 p[3] = {Vec3(0.4, 0.2, 0.0), Vec3(0.4, -0.2, 0.0), Vec3(0.3, 0.0, 0.25)};
+  for (int i = 0; i < 3; ++i) {
+    g[i].name = std::string(1, static_cast<char>('A' + i));
+    g[i].pose.position = p[i];
+  }
+  return g;
+}
+
+// A few labelled trajectories of an operator with β_true = 3, one with a change of intent.
+std::vector<std::vector<testing::SyntheticRow>> logs() {
+  const auto g = goals();
+  RandomStream rng(2026);
+  std::vector<std::vector<testing::SyntheticRow>> out;
+  for (std::size_t k = 0; k < 6; ++k) {
+    testing::SyntheticOptions o;
+    o.steps = 50;
+    o.beta_true = 3.0;
+    o.first_goal = k % 3;
+    o.second_goal = (k + 1) % 3;
+    o.change_step = k == 5 ? 25 : 0;
+    out.push_back(testing::synthetic_log(g, o, rng));
+  }
+  return out;
+}
+
+BetaObjective objective(const InferenceConfig& config) {
+  const auto g = goals();
+  BetaObjective obj(config, g.size());
+  StepFeatures f;
+  for (const auto& log : logs()) {
+    obj.begin_trajectory();
+    for (const auto& r : log) {
+      compute_step_features(testing::input_of(r, g), config.subspace, &f);
+      obj.add_step(f, r.true_goal);
+    }
+  }
+  return obj;
+}
+
+TEST(BetaObjective, EqualsTheRbii2EstimatorsMeanLogLoss) {
+  const InferenceConfig config;
+  const BetaObjective obj = objective(config);
+  EXPECT_EQ(obj.trajectory_count(), 6u);
+  EXPECT_EQ(obj.step_count(), 300u);
+  for (const double beta : {0.0, 1.0, 4.5}) {
+    InferenceConfig c = config;
+    c.beta = beta;
+    const RbiiEstimator rbii2 = make_rbii2(c);
+    const auto g = goals();
+    double total = 0.0;
+    StepFeatures f;
+    for (const auto& log : logs()) {
+      EstimatorState s;
+      rbii2.reset(g.size(), &s);
+      std::vector<StepRecord> records;
+      for (const auto& r : log) {
+        compute_step_features(testing::input_of(r, g), c.subspace, &f);
+        rbii2.step(f, &s);
+        records.push_back(StepRecord::of(s.belief, r.true_goal));
+      }
+      total += *compute_metrics(records, c.delta1, true).log_loss;
+    }
+    EXPECT_EQ(obj.mean_log_loss(beta), total / 6.0) << "beta " << beta;
+  }
+}
+
+TEST(BetaFit, AnnealingLandsWithinOneGridStepOfADenseGrid) {
+  const BetaObjective obj = objective(InferenceConfig{});
+  const double step = 0.05;
+  const BetaFitResult grid = fit_beta_grid(obj, 0.0, 20.0, step);
+  EXPECT_EQ(grid.evaluations, 401);
+  RandomStream rng(11);
+  const BetaFitResult sa = fit_beta_annealing(obj, AnnealingOptions{}, rng);
+  EXPECT_NEAR(sa.beta, grid.beta, step) << "grid " << grid.beta << " sa " << sa.beta;
+  EXPECT_LE(sa.mean_log_loss, grid.mean_log_loss + 1e-4);
+  // The data favour an informative β over β = 0 (action ignored).
+  EXPECT_GT(grid.beta, 0.5);
+  EXPECT_LT(grid.mean_log_loss, obj.mean_log_loss(0.0));
+}
+
+TEST(BetaFit, SameSeedSameResult) {
+  const BetaObjective obj = objective(InferenceConfig{});
+  AnnealingOptions o;
+  o.iterations = 40;
+  RandomStream a(5);
+  RandomStream b(5);
+  const auto ra = fit_beta_annealing(obj, o, a);
+  const auto rb = fit_beta_annealing(obj, o, b);
+  EXPECT_EQ(ra.beta, rb.beta);
+  EXPECT_EQ(ra.mean_log_loss, rb.mean_log_loss);
+  EXPECT_EQ(ra.evaluations, 41);
+}
+
+}  // namespace
+}  // namespace telos::models
