@@ -82,12 +82,23 @@ models::InferenceConfig read_inference(const YamlNode& node, std::size_t n_goals
     }
   }
   if (const auto problem = config.find_problem(n_goals)) {
-    // Point at the offending key's value when the file has it, else at the section.
+    // Point at the offending value when the file has it (the node's path names the key, so the
+    // message loses its own "inference.<key>: " prefix), else at the section.
     const std::string_view prefix = "inference.";
-    std::string key = problem->key;
-    if (key.starts_with(prefix)) key = key.substr(prefix.size());
-    const auto at = node.find(key);
-    (at ? *at : node).fail(problem->message);
+    const std::string key = problem->key.substr(prefix.size());
+    const std::size_t colon = problem->message.find(": ");
+    const std::string what =
+        colon == std::string::npos ? problem->message : problem->message.substr(colon + 2);
+    if (const auto at = node.find(key)) {
+      // "inference.prior[3]: ..." names one weight.
+      const std::string head = problem->message.substr(0, colon);
+      const std::size_t bracket = head.find('[');
+      if (at->is_sequence() && bracket != std::string::npos) {
+        at->at(static_cast<std::size_t>(std::stoul(head.substr(bracket + 1)))).fail(what);
+      }
+      at->fail(what);
+    }
+    throw InputError(node.location(), problem->message + " (the default value)");
   }
   return config;
 }

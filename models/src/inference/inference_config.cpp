@@ -3,6 +3,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 #include "telos/core/check.hpp"
 #include "telos/core/input_error.hpp"
@@ -16,7 +17,7 @@ constexpr std::array<InferenceParameter, 10> kParameters = {{
     {"beta", &InferenceConfig::beta},
     {"kappa", &InferenceConfig::kappa},
     {"max_distance", &InferenceConfig::max_distance},
-    {"window", &InferenceConfig::window_s},
+    {"window_s", &InferenceConfig::window_s},
     {"memory_cost_scale", &InferenceConfig::memory_cost_scale},
     {"delta1", &InferenceConfig::delta1},
     {"delta2", &InferenceConfig::delta2},
@@ -31,6 +32,13 @@ std::string number_text(double x) {
   std::array<char, 32> buf{};
   const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), x);
   return std::string(buf.data(), r.ptr);
+}
+
+// A bound in a message: six significant digits ("0.666667").
+std::string bound_text(double x) {
+  std::array<char, 32> buf{};
+  const int k = std::snprintf(buf.data(), buf.size(), "%.6g", x);
+  return std::string(buf.data(), static_cast<std::size_t>(k));
 }
 
 InferenceConfig::Problem problem(std::string_view key, const std::string& expected, double got) {
@@ -65,7 +73,7 @@ std::optional<InferenceConfig::Problem> InferenceConfig::find_problem(std::size_
     if (!(delta >= 0.0 && delta < 1.0)) return problem("delta", "a value in [0, 1)", delta);
   } else if (const double delta_max = (n - 1.0) / n; !(delta >= 0.0 && delta <= delta_max)) {
     return problem("delta",
-                   "a value in [0, " + number_text(delta_max) + "] for " + std::to_string(n_goals) +
+                   "a value in [0, " + bound_text(delta_max) + "] for " + std::to_string(n_goals) +
                        (n_goals == 1 ? " goal" : " goals"),
                    delta);
   }
@@ -76,7 +84,7 @@ std::optional<InferenceConfig::Problem> InferenceConfig::find_problem(std::size_
   if (!finite_positive(max_distance)) {
     return problem("max_distance", "a finite distance > 0 (m)", max_distance);
   }
-  if (!finite_positive(window_s)) return problem("window", "a finite time > 0 (s)", window_s);
+  if (!finite_positive(window_s)) return problem("window_s", "a finite time > 0 (s)", window_s);
   if (!finite_at_least(memory_cost_scale, 0.0)) {
     return problem("memory_cost_scale", "a finite value >= 0 (1/m)", memory_cost_scale);
   }

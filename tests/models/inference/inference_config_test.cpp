@@ -36,7 +36,7 @@ TEST(InferenceConfig, EachOutOfRangeParameterIsNamed) {
   InferenceConfig c;
   c.delta = 0.7;
   EXPECT_EQ(problem_of(c, 3),
-            "inference.delta: expected a value in [0, 0.6666666666666666] for 3 goals, got 0.7");
+            "inference.delta: expected a value in [0, 0.666667] for 3 goals, got 0.7");
   EXPECT_EQ(problem_of(c, 4), "");
   c = {};
   c.beta = -0.5;
@@ -49,7 +49,7 @@ TEST(InferenceConfig, EachOutOfRangeParameterIsNamed) {
   EXPECT_EQ(problem_of(c, 3), "inference.max_distance: expected a finite distance > 0 (m), got 0");
   c = {};
   c.window_s = std::nan("");
-  EXPECT_EQ(problem_of(c, 3), "inference.window: expected a finite time > 0 (s), got nan");
+  EXPECT_EQ(problem_of(c, 3), "inference.window_s: expected a finite time > 0 (s), got nan");
   c = {};
   c.memory_cost_scale = -1;
   EXPECT_EQ(c.find_problem(3)->key, "inference.memory_cost_scale");
@@ -88,7 +88,7 @@ TEST(InferenceConfig, PriorIsNormalisedInLogSpace) {
 
 TEST(InferenceConfig, ParametersByKey) {
   InferenceConfig c;
-  const auto p = find_inference_parameter("window");
+  const auto p = find_inference_parameter("window_s");
   ASSERT_TRUE(p);
   c.*(p->member) = 1.5;
   EXPECT_EQ(c.window_s, 1.5);

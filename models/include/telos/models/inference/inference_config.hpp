@@ -58,7 +58,7 @@ struct InferenceConfig {
 
 /// One numeric parameter of `InferenceConfig`, addressed by its key below `inference.`.
 struct InferenceParameter {
-  std::string_view key;  ///< e.g. "delta"; the full key is "inference.delta"
+  std::string_view key;  ///< e.g. "delta" or "window_s"; the full key is "inference.delta"
   double InferenceConfig::*member;
 };
 

@@ -1,0 +1,254 @@
+// `telos infer` and `telos fit-beta` end to end: every bad input gives one line naming the file
+// and line, a non-zero exit, and leaves no output file behind.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+constexpr const char* kGoals =
+    "goals:\n"
+    "  - {name: A, position: [0.4, 0.2, 0.0]}\n"
+    "  - {name: B, position: [0.4, -0.3, 0.0]}\n"
+    "  - {name: C, position: [0.2, 0.0, 0.3], rpy: [0, 1.5707963267948966, 0]}\n"
+    "inference:\n"
+    "  delta: 0.1\n";
+
+constexpr const char* kLog =
+    "t,x,y,z,vx,vy,vz,mode,goal\n"
+    "0.0,0,0,0,0.1,0.05,0,translation,A\n"
+    "0.1,0.01,0.005,0,0.1,0.05,0,translation,A\n"
+    "0.2,0.02,0.01,0,0.1,0.05,0,translation,A\n"
+    "0.3,0.03,0.015,0,0,-0.1,0,translation,B\n";
+
+struct Result {
+  int exit_code = 0;
+  std::string output;  // stdout and stderr
+};
+
+class InferCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("telos_infer_cli_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    write("goals.yaml", kGoals);
+    write("log.csv", kLog);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  void write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name, std::ios::binary) << text;
+  }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  Result run(const std::string& args) const {
+    const std::string out = path("cli_output.txt");
+    const std::string cmd =
+        "cd '" + dir_.string() + "' && '" + TELOS_BINARY + "' " + args + " > '" + out + "' 2>&1";
+    const int status = std::system(cmd.c_str());
+    Result r;
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::ifstream in(out);
+    std::stringstream s;
+    s << in.rdbuf();
+    r.output = s.str();
+    fs::remove(out);
+    return r;
+  }
+
+  // Runs infer with both outputs requested and checks the failure: non-zero exit, exactly one
+  // line of output equal to "telos: <expected>", and nothing written.
+  void expect_failure(const std::string& args, const std::string& expected) const {
+    const Result r = run(args + " --out beliefs.csv --summary summary.json");
+    EXPECT_NE(r.exit_code, 0) << r.output;
+    EXPECT_EQ(r.output, "telos: " + expected + "\n");
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1);
+    for (const auto& entry : fs::directory_iterator(dir_)) {
+      const std::string name = entry.path().filename().string();
+      EXPECT_TRUE(name == "goals.yaml" || name == "log.csv" || name == "bad.yaml" ||
+                  name == "bad.csv")
+          << "left behind: " << name;
+    }
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(InferCli, WritesBeliefsAndSummary) {
+  const Result r = run("infer --goals goals.yaml log.csv --out beliefs.csv --summary summary.json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("rbii-2"));
+  std::ifstream beliefs(path("beliefs.csv"));
+  std::string header;
+  std::getline(beliefs, header);
+  EXPECT_EQ(header, "t,estimator,map,confidence,p_A,p_B,p_C");
+  int rows = 0;
+  for (std::string line; std::getline(beliefs, line);) ++rows;
+  EXPECT_EQ(rows, 4 * 4);  // 4 steps × 4 estimators
+  std::ifstream summary(path("summary.json"));
+  std::stringstream s;
+  s << summary.rdbuf();
+  EXPECT_THAT(s.str(), HasSubstr("\"rbii-2\""));
+  EXPECT_THAT(s.str(), HasSubstr("\"log_loss_at_100\""));
+  for (const auto& entry : fs::directory_iterator(dir_)) {
+    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos);
+  }
+}
+
+TEST_F(InferCli, FitBetaPrintsBetaStarAndTheDefaultsLoss) {
+  const Result r = run("fit-beta --goals goals.yaml log.csv log.csv --seed 3");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("beta* = "));
+  EXPECT_THAT(r.output, HasSubstr("beta  = 1  mean log-loss"));
+  // The same seed gives the same β*.
+  EXPECT_EQ(run("fit-beta --goals goals.yaml log.csv log.csv --seed 3").output, r.output);
+}
+
+TEST_F(InferCli, FitBetaNeedsLabels) {
+  write("bad.csv", "t,x,y,z,vx,vy,vz\n0,0,0,0,1,0,0\n");
+  const Result r = run("fit-beta --goals goals.yaml bad.csv");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_EQ(r.output,
+            "telos: bad.csv:1: expected a 'goal' column: fitting β needs the true "
+            "goal of every row\n");
+}
+
+TEST_F(InferCli, MissingColumn) {
+  write("bad.csv", "t,x,y,z,vx,vy\n0,0,0,0,1,0\n");
+  expect_failure("infer --goals goals.yaml bad.csv", "bad.csv:1: missing required column 'vz'");
+}
+
+TEST_F(InferCli, UnknownOrDuplicateColumnOrHalfAQuaternion) {
+  write("bad.csv", "t,x,y,z,vx,vy,vz,speed\n0,0,0,0,1,0,0,3\n");
+  expect_failure("infer --goals goals.yaml bad.csv",
+                 "bad.csv:1: column 8 'speed': unknown column; expected t, x, y, z, qw, qx, qy, "
+                 "qz, vx, vy, vz, wx, wy, wz, mode or goal");
+  write("bad.csv", "t,x,y,z,vx,vy,vz,x\n0,0,0,0,1,0,0,3\n");
+  expect_failure("infer --goals goals.yaml bad.csv", "bad.csv:1: column 8 'x': duplicate column");
+  write("bad.csv", "t,x,y,z,qw,qx,vx,vy,vz\n0,0,0,0,1,0,1,0,0\n");
+  expect_failure("infer --goals goals.yaml bad.csv",
+                 "bad.csv:1: expected all of qw, qx, qy, qz or none of them");
+}
+
+TEST_F(InferCli, NotANumber) {
+  write("bad.csv", "t,x,y,z,vx,vy,vz\n0,0,0,0,1,0,0\n0.1,abc,0,0,1,0,0\n");
+  expect_failure("infer --goals goals.yaml bad.csv",
+                 "bad.csv:3: column 2 'x': expected a number, got 'abc'");
+  write("bad.csv", "t,x,y,z,vx,vy,vz\n0,0,0,0,1,0,0\n0.1,0,0,0,,0,0\n");
+  expect_failure("infer --goals goals.yaml bad.csv",
+                 "bad.csv:3: column 5 'vx': expected a number, got ''");
+}
+
+TEST_F(InferCli, NanAndInf) {
+  write("bad.csv", "t,x,y,z,vx,vy,vz\n0,0,0,0,1,0,0\n0.1,0,nan,0,1,0,0\n");
+  expect_failure("infer --goals goals.yaml bad.csv",
+                 "bad.csv:3: column 3 'y': expected a finite number, got 'nan'");
+  write("bad.csv", "t,x,y,z,vx,vy,vz\n0,0,0,0,1,0,0\n0.1,0,0,0,1,-inf,0\n");
+  expect_failure("infer --goals goals.yaml bad.csv",
+                 "bad.csv:3: column 6 'vy': expected a finite number, got '-inf'");
+}
+
+TEST_F(InferCli, TimeGoingBackwards) {
+  write("bad.csv", "t,x,y,z,vx,vy,vz\n0,0,0,0,1,0,0\n0.2,0,0,0,1,0,0\n0.1,0,0,0,1,0,0\n");
+  expect_failure("infer --goals goals.yaml bad.csv",
+                 "bad.csv:4: column 1 't': expected a time after the previous row's 0.2 s, got "
+                 "0.1");
+  write("bad.csv", "t,x,y,z,vx,vy,vz\n0,0,0,0,1,0,0\n0,0,0,0,1,0,0\n");
+  expect_failure("infer --goals goals.yaml bad.csv",
+                 "bad.csv:3: column 1 't': expected a time after the previous row's 0 s, got 0");
+}
+
+TEST_F(InferCli, UnknownGoalOrMode) {
+  write("bad.csv", "t,x,y,z,vx,vy,vz,goal\n0,0,0,0,1,0,0,A\n0.1,0,0,0,1,0,0,Z\n");
+  expect_failure("infer --goals goals.yaml bad.csv",
+                 "bad.csv:3: column 8 'goal': unknown goal 'Z'; expected one of: A, B, C");
+  write("bad.csv", "t,x,y,z,vx,vy,vz,mode\n0,0,0,0,1,0,0,turbo\n");
+  expect_failure("infer --goals goals.yaml bad.csv",
+                 "bad.csv:2: column 8 'mode': unknown mode 'turbo'; expected one of: full, "
+                 "translation, wrist, finger, forward-back, left-right, up-down, "
+                 "lateral-orientation, vertical-orientation, wrist-orientation");
+}
+
+TEST_F(InferCli, WrongFieldCount) {
+  write("bad.csv", "t,x,y,z,vx,vy,vz\n0,0,0,0,1,0\n");
+  expect_failure("infer --goals goals.yaml bad.csv",
+                 "bad.csv:2: expected 7 comma-separated fields as in the header, got 6");
+}
+
+TEST_F(InferCli, EmptyFileOrNoRows) {
+  write("bad.csv", "");
+  expect_failure("infer --goals goals.yaml bad.csv",
+                 "bad.csv:1: expected a header line naming the columns (t, x, y, z, vx, vy, vz, "
+                 "...); the file is empty");
+  write("bad.csv", "t,x,y,z,vx,vy,vz\n");
+  expect_failure("infer --goals goals.yaml bad.csv",
+                 "bad.csv:2: expected at least one data row after the header");
+}
+
+TEST_F(InferCli, GoalFileWithoutGoals) {
+  write("bad.yaml", "goals: []\n");
+  expect_failure("infer --goals bad.yaml log.csv",
+                 "bad.yaml:1:8: goals: expected at least one goal");
+  write("bad.yaml", "inference: {delta: 0.1}\n");
+  expect_failure("infer --goals bad.yaml log.csv",
+                 "bad.yaml:1:1: (top level): missing required key 'goals'");
+}
+
+TEST_F(InferCli, DuplicateGoalNames) {
+  write("bad.yaml",
+        "goals:\n  - {name: A, position: [0, 0, 0]}\n  - {name: A, position: [1, 0, 0]}\n");
+  expect_failure("infer --goals bad.yaml log.csv",
+                 "bad.yaml:3:12: goals[1].name: duplicate goal name 'A'");
+}
+
+TEST_F(InferCli, OutOfRangeParameters) {
+  const std::string goals =
+      "goals:\n  - {name: A, position: [0.4, 0.2, 0.0]}\n  - {name: B, position: [0.4, -0.3, "
+      "0.0]}\n  - {name: C, position: [0.2, 0.0, 0.3]}\n";
+  write("bad.yaml", goals + "inference:\n  delta: 0.7\n");
+  expect_failure("infer --goals bad.yaml log.csv",
+                 "bad.yaml:6:10: inference.delta: expected a value in [0, 0.666667] for 3 goals, "
+                 "got 0.7");
+  write("bad.yaml", goals + "inference:\n  beta: -1\n");
+  expect_failure("infer --goals bad.yaml log.csv",
+                 "bad.yaml:6:9: inference.beta: expected a finite value >= 0, got -1");
+  write("bad.yaml", goals + "inference:\n  delta1: 0.9\n  delta2: 0.9\n");
+  expect_failure("infer --goals bad.yaml log.csv",
+                 "bad.yaml:7:11: inference.delta2: expected a value in (delta1, 1] = (0.9, 1], "
+                 "got 0.9");
+  write("bad.yaml", goals + "inference:\n  window_s: 0\n");
+  expect_failure("infer --goals bad.yaml log.csv",
+                 "bad.yaml:6:13: inference.window_s: expected a finite time > 0 (s), got 0");
+  write("bad.yaml", goals + "inference:\n  prior: [1, 0, 2]\n");
+  expect_failure("infer --goals bad.yaml log.csv",
+                 "bad.yaml:6:14: inference.prior[1]: expected a finite weight > 0, got 0");
+  // One goal: the default Δ = 0.1 is outside [0, 0].
+  write("bad.yaml", "goals:\n  - {name: A, position: [0.4, 0.2, 0.0]}\n");
+  expect_failure("infer --goals bad.yaml log.csv",
+                 "bad.yaml:2:3: inference.delta: expected a value in [0, 0] for 1 goal, got 0.1 "
+                 "(the default value; set it in an 'inference' section or with --set)");
+}
+
+TEST_F(InferCli, OutOfRangeOverride) {
+  const Result r = run("infer --goals goals.yaml log.csv --set inference.delta=0.9 --out b.csv");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_THAT(r.output, HasSubstr("inference.delta: expected a value in [0, 0.666667]"));
+  EXPECT_FALSE(fs::exists(dir_ / "b.csv"));
+  // A valid override is applied.
+  EXPECT_EQ(run("infer --goals goals.yaml log.csv --set inference.beta=3").exit_code, 0);
+}
+
+}  // namespace
