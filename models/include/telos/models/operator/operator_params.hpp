@@ -1,0 +1,52 @@
+#pragma once
+
+#include <span>
+#include <string_view>
+
+#include "telos/core/input_error.hpp"
+
+namespace telos::models {
+
+/// The behaviour of a simulated operator. Start from a profile (`novice`, `end_user`) and
+/// override single values by key (`set`); every key reads `operator.<field>`. Units are in the
+/// names; raw-signal quantities are in device full-scale units (axes and pressure span [−1, 1]).
+struct OperatorParams {
+  // Noise.
+  double beta_true = 4.0;            ///< Boltzmann rationality of commanded directions (>= 0)
+  double reaction_delay_s = 0.2;     ///< acts on the end-effector pose seen this long ago
+  double tremor_sd = 0.02;           ///< stationary s.d. of tremor on raw axes / pressure
+  double tremor_bandwidth_hz = 6.0;  ///< corner frequency of the tremor's first-order low pass
+  double magnitude_noise_sd = 0.1;   ///< s.d. of the multiplicative noise on the deflection
+  // Mode switching.
+  double switch_time_joystick_s = 0.3;    ///< per button press
+  double switch_time_sip_n_puff_s = 0.6;  ///< per hard puff or sip
+  double press_hold_s = 0.1;              ///< how long one press / hard puff is held
+  double mode_hysteresis = 0.6;           ///< share margin a mode needs to be switched to
+  double rotation_length_scale_m = 0.1;   ///< m per rad: weighs rotation against translation
+  // Pursuit.
+  double look_ahead_m = 0.1;             ///< aim this far ahead along the reference
+  double gain_per_s = 3.0;               ///< wanted speed = gain × remaining error
+  double align_radius_m = 0.06;          ///< start aligning orientation this close to the goal
+  double ready_position_m = 0.01;        ///< grasp when closer than this ...
+  double ready_rotation_rad = 0.05;      ///< ... and rotated less than this from the goal
+  double deadband_position_m = 0.003;    ///< per-axis errors below this are left alone
+  double deadband_rotation_rad = 0.015;  ///< per-axis rotation errors below this are left alone
+
+  /// Fewer errors, little tremor: a person without motor impairment on first use.
+  [[nodiscard]] static OperatorParams novice();
+  /// Lower β_true, more tremor, slower reactions and switching: an assistive end user.
+  [[nodiscard]] static OperatorParams end_user();
+  /// The profile called `name` ("novice" or "end-user"); throws `telos::InputError` at `where`.
+  [[nodiscard]] static OperatorParams profile(std::string_view name, const InputLocation& where);
+
+  /// Sets the field named `key` (e.g. "operator.beta_true" or "beta_true"). Throws
+  /// `telos::InputError` at `where` for an unknown key. The value is checked by `validate`.
+  void set(std::string_view key, double value, const InputLocation& where);
+  /// Throws `telos::InputError` naming `source` and the key of the first value out of range
+  /// (every value finite; times, s.d.s, gains >= 0; probabilities and shares in range).
+  void validate(std::string_view source) const;
+  /// Every key `set` accepts, with the "operator." prefix.
+  [[nodiscard]] static std::span<const std::string_view> keys();
+};
+
+}  // namespace telos::models

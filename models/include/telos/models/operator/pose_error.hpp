@@ -1,0 +1,28 @@
+#pragma once
+
+#include "telos/core/eigen.hpp"
+#include "telos/core/pose.hpp"
+
+namespace telos::models {
+
+/// The rotation that takes `current` to `target`, as an axis-angle vector in the base frame:
+/// `log(R_target R_current^T)^∨` (rad), with angle in [0, π].
+/// @pre both are unit quaternions.
+[[nodiscard]] Vec3 rotation_error(const Quat& target, const Quat& current);
+
+/// How close the end effector must be to a goal pose for the task to count as done (SPEC §9).
+struct TaskTolerance {
+  double position_m = 0.02;
+  double rotation_rad = 0.1;
+};
+
+/// True when `ee` is within `tolerance` of `goal` in position and in rotation angle.
+[[nodiscard]] bool within_tolerance(const Pose& ee, const Pose& goal,
+                                    const TaskTolerance& tolerance = {});
+
+/// SPEC §9's task completion: the gripper is closed (`gripper_closure >= 1`, fraction) while the
+/// end effector is within `tolerance` of the intended goal's pose.
+[[nodiscard]] bool task_complete(const Pose& ee, const Pose& intended_goal, double gripper_closure,
+                                 const TaskTolerance& tolerance = {});
+
+}  // namespace telos::models

@@ -1,0 +1,117 @@
+#include "telos/models/operator/operator_params.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+
+namespace telos::models {
+
+namespace {
+
+struct Field {
+  std::string_view key;  // with the "operator." prefix
+  double OperatorParams::*member;
+};
+
+constexpr std::array<Field, 17> kFields = {{
+    {"operator.beta_true", &OperatorParams::beta_true},
+    {"operator.reaction_delay_s", &OperatorParams::reaction_delay_s},
+    {"operator.tremor_sd", &OperatorParams::tremor_sd},
+    {"operator.tremor_bandwidth_hz", &OperatorParams::tremor_bandwidth_hz},
+    {"operator.magnitude_noise_sd", &OperatorParams::magnitude_noise_sd},
+    {"operator.switch_time_joystick_s", &OperatorParams::switch_time_joystick_s},
+    {"operator.switch_time_sip_n_puff_s", &OperatorParams::switch_time_sip_n_puff_s},
+    {"operator.press_hold_s", &OperatorParams::press_hold_s},
+    {"operator.mode_hysteresis", &OperatorParams::mode_hysteresis},
+    {"operator.rotation_length_scale_m", &OperatorParams::rotation_length_scale_m},
+    {"operator.look_ahead_m", &OperatorParams::look_ahead_m},
+    {"operator.gain_per_s", &OperatorParams::gain_per_s},
+    {"operator.align_radius_m", &OperatorParams::align_radius_m},
+    {"operator.ready_position_m", &OperatorParams::ready_position_m},
+    {"operator.ready_rotation_rad", &OperatorParams::ready_rotation_rad},
+    {"operator.deadband_position_m", &OperatorParams::deadband_position_m},
+    {"operator.deadband_rotation_rad", &OperatorParams::deadband_rotation_rad},
+}};
+
+constexpr std::array<std::string_view, kFields.size()> kKeys = [] {
+  std::array<std::string_view, kFields.size()> keys{};
+  for (std::size_t i = 0; i < kFields.size(); ++i) keys[i] = kFields[i].key;
+  return keys;
+}();
+
+enum class Bound { kNonNegative, kPositive };
+
+void check(double value, std::string_view key, Bound bound, std::string_view source,
+           double upper = INFINITY, bool upper_open = false) {
+  const bool lower_ok = bound == Bound::kPositive ? value > 0.0 : value >= 0.0;
+  const bool upper_ok = upper_open ? value < upper : value <= upper;
+  if (std::isfinite(value) && lower_ok && upper_ok) return;
+  std::string expected = bound == Bound::kPositive ? "> 0" : ">= 0";
+  if (std::isfinite(upper))
+    expected += std::string(upper_open ? " and < " : " and <= ") + std::to_string(upper);
+  throw InputError(InputLocation(std::string(source)), std::string(key) +
+                                                           ": expected a finite value " + expected +
+                                                           ", got " + std::to_string(value));
+}
+
+}  // namespace
+
+OperatorParams OperatorParams::novice() { return OperatorParams{}; }
+
+OperatorParams OperatorParams::end_user() {
+  OperatorParams p;
+  p.beta_true = 1.5;
+  p.reaction_delay_s = 0.3;
+  p.tremor_sd = 0.06;
+  p.tremor_bandwidth_hz = 4.0;
+  p.magnitude_noise_sd = 0.25;
+  p.switch_time_joystick_s = 0.45;
+  p.switch_time_sip_n_puff_s = 0.9;
+  p.press_hold_s = 0.15;
+  p.gain_per_s = 2.5;
+  return p;
+}
+
+OperatorParams OperatorParams::profile(std::string_view name, const InputLocation& where) {
+  if (name == "novice") return novice();
+  if (name == "end-user") return end_user();
+  throw InputError(where, "operator.profile: expected \"novice\" or \"end-user\", got \"" +
+                              std::string(name) + "\"");
+}
+
+void OperatorParams::set(std::string_view key, double value, const InputLocation& where) {
+  for (const Field& f : kFields) {
+    if (f.key == key || f.key.substr(9) == key) {
+      this->*f.member = value;
+      return;
+    }
+  }
+  throw InputError(where, "unknown operator parameter \"" + std::string(key) + "\"");
+}
+
+std::span<const std::string_view> OperatorParams::keys() { return kKeys; }
+
+void OperatorParams::validate(std::string_view source) const {
+  using B = Bound;
+  check(beta_true, "operator.beta_true", B::kNonNegative, source, 1e3);
+  check(reaction_delay_s, "operator.reaction_delay_s", B::kNonNegative, source);
+  check(tremor_sd, "operator.tremor_sd", B::kNonNegative, source, 1.0);
+  check(tremor_bandwidth_hz, "operator.tremor_bandwidth_hz", B::kPositive, source);
+  check(magnitude_noise_sd, "operator.magnitude_noise_sd", B::kNonNegative, source, 1.0);
+  check(switch_time_joystick_s, "operator.switch_time_joystick_s", B::kPositive, source);
+  check(switch_time_sip_n_puff_s, "operator.switch_time_sip_n_puff_s", B::kPositive, source);
+  check(press_hold_s, "operator.press_hold_s", B::kPositive, source,
+        std::min(switch_time_joystick_s, switch_time_sip_n_puff_s), true);
+  check(mode_hysteresis, "operator.mode_hysteresis", B::kNonNegative, source, 1.0, true);
+  check(rotation_length_scale_m, "operator.rotation_length_scale_m", B::kPositive, source);
+  check(look_ahead_m, "operator.look_ahead_m", B::kPositive, source);
+  check(gain_per_s, "operator.gain_per_s", B::kPositive, source);
+  check(align_radius_m, "operator.align_radius_m", B::kPositive, source);
+  check(ready_position_m, "operator.ready_position_m", B::kPositive, source);
+  check(ready_rotation_rad, "operator.ready_rotation_rad", B::kPositive, source);
+  check(deadband_position_m, "operator.deadband_position_m", B::kNonNegative, source);
+  check(deadband_rotation_rad, "operator.deadband_rotation_rad", B::kNonNegative, source);
+}
+
+}  // namespace telos::models

@@ -1,0 +1,5 @@
+telos_test(telos_operator_tests
+  SOURCES
+    operator_task_test.cpp
+  DEPS telos::models
+)
