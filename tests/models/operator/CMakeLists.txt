@@ -1,5 +1,14 @@
 telos_test(telos_operator_tests
   SOURCES
+    intent_schedule_test.cpp
+    joystick_interface_test.cpp
+    log_operator_test.cpp
+    operator_conformance_test.cpp
+    operator_params_test.cpp
     operator_task_test.cpp
+    sip_n_puff_interface_test.cpp
+    straight_line_reference_test.cpp
   DEPS telos::models
 )
+# Its own binary: it replaces the global operator new to count allocations.
+telos_test(telos_operator_allocation_tests SOURCES operator_allocation_test.cpp DEPS telos::models)
