@@ -6,10 +6,10 @@
 #include <algorithm>
 
 #include "telos/models/operator/joystick_interface.hpp"
-#include "telos/models/operator/pose_error.hpp"
 #include "telos/models/operator/simulated_operator.hpp"
 #include "telos/models/operator/sip_n_puff_interface.hpp"
 #include "telos/models/operator/straight_line_reference.hpp"
+#include "telos/models/operator/task_tolerance.hpp"
 #include "telos/models/operator/teleop_step.hpp"
 
 namespace {

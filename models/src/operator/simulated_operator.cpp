@@ -9,7 +9,7 @@
 #include "telos/core/boltzmann_direction.hpp"
 #include "telos/core/check.hpp"
 #include "telos/core/input_error.hpp"
-#include "telos/models/operator/pose_error.hpp"
+#include "telos/models/assist/potential_field.hpp"
 
 namespace telos::models {
 
@@ -144,7 +144,7 @@ OperatorOutput SimulatedOperator::step(const OperatorInput& input,
   const Pose& goal_pose = config_.goals[goal].pose;
   const Pose& seen = state->seen.delayed(delay_ticks_);
   const Vec3 to_goal = goal_pose.position - seen.position;
-  const Vec3 rot = rotation_error(goal_pose.orientation, seen.orientation);
+  const Vec3 rot = rotation_error(seen.orientation, goal_pose.orientation);
 
   // Phase changes.
   if (state->phase == OperatorPhase::kReach && to_goal.norm() < p.ready_position_m &&

@@ -8,8 +8,8 @@
 #include "telos/core/random_stream.hpp"
 #include "telos/models/operator/control_interface.hpp"
 #include "telos/models/operator/operator.hpp"
-#include "telos/models/operator/pose_error.hpp"
 #include "telos/models/operator/simulated_operator.hpp"
+#include "telos/models/operator/task_tolerance.hpp"
 #include "telos/models/operator/teleop_step.hpp"
 
 namespace telos::models::testing {

@@ -7,7 +7,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "telos/models/operator/pose_error.hpp"
+#include "telos/models/assist/potential_field.hpp"
+#include "telos/models/operator/task_tolerance.hpp"
 
 namespace telos::models {
 namespace {
@@ -27,7 +28,7 @@ TEST(StraightLineReference, LooksAheadAlongTheSegment) {
   const auto t = ref.look_ahead(Vec3(0.1, 0.05, 0), 0.0, 0.1);
   EXPECT_NEAR(t.progress_m, 0.1, 1e-12);
   EXPECT_NEAR((t.pose.position - Vec3(0.2, 0, 0)).norm(), 0.0, 1e-12);
-  EXPECT_NEAR(rotation_error(t.pose.orientation, Quat::Identity()).z(), 0.4, 1e-12);
+  EXPECT_NEAR(rotation_error(Quat::Identity(), t.pose.orientation).z(), 0.4, 1e-12);
   EXPECT_FALSE(t.at_end);
   EXPECT_NEAR(ref.progress_fraction(t.progress_m), 0.25, 1e-12);
   // Progress never goes backwards: a hint of 0.3 wins over the projection 0.1.
@@ -58,17 +59,7 @@ TEST(StraightLineProvider, PlansFromTheCurrentPoseToTheGoal) {
   EXPECT_EQ(result.reference->final_pose().position, r.goal_pose.position);
 }
 
-TEST(PoseError, RotationErrorIsTheAxisAngleFromCurrentToTarget) {
-  const Quat current(Eigen::AngleAxisd(0.3, Vec3::UnitX()));
-  const Quat target = Quat(Eigen::AngleAxisd(0.5, Vec3::UnitY())) * current;
-  const Vec3 e = rotation_error(target, current);
-  EXPECT_NEAR((e - Vec3(0, 0.5, 0)).norm(), 0.0, 1e-12);
-  // Angles are taken the short way: a 1.9π turn is a −0.1π one.
-  const Quat far(Eigen::AngleAxisd(1.9 * std::numbers::pi, Vec3::UnitZ()));
-  EXPECT_NEAR(rotation_error(far, Quat::Identity()).z(), -0.1 * std::numbers::pi, 1e-12);
-}
-
-TEST(PoseError, TaskCompleteNeedsClosedGripperAndBothTolerances) {
+TEST(TaskTolerance, TaskCompleteNeedsClosedGripperAndBothTolerances) {
   const Pose goal = make_pose(Vec3(0.3, 0.0, 0.2), 0.0);
   EXPECT_TRUE(task_complete(make_pose(Vec3(0.3, 0.019, 0.2), 0.099), goal, 1.0));
   EXPECT_FALSE(task_complete(make_pose(Vec3(0.3, 0.021, 0.2), 0.0), goal, 1.0));

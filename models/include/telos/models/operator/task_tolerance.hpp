@@ -5,11 +5,6 @@
 
 namespace telos::models {
 
-/// The rotation that takes `current` to `target`, as an axis-angle vector in the base frame:
-/// `log(R_target R_current^T)^∨` (rad), with angle in [0, π].
-/// @pre both are unit quaternions.
-[[nodiscard]] Vec3 rotation_error(const Quat& target, const Quat& current);
-
 /// How close the end effector must be to a goal pose for the task to count as done (SPEC §9).
 struct TaskTolerance {
   double position_m = 0.02;
