@@ -1,5 +1,6 @@
 telos_test(telos_operator_tests
   SOURCES
+    beta_recovery_test.cpp
     intent_schedule_test.cpp
     joystick_interface_test.cpp
     log_operator_test.cpp
