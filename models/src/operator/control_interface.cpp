@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "raw_signal_check.hpp"
 #include "telos/core/check.hpp"
 #include "telos/core/input_error.hpp"
 
@@ -14,9 +15,9 @@ constexpr std::array<std::string_view, 2> kKindNames = {"joystick", "sip-n-puff"
 
 void check_speed(double value, std::string_view key, std::string_view source) {
   if (!std::isfinite(value) || value <= 0.0) {
-    throw InputError(
-        InputLocation(std::string(source)),
-        std::string(key) + ": expected a finite positive speed, got " + std::to_string(value));
+    throw InputError(InputLocation(std::string(source)),
+                     std::string(key) + ": expected a finite positive speed, got " +
+                         detail::format_number(value));
   }
 }
 }  // namespace

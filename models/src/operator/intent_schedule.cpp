@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "raw_signal_check.hpp"
 #include "telos/core/check.hpp"
 #include "telos/core/input_error.hpp"
 
@@ -17,7 +18,8 @@ namespace {
 
 void check_fraction(double value, std::string_view key, std::string_view source) {
   if (!std::isfinite(value) || value < 0.0 || value > 1.0) {
-    fail(source, std::string(key) + ": expected a value in [0, 1], got " + std::to_string(value));
+    fail(source,
+         std::string(key) + ": expected a value in [0, 1], got " + detail::format_number(value));
   }
 }
 
@@ -37,7 +39,7 @@ void IntentDrawOptions::validate(std::size_t goal_count, std::string_view source
   }
   if (!std::isfinite(nominal_duration_s) || nominal_duration_s <= 0.0) {
     fail(source, "intent.nominal_duration_s: expected a finite positive duration, got " +
-                     std::to_string(nominal_duration_s));
+                     detail::format_number(nominal_duration_s));
   }
 }
 
@@ -64,7 +66,8 @@ IntentSchedule IntentSchedule::scripted(std::span<const ScriptedIntent> entries,
                        std::to_string(goal_count) + " goals");
     }
     if (!std::isfinite(e.time_s) || e.time_s < 0.0) {
-      fail(source, where + ".time_s: expected a finite time >= 0, got " + std::to_string(e.time_s));
+      fail(source,
+           where + ".time_s: expected a finite time >= 0, got " + detail::format_number(e.time_s));
     }
     const std::int64_t tick = clock.ticks(e.time_s);
     if (i == 0 && tick != 0) fail(source, where + ".time_s: the first intent must start at 0");

@@ -6,6 +6,7 @@
 #include <string>
 #include <utility>
 
+#include "raw_signal_check.hpp"
 #include "telos/core/boltzmann_direction.hpp"
 #include "telos/core/check.hpp"
 #include "telos/core/input_error.hpp"
@@ -17,8 +18,8 @@ namespace {
 
 Clock make_clock(double dt_s, const std::string& source) {
   if (!std::isfinite(dt_s) || dt_s <= 0.0) {
-    throw InputError(InputLocation(source),
-                     "dt_s: expected a finite positive tick length, got " + std::to_string(dt_s));
+    throw InputError(InputLocation(source), "dt_s: expected a finite positive tick length, got " +
+                                                detail::format_number(dt_s));
   }
   return Clock(dt_s);
 }
@@ -70,8 +71,8 @@ SimulatedOperator::SimulatedOperator(SimulatedOperatorConfig config)
     throw InputError(InputLocation(source),
                      "operator.reaction_delay_s: at most " +
                          std::to_string(OperatorState::kDelayCapacity - 1) + " ticks (" +
-                         std::to_string(clock_.time(OperatorState::kDelayCapacity - 1)) +
-                         " s), got " + std::to_string(config_.params.reaction_delay_s));
+                         detail::format_number(clock_.time(OperatorState::kDelayCapacity - 1)) +
+                         " s), got " + detail::format_number(config_.params.reaction_delay_s));
   }
   delay_ticks_ = static_cast<std::size_t>(delay);
   // Validate the intent spec now, so that a bad script fails at load time, not at trial start.

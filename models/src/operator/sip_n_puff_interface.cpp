@@ -18,9 +18,9 @@ void SipNPuffOptions::validate(std::string_view source) const {
     throw InputError(InputLocation(std::string(source)),
                      "interface.soft_threshold, interface.dead_band_threshold, "
                      "interface.hard_threshold: expected 0 < soft < dead band < hard < 1, got " +
-                         std::to_string(soft_threshold) + ", " +
-                         std::to_string(dead_band_threshold) + ", " +
-                         std::to_string(hard_threshold));
+                         detail::format_number(soft_threshold) + ", " +
+                         detail::format_number(dead_band_threshold) + ", " +
+                         detail::format_number(hard_threshold));
   }
 }
 
