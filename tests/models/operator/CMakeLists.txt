@@ -7,6 +7,7 @@ telos_test(telos_operator_tests
     operator_conformance_test.cpp
     operator_params_test.cpp
     operator_task_test.cpp
+    simulated_operator_test.cpp
     sip_n_puff_interface_test.cpp
     straight_line_reference_test.cpp
   DEPS telos::models
