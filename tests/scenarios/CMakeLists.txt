@@ -3,3 +3,4 @@ telos_test(telos_scenarios_tests
     yaml_node_test.cpp
   DEPS telos::scenarios
 )
+add_subdirectory(sweep)

@@ -1,0 +1,46 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdio>
+#include <string>
+
+#include "telos/scenarios/results_database.hpp"
+#include "telos/scenarios/sweep_progress.hpp"
+#include "telos/scenarios/sweep_spec.hpp"
+#include "telos/scenarios/trial_runner.hpp"
+
+namespace telos::scenarios {
+
+/// How to run a sweep.
+struct SweepOptions {
+  std::size_t threads = 0;          ///< worker threads; 0 = hardware concurrency
+  std::string version = "unknown";  ///< recorded in a new database's `sweep` row
+  std::FILE* progress_stream = stderr;
+  ProgressStyle progress_style = ProgressStyle::kAutomatic;
+  /// Most trials per transaction. Finished trials are committed as soon as the writer is free,
+  /// so a batch holds whatever finished meanwhile, up to this many.
+  std::size_t max_batch = 256;
+};
+
+/// What a sweep run did.
+struct SweepReport {
+  std::string id;                ///< the sweep id
+  std::size_t total = 0;         ///< cells × trials
+  std::size_t already_done = 0;  ///< trials stored before this run (skipped)
+  std::size_t ran = 0;           ///< trials run and stored by this run
+  std::size_t errored = 0;       ///< of `ran`, trials whose runner threw (status "error: …")
+  std::size_t transactions = 0;  ///< commits made by this run
+};
+
+/// Runs every trial of `spec` not yet stored in `db` on a thread pool and stores each, keyed
+/// by (cell, trial), with seed `trial_seed(spec.seed, cell, trial)`. Trials are queued in
+/// (cell, trial) order; results are written by the calling thread in transactions, so the
+/// stored rows do not depend on the thread count or timing. A trial whose runner throws a
+/// `std::exception` other than `telos::InputError` is stored with status "error: <what>" and
+/// no metrics. Throws `telos::InputError` when `db` holds a different sweep, or (after storing
+/// what finished) when the runner rejects a cell's overrides.
+/// @pre spec.trials >= 1 and spec.scenario_hash == runner.scenario_hash().
+SweepReport run_sweep(const TrialRunner& runner, const SweepSpec& spec, ResultsDatabase& db,
+                      const SweepOptions& options = {});
+
+}  // namespace telos::scenarios

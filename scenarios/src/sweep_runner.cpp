@@ -1,0 +1,152 @@
+#include "telos/scenarios/sweep_runner.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <optional>
+
+#include "telos/core/check.hpp"
+#include "telos/core/input_error.hpp"
+#include "telos/scenarios/thread_pool.hpp"
+
+namespace telos::scenarios {
+
+namespace {
+
+// What the workers hand to the writer.
+struct Mailbox {
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::vector<TrialRecord> finished;
+  std::size_t outstanding = 0;  // queued or running trials
+  std::optional<InputError> rejected;
+  std::atomic<bool> stop{false};
+};
+
+std::string describe_cell(std::size_t cell, const std::vector<Override>& values) {
+  std::string out = "sweep cell " + std::to_string(cell);
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    out += (k == 0 ? ": " : ", ") + values[k].path + "=" + values[k].value;
+  }
+  return out;
+}
+
+}  // namespace
+
+SweepReport run_sweep(const TrialRunner& runner, const SweepSpec& spec, ResultsDatabase& db,
+                      const SweepOptions& options) {
+  TELOS_CHECK(spec.trials >= 1, "a sweep needs at least one trial per cell");
+  TELOS_CHECK(spec.scenario_hash == runner.scenario_hash(),
+              "the sweep spec must name the runner's scenario hash");
+  TELOS_CHECK(options.max_batch >= 1, "a batch holds at least one trial");
+  db.begin_sweep(spec, options.version);
+
+  const std::size_t cell_count = spec.grid.cell_count();
+  const std::size_t trials = spec.trials;
+  SweepReport report;
+  report.id = spec.id();
+  report.total = cell_count * trials;
+
+  std::vector<char> stored(report.total, 0);
+  std::vector<std::size_t> missing(cell_count, trials);
+  for (const auto& [cell, trial] : db.completed_trials()) {
+    TELOS_CHECK(cell < cell_count && trial < trials, "a stored trial lies outside its sweep");
+    stored[cell * trials + trial] = 1;
+    --missing[cell];
+    ++report.already_done;
+  }
+  std::vector<std::vector<Override>> cells(cell_count);
+  for (std::size_t c = 0; c < cell_count; ++c) cells[c] = spec.grid.cell(c);
+
+  SweepProgress progress(options.progress_stream, options.progress_style, report.total,
+                         report.already_done);
+  Mailbox mailbox;
+  mailbox.outstanding = report.total - report.already_done;
+
+  auto run_one = [&runner, &cells, &mailbox, &spec](std::size_t cell, std::size_t trial) {
+    TrialRecord record{cell, trial, trial_seed(spec.seed, cell, trial), {}, {}};
+    std::optional<InputError> rejected;
+    bool ran = false;
+    if (!mailbox.stop.load()) {
+      ran = true;
+      try {
+        auto outcome = runner.run(cells[cell], record.seed);
+        record.status = std::move(outcome.status);
+        record.metrics = std::move(outcome.metrics);
+      } catch (const InputError& e) {
+        rejected.emplace(e.where(), e.message() + " (" + describe_cell(cell, cells[cell]) + ")");
+      } catch (const std::exception& e) {
+        record.status = std::string("error: ") + e.what();
+        record.metrics.clear();
+      } catch (...) {
+        record.status = "error: unknown exception";
+        record.metrics.clear();
+      }
+    }
+    {
+      std::lock_guard lock(mailbox.mutex);
+      if (rejected) {
+        if (!mailbox.rejected) mailbox.rejected = std::move(rejected);
+        mailbox.stop = true;
+      } else if (ran) {
+        mailbox.finished.push_back(std::move(record));
+      }
+      --mailbox.outstanding;
+    }
+    mailbox.changed.notify_one();
+  };
+
+  {
+    ThreadPool pool(options.threads);
+    // Whatever ends this scope (a write error included), stop the workers before they outlive
+    // the state they use.
+    struct StopOnExit {
+      Mailbox& mailbox;
+      ThreadPool& pool;
+      ~StopOnExit() {
+        mailbox.stop = true;
+        pool.cancel_pending();
+      }
+    } stop_on_exit{mailbox, pool};
+
+    for (std::size_t i = 0; i < report.total; ++i) {
+      if (!stored[i]) pool.submit([&run_one, i, trials] { run_one(i / trials, i % trials); });
+    }
+
+    std::vector<TrialRecord> batch;
+    while (true) {
+      batch.clear();
+      {
+        std::unique_lock lock(mailbox.mutex);
+        mailbox.changed.wait(lock,
+                             [&] { return !mailbox.finished.empty() || mailbox.outstanding == 0; });
+        if (mailbox.finished.empty()) break;
+        const std::size_t take = std::min(options.max_batch, mailbox.finished.size());
+        const auto last = mailbox.finished.begin() + static_cast<std::ptrdiff_t>(take);
+        batch.assign(std::make_move_iterator(mailbox.finished.begin()),
+                     std::make_move_iterator(last));
+        mailbox.finished.erase(mailbox.finished.begin(), last);
+      }
+      // Canonical order within a transaction too, so even the file's insertion history does not
+      // depend on which worker finished first.
+      std::sort(batch.begin(), batch.end(), [](const TrialRecord& a, const TrialRecord& b) {
+        return std::pair(a.cell, a.trial) < std::pair(b.cell, b.trial);
+      });
+      db.write_trials(batch);
+      ++report.transactions;
+      report.ran += batch.size();
+      progress.trials_stored(batch.size());
+      for (const auto& r : batch) {
+        if (r.status.rfind("error: ", 0) == 0) ++report.errored;
+        if (--missing[r.cell] == 0) progress.cell_finished(r.cell, cell_count, cells[r.cell]);
+      }
+    }
+  }
+  progress.finish();
+  if (mailbox.rejected) throw *mailbox.rejected;
+  return report;
+}
+
+}  // namespace telos::scenarios

@@ -1,0 +1,30 @@
+# The sweep engine's tests: a separate binary, plus a toy sweep as a child process (killed and
+# resumed by resume_after_kill_test) and the plot scripts' rendering test.
+add_executable(sweep_toy_tool sweep_toy_tool.cpp)
+target_link_libraries(sweep_toy_tool PRIVATE telos::scenarios)
+target_include_directories(sweep_toy_tool PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+telos_warnings(sweep_toy_tool)
+
+telos_test(telos_sweep_tests
+  SOURCES
+    results_database_test.cpp
+    resume_after_kill_test.cpp
+    sweep_grid_test.cpp
+    sweep_progress_test.cpp
+    sweep_runner_test.cpp
+    sweep_spec_test.cpp
+    sweep_summary_test.cpp
+    thread_pool_test.cpp
+  DEPS telos::scenarios SQLite::SQLite3
+)
+target_compile_definitions(telos_sweep_tests
+                           PRIVATE TELOS_SWEEP_TOY_TOOL="$<TARGET_FILE:sweep_toy_tool>")
+add_dependencies(telos_sweep_tests sweep_toy_tool)
+
+# The plots: rendered by Debian's Python (matplotlib, Agg) from a toy database and JSON files.
+add_test(NAME sweep_plots
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_results_test.py
+                 --script ${PROJECT_SOURCE_DIR}/tools/plot_results.py
+                 --toy-tool $<TARGET_FILE:sweep_toy_tool>
+                 --workdir ${CMAKE_CURRENT_BINARY_DIR}/plots)
+set_tests_properties(sweep_plots PROPERTIES ENVIRONMENT "MPLBACKEND=Agg" TIMEOUT 120)

@@ -1,0 +1,145 @@
+#include "telos/scenarios/results_database.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+
+#include "scenarios/sweep/test_files.hpp"
+
+namespace telos::scenarios {
+namespace {
+
+using ::testing::HasSubstr;
+using testing::scratch_dir;
+
+template <class F>
+std::string error_of(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+SweepSpec spec_with_seed(std::uint64_t seed) {
+  SweepSpec spec;
+  spec.scenario_hash = "hash-1";
+  spec.grid.add_axis(parse_grid_axis("inference.delta=0,0.1"));
+  spec.grid.add_axis(parse_grid_axis("inference.beta=1,2,3"));
+  spec.trials = 4;
+  spec.seed = seed;
+  return spec;
+}
+
+TrialRecord record(std::size_t cell, std::size_t trial, double value) {
+  return {
+      cell, trial, 1000 * cell + trial, "goal-reached", {{"b.metric", value}, {"a.metric", 2.0}}};
+}
+
+TEST(ResultsDatabase, StoresTheSweepAndItsCells) {
+  const auto path = scratch_dir() / "s.db";
+  auto db = ResultsDatabase::open(path);
+  EXPECT_FALSE(db.sweep());
+  db.begin_sweep(spec_with_seed(5), "0.1.0");
+  const auto stored = db.sweep();
+  ASSERT_TRUE(stored);
+  EXPECT_EQ(stored->spec, spec_with_seed(5));
+  EXPECT_EQ(stored->id, spec_with_seed(5).id());
+  EXPECT_EQ(stored->version, "0.1.0");
+  EXPECT_EQ(stored->created.size(), 20u);  // 2026-12-13T08:00:00Z
+  const auto cells = db.read_cells();
+  ASSERT_EQ(cells.size(), 6u);
+  // Cell 4 = delta index 1, beta index 1 (last axis fastest).
+  ASSERT_EQ(cells[4].size(), 2u);
+  EXPECT_EQ(cells[4][0].path, "inference.delta");
+  EXPECT_EQ(cells[4][0].value, "0.1");
+  EXPECT_EQ(cells[4][1].value, "2");
+  // The same sweep again is accepted and changes nothing.
+  db.begin_sweep(spec_with_seed(5), "0.1.0");
+  EXPECT_EQ(db.read_cells().size(), 6u);
+}
+
+TEST(ResultsDatabase, TrialsRoundTripInKeyOrderWithNaNAsNull) {
+  const auto path = scratch_dir() / "s.db";
+  {
+    auto db = ResultsDatabase::open(path);
+    db.begin_sweep(spec_with_seed(5), "v");
+    const std::vector<TrialRecord> first{record(3, 1, 0.25), record(0, 2, -1.5)};
+    db.write_trials(first);
+    TrialRecord nan_record = record(0, 0, std::numeric_limits<double>::quiet_NaN());
+    nan_record.status = "error: boom";
+    db.write_trials(std::span(&nan_record, 1));
+  }
+  auto db = ResultsDatabase::open_existing(path);
+  const auto trials = db.read_trials();
+  ASSERT_EQ(trials.size(), 3u);
+  EXPECT_EQ(trials[0].cell, 0u);
+  EXPECT_EQ(trials[0].trial, 0u);
+  EXPECT_EQ(trials[0].status, "error: boom");
+  EXPECT_TRUE(std::isnan(trials[0].metrics[0].second));
+  EXPECT_EQ(trials[1], record(0, 2, -1.5));  // metrics keep their reported order (b before a)
+  EXPECT_EQ(trials[2], record(3, 1, 0.25));
+  EXPECT_EQ(db.trial_count(), 3u);
+  const std::vector<std::pair<std::size_t, std::size_t>> keys{{0, 0}, {0, 2}, {3, 1}};
+  EXPECT_EQ(db.completed_trials(), keys);
+  EXPECT_THAT(db.dump(), HasSubstr("trials|0|2|2|goal-reached\n"));
+  EXPECT_THAT(db.dump(), HasSubstr("metrics|0|0|0|b.metric|NULL\n"));
+  EXPECT_THAT(db.dump(), HasSubstr("metrics|3|1|0|b.metric|0.25\n"));
+}
+
+TEST(ResultsDatabase, ABatchWithADuplicateStoresNothing) {
+  auto db = ResultsDatabase::open(scratch_dir() / "s.db");
+  db.begin_sweep(spec_with_seed(5), "v");
+  const std::vector<TrialRecord> first{record(1, 1, 1.0)};
+  db.write_trials(first);
+  const std::vector<TrialRecord> second{record(2, 0, 1.0), record(1, 1, 3.0)};
+  EXPECT_THAT(error_of([&] { db.write_trials(second); }),
+              HasSubstr("cell 1 trial 1 is already stored"));
+  EXPECT_EQ(db.trial_count(), 1u);  // record (2, 0) was rolled back with its batch
+  EXPECT_EQ(db.read_trials()[0].metrics[0].second, 1.0);
+  TrialRecord twice = record(4, 0, 1.0);
+  twice.metrics.emplace_back("a.metric", 3.0);
+  EXPECT_THAT(error_of([&] { db.write_trials(std::span(&twice, 1)); }),
+              HasSubstr("metric 'a.metric' is reported twice"));
+}
+
+TEST(ResultsDatabase, RefusesADifferentSweep) {
+  const auto path = scratch_dir() / "s.db";
+  auto db = ResultsDatabase::open(path);
+  db.begin_sweep(spec_with_seed(5), "v");
+  const std::string message = error_of([&] { db.begin_sweep(spec_with_seed(6), "v"); });
+  EXPECT_THAT(message, HasSubstr(path.string() + ": holds sweep " + spec_with_seed(5).id()));
+  EXPECT_THAT(message, HasSubstr("not this command's sweep " + spec_with_seed(6).id()));
+  EXPECT_THAT(message, HasSubstr("use another --db or remove the file"));
+  EXPECT_EQ(message.find('\n'), std::string::npos);
+  EXPECT_EQ(db.sweep()->spec.seed, 5u);
+}
+
+TEST(ResultsDatabase, RefusesFilesThatAreNotSweepDatabases) {
+  const auto dir = scratch_dir();
+  EXPECT_THAT(error_of([&] { (void)ResultsDatabase::open_existing(dir / "none.db"); }),
+              HasSubstr("none.db: no such sweep database"));
+  {
+    std::ofstream text(dir / "text.db");
+    text << "this is not SQLite, but long enough to have a header of sorts........\n";
+  }
+  EXPECT_THAT(error_of([&] { (void)ResultsDatabase::open(dir / "text.db"); }),
+              HasSubstr("not a telos sweep database"));
+  sqlite3* other = nullptr;
+  ASSERT_EQ(sqlite3_open((dir / "other.db").c_str(), &other), SQLITE_OK);
+  sqlite3_exec(other, "CREATE TABLE t (x)", nullptr, nullptr, nullptr);
+  sqlite3_close(other);
+  EXPECT_THAT(error_of([&] { (void)ResultsDatabase::open(dir / "other.db"); }),
+              HasSubstr("other.db: not a telos sweep database (it holds other tables)"));
+  (void)ResultsDatabase::open(dir / "empty.db");  // schema only, no sweep yet
+  EXPECT_THAT(error_of([&] { (void)ResultsDatabase::open_existing(dir / "empty.db"); }),
+              HasSubstr("no sweep recorded"));
+}
+
+}  // namespace
+}  // namespace telos::scenarios

@@ -1,0 +1,38 @@
+#include "telos/scenarios/sweep_progress.hpp"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+namespace telos::scenarios {
+namespace {
+
+TEST(SweepProgress, Durations) {
+  EXPECT_EQ(format_duration(0.0), "0s");
+  EXPECT_EQ(format_duration(11.2), "12s");  // rounded up
+  EXPECT_EQ(format_duration(185.0), "3m05s");
+  EXPECT_EQ(format_duration(7260.0), "2h01m");
+  EXPECT_EQ(format_duration(-1.0), "--");
+  EXPECT_EQ(format_duration(std::numeric_limits<double>::infinity()), "--");
+}
+
+TEST(SweepProgress, BarShowsDoneRateAndEta) {
+  // 540 of 12100 at 35.2/s: 11560 / 35.2 = 328.4 s -> 5m29s; 540/12100 = 4.46 %; 30 * 0.0446
+  // = 1.3 -> one '#'.
+  EXPECT_EQ(format_progress_bar(540, 12100, 35.2),
+            "[#.............................]  540/12100 trials (4.5%)  35.2 trials/s  ETA 5m29s");
+  EXPECT_EQ(format_progress_bar(10, 10, 4.0, 4),
+            "[####]  10/10 trials (100.0%)  4.0 trials/s  ETA 0s");
+  EXPECT_EQ(format_progress_bar(0, 10, 0.0, 4), "[....]  0/10 trials (0.0%)  0.0 trials/s  ETA --");
+}
+
+TEST(SweepProgress, AutomaticIsLinesWhenNotATerminal) {
+  std::FILE* file = std::tmpfile();
+  ASSERT_NE(file, nullptr);
+  EXPECT_EQ(SweepProgress(file, ProgressStyle::kAutomatic, 10, 0).style(), ProgressStyle::kLines);
+  EXPECT_EQ(SweepProgress(nullptr, ProgressStyle::kBar, 10, 0).style(), ProgressStyle::kNone);
+  std::fclose(file);
+}
+
+}  // namespace
+}  // namespace telos::scenarios
