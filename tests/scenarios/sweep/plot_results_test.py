@@ -1,0 +1,116 @@
+#!/usr/bin/python3
+"""Renders every plot of tools/plot_results.py from small fixtures: a toy sweep database made by
+sweep_toy_tool and a few summary.json files; checks each is a PNG of nonzero size."""
+
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+import unittest
+
+ARGS = None
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+
+
+def run_script(*argv):
+    return subprocess.run(["/usr/bin/python3", ARGS.script, *argv], capture_output=True,
+                          text=True, env={**os.environ, "MPLBACKEND": "Agg"}, check=False)
+
+
+def write_summaries(folder):
+    """12 summaries: 2 interfaces x 3 assistance modes x 2 seeds, with the simulation's names."""
+    os.makedirs(folder, exist_ok=True)
+    n = 0
+    for interface in ("joystick", "sip-n-puff"):
+        for assistance in ("none", "rbii-1", "rbii-2"):
+            for seed in (1, 2):
+                metrics = {"task.time_s": 30.0 + seed + (10 if assistance == "none" else 0),
+                           "task.mode_switches": 8 + seed, "task.collisions": 0,
+                           "task.completed": 1}
+                for k, e in enumerate(("amnesic", "memory", "rbii-1", "rbii-2")):
+                    cc = 20.0 + 15 * k + seed
+                    metrics[f"{e}.correct_confident_pct"] = cc
+                    metrics[f"{e}.incorrect_confident_pct"] = 10.0
+                    metrics[f"{e}.uncertain_pct"] = 90.0 - cc
+                    if e != "amnesic":
+                        metrics[f"{e}.log_loss"] = 1.5 - 0.2 * k + 0.01 * seed
+                    for p in range(10, 101, 10):
+                        metrics[f"{e}.correct_confident_pct@{p}"] = cc * p / 100
+                        if e != "amnesic":
+                            metrics[f"{e}.log_loss@{p}"] = (1.5 - 0.2 * k) * (2 - p / 100)
+                doc = {"seed": seed, "scenario_hash": "fixture", "version": "0.1.0",
+                       "assistance": assistance, "interface": interface, "metrics": metrics}
+                run_dir = os.path.join(folder, f"run{n}")
+                os.makedirs(run_dir, exist_ok=True)
+                with open(os.path.join(run_dir, "summary.json"), "w", encoding="utf-8") as f:
+                    json.dump(doc, f)
+                n += 1
+
+
+class PlotResults(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        shutil.rmtree(ARGS.workdir, ignore_errors=True)
+        os.makedirs(ARGS.workdir)
+        cls.db = os.path.join(ARGS.workdir, "toy.db")
+        subprocess.run([ARGS.toy_tool, "--db", cls.db, "--trials", "3", "--paper"], check=True,
+                       capture_output=True)
+        cls.json_dir = os.path.join(ARGS.workdir, "runs")
+        write_summaries(cls.json_dir)
+
+    def assert_png(self, path):
+        self.assertTrue(os.path.isfile(path), path)
+        self.assertGreater(os.path.getsize(path), 1000, path)
+        with open(path, "rb") as f:
+            self.assertEqual(f.read(8), PNG_SIGNATURE, path)
+
+    def test_every_plot_from_json(self):
+        out = os.path.join(ARGS.workdir, "from_json")
+        result = run_script("--json", self.json_dir, "--out", out)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        for name in ("progress_correct_confident.png", "progress_log_loss.png",
+                     "log_loss_bars.png", "task_bars.png"):
+            self.assert_png(os.path.join(out, name))
+        # No sweep axes in JSON: the heatmaps are skipped, with a reason.
+        self.assertIn("skipping heatmap", result.stderr)
+        self.assertFalse(os.path.exists(os.path.join(out, "heatmap_log_loss.png")))
+
+    def test_every_plot_from_a_sweep_database(self):
+        out = os.path.join(ARGS.workdir, "from_db")
+        result = run_script("--db", self.db, "--out", out)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        for name in ("progress_correct_confident.png", "progress_log_loss.png",
+                     "log_loss_bars.png", "task_bars.png", "heatmap_log_loss.png",
+                     "heatmap_correct_confident.png"):
+            self.assert_png(os.path.join(out, name))
+
+    def test_where_filters_cells(self):
+        out = os.path.join(ARGS.workdir, "where")
+        result = run_script("--db", self.db, "--out", out, "--plot", "heatmap",
+                            "--where", "assistance.estimator=rbii-2")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assert_png(os.path.join(out, "heatmap_log_loss.png"))
+        bad = run_script("--db", self.db, "--out", out, "--where", "nokey=1")
+        self.assertEqual(bad.returncode, 2)
+        self.assertIn("--where nokey=1: expected key=value with a swept key", bad.stderr)
+
+    def test_bad_input_is_one_line_and_nonzero(self):
+        out = os.path.join(ARGS.workdir, "bad")
+        missing = run_script("--db", os.path.join(ARGS.workdir, "missing.db"), "--out", out)
+        self.assertEqual(missing.returncode, 2)
+        self.assertEqual(missing.stderr.count("\n"), 1)
+        self.assertIn("missing.db: no such sweep database", missing.stderr)
+        heatmap = run_script("--json", self.json_dir, "--out", out, "--plot", "heatmap")
+        self.assertEqual(heatmap.returncode, 2)
+        self.assertIn("heatmaps need a sweep database", heatmap.stderr)
+
+
+if __name__ == "__main__":
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--script", required=True)
+    parser.add_argument("--toy-tool", required=True)
+    parser.add_argument("--workdir", required=True)
+    ARGS, rest = parser.parse_known_args()
+    unittest.main(argv=[sys.argv[0], *rest])

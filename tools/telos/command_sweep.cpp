@@ -1,0 +1,147 @@
+// `telos sweep`: Monte Carlo over a grid of scenario values (Δ × β × …), `--trials` seeds per
+// cell, on a thread pool, into a resumable SQLite database; `--summary` prints per-cell means
+// with 95 % intervals. See docs/sweep.md.
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "telos/command_registry.hpp"
+#include "telos/core/input_error.hpp"
+#include "telos/scenarios/results_database.hpp"
+#include "telos/scenarios/sweep_runner.hpp"
+#include "telos/scenarios/sweep_summary.hpp"
+#include "telos/scenarios/trial_runner.hpp"
+
+namespace {
+
+using telos::InputError;
+namespace ts = telos::scenarios;
+
+struct SweepArgs {
+  std::string scenario;
+  std::string delta;
+  std::string beta;
+  std::vector<std::string> grid;
+  std::vector<std::string> set;
+  long long trials = 10;
+  long long threads = 0;
+  std::uint64_t seed = 1;
+  std::string db;
+  std::string progress = "auto";
+  std::string summary;
+  std::string summary_csv;
+};
+
+void print_summary(const SweepArgs& args) {
+  if (!args.scenario.empty()) {
+    throw InputError({"telos sweep"}, "give either SCENARIO or --summary FILE.db, not both");
+  }
+  const auto summary = ts::summarize(ts::ResultsDatabase::open_existing(args.summary));
+  if (args.summary_csv == "-") {
+    ts::write_summary_csv(std::cout, summary);
+    return;
+  }
+  ts::print_summary_table(std::cout, summary);
+  if (!args.summary_csv.empty()) {
+    std::ofstream out(args.summary_csv);
+    if (!out) throw InputError({args.summary_csv}, "cannot open the file for writing");
+    ts::write_summary_csv(out, summary);
+  }
+}
+
+ts::ProgressStyle progress_style(const std::string& name) {
+  if (name == "auto") return ts::ProgressStyle::kAutomatic;
+  if (name == "bar") return ts::ProgressStyle::kBar;
+  if (name == "lines") return ts::ProgressStyle::kLines;
+  if (name == "none") return ts::ProgressStyle::kNone;
+  throw InputError({"--progress"}, "expected auto, bar, lines or none, got '" + name + "'");
+}
+
+void run(const SweepArgs& args, int* exit_code) {
+  if (!args.summary.empty()) {
+    print_summary(args);
+    return;
+  }
+  if (!args.summary_csv.empty()) {
+    throw InputError({"--summary-csv"}, "needs --summary FILE.db");
+  }
+  if (args.scenario.empty()) {
+    throw InputError({"telos sweep"}, "expected a SCENARIO file (or --summary FILE.db)");
+  }
+  // Everything the command line alone can check is checked before the scenario is loaded.
+  ts::SweepSpec spec;
+  if (!args.delta.empty()) {
+    spec.grid.add_axis(ts::parse_grid_values("inference.delta", args.delta, "--delta"), "--delta");
+  }
+  if (!args.beta.empty()) {
+    spec.grid.add_axis(ts::parse_grid_values("inference.beta", args.beta, "--beta"), "--beta");
+  }
+  for (const auto& g : args.grid) spec.grid.add_axis(ts::parse_grid_axis(g, "--grid"), "--grid");
+  if (args.trials < 1) {
+    throw InputError({"--trials"},
+                     "expected a whole number >= 1, got " + std::to_string(args.trials));
+  }
+  if (args.threads < 0) {
+    throw InputError({"--threads"},
+                     "expected a whole number >= 0 (0: one per hardware "
+                     "thread), got " +
+                         std::to_string(args.threads));
+  }
+  ts::SweepOptions options;
+  options.threads = static_cast<std::size_t>(args.threads);
+  options.version = TELOS_VERSION;
+  options.progress_style = progress_style(args.progress);
+  std::vector<ts::Override> overrides;
+  for (const auto& s : args.set) overrides.push_back(ts::parse_override(s, "--set"));
+
+  const auto runner = ts::make_trial_runner(args.scenario, overrides);
+  spec.scenario_hash = runner->scenario_hash();
+  spec.trials = static_cast<std::size_t>(args.trials);
+  spec.seed = args.seed;
+  const std::string db_path =
+      args.db.empty() ? std::filesystem::path(args.scenario).stem().string() + ".sweep.db"
+                      : args.db;
+  auto db = ts::ResultsDatabase::open(db_path);
+  const auto report = ts::run_sweep(*runner, spec, db, options);
+  std::printf("sweep %s: %zu trials run, %zu already stored, %zu of %zu in %s\n", report.id.c_str(),
+              report.ran, report.already_done, db.trial_count(), report.total, db_path.c_str());
+  if (report.errored > 0) {
+    std::fprintf(stderr,
+                 "telos sweep: %zu trials failed with an error (status 'error: …' in the trials "
+                 "table)\n",
+                 report.errored);
+    *exit_code = 1;
+  }
+}
+
+void add_sweep_command(CLI::App& app, int* exit_code) {
+  auto args = std::make_shared<SweepArgs>();
+  auto* cmd = app.add_subcommand(
+      "sweep", "Monte Carlo over a grid of scenario values into a resumable SQLite database");
+  cmd->add_option("scenario", args->scenario, "scenario file (YAML)");
+  cmd->add_option("--delta", args->delta,
+                  "sweep inference.delta: a:b:n (n values, a to b) or v1,v2,…");
+  cmd->add_option("--beta", args->beta, "sweep inference.beta: a:b:n or v1,v2,…");
+  // Each --grid / --set takes one value, so the scenario may follow them.
+  cmd->add_option("--grid", args->grid,
+                  "sweep any key: key.path=a:b:n or key.path=v1,v2,… (repeatable)")
+      ->allow_extra_args(false);
+  cmd->add_option("--trials", args->trials, "seeds per cell (default 10)");
+  cmd->add_option("--threads", args->threads, "worker threads (default: one per hardware thread)");
+  cmd->add_option("--seed", args->seed, "sweep seed; every trial seed derives from it (default 1)");
+  cmd->add_option("--db", args->db, "results database (default: <scenario>.sweep.db)");
+  cmd->add_option("--set", args->set, "override a scenario value: key.path=value (repeatable)")
+      ->allow_extra_args(false);
+  cmd->add_option("--progress", args->progress, "auto (bar on a terminal), bar, lines or none");
+  cmd->add_option("--summary", args->summary, "print per-cell means with 95% intervals of FILE.db");
+  cmd->add_option("--summary-csv", args->summary_csv,
+                  "with --summary: also write CSV here ('-': CSV to stdout only)");
+  cmd->callback([args, exit_code] { run(*args, exit_code); });
+}
+
+const bool registered = telos::cli::register_command({"sweep", 40, add_sweep_command});
+
+}  // namespace
