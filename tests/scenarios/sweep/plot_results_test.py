@@ -3,20 +3,28 @@
 sweep_toy_tool and a few summary.json files; checks each is a PNG of nonzero size."""
 
 import argparse
+import contextlib
+import importlib.util
+import io
 import json
 import os
 import shutil
 import subprocess
 import sys
+import types
 import unittest
 
 ARGS = None
+PLOT = None
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
 
 def run_script(*argv):
-    return subprocess.run(["/usr/bin/python3", ARGS.script, *argv], capture_output=True,
-                          text=True, env={**os.environ, "MPLBACKEND": "Agg"}, check=False)
+    """Runs the script's main in this process (one matplotlib import for every case)."""
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        code = PLOT.main(list(argv))
+    return types.SimpleNamespace(returncode=code, stdout=out.getvalue(), stderr=err.getvalue())
 
 
 def write_summaries(folder):
@@ -96,6 +104,13 @@ class PlotResults(unittest.TestCase):
         self.assertEqual(bad.returncode, 2)
         self.assertIn("--where nokey=1: expected key=value with a swept key", bad.stderr)
 
+    def test_the_script_runs_as_a_program(self):
+        result = subprocess.run(["/usr/bin/python3", ARGS.script, "--db", self.db, "--out",
+                                 os.path.join(ARGS.workdir, "program"), "--plot", "logloss"],
+                                capture_output=True, text=True, check=False)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assert_png(os.path.join(ARGS.workdir, "program", "log_loss_bars.png"))
+
     def test_bad_input_is_one_line_and_nonzero(self):
         out = os.path.join(ARGS.workdir, "bad")
         missing = run_script("--db", os.path.join(ARGS.workdir, "missing.db"), "--out", out)
@@ -113,4 +128,7 @@ if __name__ == "__main__":
     parser.add_argument("--toy-tool", required=True)
     parser.add_argument("--workdir", required=True)
     ARGS, rest = parser.parse_known_args()
+    spec = importlib.util.spec_from_file_location("plot_results", ARGS.script)
+    PLOT = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(PLOT)
     unittest.main(argv=[sys.argv[0], *rest])
