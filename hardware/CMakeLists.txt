@@ -1,4 +1,19 @@
-# telos::hardware — its code lands with its issue; until then an interface target keeps the layering.
-add_library(telos_hardware INTERFACE)
-add_library(telos::hardware ALIAS telos_hardware)
-target_link_libraries(telos_hardware INTERFACE telos::core)
+# telos::hardware — the bridge to real time: pacer, robot-link protocol and transports, the
+# driver-side safety core used by telos-fake-arm, and input devices.
+telos_library(hardware
+  SOURCES
+    src/arm_driver.cpp
+    src/arm_limits.cpp
+    src/bridge.cpp
+    src/crc32.cpp
+    src/fault_injector.cpp
+    src/hil_loop.cpp
+    src/lateness_histogram.cpp
+    src/pacer.cpp
+    src/protocol.cpp
+    src/udp_robot_link.cpp
+    src/wall_clock.cpp
+  DEPS
+    telos::core
+)
+target_link_libraries(telos_hardware PRIVATE nlohmann_json::nlohmann_json)

@@ -13,3 +13,4 @@ target_link_libraries(telos PRIVATE telos::scenarios telos::hardware telos::plan
                                     telos::core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(telos PRIVATE TELOS_VERSION="${PROJECT_VERSION}")
 telos_warnings(telos)
+add_subdirectory(fake_arm)

@@ -1,0 +1,44 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <numbers>
+
+#include "telos/hardware/protocol.hpp"
+
+namespace telos::hardware {
+
+inline constexpr double kDegree = std::numbers::pi / 180.0;
+
+/// The MICO's limits (SPEC §0) as both sides of the link enforce them.
+struct ArmLimits {
+  /// Joint speed limits, rad/s: 36°/s on j1–j3, 48°/s on j4–j6.
+  std::array<double, 6> joint_speed = {36 * kDegree, 36 * kDegree, 36 * kDegree,
+                                       48 * kDegree, 48 * kDegree, 48 * kDegree};
+  /// End-effector linear speed limit, m/s.
+  double linear_speed = 0.2;
+  /// End-effector angular speed limit, rad/s. SPEC §0 gives none; telos uses the largest angular
+  /// speed it ever commands (SPEC §6 w_max, §10 max_angular).
+  double angular_speed = 0.5;
+  /// Gripper rate limit, fraction of full travel per second.
+  double gripper_rate = 1.0;
+  /// Joint position limits, rad (j2 ∈ [50°, 310°], j3 ∈ [35°, 325°]; the others continuous).
+  std::array<double, 6> joint_min = {-1e9, 50 * kDegree, 35 * kDegree, -1e9, -1e9, -1e9};
+  std::array<double, 6> joint_max = {1e9, 310 * kDegree, 325 * kDegree, 1e9, 1e9, 1e9};
+};
+
+/// A command made safe to send: finite and within the limits.
+struct SafeCommand {
+  std::array<double, 6> velocity{};
+  double gripper_rate = 0.0;
+  std::uint16_t flags = 0;  ///< `command_flags::kClamped` and/or `kNonFinite`
+};
+
+/// Makes `velocity` and `gripper_rate` safe for `mode`: any NaN/Inf makes the whole command zero
+/// (flag `kNonFinite`); a command beyond the limits is scaled down uniformly, so that its
+/// direction is kept, until it meets them (flag `kClamped`). In Cartesian mode the linear and
+/// angular parts are scaled separately (like SPEC §6). The gripper rate is clamped on its own.
+[[nodiscard]] SafeCommand make_safe(CommandMode mode, const std::array<double, 6>& velocity,
+                                    double gripper_rate, const ArmLimits& limits);
+
+}  // namespace telos::hardware

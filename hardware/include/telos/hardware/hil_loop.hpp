@@ -1,0 +1,72 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "telos/hardware/bridge.hpp"
+#include "telos/hardware/pacer.hpp"
+
+namespace telos::hardware {
+
+/// What the controller sees at the start of a kernel tick.
+struct HilTickInput {
+  std::int64_t tick = 0;               ///< kernel tick, from 0 at the first state
+  const StatePacket* state = nullptr;  ///< newest accepted state (never null here)
+  bool fresh = false;                  ///< `state` arrived during this tick
+  double lateness_s = 0.0;             ///< how late this tick started
+};
+
+/// What the controller asks for at the end of a kernel tick.
+struct HilCommand {
+  enum class Verdict : std::uint8_t { kContinue, kFinish, kFail };
+  std::array<double, 6> velocity{};  ///< joint rad/s or twist, per `BridgeOptions::mode`
+  double gripper_rate = 0.0;
+  /// kFinish: send this command, then end the run as completed; kFail: end it as failed, without
+  /// sending this command.
+  Verdict verdict = Verdict::kContinue;
+  std::string message;  ///< why it finished or failed
+};
+
+/// One kernel tick's work: read the state, step the kernel, return the command.
+using HilStep = std::function<HilCommand(const HilTickInput&)>;
+
+struct HilRunOptions {
+  std::int64_t max_ticks = 0;  ///< kernel ticks to run (e.g. duration / dt); the run then completes
+};
+
+/// The outcome of `run_hil`.
+struct HilResult {
+  HilStop stop = HilStop::kRunning;
+  std::string message;               ///< the controller's message, or what the bridge saw
+  std::int64_t kernel_ticks = 0;     ///< ticks the controller ran
+  std::int64_t handshake_ticks = 0;  ///< paced ticks before the first state arrived
+  TimingReport timing;
+  BridgeReport bridge;
+  LinkCounters link;
+  std::vector<std::string> faults;  ///< names of every `HilFault` observed, in enum order
+
+  /// One line: "completed" or e.g. "missing-state after 57 ticks; faults: state-loss, …".
+  [[nodiscard]] std::string status_text() const;
+  /// The timing report and counters as a JSON object (written next to `telos run`'s summary).
+  [[nodiscard]] std::string to_json() const;
+};
+
+/// Runs a paced hardware-in-the-loop trial:
+///
+///     repeat:
+///       slot = pacer.next()                     // sleeps; stop if fell behind
+///       state = bridge.begin_tick(...)          // poll; missing/stale state → stop
+///       if no state ever yet: send zero (handshake; the driver learns our address), continue
+///       cmd = step({kernel_tick, state, ...})   // the kernel
+///       bridge.send(kernel_tick, cmd)           // made safe, then sent
+///     until max_ticks, a controller verdict or a fault
+///     bridge.finish(...)                        // zero-velocity stop commands, always
+///
+/// `step` runs on the calling thread. Never throws for link faults; they end the run with a
+/// status.
+HilResult run_hil(Pacer& pacer, Bridge& bridge, const HilRunOptions& options, const HilStep& step);
+
+}  // namespace telos::hardware
