@@ -6,6 +6,8 @@ telos_library(hardware
     src/arm_limits.cpp
     src/bridge.cpp
     src/crc32.cpp
+    src/evdev_input.cpp
+    src/evdev_mapping.cpp
     src/fault_injector.cpp
     src/hil_loop.cpp
     src/lateness_histogram.cpp

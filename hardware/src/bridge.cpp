@@ -98,7 +98,8 @@ std::optional<StatePacket> Bridge::begin_tick(std::int64_t tick) {
   if (latest_) {
     ++report_.ticks_without_state;
     report_.max_ticks_without_state = std::max(report_.max_ticks_without_state, ticks_since_state_);
-    note_fault(HilFault::kMissingState);
+    // One tick without a state is phase jitter between two free-running 100 Hz loops.
+    if (ticks_since_state_ >= 2) note_fault(HilFault::kMissingState);
     if (ticks_since_state_ > options_.missing_state_ticks) {
       stop_ = link_->peer_unreachable() ? HilStop::kDriverUnreachable : HilStop::kMissingState;
     }

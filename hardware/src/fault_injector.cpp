@@ -33,6 +33,11 @@ FaultInjector::FaultInjector(FaultOptions options, RandomStream rng)
         std::isfinite(options_.jitter_s) && options_.jitter_s >= 0.0)) {
     throw InputError(InputLocation("fault options"), "latency and jitter must be finite, >= 0");
   }
+  if (!(std::isfinite(options_.spike_period_s) && options_.spike_period_s >= 0.0 &&
+        std::isfinite(options_.spike_length_s) && options_.spike_length_s >= 0.0)) {
+    throw InputError(InputLocation("fault options"),
+                     "spike period and length must be finite, >= 0");
+  }
 }
 
 bool FaultInjector::active() const {
@@ -58,8 +63,15 @@ void FaultInjector::push(std::span<const std::uint8_t> datagram, std::int64_t no
   Item item;
   item.size = std::min(datagram.size(), item.bytes.size());
   std::copy_n(datagram.begin(), item.size, item.bytes.begin());
+  if (!origin_ns_) origin_ns_ = now_ns;
+  bool in_spike = true;
+  if (options_.spike_period_s > 0.0) {
+    const double t = static_cast<double>(now_ns - *origin_ns_) * 1e-9;
+    in_spike = std::fmod(t, options_.spike_period_s) < options_.spike_length_s;
+  }
   const double delay_s =
-      std::max(0.0, options_.latency_s + options_.jitter_s * (2.0 * u_jitter - 1.0));
+      in_spike ? std::max(0.0, options_.latency_s + options_.jitter_s * (2.0 * u_jitter - 1.0))
+               : 0.0;
   if (delay_s > 0.0) ++counters_.delayed;
   item.due_ns = std::max<std::int64_t>(now_ns + std::llround(delay_s * 1e9), last_due_ns_);
   last_due_ns_ = item.due_ns;

@@ -2,6 +2,7 @@ telos_test(telos_hardware_tests
   SOURCES
     arm_driver_test.cpp
     arm_limits_test.cpp
+    evdev_input_test.cpp
     fault_injector_test.cpp
     hil_loop_test.cpp
     lateness_histogram_test.cpp
@@ -10,3 +11,12 @@ telos_test(telos_hardware_tests
     protocol_test.cpp
   DEPS telos::hardware nlohmann_json::nlohmann_json
 )
+
+# Against telos-fake-arm as a child process on 127.0.0.1 (each test bounded to a few seconds).
+telos_test(telos_hardware_fake_arm_tests
+  SOURCES fake_arm_test.cpp
+  DEPS telos::hardware nlohmann_json::nlohmann_json
+)
+target_compile_definitions(telos_hardware_fake_arm_tests
+                           PRIVATE TELOS_FAKE_ARM="$<TARGET_FILE:telos-fake-arm>")
+add_dependencies(telos_hardware_fake_arm_tests telos-fake-arm)

@@ -40,6 +40,7 @@ struct Options {
   int port = 0;
   double loss = 0, duplicate = 0, reorder = 0, corrupt = 0;
   double latency_ms = 0, jitter_ms = 0;
+  double spike_every_s = 0, spike_s = 0;
   double stall_after_s = -1, stall_s = 0;
   double die_after_s = -1;
   double max_s = 60;
@@ -147,6 +148,8 @@ class FakeArm {
     f.corrupt = o.corrupt;
     f.latency_s = o.latency_ms * 1e-3;
     f.jitter_s = o.jitter_ms * 1e-3;
+    f.spike_period_s = o.spike_every_s;
+    f.spike_length_s = o.spike_s;
     return f;
   }
 
@@ -268,6 +271,11 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 10000.0));
   app.add_option("--jitter-ms", o.jitter_ms, "delay varies by up to ± this, ms")
       ->check(CLI::Range(0.0, 10000.0));
+  app.add_option("--spike-every-s", o.spike_every_s,
+                 "latency only in spikes: one every S s (0: always)")
+      ->check(CLI::Range(0.0, 3600.0));
+  app.add_option("--spike-s", o.spike_s, "how long each latency spike lasts, s")
+      ->check(CLI::Range(0.0, 3600.0));
   app.add_option("--duplicate", o.duplicate, "probability a packet is delivered twice")
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--reorder", o.reorder, "probability a packet is delivered after the next")

@@ -32,7 +32,7 @@ enum class HilFault : std::uint8_t {
   kOutOfOrderState,    ///< a state datagram arrived after a newer one
   kCorruptState,       ///< a state datagram failed parsing (checksum, magic, length, …)
   kStateLatency,       ///< a state older than `latency_warning_ticks`
-  kMissingState,       ///< at least one tick passed without a fresh state
+  kMissingState,       ///< two or more ticks in a row passed without a fresh state
   kDriverWatchdog,     ///< the driver reported its watchdog stopped the arm
   kDriverUnreachable,  ///< the transport reported the driver unreachable
   kCommandClamped,     ///< a command was scaled down to the arm's limits

@@ -20,6 +20,10 @@ struct FaultOptions {
   double corrupt = 0.0;    ///< one byte changed
   double latency_s = 0.0;  ///< added delay, s
   double jitter_s = 0.0;   ///< delay varies uniformly in ±jitter (never below 0), s
+  /// Latency spikes: when > 0, the latency and jitter apply only during the first
+  /// `spike_length_s` of every `spike_period_s`, counted from the first packet, s.
+  double spike_period_s = 0.0;
+  double spike_length_s = 0.0;
 };
 
 /// What an injector did; with `FaultOptions` exclusive faults a receiver's counters match these:
@@ -68,6 +72,7 @@ class FaultInjector {
   std::deque<Item> queue_;  // in delivery order; due times never decrease
   std::optional<Item> held_;
   std::int64_t last_due_ns_ = 0;
+  std::optional<std::int64_t> origin_ns_;
   FaultCounters counters_;
 };
 
