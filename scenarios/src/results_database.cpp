@@ -393,6 +393,32 @@ std::vector<TrialRecord> ResultsDatabase::read_trials() const {
   return records;
 }
 
+void ResultsDatabase::for_each_trial(
+    const std::function<void(std::size_t, std::size_t, const std::string&)>& visit) const {
+  Statement s(db_, "SELECT cell, trial, status FROM trials ORDER BY cell, trial", path_);
+  while (s.step()) {
+    visit(static_cast<std::size_t>(s.int_at(0)), static_cast<std::size_t>(s.int_at(1)),
+          s.text_at(2));
+  }
+}
+
+void ResultsDatabase::for_each_metric(
+    const std::function<void(std::size_t, std::size_t, const std::string&, double)>& visit) const {
+  Statement s(db_, "SELECT cell, trial, name, value FROM metrics ORDER BY cell, trial, position",
+              path_);
+  while (s.step()) {
+    visit(static_cast<std::size_t>(s.int_at(0)), static_cast<std::size_t>(s.int_at(1)),
+          s.text_at(2), s.double_at(3));
+  }
+}
+
+std::vector<std::string> ResultsDatabase::metric_names() const {
+  Statement s(db_, "SELECT name FROM metrics GROUP BY name ORDER BY min(position), name", path_);
+  std::vector<std::string> names;
+  while (s.step()) names.push_back(s.text_at(0));
+  return names;
+}
+
 std::vector<std::vector<Override>> ResultsDatabase::read_cells() const {
   std::vector<std::vector<Override>> cells;
   std::size_t cell_count = 0;

@@ -135,43 +135,61 @@ SweepSummary summarize(const ResultsDatabase& db) {
   SweepSummary summary;
   summary.sweep = std::move(*stored);
   const auto cells = db.read_cells();
-  const auto trials = db.read_trials();
 
-  // Metric names in order of first appearance, so every cell lists them alike.
-  std::vector<std::string> names;
-  std::map<std::string, std::size_t> name_index;
-  for (const auto& t : trials) {
-    for (const auto& [name, value] : t.metrics) {
-      if (name_index.emplace(name, names.size()).second) names.push_back(name);
-    }
-  }
-  std::map<std::size_t, double> t_factor;  // memo: a bisection per distinct n
+  // Every cell lists every metric, in one order; the metrics stream in once, cell by cell, so
+  // memory holds one cell's values at a time.
+  const std::vector<std::string> names = db.metric_names();
+  std::map<std::string, std::size_t, std::less<>> name_index;
+  for (std::size_t m = 0; m < names.size(); ++m) name_index.emplace(names[m], m);
+  std::map<std::size_t, double> t_factor;  // memo: one bisection per distinct n
   auto cached_t = [&t_factor](std::size_t dof) {
     auto it = t_factor.find(dof);
     if (it == t_factor.end()) it = t_factor.emplace(dof, student_t_975(dof)).first;
     return it->second;
   };
 
-  std::size_t at = 0;
+  summary.cells.resize(cells.size());
+  std::vector<std::map<std::string, std::size_t>> statuses(cells.size());
   for (std::size_t c = 0; c < cells.size(); ++c) {
-    CellSummary cell;
-    cell.cell = c;
-    cell.values = cells[c];
-    std::vector<std::vector<double>> columns(names.size());
-    std::map<std::string, std::size_t> statuses;
-    for (; at < trials.size() && trials[at].cell == c; ++at) {
-      ++cell.trials;
-      ++statuses[trials[at].status];
-      for (const auto& [name, value] : trials[at].metrics) {
-        columns[name_index.at(name)].push_back(value);
-      }
+    summary.cells[c].cell = c;
+    summary.cells[c].values = cells[c];
+  }
+  auto check_cell = [&](std::size_t cell) {
+    if (cell >= cells.size()) {
+      throw InputError({db.path().string()},
+                       "cell " + std::to_string(cell) + " is beyond the sweep's cell count");
     }
-    cell.statuses.assign(statuses.begin(), statuses.end());
+  };
+  db.for_each_trial([&](std::size_t cell, std::size_t, const std::string& status) {
+    check_cell(cell);
+    ++summary.cells[cell].trials;
+    ++statuses[cell][status];
+  });
+  std::vector<std::vector<double>> columns(names.size());
+  std::size_t current = 0;
+  auto flush = [&](std::size_t cell) {
     for (std::size_t m = 0; m < names.size(); ++m) {
-      auto s = summarize_with(names[m], columns[m], cached_t);
-      cell.metrics.push_back(std::move(s));
+      summary.cells[cell].metrics.push_back(summarize_with(names[m], columns[m], cached_t));
+      columns[m].clear();
     }
-    summary.cells.push_back(std::move(cell));
+  };
+  std::vector<char> flushed(cells.size(), 0);
+  db.for_each_metric([&](std::size_t cell, std::size_t, const std::string& name, double value) {
+    check_cell(cell);
+    if (cell != current) {
+      flush(current);
+      flushed[current] = 1;
+      current = cell;
+    }
+    columns[name_index.find(name)->second].push_back(value);
+  });
+  if (!cells.empty()) {
+    flush(current);  // the last cell streamed (or cell 0 when there were no metrics)
+    flushed[current] = 1;
+  }
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    if (!flushed[c]) flush(c);  // cells without metrics: every metric with n = 0
+    summary.cells[c].statuses.assign(statuses[c].begin(), statuses[c].end());
   }
   return summary;
 }

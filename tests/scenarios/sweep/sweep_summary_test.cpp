@@ -49,11 +49,11 @@ class SummaryOfADatabase : public ::testing::Test {
     auto db = ResultsDatabase::open(path_);
     SweepSpec spec;
     spec.scenario_hash = "h";
-    spec.grid.add_axis(parse_grid_axis("inference.beta=1,20"));
+    spec.grid.add_axis(parse_grid_axis("inference.beta=1,20,30"));
     spec.trials = 4;
     spec.seed = 3;
     db.begin_sweep(spec, "9.9");
-    // Cell 0: x = 1..4, y = 10 except a NaN; cell 1: one trial, x = 5, no y.
+    // Cell 0: x = 1..4, y = 10 except a NaN; cell 1: one trial, x = 5, no y; cell 2: none.
     std::vector<TrialRecord> records{
         {0, 0, 11, "goal-reached", {{"x", 1.0}, {"y", 10.0}}},
         {0, 1, 12, "goal-reached", {{"x", 2.0}, {"y", kNaN}}},
@@ -68,7 +68,7 @@ class SummaryOfADatabase : public ::testing::Test {
 
 TEST_F(SummaryOfADatabase, SummarisesEachCell) {
   const auto summary = summarize(ResultsDatabase::open_existing(path_));
-  ASSERT_EQ(summary.cells.size(), 2u);
+  ASSERT_EQ(summary.cells.size(), 3u);
   const auto& c0 = summary.cells[0];
   EXPECT_EQ(c0.trials, 4u);
   ASSERT_EQ(c0.metrics.size(), 2u);
@@ -84,6 +84,10 @@ TEST_F(SummaryOfADatabase, SummarisesEachCell) {
   EXPECT_EQ(c1.values[0].value, "20");
   EXPECT_EQ(c1.metrics[0].mean, 5.0);
   EXPECT_EQ(c1.metrics[1].count, 0u);
+  const auto& c2 = summary.cells[2];
+  EXPECT_EQ(c2.trials, 0u);
+  ASSERT_EQ(c2.metrics.size(), 2u);
+  EXPECT_EQ(c2.metrics[0].count, 0u);
 }
 
 TEST_F(SummaryOfADatabase, PrintsAnAlignedTable) {
@@ -95,9 +99,10 @@ TEST_F(SummaryOfADatabase, PrintsAnAlignedTable) {
                               "   0  1               x       4   2.5  0.44574   4.55426\n"
                               "   0  1               y       3    10       10        10\n"
                               "   1  20              x       1     5        -         -\n"
-                              "   1  20              y       0     -        -         -\n"));
+                              "   1  20              y       0     -        -         -\n"
+                              "   2  30              x       0     -        -         -\n"));
   EXPECT_THAT(text, HasSubstr("cell 0: 4 trials, 3 goal-reached, 1 time-limit\n"));
-  EXPECT_THAT(text, HasSubstr("2 cells x 4 trials  seed 3  telos 9.9"));
+  EXPECT_THAT(text, HasSubstr("3 cells x 4 trials  seed 3  telos 9.9"));
 }
 
 TEST_F(SummaryOfADatabase, WritesCsv) {
@@ -108,7 +113,9 @@ TEST_F(SummaryOfADatabase, WritesCsv) {
             "0,1,x,4,2.5,1.290994449,0.4457397432,4.554260257\n"
             "0,1,y,3,10,0,10,10\n"
             "1,20,x,1,5,,,\n"
-            "1,20,y,0,,,,\n");
+            "1,20,y,0,,,,\n"
+            "2,30,x,0,,,,\n"
+            "2,30,y,0,,,,\n");
 }
 
 }  // namespace

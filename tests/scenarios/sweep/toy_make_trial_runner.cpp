@@ -41,8 +41,7 @@ std::unique_ptr<TrialRunner> make_trial_runner(const std::filesystem::path& path
   std::string content = text.str();
   for (const auto& o : overrides) content += "\n" + o.path + "=" + o.value;
   char hash[17];
-  std::snprintf(hash, sizeof hash, "%016llx",
-                static_cast<unsigned long long>(hash_name(content)));
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(hash_name(content)));
   return std::make_unique<CheckedToyRunner>(hash);
 }
 

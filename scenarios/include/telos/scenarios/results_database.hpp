@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -70,6 +71,16 @@ class ResultsDatabase {
   void write_trials(std::span<const TrialRecord> records);
   /// Every stored trial with its metrics, in (cell, trial) order, metrics in their stored order.
   [[nodiscard]] std::vector<TrialRecord> read_trials() const;
+  /// Calls `visit(cell, trial, status)` for every stored trial, in (cell, trial) order, without
+  /// holding them all in memory.
+  void for_each_trial(
+      const std::function<void(std::size_t, std::size_t, const std::string&)>& visit) const;
+  /// Calls `visit(cell, trial, name, value)` for every stored metric, in (cell, trial, position)
+  /// order (a NULL value as NaN), without holding them all in memory.
+  void for_each_metric(
+      const std::function<void(std::size_t, std::size_t, const std::string&, double)>& visit) const;
+  /// Every distinct metric name, ordered by its first position in a trial's list, then by name.
+  [[nodiscard]] std::vector<std::string> metric_names() const;
   /// The stored cells: for each cell in order, its overrides in axis order.
   [[nodiscard]] std::vector<std::vector<Override>> read_cells() const;
   /// A canonical text dump of the `cells`, `trials` and `metrics` tables (every column, rows in
