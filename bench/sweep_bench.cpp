@@ -59,6 +59,20 @@ void BM_SweepThroughput(benchmark::State& state) {
 }
 BENCHMARK(BM_SweepThroughput)->Arg(1)->Arg(2)->UseManualTime()->Unit(benchmark::kMillisecond);
 
+// The engine's own cost per trial: trials that do no work but report the simulation's ~90
+// metrics, so the time is dispatch + the writer's inserts and commits.
+void BM_SweepOverheadPerTrial(benchmark::State& state) {
+  const testing::ToyTrialRunner runner(testing::ToyOptions{.paper_metrics = true});
+  std::size_t trials = 0;
+  for (auto _ : state) {
+    state.SetIterationTime(sweep_seconds(runner, 2));
+    trials += 200;
+  }
+  state.counters["trials_per_s"] =
+      benchmark::Counter(static_cast<double>(trials), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SweepOverheadPerTrial)->UseManualTime()->Unit(benchmark::kMillisecond);
+
 // Both thread counts back to back, so the ratio sees the same machine load.
 void BM_ParallelEfficiency(benchmark::State& state) {
   const testing::ToyTrialRunner runner(testing::ToyOptions{.spin = kSpin});
