@@ -2,6 +2,7 @@
 // database's cost per stored trial by batch size.
 //   build/release/bench/sweep_bench
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <chrono>
 #include <filesystem>
@@ -31,6 +32,16 @@ SweepSpec toy_spec(const TrialRunner& runner) {
   spec.grid.add_axis(parse_grid_axis("inference.beta=1,2"));
   spec.trials = 50;
   return spec;
+}
+
+// CPU seconds used by the whole process so far (every thread).
+double process_cpu_s() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto seconds = [](const timeval& t) {
+    return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+  };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
 }
 
 double sweep_seconds(const TrialRunner& runner, std::size_t threads) {
@@ -73,17 +84,27 @@ void BM_SweepOverheadPerTrial(benchmark::State& state) {
 }
 BENCHMARK(BM_SweepOverheadPerTrial)->UseManualTime()->Unit(benchmark::kMillisecond);
 
-// Both thread counts back to back, so the ratio sees the same machine load.
+// Both thread counts back to back, so the ratio sees the same machine load. On a loaded
+// machine the wall-clock ratio only shows the cores it got; the CPU-time ratio (CPU per trial
+// on 1 thread over CPU per trial on 2) shows what parallel running itself costs (locks, the
+// writer, cache sharing) and is the efficiency to expect on two idle cores.
 void BM_ParallelEfficiency(benchmark::State& state) {
   const testing::ToyTrialRunner runner(testing::ToyOptions{.spin = kSpin});
   double one = 0.0;
   double two = 0.0;
+  double cpu_one = 0.0;
+  double cpu_two = 0.0;
   for (auto _ : state) {
+    double cpu = process_cpu_s();
     one += sweep_seconds(runner, 1);
+    cpu_one += process_cpu_s() - cpu;
+    cpu = process_cpu_s();
     two += sweep_seconds(runner, 2);
+    cpu_two += process_cpu_s() - cpu;
   }
   state.counters["speedup"] = one / two;
   state.counters["efficiency_pct"] = 100.0 * one / (2.0 * two);
+  state.counters["cpu_efficiency_pct"] = 100.0 * cpu_one / cpu_two;
 }
 BENCHMARK(BM_ParallelEfficiency)->Iterations(3)->Unit(benchmark::kMillisecond);
 
