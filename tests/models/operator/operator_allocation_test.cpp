@@ -11,6 +11,10 @@
 #include "telos/models/operator/sip_n_puff_interface.hpp"
 #include "telos/models/operator/straight_line_reference.hpp"
 
+// With sanitizers GCC inlines the replaced operators and then sees free() on memory from
+// operator new; here both sides are malloc/free, so the pairing is consistent.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
