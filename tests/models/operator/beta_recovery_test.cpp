@@ -61,7 +61,7 @@ double fitted_beta(const ControlInterface& interface, double beta_true, int tria
     }
   }
   // A range wider than SPEC's [0, 20] so that no β* sits on the boundary.
-  return fit_beta_grid(objective, 0.0, 40.0, 0.05).beta;
+  return fit_beta_grid(objective, 0.0, 40.0, 0.1).beta;
 }
 
 std::vector<double> fitted_betas(const ControlInterface& interface, int trials) {
