@@ -14,8 +14,9 @@ AmnesicEstimator::AmnesicEstimator(double max_distance) : max_distance_(max_dist
 void AmnesicEstimator::reset(std::size_t n_goals, EstimatorState* state) const {
   state->belief.resize(n_goals);
   state->fused.assign(n_goals, 0.0);
-  state->map = state->belief.map_index();
-  state->confidence = state->belief.confidence();
+  const auto decision = state->belief.decide();
+  state->map = decision.map;
+  state->confidence = decision.confidence;
   state->started = false;
 }
 
@@ -26,8 +27,9 @@ void AmnesicEstimator::step(const StepFeatures& features, EstimatorState* state)
     state->fused[g] = std::max(0.0, 1.0 - features.distance[g] / max_distance_);
   }
   state->belief.assign_weights(state->fused);
-  state->map = state->belief.map_index();
-  state->confidence = state->belief.confidence();
+  const auto decision = state->belief.decide();
+  state->map = decision.map;
+  state->confidence = decision.confidence;
   state->started = true;
 }
 

@@ -56,12 +56,12 @@ void AngleWindow::push(double t, std::span<const double> angles) {
   TELOS_CHECK(count_ < kMaxSamples, "too many samples in one averaging window");
   if (count_ == times_.size()) grow();
   const std::size_t cap = times_.size();
-  const std::size_t slot = (head_ + count_) % cap;
+  const std::size_t slot = head_ + count_ < cap ? head_ + count_ : head_ + count_ - cap;
   times_[slot] = t;
   std::int64_t* row = &samples_[slot * n];
   for (std::size_t g = 0; g < n; ++g) {
     const double a = std::clamp(angles[g], 0.0, std::numbers::pi);
-    row[g] = static_cast<std::int64_t>(std::llround(a * kScale));
+    row[g] = static_cast<std::int64_t>(a * kScale + 0.5);  // round half up; a >= 0
     sums_[g] += row[g];
   }
   ++count_;

@@ -73,24 +73,29 @@ void Belief::assign_weights(std::span<const double> weights) {
   }
 }
 
-std::size_t Belief::map_index() const {
+Belief::Decision Belief::decide() const {
+  // One pass: the best so far (ties keep the lower index) and the best of the others.
   std::size_t best = 0;
+  double top = prob_[0];
+  double second = 0.0;
   for (std::size_t i = 1; i < prob_.size(); ++i) {
-    if (prob_[i] > prob_[best]) best = i;
+    const double p = prob_[i];
+    if (p > top) {
+      second = top;
+      top = p;
+      best = i;
+    } else if (p > second) {
+      second = p;
+    }
   }
-  return best;
+  if (prob_.size() == 1) return {0, 1.0};
+  const double c = std::clamp(top - second, 0.0, 1.0);
+  // 1 only when every other goal has probability 0 exactly (1 − 1e−17 would round to 1).
+  return {best, second > 0.0 ? std::min(c, std::nextafter(1.0, 0.0)) : c};
 }
 
-double Belief::confidence() const {
-  if (prob_.size() == 1) return 1.0;
-  const std::size_t best = map_index();
-  double second = 0.0;
-  for (std::size_t i = 0; i < prob_.size(); ++i) {
-    if (i != best) second = std::max(second, prob_[i]);
-  }
-  const double c = std::clamp(prob_[best] - second, 0.0, 1.0);
-  // 1 only when every other goal has probability 0 exactly (1 − 1e−17 would round to 1).
-  return second > 0.0 ? std::min(c, std::nextafter(1.0, 0.0)) : c;
-}
+std::size_t Belief::map_index() const { return decide().map; }
+
+double Belief::confidence() const { return decide().confidence; }
 
 }  // namespace telos::models

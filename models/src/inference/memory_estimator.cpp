@@ -14,8 +14,9 @@ void MemoryEstimator::reset(std::size_t n_goals, EstimatorState* state) const {
   state->belief.assign_log(state->log_prior);
   state->memory = PathMemory{};
   state->memory.start_distance.assign(n_goals, 0.0);
-  state->map = state->belief.map_index();
-  state->confidence = state->belief.confidence();
+  const auto decision = state->belief.decide();
+  state->map = decision.map;
+  state->confidence = decision.confidence;
   state->started = false;
 }
 
@@ -40,8 +41,9 @@ void MemoryEstimator::step(const StepFeatures& features, EstimatorState* state) 
     l[g] = cost_scale_ * (m.start_distance[g] - features.distance[g]) + state->log_prior[g];
   }
   state->belief.normalise();
-  state->map = state->belief.map_index();
-  state->confidence = state->belief.confidence();
+  const auto decision = state->belief.decide();
+  state->map = decision.map;
+  state->confidence = decision.confidence;
 }
 
 }  // namespace telos::models

@@ -25,8 +25,9 @@ void RbiiEstimator::reset(std::size_t n_goals, EstimatorState* state) const {
   for (std::size_t i = 0; i < sources_.size(); ++i) sources_[i]->reset(n_goals, &state->sources[i]);
   state->fused.assign(n_goals, 0.0);
   state->source_out.assign(n_goals, 0.0);
-  state->map = state->belief.map_index();
-  state->confidence = state->belief.confidence();
+  const auto decision = state->belief.decide();
+  state->map = decision.map;
+  state->confidence = decision.confidence;
   state->started = false;
 }
 
@@ -35,16 +36,25 @@ void RbiiEstimator::step(const StepFeatures& features, EstimatorState* state) co
   TELOS_CHECK(state->belief.size() == n && state->fused.size() == n &&
                   state->sources.size() == sources_.size(),
               "state reset for this estimator and goal count");
-  std::fill(state->fused.begin(), state->fused.end(), 0.0);
+  if (sources_.empty()) std::fill(state->fused.begin(), state->fused.end(), 0.0);
   for (std::size_t i = 0; i < sources_.size(); ++i) {
-    if (sources_[i]->log_likelihood(features, &state->sources[i], state->source_out)) {
+    // The first source may write the fused vector directly: 0 + x is x.
+    const std::span<double> out = i == 0 ? std::span<double>(state->fused) : state->source_out;
+    if (!sources_[i]->log_likelihood(features, &state->sources[i], out)) {
+      if (i == 0) std::fill(state->fused.begin(), state->fused.end(), 0.0);
+      continue;
+    }
+    if (i == 0) {
+      shift_to_zero_max(state->fused);
+    } else {
       fuse_log_likelihood(state->source_out, state->fused);
     }
   }
   rbii_update(state->fused, config_.delta, state->log_prior, !state->started, &state->belief);
   state->started = true;
-  state->map = state->belief.map_index();
-  state->confidence = state->belief.confidence();
+  const auto decision = state->belief.decide();
+  state->map = decision.map;
+  state->confidence = decision.confidence;
 }
 
 RbiiEstimator make_rbii1(const InferenceConfig& config) {

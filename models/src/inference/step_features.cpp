@@ -38,14 +38,6 @@ Products masked_products(const Twist& u, const Twist& r, const TwistMask& mask) 
   return p;
 }
 
-double masked_norm(const Twist& u, const TwistMask& mask) {
-  double s = 0.0;
-  for (int i = 0; i < 6; ++i) {
-    if (mask[static_cast<std::size_t>(i)]) s += u[i] * u[i];
-  }
-  return std::sqrt(s);
-}
-
 }  // namespace
 
 double action_angle(const Twist& user, const Twist& autonomy, const TwistMask& mask) {
@@ -64,15 +56,23 @@ void compute_step_features(const InferenceInput& input, ActionSubspace subspace,
   out->resize(n);
   out->time_s = input.time_s;
   out->position = input.end_effector.position;
+  const Vec3 p = input.end_effector.position;
   for (std::size_t g = 0; g < n; ++g) {
-    out->distance[g] = (input.end_effector.position - input.goals[g].pose.position).norm();
+    out->distance[g] = (p - input.goals[g].pose.position).norm();
   }
   const TwistMask mask = compared_components(input.mode, subspace);
-  out->action_valid = input.user_twist_valid && input.user_twist.allFinite() &&
-                      masked_norm(input.user_twist, mask) > kTwistEpsilon;
+  Twist keep;
+  for (int i = 0; i < 6; ++i) keep[i] = mask[static_cast<std::size_t>(i)] ? 1.0 : 0.0;
+  // u_h restricted to the compared components; its dot product with any u_r then only sees them.
+  const Twist user = input.user_twist.cwiseProduct(keep);
+  const double nu = user.norm();
+  out->action_valid = input.user_twist_valid && input.user_twist.allFinite() && nu > kTwistEpsilon;
   if (!out->action_valid) return;
   for (std::size_t g = 0; g < n; ++g) {
-    out->angle[g] = action_angle(input.user_twist, input.autonomy_twists[g], mask);
+    const Twist r = input.autonomy_twists[g].cwiseProduct(keep);
+    const double nr = r.norm();
+    out->angle[g] = nr > kTwistEpsilon ? std::acos(std::clamp(user.dot(r) / (nu * nr), -1.0, 1.0))
+                                       : std::numbers::pi / 2.0;
   }
 }
 

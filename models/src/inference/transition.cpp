@@ -61,6 +61,20 @@ bool fuse_log_likelihood(std::span<const double> source, std::span<double> fused
   return true;
 }
 
+void shift_to_zero_max(std::span<double> values) {
+  double m = kNegInf;
+  for (const double v : values) {
+    TELOS_CHECK(!std::isnan(v) && v != std::numeric_limits<double>::infinity(),
+                "a log-likelihood is never NaN or +inf");
+    m = v > m ? v : m;
+  }
+  if (m == kNegInf) {
+    for (double& v : values) v = 0.0;
+    return;
+  }
+  for (double& v : values) v -= m;
+}
+
 void rbii_update(std::span<const double> fused, double delta, std::span<const double> log_prior,
                  bool first, Belief* belief) {
   const std::size_t n = belief->size();

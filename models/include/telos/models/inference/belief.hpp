@@ -50,6 +50,13 @@ class Belief {
   /// other goal has probability 0 (and when there is one goal).
   [[nodiscard]] double confidence() const;
 
+  /// `map_index()` and `confidence()` in one pass.
+  struct Decision {
+    std::size_t map = 0;
+    double confidence = 0.0;
+  };
+  [[nodiscard]] Decision decide() const;
+
   friend bool operator==(const Belief&, const Belief&) = default;
 
  private:

@@ -24,6 +24,10 @@ void predict_transition(const Belief& belief, double delta, std::span<double> lo
 /// @pre no entry of `source` is NaN or `+inf` (aborts); equal sizes.
 bool fuse_log_likelihood(std::span<const double> source, std::span<double> fused);
 
+/// `values − max(values)` in place (the fusion of a single source into zeros); all `-inf` are
+/// replaced by 0 (no information). @pre no NaN or `+inf`.
+void shift_to_zero_max(std::span<double> values);
+
 /// One step of Algorithm 1 (SPEC §3) on `belief`:
 /// * first step: `l(g) = fused(g) + log P(g_0)`;
 /// * later steps: `l(g) = fused(g) + log b̄(g)` with the transition of Eq. 10;
