@@ -131,7 +131,8 @@ void BM_Rbii2HandLoop(benchmark::State& st) {
 }
 BENCHMARK(BM_Rbii2HandLoop)->Arg(4)->Arg(1024);
 
-// fit-beta: 20 labelled logs × 3000 steps (5 min each at 10 Hz), 3 goals, β_true = 3; the
+// fit-beta: 20 labelled logs × 3000 steps (5 min each at 10 Hz, a new goal every 10 s), 3 goals,
+// β_true = 3; the
 // objective's precomputation and the annealing are timed together.
 void BM_FitBeta(benchmark::State& st) {
   RandomStream rng(9);
@@ -140,11 +141,10 @@ void BM_FitBeta(benchmark::State& st) {
   for (std::size_t k = 0; k < 20; ++k) {
     testing::SyntheticOptions o;
     o.steps = 3000;
-    o.speed = 0.02;
+    o.speed = 0.05;
     o.beta_true = 3.0;
     o.first_goal = k % 3;
-    o.second_goal = (k + 1) % 3;
-    o.change_step = k % 2 == 0 ? 1500 : 0;
+    o.cycle_steps = 100;  // a new goal every 10 s
     logs.push_back(testing::synthetic_log(goals, o, rng));
   }
   double beta = 0.0;
@@ -160,7 +160,8 @@ void BM_FitBeta(benchmark::State& st) {
       }
     }
     RandomStream sa(1);
-    beta = fit_beta_annealing(objective, AnnealingOptions{}, sa).beta;
+    const auto fit = fit_beta_annealing(objective, AnnealingOptions{}, sa);
+    beta = fit.beta;
     benchmark::DoNotOptimize(beta);
   }
   st.SetLabel("beta* = " + std::to_string(beta));

@@ -29,6 +29,7 @@ struct SyntheticOptions {
   std::size_t first_goal = 0;
   std::size_t second_goal = 0;  // the goal after the change of intent
   std::size_t change_step = 0;  // 0: no change of intent
+  std::size_t cycle_steps = 0;  // > 0: the goal moves on to the next one every this many steps
   Vec3 start = Vec3::Zero();
 };
 
@@ -42,6 +43,7 @@ inline std::vector<SyntheticRow> synthetic_log(const std::vector<Goal>& goals,
     SyntheticRow r;
     r.t = static_cast<double>(i) * o.dt;
     r.true_goal = (o.change_step > 0 && i >= o.change_step) ? o.second_goal : o.first_goal;
+    if (o.cycle_steps > 0) r.true_goal = (o.first_goal + i / o.cycle_steps) % goals.size();
     r.pose.position = p;
     r.u_r.resize(goals.size());
     potential_field_twists(r.pose, goals, {}, field, r.u_r);
