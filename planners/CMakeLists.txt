@@ -1,4 +1,10 @@
-# telos::planners — its code lands with its issue; until then an interface target keeps the layering.
-add_library(telos_planners INTERFACE)
-add_library(telos::planners ALIAS telos_planners)
-target_link_libraries(telos_planners INTERFACE telos::models telos::ompl)
+# telos::planners — OMPL reference trajectories in joint space, IK, and the plan cache.
+telos_library(planners
+  SOURCES
+    src/inverse_kinematics.cpp
+    src/plan_cache.cpp
+    src/plan_request.cpp
+    src/reference_planner.cpp
+    src/reference_trajectory.cpp
+  DEPS telos::models telos::ompl
+)

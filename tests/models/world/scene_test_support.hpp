@@ -61,7 +61,7 @@ inline models::Scene tabletop_scene(int object_count = 4) {
       make_cylinder("mug", 0.04, 0.10, Vec3(0.45, 0.15, 0.05)),
       make_box("box", Vec3(0.06, 0.06, 0.12), Vec3(0.45, -0.15, 0.06)),
       make_cylinder("can", 0.033, 0.12, Vec3(0.35, 0.32, 0.06)),
-      make_box("block", Vec3(0.05, 0.05, 0.05), Vec3(0.55, 0.0, 0.025)),
+      make_box("block", Vec3(0.05, 0.05, 0.05), Vec3(0.40, 0.0, 0.025)),
       make_cylinder("bottle", 0.035, 0.20, Vec3(0.30, -0.35, 0.10)),
       make_box("book", Vec3(0.20, 0.15, 0.03), Vec3(0.62, 0.30, 0.015)),
   };
@@ -75,8 +75,8 @@ inline models::Scene tabletop_scene(int object_count = 4) {
   add("mug", side_grasp(Vec3(0.45, 0.15, 0.05)), "mug");
   add("box", top_grasp(Vec3(0.45, -0.15, 0.12)), "box");
   add("can", side_grasp(Vec3(0.35, 0.32, 0.06)), "can");
-  add("block", top_grasp(Vec3(0.55, 0.0, 0.05)), "block");
-  goals.push_back({{"free", side_grasp(Vec3(0.35, -0.05, 0.30))}, ""});
+  add("block", top_grasp(Vec3(0.40, 0.0, 0.05)), "block");
+  goals.push_back({{"free", side_grasp(Vec3(0.55, -0.05, 0.30))}, ""});
   return models::Scene(models::Scene::default_table(), std::move(objects), std::move(goals),
                        "tabletop test scene");
 }
