@@ -421,7 +421,10 @@ PlanResult ReferencePlanner::plan(const PlanRequest& request) const {
     og::PathGeometric path = *pdef->getSolutionPath()->as<og::PathGeometric>();
     if (request.simplify) {
       ReseededSimplifier simplifier(si, seed32(root.split("simplifier")));
-      simplifier.simplifyMax(path);
+      // Shortcuts only: B-spline smoothing adds many states to check for little gain here.
+      simplifier.reduceVertices(path);
+      simplifier.shortcutPath(path);
+      simplifier.reduceVertices(path);
     }
     for (std::size_t i = 0; i < path.getStateCount(); ++i) {
       waypoints.push_back(from_ompl(path.getState(static_cast<unsigned int>(i))));

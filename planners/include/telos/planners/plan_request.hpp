@@ -52,8 +52,10 @@ struct PlanRequest {
   std::uint64_t seed = 1;
   IkOptions ik;
   TimingOptions timing;
-  /// Collision-check resolution along joint-space segments (m of any arm point's motion).
-  double motion_resolution_m = 0.005;
+  /// Collision-check resolution along joint-space segments (m of any arm point's motion). A
+  /// link (radius >= 1.5 cm) overlaps a 2 cm object over 5 cm of its motion, so 1 cm steps
+  /// cannot pass through one.
+  double motion_resolution_m = 0.01;
 };
 
 /// The outcome of a plan.
