@@ -86,7 +86,8 @@ bool collide_callback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void
   BodyRef b = *static_cast<const BodyRef*>(o2->getUserData());
   ordered(a, b);
   if (skipped(*data->arm, *data->request, a, b)) return false;
-  const fcl::CollisionRequestd request;
+  fcl::CollisionRequestd request;
+  request.gjk_solver_type = fcl::GST_INDEP;  // FCL's own GJK: no per-call allocation
   fcl::CollisionResultd result;
   fcl::collide(o1, o2, request, result);
   if (result.isCollision()) {

@@ -1,0 +1,58 @@
+// A collision check of a collision-free configuration, as the simulation runs every tick,
+// allocates no heap memory: this binary counts every global operator new.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include "models/robot/arm_test_support.hpp"
+#include "models/world/scene_test_support.hpp"
+#include "telos/models/world/collision_world.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return ::operator new(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace telos::models {
+namespace {
+
+TEST(CollisionAllocation, FreeTicksAllocateNothing) {
+  CollisionWorld w(telos::testing::tabletop_scene(6));
+  RandomStream rng(5);
+  const JointLimits l;
+  // Pairs (from, to) one tick at full speed apart, both collision-free.
+  std::vector<std::pair<ArmState, ArmState>> ticks;
+  while (ticks.size() < 200) {
+    const ArmState from{telos::testing::random_configuration(rng), 0.2};
+    ArmState to = from;
+    to.q = wrap_joints(from.q + 0.01 * l.max_speed);
+    if (!w.check_motion(from, to).in_collision && !w.collide(from).in_collision) {
+      ticks.emplace_back(from, to);
+    }
+  }
+  const long before = g_allocations.load();
+  int events = 0;
+  for (const auto& [from, to] : ticks) {
+    if (w.check_tick(from, to, 1)) ++events;
+    if (w.collide(to).in_collision) ++events;
+  }
+  const long after = g_allocations.load();
+  EXPECT_EQ(after - before, 0);
+  EXPECT_EQ(events, 0);
+}
+
+}  // namespace
+}  // namespace telos::models
