@@ -409,6 +409,9 @@ PlanResult ReferencePlanner::plan(const PlanRequest& request) const {
           ptc, ob::timedPlannerTerminationCondition(request.time_budget_s));
     }
     const ob::PlannerStatus status = planner->solve(ptc);
+    // The solution path owns copies of its states. LazyPRM leaks its roadmap's states unless it
+    // is cleared before it is destroyed (seen under LeakSanitizer).
+    planner->clear();
     result.iterations = std::min(evaluations, limit);
     if (status != ob::PlannerStatus::EXACT_SOLUTION &&
         status != ob::PlannerStatus::APPROXIMATE_SOLUTION) {
