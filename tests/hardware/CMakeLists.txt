@@ -4,6 +4,7 @@ telos_test(telos_hardware_tests
     arm_limits_test.cpp
     evdev_input_test.cpp
     fault_injector_test.cpp
+    fuzz/packet_mutation_test.cpp
     hil_loop_test.cpp
     lateness_histogram_test.cpp
     packet_receiver_test.cpp
@@ -20,3 +21,5 @@ telos_test(telos_hardware_fake_arm_tests
 target_compile_definitions(telos_hardware_fake_arm_tests
                            PRIVATE TELOS_FAKE_ARM="$<TARGET_FILE:telos-fake-arm>")
 add_dependencies(telos_hardware_fake_arm_tests telos-fake-arm)
+
+add_subdirectory(fuzz)
