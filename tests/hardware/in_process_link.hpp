@@ -1,6 +1,8 @@
 #pragma once
 
+#include <algorithm>
 #include <deque>
+#include <span>
 #include <vector>
 
 #include "telos/hardware/arm_driver.hpp"
@@ -42,7 +44,14 @@ class InProcessLink final : public RobotLink {
     ++ticks_;
     if (dead) return;
     driver_->step();
-    if (!mute) inbox_.emplace_back(ticks_ + delay_ticks, encode_state(driver_->make_state()));
+    if (mute) return;
+    const StateBytes b = encode_state(driver_->make_state());
+    inbox_.emplace_back(ticks_ + delay_ticks, std::vector<std::uint8_t>(b.begin(), b.end()));
+  }
+
+  /// Queues a raw datagram as if the driver had sent it now.
+  void inject(std::span<const std::uint8_t> datagram) {
+    inbox_.emplace_back(ticks_, std::vector<std::uint8_t>(datagram.begin(), datagram.end()));
   }
 
   bool mute = false;  ///< the driver runs but says nothing
@@ -53,7 +62,7 @@ class InProcessLink final : public RobotLink {
  private:
   ArmDriver* driver_;
   std::int64_t ticks_ = 0;
-  std::deque<std::pair<std::int64_t, StateBytes>> inbox_;
+  std::deque<std::pair<std::int64_t, std::vector<std::uint8_t>>> inbox_;
   PacketReceiver<StatePacket> receiver_{&parse_state};
   LinkCounters counters_;
 };
