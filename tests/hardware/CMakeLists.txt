@@ -24,3 +24,6 @@ target_compile_definitions(telos_hardware_fake_arm_tests
 add_dependencies(telos_hardware_fake_arm_tests telos-fake-arm)
 
 add_subdirectory(fuzz)
+
+# Its own binary: it replaces the global operator new to count allocations.
+telos_test(telos_hardware_allocation_tests SOURCES hil_allocation_test.cpp DEPS telos::hardware)
