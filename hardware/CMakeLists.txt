@@ -11,11 +11,13 @@ telos_library(hardware
     src/fault_injector.cpp
     src/hil_loop.cpp
     src/lateness_histogram.cpp
+    src/mico_plant.cpp
     src/pacer.cpp
     src/protocol.cpp
     src/udp_robot_link.cpp
     src/wall_clock.cpp
   DEPS
     telos::core
+    telos::models
 )
 target_link_libraries(telos_hardware PRIVATE nlohmann_json::nlohmann_json)

@@ -6,8 +6,28 @@
 
 namespace telos::hardware {
 
+PlantStep KinematicPlant::step(const JointArray& q, double gripper, const JointArray& qd,
+                               double gripper_rate, double dt_s) const {
+  PlantStep out;
+  out.qd = qd;
+  for (std::size_t j = 0; j < 6; ++j) {
+    const double next = q[j] + qd[j] * dt_s;
+    if (next < limits_.joint_min[j] || next > limits_.joint_max[j]) {
+      out.q[j] = std::clamp(next, limits_.joint_min[j], limits_.joint_max[j]);
+      out.qd[j] = 0.0;
+      out.at_joint_limit = true;
+    } else {
+      out.q[j] = next;
+    }
+  }
+  out.gripper = std::clamp(gripper + gripper_rate * dt_s, 0.0, 1.0);
+  return out;
+}
+
 ArmDriver::ArmDriver(ArmDriverOptions options)
     : options_(std::move(options)),
+      default_plant_(options_.limits),
+      plant_(options_.plant != nullptr ? options_.plant : &default_plant_),
       q_(options_.initial_joints),
       gripper_(options_.initial_gripper) {
   TELOS_CHECK(options_.dt_s > 0.0, "driver dt must be positive");
@@ -50,10 +70,10 @@ void ArmDriver::step() {
     JointArray v = active_->velocity;
     bool ok = true;
     if (active_->mode == CommandMode::kCartesian) {
-      if (options_.resolve_twist) {
-        const SafeCommand twist = make_safe(CommandMode::kCartesian, v, 0.0, options_.limits);
-        if ((twist.flags & command_flags::kClamped) != 0) status_ |= driver_status::kClamped;
-        v = options_.resolve_twist(q_, twist.velocity);
+      const SafeCommand twist = make_safe(CommandMode::kCartesian, v, 0.0, options_.limits);
+      if ((twist.flags & command_flags::kClamped) != 0) status_ |= driver_status::kClamped;
+      if (const auto resolved = plant_->resolve_twist(q_, twist.velocity, options_.dt_s)) {
+        v = *resolved;
       } else {
         ok = false;
         status_ |= driver_status::kUnsupported;
@@ -72,22 +92,15 @@ void ArmDriver::step() {
     }
   }
   const bool moving = std::any_of(qd_.begin(), qd_.end(), [](double v) { return v != 0.0; });
+  if (moving) ++counters_.ticks_moving;
   stale_motion_run_ = (moving && ticks_since_fresh_ > 0) ? stale_motion_run_ + 1 : 0;
   counters_.max_stale_motion_ticks = std::max(counters_.max_stale_motion_ticks, stale_motion_run_);
 
-  for (std::size_t j = 0; j < 6; ++j) {
-    const double next = q_[j] + qd_[j] * options_.dt_s;
-    const double lo = options_.limits.joint_min[j];
-    const double hi = options_.limits.joint_max[j];
-    if (next < lo || next > hi) {
-      q_[j] = std::clamp(next, lo, hi);
-      qd_[j] = 0.0;
-      status_ |= driver_status::kJointLimit;
-    } else {
-      q_[j] = next;
-    }
-  }
-  gripper_ = std::clamp(gripper_ + gripper_rate_ * options_.dt_s, 0.0, 1.0);
+  const PlantStep moved = plant_->step(q_, gripper_, qd_, gripper_rate_, options_.dt_s);
+  q_ = moved.q;
+  qd_ = moved.qd;
+  gripper_ = moved.gripper;
+  if (moved.at_joint_limit) status_ |= driver_status::kJointLimit;
   ++counters_.ticks;
 }
 

@@ -7,6 +7,7 @@ telos_test(telos_hardware_tests
     fuzz/packet_mutation_test.cpp
     hil_loop_test.cpp
     lateness_histogram_test.cpp
+    mico_plant_test.cpp
     packet_receiver_test.cpp
     pacer_test.cpp
     protocol_test.cpp

@@ -24,6 +24,7 @@
 #include "telos/core/random_stream.hpp"
 #include "telos/hardware/arm_driver.hpp"
 #include "telos/hardware/fault_injector.hpp"
+#include "telos/hardware/mico_plant.hpp"
 #include "telos/hardware/pacer.hpp"
 
 namespace {
@@ -65,7 +66,7 @@ class FakeArm {
  public:
   explicit FakeArm(const Options& o)
       : o_(o),
-        driver_(driver_options(o)),
+        driver_(driver_options(o, plant_)),
         commands_(faults(o, "commands"),
                   telos::RandomStream::derive(o.seed, "fake-arm/commands", 0)),
         states_(faults(o, "states"), telos::RandomStream::derive(o.seed, "fake-arm/states", 0)) {}
@@ -133,8 +134,10 @@ class FakeArm {
   }
 
  private:
-  static telos::hardware::ArmDriverOptions driver_options(const Options& o) {
+  static telos::hardware::ArmDriverOptions driver_options(const Options& o,
+                                                          const telos::hardware::MicoPlant& plant) {
     telos::hardware::ArmDriverOptions d;
+    d.plant = &plant;
     d.dt_s = o.dt_ms * 1e-3;
     d.watchdog_ticks = o.watchdog_ticks;
     return d;
@@ -220,6 +223,7 @@ class FakeArm {
         {"superseded", c.superseded},
         {"watchdog_trips", c.watchdog_trips},
         {"ticks_watchdog", c.ticks_watchdog},
+        {"ticks_moving", c.ticks_moving},
         {"max_stale_motion_ticks", c.max_stale_motion_ticks},
         {"clamped", c.clamped},
         {"unsupported", c.unsupported},
@@ -245,6 +249,7 @@ class FakeArm {
   }
 
   Options o_;
+  telos::hardware::MicoPlant plant_;  // declared before the driver, which points to it
   ArmDriver driver_;
   FaultInjector commands_;
   FaultInjector states_;

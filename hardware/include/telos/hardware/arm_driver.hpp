@@ -2,7 +2,6 @@
 
 #include <array>
 #include <cstdint>
-#include <functional>
 #include <optional>
 #include <span>
 
@@ -14,8 +13,44 @@ namespace telos::hardware {
 
 using JointArray = std::array<double, 6>;
 
-/// Maps a twist at joint angles `q` to joint velocities (resolved-rate control).
-using TwistResolver = std::function<JointArray(const JointArray& q, const JointArray& twist)>;
+/// The arm after one tick of motion.
+struct PlantStep {
+  JointArray q{};               ///< joint angles, rad
+  JointArray qd{};              ///< joint velocities actually applied, rad/s
+  double gripper = 0.0;         ///< 0 open .. 1 closed
+  bool at_joint_limit = false;  ///< a bounded joint was stopped at its position limit
+};
+
+/// The simulated arm behind a driver: how a tick's command becomes motion.
+class ArmPlant {
+ public:
+  virtual ~ArmPlant() = default;
+  /// Joint velocities (rad/s) realising `twist` ([v; w], m/s, rad/s, base frame) from `q` over
+  /// one tick of `dt_s`, or nothing if this plant has no resolved-rate model.
+  [[nodiscard]] virtual std::optional<JointArray> resolve_twist(const JointArray& q,
+                                                                const JointArray& twist,
+                                                                double dt_s) const = 0;
+  /// The arm after holding `qd` (rad/s, within the speed limits) and `gripper_rate` (1/s) for
+  /// `dt_s` from (`q`, `gripper`).
+  [[nodiscard]] virtual PlantStep step(const JointArray& q, double gripper, const JointArray& qd,
+                                       double gripper_rate, double dt_s) const = 0;
+};
+
+/// Joint velocities integrated over each tick, bounded joints stopped at `ArmLimits`' position
+/// limits, angles not wrapped; no Cartesian model.
+class KinematicPlant final : public ArmPlant {
+ public:
+  explicit KinematicPlant(ArmLimits limits = {}) : limits_(limits) {}
+  [[nodiscard]] std::optional<JointArray> resolve_twist(const JointArray&, const JointArray&,
+                                                        double) const override {
+    return std::nullopt;
+  }
+  [[nodiscard]] PlantStep step(const JointArray& q, double gripper, const JointArray& qd,
+                               double gripper_rate, double dt_s) const override;
+
+ private:
+  ArmLimits limits_;
+};
 
 struct ArmDriverOptions {
   ArmLimits limits;
@@ -24,8 +59,9 @@ struct ArmDriverOptions {
   /// Start pose, rad: Kinova's home pose (SPEC §0).
   JointArray initial_joints = {4.80469, 2.92482, 1.002, 4.20319, 1.4458, 1.3233};
   double initial_gripper = 0.0;  ///< 0 open .. 1 closed
-  /// Needed for Cartesian commands; without one they are refused (status `kUnsupported`).
-  TwistResolver resolve_twist;
+  /// The arm model; must outlive the driver. Null: a `KinematicPlant` with `limits` (which
+  /// refuses Cartesian commands, status `kUnsupported`).
+  const ArmPlant* plant = nullptr;
 };
 
 /// What the driver did, for tests to compare with what was injected and what telos saw.
@@ -39,6 +75,7 @@ struct DriverCounters {
   std::uint64_t stop_commands = 0;   ///< applied commands with the stop flag
   std::int64_t ticks = 0;
   std::int64_t ticks_watchdog = 0;  ///< ticks spent stopped by the watchdog
+  std::int64_t ticks_moving = 0;    ///< ticks with any joint velocity applied
   /// Longest run of ticks the arm moved on a command that did not arrive in that tick. With a
   /// watchdog of W ticks it is at most W − 1: this is the safety property tests check.
   std::int64_t max_stale_motion_ticks = 0;
@@ -75,6 +112,8 @@ class ArmDriver {
 
  private:
   ArmDriverOptions options_;
+  KinematicPlant default_plant_;
+  const ArmPlant* plant_;
   PacketReceiver<CommandPacket> receiver_{&parse_command};
   std::optional<CommandPacket> active_;
   std::uint64_t accepted_before_step_ = 0;
