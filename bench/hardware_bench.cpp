@@ -1,7 +1,7 @@
 // Tick lateness of the HIL pacer at 100 Hz, idle and with the other core busy, plus the cost of
 // encoding and parsing packets.
 //
-//   build/release/bench/hardware_bench [--duration_s=60] [--benchmark_filter=...]
+//   build/release/bench/hardware_bench [--duration_s=60] [--realtime] [--benchmark_filter=...]
 //
 // Lateness is reported in µs as counters (p50, p99, max) with the overrun count (ticks starting
 // more than 1 ms late) and ticks lost. Numbers from a shared machine are noisy.
@@ -18,10 +18,12 @@
 
 #include "telos/hardware/pacer.hpp"
 #include "telos/hardware/protocol.hpp"
+#include "telos/hardware/realtime.hpp"
 
 namespace {
 
 double g_duration_s = 60.0;
+bool g_realtime = false;
 
 void pin_to(int cpu) {
   cpu_set_t set;
@@ -42,6 +44,10 @@ void run_pacer(benchmark::State& state, bool loaded) {
     });
   }
   if (cpus > 1) pin_to(0);
+  if (g_realtime) {
+    const auto rt = telos::hardware::request_realtime();
+    if (!rt.message.empty()) state.SkipWithError(rt.message.c_str());
+  }
   for (auto _ : state) {
     telos::hardware::Pacer pacer(
         {.dt_s = 0.01, .overrun_threshold_s = 0.001, .max_ticks_behind = std::int64_t{1} << 40});
@@ -100,6 +106,8 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "hardware_bench: --duration_s must be > 0\n");
         return 2;
       }
+    } else if (std::strcmp(argv[i], "--realtime") == 0) {
+      g_realtime = true;
     } else {
       rest.push_back(argv[i]);
     }

@@ -14,6 +14,7 @@ telos_library(hardware
     src/mico_plant.cpp
     src/pacer.cpp
     src/protocol.cpp
+    src/realtime.cpp
     src/udp_robot_link.cpp
     src/wall_clock.cpp
   DEPS

@@ -11,6 +11,7 @@ telos_test(telos_hardware_tests
     packet_receiver_test.cpp
     pacer_test.cpp
     protocol_test.cpp
+    realtime_test.cpp
     robot_link_conformance_test.cpp
   DEPS telos::hardware nlohmann_json::nlohmann_json
 )

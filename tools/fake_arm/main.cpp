@@ -26,6 +26,7 @@
 #include "telos/hardware/fault_injector.hpp"
 #include "telos/hardware/mico_plant.hpp"
 #include "telos/hardware/pacer.hpp"
+#include "telos/hardware/realtime.hpp"
 
 namespace {
 
@@ -50,6 +51,7 @@ struct Options {
   std::string faults_on = "both";
   int watchdog_ticks = 2;
   double dt_ms = 10;
+  bool realtime = false;
 };
 
 nlohmann::json fault_json(const FaultCounters& c) {
@@ -91,6 +93,10 @@ class FakeArm {
               "qd1,qd2,qd3,qd4,qd5,qd6,q1,q2,q3,q4,q5,q6,gripper\n";
     }
 
+    if (o_.realtime) {
+      const auto rt = telos::hardware::request_realtime();
+      if (!rt.message.empty()) std::fprintf(stderr, "telos-fake-arm: %s\n", rt.message.c_str());
+    }
     telos::hardware::PacerOptions po;
     po.dt_s = o_.dt_ms * 1e-3;
     po.max_ticks_behind = std::int64_t{1} << 40;  // a simulator: it never gives up on itself
@@ -299,6 +305,7 @@ int main(int argc, char** argv) {
   app.add_option("--watchdog-ticks", o.watchdog_ticks, "stop when no valid command for N ticks")
       ->check(CLI::Range(1, 1000));
   app.add_option("--dt-ms", o.dt_ms, "driver tick, ms")->check(CLI::Range(1.0, 1000.0));
+  app.add_flag("--realtime", o.realtime, "ask for SCHED_FIFO and locked memory (best effort)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
