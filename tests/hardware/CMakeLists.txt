@@ -4,11 +4,15 @@ telos_test(telos_hardware_tests
     arm_limits_test.cpp
     evdev_input_test.cpp
     fault_injector_test.cpp
+    fuzz/packet_mutation_test.cpp
     hil_loop_test.cpp
     lateness_histogram_test.cpp
+    mico_plant_test.cpp
     packet_receiver_test.cpp
     pacer_test.cpp
     protocol_test.cpp
+    realtime_test.cpp
+    robot_link_conformance_test.cpp
   DEPS telos::hardware nlohmann_json::nlohmann_json
 )
 
@@ -20,3 +24,8 @@ telos_test(telos_hardware_fake_arm_tests
 target_compile_definitions(telos_hardware_fake_arm_tests
                            PRIVATE TELOS_FAKE_ARM="$<TARGET_FILE:telos-fake-arm>")
 add_dependencies(telos_hardware_fake_arm_tests telos-fake-arm)
+
+add_subdirectory(fuzz)
+
+# Its own binary: it replaces the global operator new to count allocations.
+telos_test(telos_hardware_allocation_tests SOURCES hil_allocation_test.cpp DEPS telos::hardware)

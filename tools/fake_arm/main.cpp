@@ -24,7 +24,9 @@
 #include "telos/core/random_stream.hpp"
 #include "telos/hardware/arm_driver.hpp"
 #include "telos/hardware/fault_injector.hpp"
+#include "telos/hardware/mico_plant.hpp"
 #include "telos/hardware/pacer.hpp"
+#include "telos/hardware/realtime.hpp"
 
 namespace {
 
@@ -49,6 +51,7 @@ struct Options {
   std::string faults_on = "both";
   int watchdog_ticks = 2;
   double dt_ms = 10;
+  bool realtime = false;
 };
 
 nlohmann::json fault_json(const FaultCounters& c) {
@@ -65,7 +68,7 @@ class FakeArm {
  public:
   explicit FakeArm(const Options& o)
       : o_(o),
-        driver_(driver_options(o)),
+        driver_(driver_options(o, plant_)),
         commands_(faults(o, "commands"),
                   telos::RandomStream::derive(o.seed, "fake-arm/commands", 0)),
         states_(faults(o, "states"), telos::RandomStream::derive(o.seed, "fake-arm/states", 0)) {}
@@ -90,6 +93,10 @@ class FakeArm {
               "qd1,qd2,qd3,qd4,qd5,qd6,q1,q2,q3,q4,q5,q6,gripper\n";
     }
 
+    if (o_.realtime) {
+      const auto rt = telos::hardware::request_realtime();
+      if (!rt.message.empty()) std::fprintf(stderr, "telos-fake-arm: %s\n", rt.message.c_str());
+    }
     telos::hardware::PacerOptions po;
     po.dt_s = o_.dt_ms * 1e-3;
     po.max_ticks_behind = std::int64_t{1} << 40;  // a simulator: it never gives up on itself
@@ -133,8 +140,10 @@ class FakeArm {
   }
 
  private:
-  static telos::hardware::ArmDriverOptions driver_options(const Options& o) {
+  static telos::hardware::ArmDriverOptions driver_options(const Options& o,
+                                                          const telos::hardware::MicoPlant& plant) {
     telos::hardware::ArmDriverOptions d;
+    d.plant = &plant;
     d.dt_s = o.dt_ms * 1e-3;
     d.watchdog_ticks = o.watchdog_ticks;
     return d;
@@ -220,6 +229,7 @@ class FakeArm {
         {"superseded", c.superseded},
         {"watchdog_trips", c.watchdog_trips},
         {"ticks_watchdog", c.ticks_watchdog},
+        {"ticks_moving", c.ticks_moving},
         {"max_stale_motion_ticks", c.max_stale_motion_ticks},
         {"clamped", c.clamped},
         {"unsupported", c.unsupported},
@@ -245,6 +255,7 @@ class FakeArm {
   }
 
   Options o_;
+  telos::hardware::MicoPlant plant_;  // declared before the driver, which points to it
   ArmDriver driver_;
   FaultInjector commands_;
   FaultInjector states_;
@@ -294,6 +305,7 @@ int main(int argc, char** argv) {
   app.add_option("--watchdog-ticks", o.watchdog_ticks, "stop when no valid command for N ticks")
       ->check(CLI::Range(1, 1000));
   app.add_option("--dt-ms", o.dt_ms, "driver tick, ms")->check(CLI::Range(1.0, 1000.0));
+  app.add_flag("--realtime", o.realtime, "ask for SCHED_FIFO and locked memory (best effort)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
