@@ -26,9 +26,9 @@ def axis_quat(axis, angle):
 
 
 def grasp_orientation(x, y, tilt=0.0):
-    """A horizontal approach from the arm's base toward (x, y): the hand's z axis points along
-    the approach, its y axis up (the Kinova home pose's hand attitude), optionally tilted about
-    the approach axis (for pouring)."""
+    """A horizontal approach from the arm's base toward (x, y) in the Kinova home pose's hand
+    attitude: the hand's z axis along the approach, its y axis up, so that reaching a goal from
+    home needs little rotation; optionally tilted about the approach axis (for pouring)."""
     yaw = math.atan2(y, x)
     q = quat_mul(axis_quat((0, 0, 1), yaw),
                  quat_mul(axis_quat((0, 1, 0), math.pi / 2), axis_quat((0, 0, 1), math.pi / 2)))
@@ -112,48 +112,59 @@ def write(name, description, objects, goals, interface):
         f.write("\n".join(lines))
 
 
+def polar(r, deg):
+    """A table position r metres from the arm's axis, at deg degrees from +x (toward +y)."""
+    t = math.radians(deg)
+    return round(r * math.cos(t), 4), round(r * math.sin(t), 4)
+
+
+# Low side grasps with a radial approach reach only beyond about 0.56 m from the arm's axis
+# (closer, the wrist would have to fold under the shoulder), and nothing lies beyond about
+# 0.66 m at table height: the objects stand on arcs within that band.
 def tasks():
     # Task 1: two bottles.
-    a = cylinder("bottle_left", 0.45, -0.05, 0.035, 0.20)
-    b = cylinder("bottle_right", 0.45, -0.35, 0.035, 0.20)
+    a = cylinder("bottle_left", *polar(0.60, -5), 0.035, 0.20)
+    b = cylinder("bottle_right", *polar(0.60, -40), 0.035, 0.20)
     yield ("task1", "Task 1: retrieve one of two bottles", [a, b],
            [grasp_goal("bottle_left", a, 0.09), grasp_goal("bottle_right", b, 0.09)])
     # Task 2: three cups.
-    c1 = cylinder("cup_left", 0.40, 0.05, 0.04, 0.10)
-    c2 = cylinder("cup_middle", 0.50, -0.18, 0.04, 0.10)
-    c3 = cylinder("cup_right", 0.40, -0.40, 0.04, 0.10)
-    task2_goals = [grasp_goal("cup_left", c1, 0.06), grasp_goal("cup_middle", c2, 0.06),
-                   grasp_goal("cup_right", c3, 0.06)]
+    c1 = cylinder("cup_left", *polar(0.60, 5), 0.04, 0.12)
+    c2 = cylinder("cup_middle", *polar(0.60, -20), 0.04, 0.12)
+    c3 = cylinder("cup_right", *polar(0.60, -45), 0.04, 0.12)
+    task2_goals = [grasp_goal("cup_left", c1, 0.08), grasp_goal("cup_middle", c2, 0.08),
+                   grasp_goal("cup_right", c3, 0.08)]
     yield ("task2", "Task 2: retrieve one of three cups", [c1, c2, c3], task2_goals)
     # Task 3: four objects; the two outer goals are task 2's outer grasp poses.
-    j1 = cylinder("jar_left", 0.53, -0.07, 0.035, 0.12)
-    j2 = cylinder("jar_right", 0.53, -0.28, 0.035, 0.12)
+    j1 = cylinder("jar_left", *polar(0.62, -12), 0.035, 0.12)
+    j2 = cylinder("jar_right", *polar(0.62, -28), 0.035, 0.12)
     yield ("task3", "Task 3: retrieve one of four objects", [c1, j1, j2, c3],
            [task2_goals[0], grasp_goal("jar_left", j1, 0.07), grasp_goal("jar_right", j2, 0.07),
             task2_goals[2]])
     # Task 4: pour over one of two bowls, or place in the dish rack.
-    b1 = cylinder("bowl_left", 0.42, 0.05, 0.07, 0.06)
-    b2 = cylinder("bowl_right", 0.42, -0.40, 0.07, 0.06)
-    rack = box("dish_rack", 0.55, -0.17, [0.12, 0.16, 0.08])
+    b1 = cylinder("bowl_left", *polar(0.58, 8), 0.07, 0.06)
+    b2 = cylinder("bowl_right", *polar(0.58, -48), 0.07, 0.06)
+    rack = box("dish_rack", *polar(0.62, -20), [0.12, 0.16, 0.08])
     yield ("task4", "Task 4: pour over a bowl or place in the dish rack", [b1, b2, rack],
            [grasp_goal("pour_left", b1, 0.20, tilt=0.6), grasp_goal("pour_right", b2, 0.20, tilt=0.6),
             grasp_goal("place_rack", rack, 0.16)])
 
 
 def scenes():
-    # The eight goal scenes of §5.3: 2, 2, 2, 3, 3, 3, 3 and 4 goals (22 goals in all).
+    # The eight goal scenes of §5.3: 2, 2, 2, 3, 3, 3, 3 and 4 goals (22 goals in all), as
+    # (distance, angle in degrees) of each object.
     layouts = [
-        [(0.45, -0.10), (0.45, -0.32)],
-        [(0.38, 0.02), (0.52, -0.30)],
-        [(0.50, -0.05), (0.36, -0.38)],
-        [(0.40, 0.04), (0.50, -0.16), (0.40, -0.38)],
-        [(0.52, 0.00), (0.40, -0.18), (0.52, -0.36)],
-        [(0.36, -0.05), (0.46, -0.18), (0.56, -0.31)],
-        [(0.55, -0.05), (0.45, -0.20), (0.35, -0.35)],
-        [(0.40, 0.06), (0.52, -0.10), (0.52, -0.28), (0.40, -0.42)],
+        [(0.60, -10), (0.60, -35)],
+        [(0.58, 5), (0.62, -40)],
+        [(0.62, -5), (0.58, -25)],
+        [(0.60, 5), (0.60, -18), (0.60, -41)],
+        [(0.62, 0), (0.58, -20), (0.62, -40)],
+        [(0.58, -5), (0.61, -22), (0.64, -39)],
+        [(0.64, 2), (0.60, -16), (0.57, -34)],
+        [(0.60, 8), (0.61, -9), (0.61, -26), (0.60, -43)],
     ]
     for i, layout in enumerate(layouts, start=1):
-        objects = [cylinder(f"object{j}", x, y, 0.035, 0.12) for j, (x, y) in enumerate(layout, 1)]
+        objects = [cylinder(f"object{j}", *polar(r, deg), 0.035, 0.12)
+                   for j, (r, deg) in enumerate(layout, 1)]
         goals = [grasp_goal(o["name"], o, 0.07) for o in objects]
         yield (f"scene{i}", f"Goal scene {i} of the human inference study: {len(goals)} goals",
                objects, goals)

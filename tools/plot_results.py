@@ -176,7 +176,7 @@ def plot_progress(trials, out_dir, metric, estimators, ylabel, title, name):
     for ax, interface in zip(axes[0], panels):
         group = by_interface(trials, interface)
         for e in estimators:
-            points = [mean_se([t.metrics.get(f"{e}.{metric}@{p}") for t in group]) for p in PROGRESS]
+            points = [mean_se([t.metrics.get(f"{e}.{metric}_at_{p}") for t in group]) for p in PROGRESS]
             if all(math.isnan(m) for m, _ in points):
                 continue
             ax.errorbar(PROGRESS, [m for m, _ in points], yerr=[s for _, s in points],
@@ -191,7 +191,7 @@ def plot_progress(trials, out_dir, metric, estimators, ylabel, title, name):
         ax.legend(title="estimator")
     if not drawn:
         plt.close(fig)
-        raise InputError(f"no '<estimator>.{metric}@10' … '@100' metrics in the input")
+        raise InputError(f"no '<estimator>.{metric}_at_10' … '_at_100' metrics in the input")
     fig.suptitle(f"{title} ({which}, mean ± s.e., cumulative)")
     fig.tight_layout()
     return save(fig, out_dir, name)

@@ -9,17 +9,17 @@ trial:
 world:
   table: {size: [1.2, 1.6, 0.05], position: [0.35, 0, -0.025]}
   objects:
-    - {name: object1, shape: cylinder, radius: 0.035, height: 0.12, position: [0.45, -0.1, 0.06]}
-    - {name: object2, shape: cylinder, radius: 0.035, height: 0.12, position: [0.45, -0.32, 0.06]}
+    - {name: object1, shape: cylinder, radius: 0.035, height: 0.12, position: [0.5909, -0.1042, 0.06]}
+    - {name: object2, shape: cylinder, radius: 0.035, height: 0.12, position: [0.4915, -0.3441, 0.06]}
 goals:
   - name: object1
     object: object1
-    position: [0.45, -0.1, 0.07]
-    orientation: [0.551573, 0.551573, 0.442456, 0.442456]
+    position: [0.5909, -0.1042, 0.07]
+    orientation: [0.541678, 0.541678, 0.454516, 0.454516]
   - name: object2
     object: object2
-    position: [0.45, -0.32, 0.07]
-    orientation: [0.628396, 0.628396, 0.324221, 0.324221]
+    position: [0.4915, -0.3441, 0.07]
+    orientation: [0.6272, 0.6272, 0.326528, 0.326528]
 robot:
   start: home
 interface:

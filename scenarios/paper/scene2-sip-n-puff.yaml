@@ -9,17 +9,17 @@ trial:
 world:
   table: {size: [1.2, 1.6, 0.05], position: [0.35, 0, -0.025]}
   objects:
-    - {name: object1, shape: cylinder, radius: 0.035, height: 0.12, position: [0.38, 0.02, 0.06]}
-    - {name: object2, shape: cylinder, radius: 0.035, height: 0.12, position: [0.52, -0.3, 0.06]}
+    - {name: object1, shape: cylinder, radius: 0.035, height: 0.12, position: [0.5778, 0.0506, 0.06]}
+    - {name: object2, shape: cylinder, radius: 0.035, height: 0.12, position: [0.4749, -0.3985, 0.06]}
 goals:
   - name: object1
     object: object1
-    position: [0.38, 0.02, 0.07]
-    orientation: [0.486683, 0.486683, 0.512971, 0.512971]
+    position: [0.5778, 0.0506, 0.07]
+    orientation: [0.477692, 0.477692, 0.521354, 0.521354]
   - name: object2
     object: object2
-    position: [0.52, -0.3, 0.07]
-    orientation: [0.612316, 0.612316, 0.353652, 0.353652]
+    position: [0.4749, -0.3985, 0.07]
+    orientation: [0.640859, 0.640859, 0.298832, 0.298832]
 robot:
   start: home
 interface:

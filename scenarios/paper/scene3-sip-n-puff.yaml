@@ -9,17 +9,17 @@ trial:
 world:
   table: {size: [1.2, 1.6, 0.05], position: [0.35, 0, -0.025]}
   objects:
-    - {name: object1, shape: cylinder, radius: 0.035, height: 0.12, position: [0.5, -0.05, 0.06]}
-    - {name: object2, shape: cylinder, radius: 0.035, height: 0.12, position: [0.36, -0.38, 0.06]}
+    - {name: object1, shape: cylinder, radius: 0.035, height: 0.12, position: [0.6176, -0.054, 0.06]}
+    - {name: object2, shape: cylinder, radius: 0.035, height: 0.12, position: [0.5257, -0.2451, 0.06]}
 goals:
   - name: object1
     object: object1
-    position: [0.5, -0.05, 0.07]
-    orientation: [0.524286, 0.524286, 0.474472, 0.474472]
+    position: [0.6176, -0.054, 0.07]
+    orientation: [0.521321, 0.521321, 0.477728, 0.477728]
   - name: object2
     object: object2
-    position: [0.36, -0.38, 0.07]
-    orientation: [0.656878, 0.656878, 0.261748, 0.261748]
+    position: [0.5257, -0.2451, 0.07]
+    orientation: [0.596357, 0.596357, 0.379946, 0.379946]
 robot:
   start: home
 interface:

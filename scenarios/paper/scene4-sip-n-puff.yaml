@@ -9,22 +9,22 @@ trial:
 world:
   table: {size: [1.2, 1.6, 0.05], position: [0.35, 0, -0.025]}
   objects:
-    - {name: object1, shape: cylinder, radius: 0.035, height: 0.12, position: [0.4, 0.04, 0.06]}
-    - {name: object2, shape: cylinder, radius: 0.035, height: 0.12, position: [0.5, -0.16, 0.06]}
-    - {name: object3, shape: cylinder, radius: 0.035, height: 0.12, position: [0.4, -0.38, 0.06]}
+    - {name: object1, shape: cylinder, radius: 0.035, height: 0.12, position: [0.5977, 0.0523, 0.06]}
+    - {name: object2, shape: cylinder, radius: 0.035, height: 0.12, position: [0.5706, -0.1854, 0.06]}
+    - {name: object3, shape: cylinder, radius: 0.035, height: 0.12, position: [0.4528, -0.3936, 0.06]}
 goals:
   - name: object1
     object: object1
-    position: [0.4, 0.04, 0.07]
-    orientation: [0.474472, 0.474472, 0.524286, 0.524286]
+    position: [0.5977, 0.0523, 0.07]
+    orientation: [0.477711, 0.477711, 0.521337, 0.521337]
   - name: object2
     object: object2
-    position: [0.5, -0.16, 0.07]
-    orientation: [0.571134, 0.571134, 0.416901, 0.416901]
+    position: [0.5706, -0.1854, 0.07]
+    orientation: [0.572062, 0.572062, 0.415627, 0.415627]
   - name: object3
     object: object3
-    position: [0.4, -0.38, 0.07]
-    orientation: [0.649759, 0.649759, 0.278949, 0.278949]
+    position: [0.4528, -0.3936, 0.07]
+    orientation: [0.643437, 0.643437, 0.293238, 0.293238]
 robot:
   start: home
 interface:

@@ -9,22 +9,22 @@ trial:
 world:
   table: {size: [1.2, 1.6, 0.05], position: [0.35, 0, -0.025]}
   objects:
-    - {name: object1, shape: cylinder, radius: 0.035, height: 0.12, position: [0.52, 0, 0.06]}
-    - {name: object2, shape: cylinder, radius: 0.035, height: 0.12, position: [0.4, -0.18, 0.06]}
-    - {name: object3, shape: cylinder, radius: 0.035, height: 0.12, position: [0.52, -0.36, 0.06]}
+    - {name: object1, shape: cylinder, radius: 0.035, height: 0.12, position: [0.62, 0, 0.06]}
+    - {name: object2, shape: cylinder, radius: 0.035, height: 0.12, position: [0.545, -0.1984, 0.06]}
+    - {name: object3, shape: cylinder, radius: 0.035, height: 0.12, position: [0.4749, -0.3985, 0.06]}
 goals:
   - name: object1
     object: object1
-    position: [0.52, 0, 0.07]
+    position: [0.62, 0, 0.07]
     orientation: [0.5, 0.5, 0.5, 0.5]
   - name: object2
     object: object2
-    position: [0.4, -0.18, 0.07]
-    orientation: [0.593794, 0.593794, 0.383939, 0.383939]
+    position: [0.545, -0.1984, 0.07]
+    orientation: [0.57924, 0.57924, 0.405563, 0.405563]
   - name: object3
     object: object3
-    position: [0.52, -0.36, 0.07]
-    orientation: [0.626341, 0.626341, 0.328173, 0.328173]
+    position: [0.4749, -0.3985, 0.07]
+    orientation: [0.640859, 0.640859, 0.298832, 0.298832]
 robot:
   start: home
 interface:

@@ -9,22 +9,22 @@ trial:
 world:
   table: {size: [1.2, 1.6, 0.05], position: [0.35, 0, -0.025]}
   objects:
-    - {name: object1, shape: cylinder, radius: 0.035, height: 0.12, position: [0.36, -0.05, 0.06]}
-    - {name: object2, shape: cylinder, radius: 0.035, height: 0.12, position: [0.46, -0.18, 0.06]}
-    - {name: object3, shape: cylinder, radius: 0.035, height: 0.12, position: [0.56, -0.31, 0.06]}
+    - {name: object1, shape: cylinder, radius: 0.035, height: 0.12, position: [0.5778, -0.0506, 0.06]}
+    - {name: object2, shape: cylinder, radius: 0.035, height: 0.12, position: [0.5656, -0.2285, 0.06]}
+    - {name: object3, shape: cylinder, radius: 0.035, height: 0.12, position: [0.4974, -0.4028, 0.06]}
 goals:
   - name: object1
     object: object1
-    position: [0.36, -0.05, 0.07]
-    orientation: [0.533284, 0.533284, 0.464336, 0.464336]
+    position: [0.5778, -0.0506, 0.07]
+    orientation: [0.521354, 0.521354, 0.477692, 0.477692]
   - name: object2
     object: object2
-    position: [0.46, -0.18, 0.07]
-    orientation: [0.584038, 0.584038, 0.398623, 0.398623]
+    position: [0.5656, -0.2285, 0.07]
+    orientation: [0.586213, 0.586213, 0.395417, 0.395417]
   - name: object3
     object: object3
-    position: [0.56, -0.31, 0.07]
-    orientation: [0.609163, 0.609163, 0.359056, 0.359056]
+    position: [0.4974, -0.4028, 0.07]
+    orientation: [0.638227, 0.638227, 0.304412, 0.304412]
 robot:
   start: home
 interface:

@@ -9,22 +9,22 @@ trial:
 world:
   table: {size: [1.2, 1.6, 0.05], position: [0.35, 0, -0.025]}
   objects:
-    - {name: object1, shape: cylinder, radius: 0.035, height: 0.12, position: [0.55, -0.05, 0.06]}
-    - {name: object2, shape: cylinder, radius: 0.035, height: 0.12, position: [0.45, -0.2, 0.06]}
-    - {name: object3, shape: cylinder, radius: 0.035, height: 0.12, position: [0.35, -0.35, 0.06]}
+    - {name: object1, shape: cylinder, radius: 0.035, height: 0.12, position: [0.6396, 0.0223, 0.06]}
+    - {name: object2, shape: cylinder, radius: 0.035, height: 0.12, position: [0.5768, -0.1654, 0.06]}
+    - {name: object3, shape: cylinder, radius: 0.035, height: 0.12, position: [0.4726, -0.3187, 0.06]}
 goals:
   - name: object1
     object: object1
-    position: [0.55, -0.05, 0.07]
-    orientation: [0.522144, 0.522144, 0.476829, 0.476829]
+    position: [0.6396, 0.0223, 0.07]
+    orientation: [0.491212, 0.491212, 0.508637, 0.508637]
   - name: object2
     object: object2
-    position: [0.45, -0.2, 0.07]
-    orientation: [0.592904, 0.592904, 0.385312, 0.385312]
+    position: [0.5768, -0.1654, 0.07]
+    orientation: [0.564722, 0.564722, 0.425545, 0.425545]
   - name: object3
     object: object3
-    position: [0.35, -0.35, 0.07]
-    orientation: [0.653281, 0.653281, 0.270598, 0.270598]
+    position: [0.4726, -0.3187, 0.07]
+    orientation: [0.624321, 0.624321, 0.332, 0.332]
 robot:
   start: home
 interface:

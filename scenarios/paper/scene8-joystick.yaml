@@ -9,27 +9,27 @@ trial:
 world:
   table: {size: [1.2, 1.6, 0.05], position: [0.35, 0, -0.025]}
   objects:
-    - {name: object1, shape: cylinder, radius: 0.035, height: 0.12, position: [0.4, 0.06, 0.06]}
-    - {name: object2, shape: cylinder, radius: 0.035, height: 0.12, position: [0.52, -0.1, 0.06]}
-    - {name: object3, shape: cylinder, radius: 0.035, height: 0.12, position: [0.52, -0.28, 0.06]}
-    - {name: object4, shape: cylinder, radius: 0.035, height: 0.12, position: [0.4, -0.42, 0.06]}
+    - {name: object1, shape: cylinder, radius: 0.035, height: 0.12, position: [0.5942, 0.0835, 0.06]}
+    - {name: object2, shape: cylinder, radius: 0.035, height: 0.12, position: [0.6025, -0.0954, 0.06]}
+    - {name: object3, shape: cylinder, radius: 0.035, height: 0.12, position: [0.5483, -0.2674, 0.06]}
+    - {name: object4, shape: cylinder, radius: 0.035, height: 0.12, position: [0.4388, -0.4092, 0.06]}
 goals:
   - name: object1
     object: object1
-    position: [0.4, 0.06, 0.07]
-    orientation: [0.461427, 0.461427, 0.535803, 0.535803]
+    position: [0.5942, 0.0835, 0.07]
+    orientation: [0.463908, 0.463908, 0.533657, 0.533657]
   - name: object2
     object: object2
-    position: [0.52, -0.1, 0.07]
-    orientation: [0.545171, 0.545171, 0.45032, 0.45032]
+    position: [0.6025, -0.0954, 0.07]
+    orientation: [0.537678, 0.537678, 0.459241, 0.459241]
   - name: object3
     object: object3
-    position: [0.52, -0.28, 0.07]
-    orientation: [0.607063, 0.607063, 0.362595, 0.362595]
+    position: [0.5483, -0.2674, 0.07]
+    orientation: [0.599654, 0.599654, 0.37472, 0.37472]
   - name: object4
     object: object4
-    position: [0.4, -0.42, 0.07]
-    orientation: [0.656532, 0.656532, 0.262613, 0.262613]
+    position: [0.4388, -0.4092, 0.07]
+    orientation: [0.648462, 0.648462, 0.281953, 0.281953]
 robot:
   start: home
 interface:

@@ -9,17 +9,17 @@ trial:
 world:
   table: {size: [1.2, 1.6, 0.05], position: [0.35, 0, -0.025]}
   objects:
-    - {name: bottle_left, shape: cylinder, radius: 0.035, height: 0.2, position: [0.45, -0.05, 0.1]}
-    - {name: bottle_right, shape: cylinder, radius: 0.035, height: 0.2, position: [0.45, -0.35, 0.1]}
+    - {name: bottle_left, shape: cylinder, radius: 0.035, height: 0.2, position: [0.5977, -0.0523, 0.1]}
+    - {name: bottle_right, shape: cylinder, radius: 0.035, height: 0.2, position: [0.4596, -0.3857, 0.1]}
 goals:
   - name: bottle_left
     object: bottle_left
-    position: [0.45, -0.05, 0.09]
-    orientation: [0.526885, 0.526885, 0.471585, 0.471585]
+    position: [0.5977, -0.0523, 0.09]
+    orientation: [0.521337, 0.521337, 0.477711, 0.477711]
   - name: bottle_right
     object: bottle_right
-    position: [0.45, -0.35, 0.09]
-    orientation: [0.635205, 0.635205, 0.310668, 0.310668]
+    position: [0.4596, -0.3857, 0.09]
+    orientation: [0.640866, 0.640866, 0.298816, 0.298816]
 robot:
   start: home
 interface:

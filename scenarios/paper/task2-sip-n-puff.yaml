@@ -9,21 +9,21 @@ trial:
 world:
   table: {size: [1.2, 1.6, 0.05], position: [0.35, 0, -0.025]}
   objects:
-    - {name: cup_left, shape: cylinder, radius: 0.04, height: 0.1, position: [0.4, 0.05, 0.05]}
-    - {name: cup_middle, shape: cylinder, radius: 0.04, height: 0.1, position: [0.5, -0.18, 0.05]}
-    - {name: cup_right, shape: cylinder, radius: 0.04, height: 0.1, position: [0.4, -0.4, 0.05]}
+    - {name: cup_left, shape: cylinder, radius: 0.04, height: 0.12, position: [0.5977, 0.0523, 0.06]}
+    - {name: cup_middle, shape: cylinder, radius: 0.04, height: 0.12, position: [0.5638, -0.2052, 0.06]}
+    - {name: cup_right, shape: cylinder, radius: 0.04, height: 0.12, position: [0.4243, -0.4243, 0.06]}
 goals:
   - name: cup_left
     object: cup_left
-    position: [0.4, 0.05, 0.06]
-    orientation: [0.467965, 0.467965, 0.530103, 0.530103]
+    position: [0.5977, 0.0523, 0.08]
+    orientation: [0.477711, 0.477711, 0.521337, 0.521337]
   - name: cup_middle
     object: cup_middle
-    position: [0.5, -0.18, 0.06]
-    orientation: [0.578515, 0.578515, 0.406596, 0.406596]
+    position: [0.5638, -0.2052, 0.08]
+    orientation: [0.579226, 0.579226, 0.405583, 0.405583]
   - name: cup_right
     object: cup_right
-    position: [0.4, -0.4, 0.06]
+    position: [0.4243, -0.4243, 0.08]
     orientation: [0.653281, 0.653281, 0.270598, 0.270598]
 robot:
   start: home

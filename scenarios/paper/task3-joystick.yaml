@@ -9,26 +9,26 @@ trial:
 world:
   table: {size: [1.2, 1.6, 0.05], position: [0.35, 0, -0.025]}
   objects:
-    - {name: cup_left, shape: cylinder, radius: 0.04, height: 0.1, position: [0.4, 0.05, 0.05]}
-    - {name: jar_left, shape: cylinder, radius: 0.035, height: 0.12, position: [0.53, -0.07, 0.06]}
-    - {name: jar_right, shape: cylinder, radius: 0.035, height: 0.12, position: [0.53, -0.28, 0.06]}
-    - {name: cup_right, shape: cylinder, radius: 0.04, height: 0.1, position: [0.4, -0.4, 0.05]}
+    - {name: cup_left, shape: cylinder, radius: 0.04, height: 0.12, position: [0.5977, 0.0523, 0.06]}
+    - {name: jar_left, shape: cylinder, radius: 0.035, height: 0.12, position: [0.6065, -0.1289, 0.06]}
+    - {name: jar_right, shape: cylinder, radius: 0.035, height: 0.12, position: [0.5474, -0.2911, 0.06]}
+    - {name: cup_right, shape: cylinder, radius: 0.04, height: 0.12, position: [0.4243, -0.4243, 0.06]}
 goals:
   - name: cup_left
     object: cup_left
-    position: [0.4, 0.05, 0.06]
-    orientation: [0.467965, 0.467965, 0.530103, 0.530103]
+    position: [0.5977, 0.0523, 0.08]
+    orientation: [0.477711, 0.477711, 0.521337, 0.521337]
   - name: jar_left
     object: jar_left
-    position: [0.53, -0.07, 0.07]
-    orientation: [0.531728, 0.531728, 0.466117, 0.466117]
+    position: [0.6065, -0.1289, 0.07]
+    orientation: [0.54952, 0.54952, 0.445003, 0.445003]
   - name: jar_right
     object: jar_right
-    position: [0.53, -0.28, 0.07]
-    orientation: [0.605624, 0.605624, 0.364993, 0.364993]
+    position: [0.5474, -0.2911, 0.07]
+    orientation: [0.60612, 0.60612, 0.364169, 0.364169]
   - name: cup_right
     object: cup_right
-    position: [0.4, -0.4, 0.06]
+    position: [0.4243, -0.4243, 0.08]
     orientation: [0.653281, 0.653281, 0.270598, 0.270598]
 robot:
   start: home

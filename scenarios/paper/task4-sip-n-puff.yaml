@@ -9,22 +9,22 @@ trial:
 world:
   table: {size: [1.2, 1.6, 0.05], position: [0.35, 0, -0.025]}
   objects:
-    - {name: bowl_left, shape: cylinder, radius: 0.07, height: 0.06, position: [0.42, 0.05, 0.03]}
-    - {name: bowl_right, shape: cylinder, radius: 0.07, height: 0.06, position: [0.42, -0.4, 0.03]}
-    - {name: dish_rack, shape: box, size: [0.12, 0.16, 0.08], position: [0.55, -0.17, 0.04]}
+    - {name: bowl_left, shape: cylinder, radius: 0.07, height: 0.06, position: [0.5744, 0.0807, 0.03]}
+    - {name: bowl_right, shape: cylinder, radius: 0.07, height: 0.06, position: [0.3881, -0.431, 0.03]}
+    - {name: dish_rack, shape: box, size: [0.12, 0.16, 0.08], position: [0.5826, -0.2121, 0.04]}
 goals:
   - name: pour_left
     object: bowl_left
-    position: [0.42, 0.05, 0.2]
-    orientation: [0.292298, 0.604797, 0.366361, 0.643865]
+    position: [0.5744, 0.0807, 0.2]
+    orientation: [0.285492, 0.6009, 0.372719, 0.646912]
   - name: pour_right
     object: bowl_right
-    position: [0.42, -0.4, 0.2]
-    orientation: [0.53859, 0.70322, 0.0740338, 0.458171]
+    position: [0.3881, -0.431, 0.2]
+    orientation: [0.555763, 0.705542, 0.0470131, 0.437181]
   - name: place_rack
     object: dish_rack
-    position: [0.55, -0.17, 0.16]
-    orientation: [0.569058, 0.569058, 0.41973, 0.41973]
+    position: [0.5826, -0.2121, 0.16]
+    orientation: [0.579244, 0.579244, 0.405557, 0.405557]
 robot:
   start: home
 interface:

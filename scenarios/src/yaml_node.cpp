@@ -80,7 +80,7 @@ void apply_override(YAML::Node& root, const Override& o) {
         cur.reset(next);
       }
     } else {
-      if (!cur.IsMap() && !cur.IsNull()) {
+      if (cur.IsDefined() && !cur.IsMap() && !cur.IsNull()) {
         throw InputError({"--set " + o.path},
                          "'" + part + "' is a key of something that is not a map");
       }

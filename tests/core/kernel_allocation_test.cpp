@@ -1,6 +1,9 @@
 // A kernel tick allocates no heap memory: this binary counts every global operator new.
 #include <gtest/gtest.h>
 
+// GCC 12 flags a malloc-based operator new replacement as mismatched under the sanitizers.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 #include <atomic>
 #include <cstdlib>
 #include <new>

@@ -78,9 +78,28 @@ JointCommand ResolvedRateController::command(const ArmState& state, const ArmCom
   const double w0 = options_.manipulability_threshold;
   double lambda = 0.0;
   if (w < w0) lambda = options_.max_damping * (1.0 - w / w0);
-  const Eigen::Matrix<double, 6, 6> a =
-      j * j.transpose() + (lambda * lambda) * Eigen::Matrix<double, 6, 6>::Identity();
-  const Joints direction = j.transpose() * a.ldlt().solve(u);
+  // A bounded joint resting at a limit that the solution pushes it through is locked (its
+  // column removed) and the twist solved again with the others, so that they make up for it as
+  // well as they can instead of moving as if it still turned.
+  Jacobian jl = j;
+  Joints direction = Joints::Zero();
+  const JointLimits& limits = options_.limits;
+  for (int pass = 0; pass < 3; ++pass) {
+    const Eigen::Matrix<double, 6, 6> a =
+        jl * jl.transpose() + (lambda * lambda) * Eigen::Matrix<double, 6, 6>::Identity();
+    direction = jl.transpose() * a.ldlt().solve(u);
+    bool locked = false;
+    for (int i = 1; i <= 2; ++i) {
+      const double reach = limits.max_speed[i] * dt_s;  // one tick at full speed
+      const bool low = state.q[i] - limits.lower(i) <= reach && direction[i] < 0.0;
+      const bool high = limits.upper(i) - state.q[i] <= reach && direction[i] > 0.0;
+      if ((low || high) && jl.col(i).squaredNorm() > 0.0) {
+        jl.col(i).setZero();
+        locked = true;
+      }
+    }
+    if (!locked) break;
+  }
 
   out = finish(state, direction, cap, command.gripper_rate, dt_s);
   out.scale /= magnitude;  // relative to the commanded twist, not to its unit-size copy

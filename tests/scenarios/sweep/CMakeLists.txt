@@ -29,27 +29,22 @@ add_test(NAME sweep_plots
                  --workdir ${CMAKE_CURRENT_BINARY_DIR}/plots)
 set_tests_properties(sweep_plots PROPERTIES ENVIRONMENT "MPLBACKEND=Agg" TIMEOUT 120)
 
-# The CLI: the real `telos` once make_trial_runner exists, else a test copy of the CLI whose
-# make_trial_runner is a toy (toy_make_trial_runner.cpp).
-get_property(_telos_have_trial_runner GLOBAL PROPERTY TELOS_HAVE_TRIAL_RUNNER)
-if(_telos_have_trial_runner)
-  set(_telos_sweep_cli $<TARGET_FILE:telos>)
-  set(_telos_sweep_cli_is_toy 0)
-else()
-  add_executable(telos_sweep_cli
-    ${PROJECT_SOURCE_DIR}/tools/telos/main.cpp
-    ${PROJECT_SOURCE_DIR}/tools/telos/command_registry.cpp
-    ${PROJECT_SOURCE_DIR}/tools/telos/command_sweep.cpp
-    toy_make_trial_runner.cpp
-  )
-  target_include_directories(telos_sweep_cli PRIVATE ${PROJECT_SOURCE_DIR}/tools
-                                                     ${PROJECT_SOURCE_DIR}/tests)
-  target_link_libraries(telos_sweep_cli PRIVATE telos::scenarios CLI11::CLI11)
-  target_compile_definitions(telos_sweep_cli PRIVATE TELOS_VERSION="${PROJECT_VERSION}")
-  telos_warnings(telos_sweep_cli)
-  set(_telos_sweep_cli $<TARGET_FILE:telos_sweep_cli>)
-  set(_telos_sweep_cli_is_toy 1)
-endif()
+# The CLI with a toy make_trial_runner (toy_make_trial_runner.cpp), so that resuming, threads
+# and bad arguments are tested on trials that take microseconds; the real runner's sweeps are
+# tested in tests/tools.
+add_executable(telos_sweep_cli
+  ${PROJECT_SOURCE_DIR}/tools/telos/main.cpp
+  ${PROJECT_SOURCE_DIR}/tools/telos/command_registry.cpp
+  ${PROJECT_SOURCE_DIR}/tools/telos/command_sweep.cpp
+  toy_make_trial_runner.cpp
+)
+target_include_directories(telos_sweep_cli PRIVATE ${PROJECT_SOURCE_DIR}/tools
+                                                   ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(telos_sweep_cli PRIVATE telos::scenarios CLI11::CLI11)
+target_compile_definitions(telos_sweep_cli PRIVATE TELOS_VERSION="${PROJECT_VERSION}")
+telos_warnings(telos_sweep_cli)
+set(_telos_sweep_cli $<TARGET_FILE:telos_sweep_cli>)
+set(_telos_sweep_cli_is_toy 1)
 add_test(NAME sweep_cli
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli_test.py
                  --telos ${_telos_sweep_cli} --toy ${_telos_sweep_cli_is_toy}

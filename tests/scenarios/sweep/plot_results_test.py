@@ -45,9 +45,9 @@ def write_summaries(folder):
                     if e != "amnesic":
                         metrics[f"{e}.log_loss"] = 1.5 - 0.2 * k + 0.01 * seed
                     for p in range(10, 101, 10):
-                        metrics[f"{e}.correct_confident_pct@{p}"] = cc * p / 100
+                        metrics[f"{e}.correct_confident_pct_at_{p}"] = cc * p / 100
                         if e != "amnesic":
-                            metrics[f"{e}.log_loss@{p}"] = (1.5 - 0.2 * k) * (2 - p / 100)
+                            metrics[f"{e}.log_loss_at_{p}"] = (1.5 - 0.2 * k) * (2 - p / 100)
                 doc = {"seed": seed, "scenario_hash": "fixture", "version": "0.1.0",
                        "assistance": assistance, "interface": interface, "metrics": metrics}
                 run_dir = os.path.join(folder, f"run{n}")

@@ -66,7 +66,7 @@ class SweepCli(unittest.TestCase):
         result = telos("--summary", self.db)
         self.assertEqual(result.returncode, 0, result.stderr)
         self.assertIn("cell  inference.delta  inference.beta  assistance.estimator  metric", result.stdout)
-        self.assertIn("rbii-2.log_loss@100", result.stdout)
+        self.assertIn("rbii-2.log_loss_at_100", result.stdout)
         self.assertIn("27 cells x 3 trials", result.stdout)
         csv = telos("--summary", self.db, "--summary-csv", "-")
         self.assertEqual(csv.returncode, 0, csv.stderr)

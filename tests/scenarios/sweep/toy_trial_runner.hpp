@@ -82,10 +82,10 @@ class ToyTrialRunner final : public TrialRunner {
       const double ll = 2.0 - cc / 60.0 + 0.1 * rng.uniform();
       if (name != "amnesic") out.metrics.emplace_back(name + ".log_loss", ll);
       for (int p = 10; p <= 100; p += 10) {
-        out.metrics.emplace_back(name + ".correct_confident_pct@" + std::to_string(p),
+        out.metrics.emplace_back(name + ".correct_confident_pct_at_" + std::to_string(p),
                                  cc * p / 100.0);
         if (name != "amnesic") {
-          out.metrics.emplace_back(name + ".log_loss@" + std::to_string(p), ll * (1.5 - p / 200.0));
+          out.metrics.emplace_back(name + ".log_loss_at_" + std::to_string(p), ll * (1.5 - p / 200.0));
         }
       }
     }

@@ -35,7 +35,7 @@ class TrialRunner {
 
 /// A runner for the scenario file at `path` with `overrides` applied (the `--set` values).
 /// Throws `telos::InputError` for a bad scenario.
-[[nodiscard]] std::unique_ptr<TrialRunner> make_trial_runner(const std::filesystem::path& path,
-                                                             const std::vector<Override>& overrides);
+[[nodiscard]] std::unique_ptr<TrialRunner> make_trial_runner(
+    const std::filesystem::path& path, const std::vector<Override>& overrides);
 
 }  // namespace telos::scenarios

@@ -1,0 +1,76 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "telos/core/eigen.hpp"
+#include "telos/models/inference/estimator_bank.hpp"
+#include "telos/models/inference/inference_config.hpp"
+#include "telos/models/operator/control_interface.hpp"
+#include "telos/models/operator/simulated_operator.hpp"
+#include "telos/models/world/scene.hpp"
+#include "telos/scenarios/yaml_node.hpp"
+
+namespace telos::scenarios {
+
+/// The `trial` section: the clock and how long a trial may run.
+struct TrialSettings {
+  double dt_s = 0.01;          ///< tick length (s)
+  double time_limit_s = 60.0;  ///< the trial stops after this much simulated time (s)
+  std::uint64_t seed = 1;      ///< root seed; `telos run --seed` overrides it
+};
+
+/// The `assistance` section: which estimator, if any, drives blending (SPEC §7). δ1–δ3 live in
+/// the inference configuration, where the metrics read δ1 too.
+struct AssistanceSettings {
+  std::optional<models::EstimatorKind> estimator;  ///< nothing: teleoperation only ("none")
+};
+
+/// The `planner` section: how the operator's reference motions are made.
+struct PlannerSettings {
+  /// "RRTConnect" (default) or another OMPL geometric planner that repeats under a fixed seed;
+  /// "straight-line" for a Cartesian straight line to each goal (scenes without obstacles).
+  std::string name = "RRTConnect";
+  std::int64_t max_iterations = 20000;  ///< the planner stops after this many iterations
+  double approach_offset_m = 0.10;      ///< pre-grasp back-off along the grasp axis (m)
+  std::uint64_t seed = 1;               ///< seed of every plan, so a scenario plans once
+};
+
+/// A scenario file, read and checked: everything one trial needs. A plain value.
+struct Scenario {
+  std::string name;         ///< `name`, or the file's stem
+  std::string description;  ///< `description`, or ""
+  std::string source;       ///< the file it was read from
+  /// FNV-1a of the document after `--set` overrides, as 16 hex digits: identifies the input.
+  std::string content_hash;
+
+  TrialSettings trial;
+  models::Scene scene;            ///< `world` and `goals`
+  Joints start = Joints::Zero();  ///< `robot.start` (rad)
+  double start_gripper = 0.0;     ///< `robot.gripper` (0 open … 1 closed)
+  models::InterfaceKind interface = models::InterfaceKind::kJoystick;
+  models::InterfaceSpeeds speeds;  ///< `interface.max_linear`, `interface.max_angular`, …
+  models::OperatorParams operator_params;
+  std::string operator_profile = "novice";
+  models::IntentSpec intent;  ///< `operator.intent`
+  models::InferenceConfig inference;
+  AssistanceSettings assistance;
+  PlannerSettings planner;
+};
+
+/// The Kinova home configuration of SPEC §0 (rad).
+[[nodiscard]] Joints kinova_home();
+
+/// Reads and checks the scenario at `path` with `overrides` applied. Every problem throws
+/// `telos::InputError` as `file:line:column: key.path: what was expected` (an unknown key, a
+/// wrong type, a missing required key, an out-of-range value, duplicate goal names, a goal
+/// outside the arm's reach, a start configuration out of limits or in collision).
+[[nodiscard]] Scenario load_scenario(const std::filesystem::path& path,
+                                     const std::vector<Override>& overrides = {});
+/// As `load_scenario`, from an already parsed document.
+[[nodiscard]] Scenario read_scenario(const YamlNode& root);
+
+}  // namespace telos::scenarios

@@ -1,0 +1,136 @@
+#include "telos/scenarios/reference_planning.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "telos/core/input_error.hpp"
+#include "telos/models/operator/straight_line_reference.hpp"
+#include "telos/planners/plan_cache.hpp"
+#include "telos/planners/reference_planner.hpp"
+
+namespace telos::scenarios {
+
+namespace {
+
+/// A planned joint-space reference seen as the operator sees it: the end effector's path, by
+/// arc length. Progress moves forward only: the nearest sample is searched from the hint on,
+/// over the next `kSearchM` of path.
+class PlannedReference final : public models::OperatorReference {
+ public:
+  explicit PlannedReference(std::shared_ptr<const planners::ReferenceTrajectory> trajectory)
+      : trajectory_(std::move(trajectory)) {}
+
+  double length_m() const override { return trajectory_->arc_length(); }
+  Pose final_pose() const override { return trajectory_->samples().back().end_effector; }
+
+  models::ReferenceTarget look_ahead(const Vec3& ee_position, double progress_hint_m,
+                                     double look_ahead_m) const override {
+    constexpr double kSearchM = 0.25;
+    const auto samples = trajectory_->samples();
+    const auto first = std::lower_bound(
+        samples.begin(), samples.end(), progress_hint_m,
+        [](const planners::TrajectoryPoint& p, double s) { return p.arc_length_m < s; });
+    double best = std::numeric_limits<double>::infinity();
+    double progress = progress_hint_m;
+    for (auto it = first; it != samples.end() && it->arc_length_m <= progress_hint_m + kSearchM;
+         ++it) {
+      const double d = (it->end_effector.position - ee_position).squaredNorm();
+      if (d < best) {
+        best = d;
+        progress = it->arc_length_m;
+      }
+    }
+    progress = std::clamp(std::max(progress, progress_hint_m), 0.0, length_m());
+    const double target = std::min(progress + look_ahead_m, length_m());
+    models::ReferenceTarget out;
+    out.pose = trajectory_->at_arc_length(target).end_effector;
+    out.progress_m = progress;
+    out.at_end = target >= length_m();
+    return out;
+  }
+
+ private:
+  std::shared_ptr<const planners::ReferenceTrajectory> trajectory_;
+};
+
+/// Plans with OMPL through a shared cache. A plan depends only on its request (the planners
+/// library seeds every random choice from the request's seed), so a replan mid-trial gives the
+/// same reference on any thread and in any order.
+class PlannerProvider final : public models::ReferenceProvider {
+ public:
+  PlannerProvider(const Scenario& scenario, std::shared_ptr<const models::CollisionModel> collision)
+      : planner_(std::move(collision)), settings_(scenario.planner), dt_s_(scenario.trial.dt_s) {
+    const auto& goals = planner_.model().scene().goals();
+    for (std::size_t g = 0; g < goals.size(); ++g) {
+      models::ReplanRequest request;
+      request.joints = scenario.start;
+      request.goal_index = g;
+      request.goal_pose = goals[g].goal.pose;
+      const auto result = plan_result(request, scenario.start_gripper);
+      if (result->status != planners::PlanStatus::kExact &&
+          result->status != planners::PlanStatus::kApproximate) {
+        throw InputError(InputLocation(scenario.source),
+                         "goals[" + std::to_string(g) + "] '" + goals[g].goal.name +
+                             "': no reference from the start configuration (" +
+                             std::string(planners::plan_status_name(result->status)) + ": " +
+                             result->message + ")");
+      }
+    }
+  }
+
+  models::ReplanResult plan(const models::ReplanRequest& request) const override {
+    const auto result = plan_result(request, 0.0);
+    models::ReplanResult out;
+    switch (result->status) {
+      case planners::PlanStatus::kExact:
+      case planners::PlanStatus::kApproximate:
+        out.status = models::ReplanStatus::kOk;
+        out.reference = std::make_shared<PlannedReference>(result->trajectory);
+        return out;
+      case planners::PlanStatus::kNoIkSolution:
+        out.status = models::ReplanStatus::kInvalidGoal;
+        break;
+      case planners::PlanStatus::kStartInCollision:
+        out.status = models::ReplanStatus::kInvalidStart;
+        break;
+      case planners::PlanStatus::kNoPath:
+        out.status = models::ReplanStatus::kNoPath;
+        break;
+    }
+    out.message = result->message;
+    return out;
+  }
+
+ private:
+  std::shared_ptr<const planners::PlanResult> plan_result(const models::ReplanRequest& r,
+                                                          double gripper) const {
+    planners::PlanRequest request;
+    request.start = models::ArmState{r.joints, gripper};
+    request.goal = r.goal_pose;
+    request.goal_object = planner_.model().scene().goal_object(r.goal_index);
+    request.approach_distance_m = settings_.approach_offset_m;
+    request.planner = settings_.name;
+    request.max_iterations = static_cast<std::uint32_t>(settings_.max_iterations);
+    request.seed = settings_.seed;
+    request.timing.dt_s = dt_s_;
+    return cache_.get(planner_, request);
+  }
+
+  planners::ReferencePlanner planner_;
+  PlannerSettings settings_;
+  double dt_s_;
+  mutable planners::PlanCache cache_;
+};
+
+}  // namespace
+
+std::unique_ptr<models::ReferenceProvider> make_reference_provider(
+    const Scenario& scenario, std::shared_ptr<const models::CollisionModel> collision) {
+  if (scenario.planner.name == "straight-line") {
+    return std::make_unique<models::StraightLineProvider>();
+  }
+  return std::make_unique<PlannerProvider>(scenario, std::move(collision));
+}
+
+}  // namespace telos::scenarios

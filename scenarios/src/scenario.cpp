@@ -1,0 +1,273 @@
+#include "telos/scenarios/scenario.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "telos/core/random_stream.hpp"
+#include "telos/models/robot/joint_limits.hpp"
+#include "telos/models/robot/mico_kinematics.hpp"
+#include "telos/models/world/collision_world.hpp"
+#include "telos/scenarios/inference_section.hpp"
+
+namespace telos::scenarios {
+
+namespace {
+
+constexpr double kReachM = 0.75;  // farther than this from the shoulder no pose is reachable
+
+std::string hex64(std::uint64_t x) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(x));
+  return buf;
+}
+
+Vec3 read_position(const YamlNode& node) { return node.at("position").as_vec3(); }
+
+TrialSettings read_trial(const YamlNode& node) {
+  node.expect_keys({"dt", "time_limit_s", "seed"});
+  TrialSettings t;
+  if (auto v = node.find("dt")) {
+    t.dt_s = v->as_positive();
+    if (t.dt_s > 0.1) v->fail("expected a tick of at most 0.1 s, got " + v->as_string());
+  }
+  if (auto v = node.find("time_limit_s")) t.time_limit_s = v->as_positive();
+  if (auto v = node.find("seed")) t.seed = v->as_uint();
+  return t;
+}
+
+models::SceneObject read_object(const YamlNode& node, bool is_table) {
+  if (is_table) {
+    node.expect_keys({"size", "position", "orientation", "rpy"});
+  } else {
+    node.expect_keys(
+        {"name", "shape", "size", "radius", "height", "position", "orientation", "rpy"});
+  }
+  models::SceneObject o;
+  o.name = is_table ? "table" : node.at("name").as_string();
+  const std::string shape = is_table ? "box" : node.at("shape").as_choice({"box", "cylinder"});
+  if (shape == "box") {
+    o.kind = models::ShapeKind::kBox;
+    const auto size = node.at("size");
+    o.size = size.as_vec3();
+    if (!(o.size.array() > 0.0).all()) size.fail("expected three positive extents (m)");
+    for (const auto* key : {"radius", "height"}) {
+      if (node.has(key)) node.at(key).fail("a box has a size, not a " + std::string(key));
+    }
+  } else {
+    o.kind = models::ShapeKind::kCylinder;
+    o.radius = node.at("radius").as_positive();
+    o.height = node.at("height").as_positive();
+    if (node.has("size")) node.at("size").fail("a cylinder has a radius and a height, not a size");
+  }
+  o.pose.position = read_position(node);
+  o.pose.orientation = read_orientation(node);
+  return o;
+}
+
+models::Scene read_scene(const YamlNode& root) {
+  const auto world = root.at("world");
+  world.expect_keys({"table", "objects"});
+  std::optional<models::SceneObject> table;
+  if (auto t = world.find("table")) table = read_object(*t, true);
+  std::vector<models::SceneObject> objects;
+  if (auto list = world.find("objects")) {
+    for (const auto& item : list->elements()) objects.push_back(read_object(item, false));
+  }
+  const auto goals_node = root.at("goals");
+  std::vector<models::SceneGoal> goals;
+  for (const auto& item : goals_node.elements()) {
+    models::SceneGoal g;
+    g.goal = read_goal(item, {"object"});
+    if (auto obj = item.find("object")) {
+      g.object = obj->as_string();
+      bool found = false;
+      for (const auto& o : objects) found = found || o.name == g.object;
+      if (!found) obj->fail("no object called '" + g.object + "' in world.objects");
+    }
+    const double reach = (g.goal.pose.position - models::MicoKinematics::shoulder()).norm();
+    if (reach > kReachM) {
+      item.at("position")
+          .fail("the goal is " + std::to_string(reach) +
+                " m from the arm's shoulder, beyond its reach of " + std::to_string(kReachM) +
+                " m");
+    }
+    goals.push_back(std::move(g));
+  }
+  if (goals.empty()) goals_node.fail("expected at least one goal");
+  return models::Scene(std::move(table), std::move(objects), std::move(goals), root.file());
+}
+
+void read_robot(const YamlNode& node, Scenario* s) {
+  node.expect_keys({"start", "gripper"});
+  if (auto start = node.find("start")) {
+    if (start->is_scalar()) {
+      if (start->as_choice({"home"}) == "home") s->start = kinova_home();
+    } else {
+      const auto q = start->as_doubles(6);
+      for (int i = 0; i < 6; ++i) s->start[i] = q[static_cast<std::size_t>(i)];
+    }
+    if (!s->start.allFinite()) start->fail("expected finite joint angles (rad)");
+    const models::JointLimits limits;
+    for (int i = 0; i < 6; ++i) {
+      if (s->start[i] < limits.lower(i) || s->start[i] > limits.upper(i)) {
+        start->fail("joint " + std::to_string(i + 1) + " at " + std::to_string(s->start[i]) +
+                    " rad is outside its limits [" + std::to_string(limits.lower(i)) + ", " +
+                    std::to_string(limits.upper(i)) + "]");
+      }
+    }
+    s->start = models::wrap_joints(s->start);
+  }
+  if (auto g = node.find("gripper")) s->start_gripper = g->as_double_in(0.0, 1.0);
+}
+
+void read_interface(const YamlNode& node, Scenario* s) {
+  node.expect_keys({"type", "max_linear", "max_angular", "max_gripper"});
+  const std::string type = node.at("type").as_choice({"joystick", "sip-n-puff"});
+  s->interface = *models::parse_interface_kind(type);
+  if (auto v = node.find("max_linear")) s->speeds.max_linear = v->as_positive();
+  if (auto v = node.find("max_angular")) s->speeds.max_angular = v->as_positive();
+  if (auto v = node.find("max_gripper")) s->speeds.max_gripper = v->as_positive();
+}
+
+void read_operator(const YamlNode& node, const models::Scene& scene, Scenario* s) {
+  node.expect_keys({"profile", "goal", "intent", "params"});
+  if (auto p = node.find("profile")) {
+    s->operator_profile = p->as_choice({"novice", "end-user"});
+  }
+  s->operator_params = models::OperatorParams::profile(s->operator_profile, node.location());
+  if (auto params = node.find("params")) {
+    for (const auto& key : params->keys()) {
+      const auto value = params->at(key);
+      const InputLocation where = value.location();
+      s->operator_params.set(key, value.as_double(), where);
+    }
+  }
+  try {
+    s->operator_params.validate(s->source);
+  } catch (const InputError& e) {
+    (node.find("params") ? *node.find("params") : node).fail(e.message());
+  }
+
+  const auto goal_index = [&](const YamlNode& n) {
+    const std::string name = n.as_string();
+    const auto goals = scene.goal_list();
+    const auto i = models::find_goal(goals, name);
+    if (!i) n.fail("no goal called '" + name + "'");
+    return *i;
+  };
+  models::IntentDrawOptions draw;
+  if (auto g = node.find("goal")) draw.initial_goal = goal_index(*g);
+  draw.nominal_duration_s = s->trial.time_limit_s;
+  if (auto intent = node.find("intent")) {
+    intent->expect_keys({"schedule", "change_probability", "change_window", "nominal_duration_s"});
+    if (auto schedule = intent->find("schedule")) {
+      for (const auto* key : {"change_probability", "change_window"}) {
+        if (intent->has(key))
+          intent->at(key).fail("give either a schedule or a change probability");
+      }
+      std::vector<models::ScriptedIntent> script;
+      for (const auto& e : schedule->elements()) {
+        e.expect_keys({"goal", "t"});
+        script.push_back({goal_index(e.at("goal")), e.at("t").as_non_negative()});
+      }
+      if (script.empty()) schedule->fail("expected at least one entry");
+      try {
+        (void)models::IntentSchedule::scripted(script, scene.goals().size(), Clock(s->trial.dt_s),
+                                               s->source);
+      } catch (const InputError& e) {
+        schedule->fail(e.message());
+      }
+      s->intent = script;
+      return;
+    }
+    if (auto p = intent->find("change_probability"))
+      draw.change_probability = p->as_double_in(0, 1);
+    if (auto w = intent->find("change_window")) {
+      const auto v = w->as_doubles(2);
+      if (!(0.0 <= v[0] && v[0] <= v[1] && v[1] <= 1.0)) {
+        w->fail("expected [begin, end] fractions with 0 <= begin <= end <= 1");
+      }
+      draw.change_window_begin = v[0];
+      draw.change_window_end = v[1];
+    }
+    if (auto d = intent->find("nominal_duration_s")) draw.nominal_duration_s = d->as_positive();
+  }
+  s->intent = draw;
+}
+
+void read_assistance(const YamlNode& node, Scenario* s) {
+  node.expect_keys({"estimator"});
+  if (auto e = node.find("estimator")) {
+    const std::string name = e->as_choice({"none", "amnesic", "memory", "rbii-1", "rbii-2"});
+    if (name != "none") s->assistance.estimator = models::parse_estimator(name);
+  }
+}
+
+void read_planner(const YamlNode& node, Scenario* s) {
+  node.expect_keys({"name", "max_iterations", "approach_offset_m", "seed"});
+  if (auto n = node.find("name")) {
+    s->planner.name =
+        n->as_choice({"RRTConnect", "RRT", "RRTstar", "BiEST", "LazyPRM", "straight-line"});
+  }
+  if (auto n = node.find("seed")) s->planner.seed = n->as_uint();
+  if (auto n = node.find("max_iterations")) {
+    s->planner.max_iterations = n->as_int();
+    if (s->planner.max_iterations < 1) n->fail("expected a positive number of iterations");
+  }
+  if (auto n = node.find("approach_offset_m")) s->planner.approach_offset_m = n->as_non_negative();
+}
+
+}  // namespace
+
+Joints kinova_home() {
+  Joints q;
+  q << 4.80469, 2.92482, 1.002, 4.20319, 1.4458, 1.3233;
+  return q;
+}
+
+Scenario read_scenario(const YamlNode& root) {
+  root.expect_keys({"name", "description", "trial", "world", "goals", "robot", "interface",
+                    "operator", "inference", "assistance", "planner"});
+  root.require_keys({"world", "goals", "interface"});
+  Scenario s;
+  s.source = root.file();
+  s.name = root.has("name") ? root.at("name").as_string()
+                            : std::filesystem::path(root.file()).stem().string();
+  if (auto d = root.find("description")) s.description = d->as_string();
+  s.content_hash = hex64(root.content_hash());
+  if (auto t = root.find("trial")) s.trial = read_trial(*t);
+  s.scene = read_scene(root);
+  s.start = kinova_home();
+  if (auto r = root.find("robot")) read_robot(*r, &s);
+  read_interface(root.at("interface"), &s);
+  if (auto o = root.find("operator")) {
+    read_operator(*o, s.scene, &s);
+  } else {
+    models::IntentDrawOptions draw;
+    draw.nominal_duration_s = s.trial.time_limit_s;
+    s.intent = draw;
+    s.operator_params = models::OperatorParams::novice();
+  }
+  if (auto i = root.find("inference")) {
+    s.inference = read_inference(*i, s.scene.goals().size());
+  }
+  if (auto a = root.find("assistance")) read_assistance(*a, &s);
+  if (auto p = root.find("planner")) read_planner(*p, &s);
+
+  // The start must be collision-free in its scene.
+  models::CollisionWorld world(s.scene);
+  const auto hit = world.collide(models::ArmState{s.start, s.start_gripper});
+  if (hit.in_collision) {
+    const auto where = root.find("robot") ? root.at("robot") : root;
+    where.fail("the start configuration is in collision (" + std::string(hit.pair.name_a) +
+               " with " + std::string(hit.pair.name_b) + ")");
+  }
+  return s;
+}
+
+Scenario load_scenario(const std::filesystem::path& path, const std::vector<Override>& overrides) {
+  return read_scenario(YamlNode::load_file(path, overrides));
+}
+
+}  // namespace telos::scenarios

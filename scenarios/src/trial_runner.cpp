@@ -1,0 +1,62 @@
+#include "telos/scenarios/trial_runner.hpp"
+
+#include <map>
+#include <mutex>
+
+#include "telos/scenarios/scenario.hpp"
+#include "telos/scenarios/simulation.hpp"
+
+namespace telos::scenarios {
+
+namespace {
+
+/// Runs trials of one scenario file: the base simulation is built once (its references planned
+/// once); a cell with overrides builds its own simulation from the file with the cell's values
+/// added, cached per distinct cell so that each is planned once.
+class ScenarioTrialRunner final : public TrialRunner {
+ public:
+  ScenarioTrialRunner(std::filesystem::path path, std::vector<Override> overrides)
+      : path_(std::move(path)), base_overrides_(std::move(overrides)) {
+    base_ = std::make_shared<const Simulation>(load_scenario(path_, base_overrides_));
+  }
+
+  TrialOutcome run(const std::vector<Override>& cell, std::uint64_t seed) const override {
+    const auto sim = simulation_for(cell);
+    const TrialResult r = sim->run(seed);
+    return {r.status, r.metric_list()};
+  }
+
+  std::string scenario_hash() const override { return base_->scenario().content_hash; }
+
+ private:
+  std::shared_ptr<const Simulation> simulation_for(const std::vector<Override>& cell) const {
+    if (cell.empty()) return base_;
+    std::string key;
+    for (const auto& o : cell) key += o.path + "=" + o.value + "\n";
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (auto it = cells_.find(key); it != cells_.end()) return it->second;
+    }
+    std::vector<Override> all = base_overrides_;
+    all.insert(all.end(), cell.begin(), cell.end());
+    // Built outside the lock; two threads may build the same cell, with identical results.
+    auto sim = std::make_shared<const Simulation>(load_scenario(path_, all));
+    std::lock_guard<std::mutex> lock(mutex_);
+    return cells_.emplace(key, std::move(sim)).first->second;
+  }
+
+  std::filesystem::path path_;
+  std::vector<Override> base_overrides_;
+  std::shared_ptr<const Simulation> base_;
+  mutable std::mutex mutex_;
+  mutable std::map<std::string, std::shared_ptr<const Simulation>> cells_;
+};
+
+}  // namespace
+
+std::unique_ptr<TrialRunner> make_trial_runner(const std::filesystem::path& path,
+                                               const std::vector<Override>& overrides) {
+  return std::make_unique<ScenarioTrialRunner>(path, overrides);
+}
+
+}  // namespace telos::scenarios

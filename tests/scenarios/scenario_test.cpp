@@ -1,0 +1,156 @@
+#include "telos/scenarios/scenario.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+namespace telos::scenarios {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::filesystem::path source_dir() {
+  const char* dir = std::getenv("TELOS_SOURCE_DIR");
+  return dir != nullptr ? std::filesystem::path(dir) : std::filesystem::path(".");
+}
+
+std::string paper(const std::string& name) {
+  return (source_dir() / "scenarios" / "paper" / name).string();
+}
+
+template <class F>
+std::string error_of(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A small valid scenario; each bad-input test breaks one line of it.
+constexpr const char* kBase =
+    "trial: {dt: 0.01, time_limit_s: 20, seed: 3}\n"                    // line 1
+    "world:\n"                                                          // 2
+    "  table: {size: [1.2, 1.6, 0.05], position: [0.35, 0, -0.025]}\n"  // 3
+    "  objects:\n"                                                      // 4
+    "    - {name: a, shape: cylinder, radius: 0.03, height: 0.1, position: [0.45, -0.1, 0.05]}\n"
+    "    - {name: b, shape: box, size: [0.05, 0.05, 0.1], position: [0.45, -0.35, 0.05]}\n"
+    "goals:\n"                                                   // 7
+    "  - {name: a, object: a, position: [0.45, -0.1, 0.06]}\n"   // 8
+    "  - {name: b, object: b, position: [0.45, -0.35, 0.06]}\n"  // 9
+    "interface: {type: joystick}\n"                              // 10
+    "inference: {delta: 0.2}\n";                                 // 11
+
+Scenario read(const std::string& text, const std::vector<Override>& overrides = {}) {
+  return read_scenario(YamlNode::load_string(text, "s.yaml", overrides));
+}
+
+TEST(Scenario, ReadsEverySection) {
+  const Scenario s = read(kBase);
+  EXPECT_EQ(s.name, "s");
+  EXPECT_EQ(s.trial.time_limit_s, 20.0);
+  EXPECT_EQ(s.trial.seed, 3u);
+  ASSERT_EQ(s.scene.goals().size(), 2u);
+  EXPECT_EQ(s.scene.objects().size(), 2u);
+  EXPECT_EQ(s.scene.goals()[1].object, "b");
+  EXPECT_EQ(s.inference.delta, 0.2);
+  EXPECT_EQ(s.interface, models::InterfaceKind::kJoystick);
+  EXPECT_FALSE(s.assistance.estimator.has_value());
+  EXPECT_EQ(s.start, kinova_home());
+  EXPECT_EQ(s.content_hash.size(), 16u);
+}
+
+TEST(Scenario, OverridesChangeValuesAndTheHash) {
+  const Scenario a = read(kBase);
+  const Scenario b = read(
+      kBase, {parse_override("assistance.estimator=rbii-2"), parse_override("inference.beta=4")});
+  EXPECT_EQ(b.assistance.estimator, models::EstimatorKind::kRbii2);
+  EXPECT_EQ(b.inference.beta, 4.0);
+  EXPECT_NE(a.content_hash, b.content_hash);
+  EXPECT_EQ(a.content_hash, read(kBase).content_hash);
+}
+
+TEST(Scenario, BadInputNamesFileLineColumnAndKey) {
+  const std::string base = kBase;
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    std::string s = base;
+    const auto at = s.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return s.replace(at, from.size(), to);
+  };
+  // An unknown key (a typo).
+  EXPECT_EQ(error_of([&] { (void)read(replace("seed: 3", "sede: 3")); }),
+            "s.yaml:1:37: trial.sede: unknown key; expected one of: dt, time_limit_s, seed");
+  // A wrong type.
+  EXPECT_THAT(error_of([&] { (void)read(replace("time_limit_s: 20", "time_limit_s: soon")); }),
+              HasSubstr("s.yaml:1:33: trial.time_limit_s: expected a number, got 'soon'"));
+  // A missing required key.
+  EXPECT_THAT(error_of([&] { (void)read(replace("interface: {type: joystick}\n", "")); }),
+              HasSubstr("(top level): missing required key 'interface'"));
+  // dt <= 0.
+  EXPECT_THAT(error_of([&] { (void)read(replace("dt: 0.01", "dt: 0")); }),
+              HasSubstr("s.yaml:1:13: trial.dt: expected a positive number"));
+  // Δ outside [0, (n-1)/n] = [0, 0.5] for two goals.
+  EXPECT_THAT(error_of([&] { (void)read(replace("delta: 0.2", "delta: 0.6")); }),
+              HasSubstr("s.yaml:11:20: inference.delta"));
+  // Duplicate goal names.
+  EXPECT_THAT(error_of([&] { (void)read(replace("{name: b, object: b", "{name: a, object: b")); }),
+              HasSubstr("duplicate goal name 'a'"));
+  // A goal out of reach: 1.5 m away.
+  EXPECT_THAT(
+      error_of([&] {
+        (void)read(replace("position: [0.45, -0.35, 0.06]", "position: [1.5, -0.35, 0.06]"));
+      }),
+      HasSubstr("s.yaml:9:36: goals[1].position: the goal is"));
+  // An unknown interface.
+  EXPECT_THAT(error_of([&] { (void)read(replace("type: joystick", "type: mouse")); }),
+              HasSubstr("interface.type: expected one of: joystick, sip-n-puff; got 'mouse'"));
+  // A goal attached to an object that does not exist.
+  EXPECT_THAT(error_of([&] { (void)read(replace("object: b,", "object: c,")); }),
+              HasSubstr("goals[1].object: no object called 'c'"));
+  // A bad override names itself.
+  EXPECT_THAT(error_of([&] { (void)read(kBase, {parse_override("trial.dt=-1")}); }),
+              HasSubstr("--set trial.dt: trial.dt: expected a positive number"));
+}
+
+TEST(Scenario, StartOutOfLimitsOrInCollisionIsRejected) {
+  std::string text = kBase;
+  // j2 = 0.1 rad is below its 50° limit.
+  EXPECT_THAT(
+      error_of([&] { (void)read(text + "robot: {start: [4.8, 0.1, 1.0, 4.2, 1.4, 1.3]}\n"); }),
+      HasSubstr("robot.start: joint 2 at"));
+  // A box around the home pose's hand puts the start in collision.
+  const std::string colliding =
+      "trial: {dt: 0.01}\n"
+      "world:\n"
+      "  objects:\n"
+      "    - {name: wall, shape: box, size: [0.3, 0.3, 0.3], position: [0.2149, -0.2036, 0.4187]}\n"
+      "goals:\n  - {name: g, position: [0.45, -0.1, 0.1]}\n"
+      "interface: {type: joystick}\n";
+  EXPECT_THAT(error_of([&] { (void)read(colliding); }),
+              HasSubstr("the start configuration is in collision"));
+}
+
+TEST(Scenario, EveryPaperScenarioLoads) {
+  int n = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(source_dir() / "scenarios" / "paper")) {
+    if (entry.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW((void)load_scenario(entry.path())) << entry.path();
+    ++n;
+  }
+  EXPECT_EQ(n, 24);
+  const Scenario s = load_scenario(paper("task3-sip-n-puff.yaml"));
+  EXPECT_EQ(s.scene.goals().size(), 4u);
+  EXPECT_EQ(s.interface, models::InterfaceKind::kSipNPuff);
+  // Task 3's outer goals are task 2's outer grasp poses.
+  const Scenario t2 = load_scenario(paper("task2-joystick.yaml"));
+  EXPECT_EQ(s.scene.goals()[0].goal.pose.position, t2.scene.goals()[0].goal.pose.position);
+  EXPECT_EQ(s.scene.goals()[3].goal.pose.position, t2.scene.goals()[2].goal.pose.position);
+}
+
+}  // namespace
+}  // namespace telos::scenarios

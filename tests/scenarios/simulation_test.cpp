@@ -1,0 +1,104 @@
+#include "telos/scenarios/simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "telos/core/memory_trace_sink.hpp"
+#include "telos/scenarios/trial_summary.hpp"
+
+namespace telos::scenarios {
+namespace {
+
+std::string paper(const std::string& name) {
+  const char* dir = std::getenv("TELOS_SOURCE_DIR");
+  return (std::filesystem::path(dir != nullptr ? dir : ".") / "scenarios" / "paper" / name)
+      .string();
+}
+
+// A careful operator: high β_true, no tremor, no magnitude noise.
+std::vector<Override> careful(std::vector<Override> more = {}) {
+  std::vector<Override> o = {parse_override("operator.params.beta_true=20"),
+                             parse_override("operator.params.tremor_sd=0"),
+                             parse_override("operator.params.magnitude_noise_sd=0")};
+  o.insert(o.end(), more.begin(), more.end());
+  return o;
+}
+
+TEST(Simulation, SameSeedGivesTheSameTraceAndSummaryBytes) {
+  const Simulation sim(
+      load_scenario(paper("task2-joystick.yaml"), {parse_override("trial.time_limit_s=5")}));
+  MemoryTraceSink a;
+  MemoryTraceSink b;
+  const TrialResult ra = sim.run(5, &a);
+  const TrialResult rb = sim.run(5, &b);
+  ASSERT_EQ(a.rows().size(), 500u);  // 5 s at 100 Hz: no operator completes that early
+  EXPECT_EQ(a.rows(), b.rows());
+  EXPECT_EQ(summary_json(sim.scenario(), ra, "test"), summary_json(sim.scenario(), rb, "test"));
+  MemoryTraceSink c;
+  (void)sim.run(6, &c);
+  EXPECT_NE(a.rows(), c.rows());
+}
+
+TEST(Simulation, ACopiedContextReplaysTheRestOfTheTrial) {
+  const Simulation sim(
+      load_scenario(paper("task1-joystick.yaml"), {parse_override("trial.time_limit_s=6")}));
+  auto ctx = sim.make_context(11);
+  (void)sim.kernel().run_until(ctx, 200);
+  auto copy = ctx;
+  MemoryTraceSink a;
+  MemoryTraceSink b;
+  sim.kernel().begin_trace(a);
+  sim.kernel().begin_trace(b);
+  (void)sim.kernel().run_until(ctx, 400, &a);
+  (void)sim.kernel().run_until(copy, 400, &b);
+  EXPECT_EQ(a.rows(), b.rows());
+}
+
+TEST(Simulation, TraceHasTheDocumentedColumns) {
+  const Simulation sim(load_scenario(paper("task1-joystick.yaml")));
+  std::vector<std::string> names;
+  for (const auto& c : sim.kernel().columns()) names.push_back(c.name);
+  for (const char* expected :
+       {"t", "q1", "q6", "ee_x", "ee_qw", "mode", "uh_vx", "uh_wz", "ub_vx", "alpha", "true_goal",
+        "rbii-2.map", "rbii-2.confidence", "rbii-2.p.bottle_left", "amnesic.p.bottle_right",
+        "memory.map", "rbii-1.confidence", "collision"}) {
+    EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
+  }
+  for (const auto& c : sim.kernel().columns()) EXPECT_FALSE(c.description.empty()) << c.name;
+}
+
+TEST(Simulation, ACarefulOperatorReachesEachGoalOfTaskOne) {
+  for (const char* goal : {"bottle_left", "bottle_right"}) {
+    const Simulation sim(
+        load_scenario(paper("task1-joystick.yaml"),
+                      careful({parse_override(std::string("operator.goal=") + goal)})));
+    const TrialResult r = sim.run(1);
+    EXPECT_EQ(r.status, "goal-reached") << goal;
+    EXPECT_TRUE(r.task.completed) << goal;
+    EXPECT_EQ(r.task.collisions, 0) << goal;
+    EXPECT_GT(r.task.time_s, 1.0);
+    EXPECT_GT(r.task.mode_switches, 0);  // at least translation → wrist/finger
+    // Without a change of intent, rbii-2 ends the trial believing the right goal.
+    EXPECT_GT(r.estimators[3].correct_confident_pct, 0.0) << goal;
+  }
+}
+
+TEST(Simulation, MetricListNamesEveryEstimatorAndTheTask) {
+  const Simulation sim(
+      load_scenario(paper("task1-joystick.yaml"), {parse_override("trial.time_limit_s=3")}));
+  const auto metrics = sim.run(2).metric_list();
+  const auto has = [&](const std::string& name) {
+    return std::any_of(metrics.begin(), metrics.end(),
+                       [&](const auto& m) { return m.first == name; });
+  };
+  EXPECT_TRUE(has("rbii-2.log_loss"));
+  EXPECT_TRUE(has("memory.correct_confident_pct_at_50"));
+  EXPECT_FALSE(has("amnesic.log_loss"));  // the paper computes none for it
+  EXPECT_TRUE(has("task.time_s"));
+  EXPECT_TRUE(has("task.mode_switches"));
+}
+
+}  // namespace
+}  // namespace telos::scenarios

@@ -1,0 +1,4 @@
+# Tests of the telos command-line tool, run against the real binary.
+add_test(NAME cli.run_and_validate
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_test.sh $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.run_and_validate PROPERTIES TIMEOUT 300)

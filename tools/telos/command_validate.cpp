@@ -1,0 +1,49 @@
+// `telos validate FILE... [--set key=value ...] [--plan]`: checks scenario files without running.
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "telos/command_registry.hpp"
+#include "telos/core/input_error.hpp"
+#include "telos/scenarios/scenario.hpp"
+#include "telos/scenarios/simulation.hpp"
+
+namespace {
+
+struct ValidateArgs {
+  std::vector<std::string> files;
+  std::vector<std::string> sets;
+  bool plan = false;
+};
+
+void validate(const ValidateArgs& args, int* exit_code) {
+  std::vector<telos::scenarios::Override> overrides;
+  for (const auto& s : args.sets) overrides.push_back(telos::scenarios::parse_override(s));
+  int bad = 0;
+  for (const auto& file : args.files) {
+    try {
+      auto scenario = telos::scenarios::load_scenario(file, overrides);
+      if (args.plan) {
+        const telos::scenarios::Simulation sim(std::move(scenario));
+      }
+      std::printf("ok %s\n", file.c_str());
+    } catch (const telos::InputError& e) {
+      std::fprintf(stderr, "telos: %s\n", e.what());
+      ++bad;
+    }
+  }
+  if (bad > 0) *exit_code = 2;
+}
+
+const bool registered = telos::cli::register_command(
+    {"validate", 15, [](CLI::App& app, int* exit_code) {
+       auto args = std::make_shared<ValidateArgs>();
+       auto* cmd = app.add_subcommand("validate", "check scenario files without running them");
+       cmd->add_option("files", args->files, "scenario files (YAML)")->required();
+       cmd->add_option("--set", args->sets, "override a value in every file: key.path=value");
+       cmd->add_flag("--plan", args->plan, "also plan every goal's reference");
+       cmd->callback([args, exit_code] { validate(*args, exit_code); });
+     }});
+
+}  // namespace
