@@ -85,6 +85,40 @@ TEST(Simulation, ACarefulOperatorReachesEachGoalOfTaskOne) {
   }
 }
 
+// The whole stack (OMPL reference, FCL world, resolved-rate control, both interfaces): a careful
+// operator completes every goal of the 3-goal task without a collision, well within the limit.
+TEST(Simulation, ACarefulOperatorCompletesEveryGoalOfTaskTwoWithBothInterfaces) {
+  for (const char* file : {"task2-joystick.yaml", "task2-sip-n-puff.yaml"}) {
+    for (const char* goal : {"cup_left", "cup_middle", "cup_right"}) {
+      const Simulation sim(load_scenario(
+          paper(file), careful({parse_override(std::string("operator.goal=") + goal),
+                                parse_override("operator.params.reaction_delay_s=0")})));
+      const TrialResult r = sim.run(3);
+      EXPECT_EQ(r.status, "goal-reached") << file << " " << goal;
+      EXPECT_EQ(r.task.collisions, 0) << file << " " << goal;
+      EXPECT_LT(r.task.time_s, 60.0) << file << " " << goal;
+    }
+  }
+}
+
+// The paper's §6.3.3 finding, on the full simulation: over 10 seeds of a novice operator the
+// Sip-N-Puff needs more time and more mode switches than the joystick.
+TEST(Simulation, SipNPuffIsSlowerAndSwitchesMoreThanTheJoystick) {
+  double time[2] = {0, 0};
+  double switches[2] = {0, 0};
+  const char* files[2] = {"task2-joystick.yaml", "task2-sip-n-puff.yaml"};
+  for (int i = 0; i < 2; ++i) {
+    const Simulation sim(load_scenario(paper(files[i])));
+    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+      const TrialResult r = sim.run(seed);
+      time[i] += r.task.time_s;
+      switches[i] += static_cast<double>(r.task.mode_switches);
+    }
+  }
+  EXPECT_GT(time[1], time[0]);
+  EXPECT_GT(switches[1], switches[0]);
+}
+
 TEST(Simulation, MetricListNamesEveryEstimatorAndTheTask) {
   const Simulation sim(
       load_scenario(paper("task1-joystick.yaml"), {parse_override("trial.time_limit_s=3")}));
