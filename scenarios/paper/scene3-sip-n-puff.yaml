@@ -31,6 +31,7 @@ operator:
   intent:
     change_probability: 0
     change_window: [0.2, 0.6]
+    nominal_duration_s: 18
 inference:
   delta: 0.1
   beta: 1.0

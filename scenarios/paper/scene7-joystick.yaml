@@ -36,6 +36,7 @@ operator:
   intent:
     change_probability: 0
     change_window: [0.2, 0.6]
+    nominal_duration_s: 8
 inference:
   delta: 0.1
   beta: 1.0

@@ -82,23 +82,20 @@ class PlannerProvider final : public models::ReferenceProvider {
   models::ReplanResult plan(const models::ReplanRequest& request) const override {
     const auto result = plan_result(request, 0.0);
     models::ReplanResult out;
-    switch (result->status) {
-      case planners::PlanStatus::kExact:
-      case planners::PlanStatus::kApproximate:
-        out.status = models::ReplanStatus::kOk;
-        out.reference = std::make_shared<PlannedReference>(result->trajectory);
-        return out;
-      case planners::PlanStatus::kNoIkSolution:
-        out.status = models::ReplanStatus::kInvalidGoal;
-        break;
-      case planners::PlanStatus::kStartInCollision:
-        out.status = models::ReplanStatus::kInvalidStart;
-        break;
-      case planners::PlanStatus::kNoPath:
-        out.status = models::ReplanStatus::kNoPath;
-        break;
+    out.status = models::ReplanStatus::kOk;
+    if (result->status == planners::PlanStatus::kExact ||
+        result->status == planners::PlanStatus::kApproximate) {
+      out.reference = std::make_shared<PlannedReference>(result->trajectory);
+      return out;
     }
-    out.message = result->message;
+    // A replan mid-trial can start where no plan can: the hand inside the object it was about
+    // to grasp when the intent changed (the collision check leaves that object out), or where
+    // no path is found within the budget. The operator then backs out along a straight line
+    // to the new goal, as a person would; every goal had a plan from the start.
+    out.reference =
+        std::make_shared<models::StraightLineReference>(request.ee_pose, request.goal_pose);
+    out.message =
+        std::string("straight line: ") + std::string(planners::plan_status_name(result->status));
     return out;
   }
 

@@ -101,7 +101,10 @@ class OperatorStep final : public Component<SimState> {
     const models::OperatorOutput out =
         p_.op->step(input, *p_.interface, s.interface, *p_.references, &next->op, *rng);
     next->op_status = out.status;
-    if (out.intended_goal != models::kNoGoal) next->true_goal = out.intended_goal;
+    if (out.intended_goal != models::kNoGoal && out.intended_goal != s.true_goal) {
+      next->released_object = p_.collision->scene().goal_object(s.true_goal);
+      next->true_goal = out.intended_goal;
+    }
     next->user = p_.interface->step(out.signal, ctx.tick(), &next->interface);
     if (next->first_input_tick < 0 &&
         (next->user.twist.squaredNorm() > 0.0 || next->user.gripper_rate != 0.0 ||
@@ -255,9 +258,17 @@ class Integrate final : public Component<SimState> {
     const SimState& s = ctx.state();
     const models::ArmState to = p_.controller.integrate(s.arm, s.joint_command, ctx.clock().dt());
     models::MotionCheckOptions options;
-    // The object of the intended goal is the one the hand closes around.
-    options.request.ignore_object = p_.collision->scene().goal_object(s.true_goal);
+    // The object of the intended goal is the one the hand closes around; right after a change
+    // of intent the hand may still be inside the previous goal's object, which is left out
+    // instead until the hand is clear of it.
+    const auto goal_object = p_.collision->scene().goal_object(s.true_goal);
+    options.request.ignore_object = s.released_object ? s.released_object : goal_object;
     const auto check = next->world.check_motion(s.arm, to, options);
+    if (s.released_object && !check.in_collision) {
+      models::CollisionRequest clear;
+      clear.ignore_object = goal_object;
+      if (!next->world.collide(to, clear).in_collision) next->released_object.reset();
+    }
     if (check.in_collision) {
       ++next->collisions;
       next->last_collision_tick = ctx.tick();
@@ -412,7 +423,10 @@ TrialResult Simulation::result(const Context<SimState>& ctx, const KernelStatus&
   r.task.time_s = static_cast<double>(std::max<std::int64_t>(0, stop - start)) * ctx.clock().dt();
   r.task.mode_switches = s.interface.mode_switches;
   r.task.collisions = s.collisions;
-  r.task.intent_changes = static_cast<std::int64_t>(s.op.schedule.changes());
+  // Changes scheduled after the trial ended never happened.
+  for (const auto& segment : s.op.schedule.segments()) {
+    if (segment.start_tick > 0 && segment.start_tick < ctx.tick()) ++r.task.intent_changes;
+  }
   return r;
 }
 

@@ -67,6 +67,9 @@ struct SimState {
   std::int64_t completed_tick = -1;
   std::int64_t collisions = 0;
   std::int64_t last_collision_tick = -1;
+  /// The object of the goal the operator just gave up, while the hand is still inside it: it
+  /// stays out of the collision check until the hand is clear of it.
+  std::optional<std::size_t> released_object;
   std::string_view collision_a;  ///< the bodies of the last rejected motion (model names)
   std::string_view collision_b;
   /// One metric record per inference step and estimator (capacity reserved for the trial).
