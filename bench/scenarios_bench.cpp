@@ -12,26 +12,37 @@ namespace {
 using telos::scenarios::Simulation;
 
 const Simulation& default_simulation() {
-  // A 30 s trial that runs to its limit: the operator wants a goal it cannot finish in time is
-  // not needed; the scenario's limit is simply set to 30 s and the task may end earlier.
   static const Simulation sim(
       telos::scenarios::load_scenario(TELOS_SOURCE_DIR "/scenarios/paper/task2-joystick.yaml",
                                       {telos::scenarios::parse_override("trial.time_limit_s=30")}));
   return sim;
 }
 
+// 3000 ticks of the whole pipeline (FK, operator + interface, potential field, four
+// estimators, blending, DLS, FCL motion check, trace row): a 30 s trial. The tick loop goes on
+// after the operator completes the task, so every iteration is exactly 3000 ticks.
+class NullSink final : public telos::TraceSink {
+ public:
+  void begin(std::span<const telos::TraceColumn>) override {}
+  void write_row(std::span<const telos::TraceValue> row) override {
+    benchmark::DoNotOptimize(row.data());
+  }
+};
+
 void BM_Trial30s(benchmark::State& state) {
   const Simulation& sim = default_simulation();
-  std::int64_t ticks = 0;
+  NullSink sink;
+  sim.kernel().begin_trace(sink);
   for (auto _ : state) {
-    const auto r = sim.run(static_cast<std::uint64_t>(state.iterations()));
-    ticks += r.task.ticks;
-    benchmark::DoNotOptimize(r);
+    auto ctx = sim.make_context(static_cast<std::uint64_t>(state.iterations()));
+    while (ctx.tick() < 3000) {
+      const auto status = sim.kernel().step(ctx, &sink);
+      if (status.kind == telos::KernelStatus::Kind::kFailed) state.SkipWithError("trial failed");
+    }
+    benchmark::DoNotOptimize(ctx.state().arm);
   }
-  state.counters["ticks_per_trial"] =
-      benchmark::Counter(static_cast<double>(ticks) / static_cast<double>(state.iterations()));
-  state.counters["ticks_per_s"] =
-      benchmark::Counter(static_cast<double>(ticks), benchmark::Counter::kIsRate);
+  state.counters["real_time_factor"] = benchmark::Counter(
+      30.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Trial30s)->Unit(benchmark::kMillisecond);
 
@@ -57,11 +68,9 @@ void BM_PhaseProfile(benchmark::State& state) {
   std::int64_t ticks = 0;
   for (auto _ : state) {
     auto ctx = sim.make_context(static_cast<std::uint64_t>(state.iterations()));
-    const std::int64_t end = ctx.clock().ticks(30.0);
-    while (ctx.tick() < end) {
-      const auto status = kernel.step(ctx, nullptr, &timer);
+    while (ctx.tick() < 3000) {
+      (void)kernel.step(ctx, nullptr, &timer);
       ++ticks;
-      if (!status.running()) break;
     }
   }
   for (std::size_t i = 0; i < kernel.size(); ++i) {
