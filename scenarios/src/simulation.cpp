@@ -93,13 +93,20 @@ class OperatorStep final : public Component<SimState> {
   UpdateStatus update(const Context<SimState>& ctx, SimState* next,
                       RandomStream* rng) const override {
     const SimState& s = ctx.state();
-    models::OperatorInput input;
-    input.tick = ctx.tick();
-    input.ee_pose = s.ee_pose;
-    input.joints = s.arm.q;
-    input.gripper_closure = s.arm.gripper;
-    const models::OperatorOutput out =
-        p_.op->step(input, *p_.interface, s.interface, *p_.references, &next->op, *rng);
+    models::OperatorOutput out;
+    if (s.external_signal) {
+      // A real device: its signal drives the interface; y_t follows the drawn schedule.
+      out.signal = *s.external_signal;
+      out.intended_goal = s.op.schedule.goal_at(ctx.tick());
+      out.status = models::OperatorStatus::kMoving;
+    } else {
+      models::OperatorInput input;
+      input.tick = ctx.tick();
+      input.ee_pose = s.ee_pose;
+      input.joints = s.arm.q;
+      input.gripper_closure = s.arm.gripper;
+      out = p_.op->step(input, *p_.interface, s.interface, *p_.references, &next->op, *rng);
+    }
     next->op_status = out.status;
     if (out.intended_goal != models::kNoGoal) next->true_goal = out.intended_goal;
     next->user = p_.interface->step(out.signal, ctx.tick(), &next->interface);
@@ -322,7 +329,8 @@ std::unique_ptr<models::ControlInterface> make_interface(const Scenario& s) {
 
 }  // namespace
 
-Simulation::Simulation(Scenario scenario) : scenario_(std::move(scenario)) {
+Simulation::Simulation(Scenario scenario, SimulationOptions options)
+    : scenario_(std::move(scenario)), options_(options) {
   const Scenario& s = scenario_;
   parts_ = std::make_unique<Parts>(s.inference);
   Parts& p = *parts_;
@@ -352,7 +360,7 @@ Simulation::Simulation(Scenario scenario) : scenario_(std::move(scenario)) {
   kernel_->add(std::make_unique<Estimation>(p));
   kernel_->add(std::make_unique<Arbitration>(p, s.assistance.estimator));
   kernel_->add(std::make_unique<Controller>(p));
-  kernel_->add(std::make_unique<Integrate>(p));
+  if (options_.integrate) kernel_->add(std::make_unique<Integrate>(p));
   kernel_->add(std::make_unique<TaskMonitor>(p));
 }
 

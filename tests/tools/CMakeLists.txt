@@ -2,3 +2,6 @@
 add_test(NAME cli.run_and_validate
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_test.sh $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.run_and_validate PROPERTIES TIMEOUT 300)
+add_test(NAME cli.hil
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_cli_test.sh $<TARGET_FILE:telos>
+                 $<TARGET_FILE:telos-fake-arm> ${PROJECT_SOURCE_DIR})

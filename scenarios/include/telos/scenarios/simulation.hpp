@@ -12,6 +12,11 @@
 ///     controller   resolved-rate control of u_blend → joint velocities within limits
 ///     integrate    q ← q + q̇ dt unless the motion collides (then a collision event, no motion)
 ///     record       task completion (gripper closed at the intended goal) ends the trial
+///
+/// For hardware in the loop (`telos hil`), `SimulationOptions::integrate = false` leaves the
+/// integrate phase out: the caller writes the measured arm into the state before each tick and
+/// sends the controller's `joint_command` to the robot. `SimState::external_signal`, when set,
+/// replaces the simulated operator by a real input device.
 
 #include <array>
 #include <cstdint>
@@ -24,6 +29,7 @@
 #include "telos/models/inference/estimator_bank.hpp"
 #include "telos/models/metrics/estimator_metrics.hpp"
 #include "telos/models/operator/control_interface.hpp"
+#include "telos/models/operator/device_signal.hpp"
 #include "telos/models/operator/operator.hpp"
 #include "telos/models/robot/resolved_rate_controller.hpp"
 #include "telos/models/world/collision_world.hpp"
@@ -55,6 +61,11 @@ struct SimState {
   models::OperatorStatus op_status = models::OperatorStatus::kMoving;
   models::InterfaceState interface;
   models::InterfaceOutput user;  ///< this tick's mode, u_h and gripper rate
+  /// When set (by the caller, before a tick), the raw device signal of a real input device: the
+  /// operator phase feeds it to the interface instead of stepping the simulated operator, and
+  /// the true goal y_t follows the intent schedule drawn at the start (`operator.goal`, if the
+  /// scenario gives one). Unset in simulation.
+  std::optional<models::DeviceSignal> external_signal;
   std::size_t true_goal = 0;
   std::vector<Twist> autonomy;  ///< u_r(g), one per goal
   models::BankState bank;
@@ -83,18 +94,28 @@ struct TrialResult {
   [[nodiscard]] std::vector<std::pair<std::string, double>> metric_list() const;
 };
 
+/// How a `Simulation` is put together.
+struct SimulationOptions {
+  /// Include the integrate phase (q ← q + q̇ dt with collision checks). False for hardware in
+  /// the loop, where the robot moves and the caller writes its measured state into `SimState::arm`
+  /// (and the collision world) before each tick; the trace then has no collision columns and
+  /// `task.collisions` stays 0.
+  bool integrate = true;
+};
+
 /// A scenario made runnable: the models built once (collision geometry, interface, operator,
 /// estimators, controller, references), then any number of trials, from any number of threads.
 class Simulation {
  public:
   /// Builds the simulation of `scenario`. Throws `telos::InputError` when a part of the scenario
   /// cannot be built (e.g. a goal without a reference).
-  explicit Simulation(Scenario scenario);
+  explicit Simulation(Scenario scenario, SimulationOptions options = {});
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
   [[nodiscard]] const Scenario& scenario() const { return scenario_; }
+  [[nodiscard]] const SimulationOptions& options() const { return options_; }
   [[nodiscard]] const Kernel<SimState>& kernel() const { return *kernel_; }
   /// The context of a trial seeded with `seed`, at tick 0.
   [[nodiscard]] Context<SimState> make_context(std::uint64_t seed) const;
@@ -108,6 +129,7 @@ class Simulation {
 
  private:
   Scenario scenario_;
+  SimulationOptions options_;
   std::unique_ptr<Parts> parts_;
   std::unique_ptr<Kernel<SimState>> kernel_;
 };

@@ -1,0 +1,99 @@
+#!/bin/bash
+# telos hil against telos-fake-arm on 127.0.0.1:
+#  1. no faults: the trial ends like `telos run` of the same scenario, overrides and seed — same
+#     status and completion, task time and rbii-2's correct-confident % within tolerances (below);
+#  2. the driver killed after 1 s: exit code 4, a status naming the unreachable driver, and
+#     trace.csv, summary.json and timing.json still written.
+# Every fake arm is bounded by --max-s and killed by its PID on every way out.
+set -u
+telos=$1
+fake=$2
+src=$3
+work=$(mktemp -d)
+pids=()
+cleanup() {
+  for p in "${pids[@]}"; do kill "$p" 2> /dev/null; wait "$p" 2> /dev/null; done
+  rm -rf "$work"
+}
+trap cleanup EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+# Starts a fake arm on a free port with the given flags; sets $port once it listens.
+start_fake_arm() {
+  local log=$1
+  shift
+  "$fake" --port 0 "$@" > "$log" 2>&1 &
+  pids+=($!)
+  port=""
+  for _ in $(seq 1 50); do
+    port=$(head -1 "$log" | sed -n 's/.*"event":"listening","port":\([0-9]*\).*/\1/p')
+    [ -n "$port" ] && return 0
+    sleep 0.1
+  done
+  fail "the fake arm did not start: $(cat "$log")"
+}
+
+scenario="$src/scenarios/paper/task1-joystick.yaml"
+sets=(--set operator.goal=bottle_left --set operator.params.beta_true=20
+      --set operator.params.tremor_sd=0 --set operator.params.magnitude_noise_sd=0)
+
+"$telos" run "$scenario" --seed 1 "${sets[@]}" --out "$work/run" --quiet || fail "telos run"
+
+# 1. No faults. --duration bounds the trial well below the test's timeout.
+start_fake_arm "$work/fake1.log" --max-s 25
+timeout 30 "$telos" hil "$scenario" --robot "udp://127.0.0.1:$port" --input sim --seed 1 \
+  "${sets[@]}" --duration 20 --out "$work/hil" > "$work/hil.out" 2>&1
+code=$?
+[ $code -eq 0 ] || fail "telos hil exit code $code: $(cat "$work/hil.out")"
+for f in trace.csv summary.json timing.json; do
+  [ -s "$work/hil/$f" ] || fail "hil wrote no $f"
+done
+metric() { jq -r ".metrics[\"$2\"]" "$1/summary.json"; }
+run_status=$(jq -r .status "$work/run/summary.json")
+hil_status=$(jq -r .status "$work/hil/summary.json")
+[ "$run_status" = goal-reached ] || fail "telos run: $run_status"
+[ "$hil_status" = "$run_status" ] || fail "status: run $run_status, hil $hil_status"
+[ "$(metric "$work/hil" task.completed)" = "$(metric "$work/run" task.completed)" ] ||
+  fail "task completion differs"
+# Task time: the arm moves one or two ticks after the command that moves it (the state the
+# controller sees lags the command by one driver tick plus the phase between two free-running
+# 100 Hz loops), and the operator closes its loop over that lagging arm, so small delays add up
+# over the approach: within max(1 s, 10 %) of telos run.
+# rbii-2's correct-confident %: the same inputs shifted by a tick or two; within 10 points.
+jq -n --argjson run "$(cat "$work/run/summary.json")" --argjson hil "$(cat "$work/hil/summary.json")" '
+  ($run.metrics["task.time_s"]) as $tr | ($hil.metrics["task.time_s"]) as $th |
+  ($run.metrics["rbii-2.correct_confident_pct"]) as $cr |
+  ($hil.metrics["rbii-2.correct_confident_pct"]) as $ch |
+  (($th - $tr) | fabs) <= ([1.0, 0.1 * $tr] | max) and (($ch - $cr) | fabs) <= 10' \
+  | grep -qx true ||
+  fail "metrics out of tolerance: run time $(metric "$work/run" task.time_s) s," \
+    "cc $(metric "$work/run" rbii-2.correct_confident_pct) %; hil time" \
+    "$(metric "$work/hil" task.time_s) s, cc $(metric "$work/hil" rbii-2.correct_confident_pct) %"
+[ "$(jq -r .status "$work/hil/timing.json")" = completed ] || fail "timing.json status"
+grep -q "^hil: completed" "$work/hil.out" || fail "no HIL status line: $(cat "$work/hil.out")"
+# The trace has the columns of telos run but the collision ones (no integrate phase).
+[ "$(head -1 "$work/hil/trace.csv")" = "$(head -1 "$work/run/trace.csv" | sed 's/,collision,collision_a,collision_b//')" ] ||
+  fail "trace header differs from telos run's"
+
+# 2. The driver dies after 1 s.
+start_fake_arm "$work/fake2.log" --max-s 10 --die-after-s 1
+timeout 20 "$telos" hil "$scenario" --robot "udp://127.0.0.1:$port" --input sim --seed 1 \
+  "${sets[@]}" --duration 8 --out "$work/dead" > "$work/dead.out" 2>&1
+code=$?
+[ $code -eq 4 ] || fail "driver killed: exit code $code: $(cat "$work/dead.out")"
+grep -q "^hil: driver-unreachable" "$work/dead.out" || fail "status: $(cat "$work/dead.out")"
+for f in trace.csv summary.json timing.json; do
+  [ -s "$work/dead/$f" ] || fail "killed driver: no $f"
+done
+jq -r .status "$work/dead/summary.json" | grep -q "^failed: hil: driver-unreachable" ||
+  fail "summary status: $(jq -r .status "$work/dead/summary.json")"
+
+# 3. Bad input: one line, exit code 2, before anything is sent.
+out=$("$telos" hil "$scenario" --robot "tcp://127.0.0.1:1" --out "$work/bad" 2>&1)
+[ $? -eq 2 ] || fail "bad URL accepted: $out"
+[ "$(echo "$out" | wc -l)" -eq 1 ] || fail "bad URL: more than one line: $out"
+out=$("$telos" hil "$scenario" --robot "udp://127.0.0.1:1" --input evdev:/dev/null \
+  --map "$work/missing.map" --out "$work/bad" 2>&1)
+[ $? -eq 2 ] || fail "missing map accepted: $out"
+echo "$out" | grep -q "missing.map" || fail "missing map message: $out"
+echo "hil CLI: all checks passed"
