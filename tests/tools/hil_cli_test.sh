@@ -3,7 +3,10 @@
 #  1. no faults: the trial ends like `telos run` of the same scenario, overrides and seed — same
 #     status and completion, task time and rbii-2's correct-confident % within tolerances (below);
 #  2. the driver killed after 1 s: exit code 4, a status naming the unreachable driver, and
-#     trace.csv, summary.json and timing.json still written.
+#     trace.csv, summary.json and timing.json still written;
+#  3. a joystick through evdev (a FIFO of input_event records) drives the interface, and its
+#     loss reads as neutral and is recorded;
+#  4. bad input (URL, mapping file) is one line and exit code 2.
 # Every fake arm is bounded by --max-s and killed by its PID on every way out.
 set -u
 telos=$1
@@ -88,7 +91,44 @@ done
 jq -r .status "$work/dead/summary.json" | grep -q "^failed: hil: driver-unreachable" ||
   fail "summary status: $(jq -r .status "$work/dead/summary.json")"
 
-# 3. Bad input: one line, exit code 2, before anything is sent.
+# 3. A real input device through evdev: `struct input_event` records (x86-64 layout: timeval,
+# type, code, value) through a FIFO. Full forward deflection for ~1 s, then the writer goes away
+# (like an unplugged device): the interface moved the arm while the device was there, the input
+# then reads as neutral, the run records the fault and goes on to --duration.
+cat > "$work/joy.map" << 'MAP'
+device joystick
+axis x     ABS_X  -32768 32767
+axis y     ABS_Y  -32768 32767
+axis twist ABS_RZ -32768 32767
+button mode BTN_TRIGGER
+MAP
+mkfifo "$work/joy"
+exec 3<> "$work/joy"  # this shell holds the only writer; children do not inherit it (3>&-)
+python3 -c 'import struct, sys
+sys.stdout.buffer.write(struct.pack("<qqHHi", 0, 0, 3, 0, 32767) + struct.pack("<qqHHi", 0, 0, 0, 0, 0))' >&3
+start_fake_arm "$work/fake3.log" --max-s 10 3>&-
+"$telos" hil "$scenario" --robot "udp://127.0.0.1:$port" --input "evdev:$work/joy" \
+  --map "$work/joy.map" --seed 1 "${sets[@]}" --duration 2.5 --out "$work/joy-out" \
+  > "$work/joy.out" 2>&1 3>&- &
+hil_pid=$!
+pids+=($hil_pid)
+sleep 1
+exec 3>&-
+wait $hil_pid
+code=$?
+[ $code -eq 0 ] || fail "evdev run: exit code $code: $(cat "$work/joy.out")"
+grep -q "^hil: completed.*input-device" "$work/joy.out" || fail "evdev status: $(cat "$work/joy.out")"
+grep -q "^input: .*end-of-file" "$work/joy.out" || fail "evdev fault message: $(cat "$work/joy.out")"
+[ "$(jq -r .status "$work/joy-out/summary.json")" = time-limit ] || fail "evdev summary status"
+# Columns by name: some early tick commands motion, the last tick none; y_t is operator.goal.
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+  { m = 0; for (k = 1; k <= 6; k++) { v = $(c["uh_" substr("vxvyvzwxwywz", 2 * k - 1, 2)]);
+      if (v != 0) m = 1 }
+    if (m) moved = 1; last = m; if ($(c["true_goal"]) != "bottle_left") bad = 1 }
+  END { exit !(moved && !last && !bad) }' "$work/joy-out/trace.csv" ||
+  fail "evdev trace: no motion while the device was there, motion after, or a wrong y_t"
+
+# 4. Bad input: one line, exit code 2, before anything is sent.
 out=$("$telos" hil "$scenario" --robot "tcp://127.0.0.1:1" --out "$work/bad" 2>&1)
 [ $? -eq 2 ] || fail "bad URL accepted: $out"
 [ "$(echo "$out" | wc -l)" -eq 1 ] || fail "bad URL: more than one line: $out"

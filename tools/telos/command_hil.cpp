@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "telos/command_registry.hpp"
@@ -84,7 +85,18 @@ void hil(const HilArgs& args, int* exit_code) {
   link_options.driver = hw::parse_udp_url(args.robot);
   const std::optional<std::string> device = evdev_path(args);
   std::optional<hw::EvdevInput> input;
-  if (device) input.emplace(hw::EvdevInput::open(*device, hw::EvdevMapping::load(args.map)));
+  if (device) {
+    hw::EvdevMapping mapping = hw::EvdevMapping::load(args.map);
+    const bool joystick = mapping.kind == hw::InputDeviceKind::kJoystick;
+    if (joystick != (scenario.interface == telos::models::InterfaceKind::kJoystick)) {
+      throw telos::InputError(
+          {args.map}, std::string("the mapping is for a ") +
+                          (joystick ? "joystick" : "sip-n-puff") +
+                          " but the scenario's interface is " +
+                          std::string(telos::models::interface_kind_name(scenario.interface)));
+    }
+    input.emplace(hw::EvdevInput::open(*device, std::move(mapping)));
+  }
   const double duration_s = args.duration_s.value_or(scenario.trial.time_limit_s);
   if (!(duration_s > 0.0) || duration_s > 86400.0) {
     throw telos::InputError(
