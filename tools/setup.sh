@@ -10,6 +10,7 @@ PACKAGES="
   librapidcheck-dev googletest libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev libsqlite3-dev sqlite3 nlohmann-json3-dev
   python3-matplotlib python3-numpy python3-scipy
+  openmpi-bin libopenmpi-dev
 "
 
 missing=""

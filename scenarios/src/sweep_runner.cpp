@@ -47,12 +47,25 @@ SweepReport run_sweep(const TrialRunner& runner, const SweepSpec& spec, ResultsD
   const std::size_t trials = spec.trials;
   SweepReport report;
   report.id = spec.id();
-  report.total = cell_count * trials;
+  const SweepShard& shard = options.shard;
+  TELOS_CHECK(shard.count >= 1 && shard.index >= 1 && shard.index <= shard.count,
+              "a shard is K/N with 1 <= K <= N");
 
-  std::vector<char> stored(report.total, 0);
-  std::vector<std::size_t> missing(cell_count, trials);
+  // `stored` marks what is not to run: stored trials and, for a shard, the other shards' ones.
+  const std::size_t all = cell_count * trials;
+  std::vector<char> stored(all, 0);
+  std::vector<std::size_t> missing(cell_count, 0);
+  for (std::size_t i = 0; i < all; ++i) {
+    if (shard.contains(i / trials, i % trials, trials)) {
+      ++missing[i / trials];
+      ++report.total;
+    } else {
+      stored[i] = 1;
+    }
+  }
   for (const auto& [cell, trial] : db.completed_trials()) {
     TELOS_CHECK(cell < cell_count && trial < trials, "a stored trial lies outside its sweep");
+    if (stored[cell * trials + trial]) continue;  // another shard's (a merged file)
     stored[cell * trials + trial] = 1;
     --missing[cell];
     ++report.already_done;
@@ -111,7 +124,7 @@ SweepReport run_sweep(const TrialRunner& runner, const SweepSpec& spec, ResultsD
       }
     } stop_on_exit{mailbox, pool};
 
-    for (std::size_t i = 0; i < report.total; ++i) {
+    for (std::size_t i = 0; i < all; ++i) {
       if (!stored[i]) pool.submit([&run_one, i, trials] { run_one(i / trials, i % trials); });
     }
 

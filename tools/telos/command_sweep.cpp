@@ -1,6 +1,7 @@
 // `telos sweep`: Monte Carlo over a grid of scenario values (Δ × β × …), `--trials` seeds per
 // cell, on a thread pool, into a resumable SQLite database; `--summary` prints per-cell means
-// with 95 % intervals. See docs/sweep.md.
+// with 95 % intervals. See docs/sweep.md. `--shard K/N` runs one slice (joined by `telos
+// merge`), and under `mpirun -np N` the trials are spread over the ranks (docs/distributed.md).
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -11,6 +12,7 @@
 #include "telos/command_registry.hpp"
 #include "telos/core/input_error.hpp"
 #include "telos/scenarios/results_database.hpp"
+#include "telos/scenarios/sweep_mpi.hpp"
 #include "telos/scenarios/sweep_runner.hpp"
 #include "telos/scenarios/sweep_summary.hpp"
 #include "telos/scenarios/trial_runner.hpp"
@@ -33,6 +35,7 @@ struct SweepArgs {
   std::string progress = "auto";
   std::string summary;
   std::string summary_csv;
+  std::string shard;
 };
 
 void print_summary(const SweepArgs& args) {
@@ -60,7 +63,31 @@ ts::ProgressStyle progress_style(const std::string& name) {
   throw InputError({"--progress"}, "expected auto, bar, lines or none, got '" + name + "'");
 }
 
+void sweep(const SweepArgs& args, int* exit_code, const ts::MpiSession* mpi);
+
 void run(const SweepArgs& args, int* exit_code) {
+  if (!ts::launched_by_mpirun()) {
+    sweep(args, exit_code, nullptr);
+    return;
+  }
+  // Under mpirun every rank parses the same command; rank 0 reports errors, the others stay
+  // quiet so that a bad argument prints one line, not one per rank.
+  if (!ts::mpi_built()) {
+    throw InputError({"telos sweep"},
+                     "started by mpirun, but this telos was built without MPI (install "
+                     "libopenmpi-dev and reconfigure), or run it without mpirun");
+  }
+  const ts::MpiSession mpi;
+  try {
+    sweep(args, exit_code, &mpi);
+  } catch (const InputError&) {
+    if (mpi.rank() == 0) throw;
+    *exit_code = 2;
+  }
+}
+
+void sweep(const SweepArgs& args, int* exit_code, const ts::MpiSession* mpi) {
+  if (mpi != nullptr && mpi->rank() != 0 && !args.summary.empty()) return;
   if (!args.summary.empty()) {
     print_summary(args);
     return;
@@ -94,6 +121,7 @@ void run(const SweepArgs& args, int* exit_code) {
   options.threads = static_cast<std::size_t>(args.threads);
   options.version = TELOS_VERSION;
   options.progress_style = progress_style(args.progress);
+  if (!args.shard.empty()) options.shard = ts::parse_shard(args.shard, "--shard");
   std::vector<ts::Override> overrides;
   for (const auto& s : args.set) overrides.push_back(ts::parse_override(s, "--set"));
 
@@ -104,10 +132,30 @@ void run(const SweepArgs& args, int* exit_code) {
   const std::string db_path =
       args.db.empty() ? std::filesystem::path(args.scenario).stem().string() + ".sweep.db"
                       : args.db;
-  auto db = ts::ResultsDatabase::open(db_path);
-  const auto report = ts::run_sweep(*runner, spec, db, options);
-  std::printf("sweep %s: %zu trials run, %zu already stored, %zu of %zu in %s\n", report.id.c_str(),
-              report.ran, report.already_done, db.trial_count(), report.total, db_path.c_str());
+  ts::SweepReport report;
+  std::size_t stored = 0;
+  std::string ranks;
+  if (mpi != nullptr && mpi->size() > 1) {
+    const auto result = ts::run_sweep_mpi(*mpi, *runner, spec, db_path, options);
+    if (!result) return;  // a worker: rank 0 reports
+    report = *result;
+    stored = report.already_done + report.ran;
+    ranks = " (" + std::to_string(mpi->size()) + " MPI ranks)";
+  } else {
+    auto db = ts::ResultsDatabase::open(db_path);
+    report = ts::run_sweep(*runner, spec, db, options);
+    stored = db.trial_count();
+  }
+  if (options.shard.whole()) {
+    std::printf("sweep %s: %zu trials run, %zu already stored, %zu of %zu in %s%s\n",
+                report.id.c_str(), report.ran, report.already_done, stored, report.total,
+                db_path.c_str(), ranks.c_str());
+  } else {
+    std::printf("sweep %s shard %zu/%zu: %zu trials run, %zu already stored, %zu of %zu in %s%s\n",
+                report.id.c_str(), options.shard.index, options.shard.count, report.ran,
+                report.already_done, report.already_done + report.ran, report.total,
+                db_path.c_str(), ranks.c_str());
+  }
   if (report.errored > 0) {
     std::fprintf(stderr,
                  "telos sweep: %zu trials failed with an error (status 'error: …' in the trials "
@@ -130,12 +178,17 @@ void add_sweep_command(CLI::App& app, int* exit_code) {
                   "sweep any key: key.path=a:b:n or key.path=v1,v2,… (repeatable)")
       ->allow_extra_args(false);
   cmd->add_option("--trials", args->trials, "seeds per cell (default 10)");
-  cmd->add_option("--threads", args->threads, "worker threads (default: one per hardware thread)");
+  cmd->add_option("--threads", args->threads,
+                  "worker threads (default: one per hardware thread; under mpirun: per worker "
+                  "rank, default 1)");
   cmd->add_option("--seed", args->seed, "sweep seed; every trial seed derives from it (default 1)");
   cmd->add_option("--db", args->db, "results database (default: <scenario>.sweep.db)");
   cmd->add_option("--set", args->set, "override a scenario value: key.path=value (repeatable)")
       ->allow_extra_args(false);
   cmd->add_option("--progress", args->progress, "auto (bar on a terminal), bar, lines or none");
+  cmd->add_option("--shard", args->shard,
+                  "run only slice K of N (K/N, 1 <= K <= N): trial i of the sweep's (cell, trial) "
+                  "list when i mod N = K-1; join the databases with telos merge");
   cmd->add_option("--summary", args->summary, "print per-cell means with 95% intervals of FILE.db");
   cmd->add_option("--summary-csv", args->summary_csv,
                   "with --summary: also write CSV here ('-': CSV to stdout only)");

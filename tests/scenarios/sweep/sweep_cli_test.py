@@ -19,6 +19,11 @@ def telos(*argv):
                           check=False, cwd=ARGS.workdir)
 
 
+def merge(*argv):
+    return subprocess.run([ARGS.telos, "merge", *argv], capture_output=True, text=True,
+                          check=False, cwd=ARGS.workdir)
+
+
 def dump(db):
     con = sqlite3.connect(db)
     rows = []
@@ -106,6 +111,46 @@ class SweepCli(unittest.TestCase):
         unknown = telos(self.scenario, "--grid", "foo.bar=1,2", "--db",
                         os.path.join(ARGS.workdir, "c.db"))
         self.assert_one_line_error(unknown, "foo.bar: unknown key (sweep cell 0: foo.bar=1)")
+
+    def test_shards_merge_to_the_single_process_tables(self):
+        if ARGS.toy != "1":
+            self.skipTest("needs the toy scenario loader")
+        w = ARGS.workdir
+        grid = ["--delta", "0:0.5:3", "--beta", "0:10:2", "--trials", "4", "--seed", "5",
+                "--progress", "none"]
+        whole = telos(self.scenario, *grid, "--threads", "1", "--db", os.path.join(w, "w.db"))
+        self.assertEqual(whole.returncode, 0, whole.stderr)
+        shards = [os.path.join(w, f"s{k}.db") for k in (1, 2, 3)]
+        for k, db in enumerate(shards, start=1):
+            run = telos(self.scenario, *grid, "--shard", f"{k}/3", "--db", db)
+            self.assertEqual(run.returncode, 0, run.stderr)
+            # 24 trials: indices i = 4 cell + trial, shard (i mod 3) + 1 holds 8 of them.
+            self.assertIn(f"shard {k}/3: 8 trials run, 0 already stored, 8 of 8 in", run.stdout)
+        again = telos(self.scenario, *grid, "--shard", "2/3", "--db", shards[1])
+        self.assertIn("shard 2/3: 0 trials run, 8 already stored", again.stdout)
+        out = os.path.join(w, "merged.db")
+        missing = merge(out, shards[0], shards[2])
+        self.assert_one_line_error(missing, "8 of 24 trials of sweep")
+        self.assertIn("are in no input (cell 0 trial 1, cell 1 trial 0,", missing.stderr)
+        self.assertFalse(os.path.exists(out))
+        twice = merge(out, *shards, shards[0])
+        self.assert_one_line_error(twice, "8 trials are in more than one input (cell 0 trial 0 in")
+        done = merge(out, *shards)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.assertIn("24 trials merged from 3 inputs, 0 already in", done.stdout)
+        self.assertEqual(dump(out), dump(os.path.join(w, "w.db")))
+        partial = merge(os.path.join(w, "partial.db"), shards[1], "--allow-incomplete")
+        self.assertEqual(partial.returncode, 0, partial.stderr)
+        self.assertIn("incomplete: 16 of 24 trials are in no input (cell 0 trial 0,", partial.stderr)
+        other_grid = [("6" if a == "5" else a) for a in grid]  # another sweep seed
+        other = telos(self.scenario, *other_grid, "--shard", "1/3", "--db",
+                      os.path.join(w, "other.db"))
+        self.assertEqual(other.returncode, 0, other.stderr)
+        refused = merge(os.path.join(w, "x.db"), shards[0], os.path.join(w, "other.db"))
+        self.assert_one_line_error(refused, "shards of different sweeps cannot be merged")
+        self.assertIn("other.db: holds sweep", refused.stderr)
+        self.assert_one_line_error(telos(self.scenario, "--shard", "4/3"),
+                                   "--shard: expected K/N with whole numbers 1 <= K <= N, got '4/3'")
 
 
 if __name__ == "__main__":

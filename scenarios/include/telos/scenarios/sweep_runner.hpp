@@ -6,6 +6,7 @@
 
 #include "telos/scenarios/results_database.hpp"
 #include "telos/scenarios/sweep_progress.hpp"
+#include "telos/scenarios/sweep_shard.hpp"
 #include "telos/scenarios/sweep_spec.hpp"
 #include "telos/scenarios/trial_runner.hpp"
 
@@ -20,12 +21,18 @@ struct SweepOptions {
   /// Most trials per transaction. Finished trials are committed as soon as the writer is free,
   /// so a batch holds whatever finished meanwhile, up to this many.
   std::size_t max_batch = 256;
+  /// Runs only this slice of the (cell, trial) list (see `SweepShard`); the database records
+  /// the same sweep as a whole run, so shards can be merged (`merge_databases`).
+  SweepShard shard{};
+  /// Under MPI (`run_sweep_mpi`): trials per assignment to a worker rank; 0 means four per
+  /// worker thread.
+  std::size_t mpi_chunk = 0;
 };
 
 /// What a sweep run did.
 struct SweepReport {
   std::string id;                ///< the sweep id
-  std::size_t total = 0;         ///< cells × trials
+  std::size_t total = 0;         ///< cells × trials (of the shard, for a shard run)
   std::size_t already_done = 0;  ///< trials stored before this run (skipped)
   std::size_t ran = 0;           ///< trials run and stored by this run
   std::size_t errored = 0;       ///< of `ran`, trials whose runner threw (status "error: …")
@@ -34,11 +41,11 @@ struct SweepReport {
 
 /// Runs every trial of `spec` not yet stored in `db` on a thread pool and stores each, keyed
 /// by (cell, trial), with seed `trial_seed(spec.seed, cell, trial)`. Trials are queued in
-/// (cell, trial) order; results are written by the calling thread in transactions, so the
-/// stored rows do not depend on the thread count or timing. A trial whose runner throws a
-/// `std::exception` other than `telos::InputError` is stored with status "error: <what>" and
-/// no metrics. Throws `telos::InputError` when `db` holds a different sweep, or (after storing
-/// what finished) when the runner rejects a cell's overrides.
+/// (cell, trial) order (only those of `options.shard`); results are written by the calling thread
+/// in transactions, so the stored rows do not depend on the thread count or timing. A trial whose
+/// runner throws a `std::exception` other than `telos::InputError` is stored with status "error:
+/// <what>" and no metrics. Throws `telos::InputError` when `db` holds a different sweep, or (after
+/// storing what finished) when the runner rejects a cell's overrides.
 /// @pre spec.trials >= 1 and spec.scenario_hash == runner.scenario_hash().
 SweepReport run_sweep(const TrialRunner& runner, const SweepSpec& spec, ResultsDatabase& db,
                       const SweepOptions& options = {});
