@@ -237,8 +237,15 @@ void work(const TrialRunner& runner, const SweepSpec& spec, const SweepOptions& 
   while (true) {
     send_bytes(encode(result), 0, kTagResult);
     result = WorkerResult{};
+    // As on rank 0: poll and sleep rather than spin in a blocking probe, so that waiting
+    // workers leave the cores to rank 0 and the running ones.
     MPI_Status status;
-    MPI_Probe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
+    int flag = 0;
+    while (true) {
+      MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
+      if (flag) break;
+      std::this_thread::sleep_for(std::chrono::microseconds(20));
+    }
     const auto bytes = receive_bytes(status);
     if (status.MPI_TAG == kTagStop) return;
     TELOS_CHECK(status.MPI_TAG == kTagAssign, "a worker receives assignments or a stop");
