@@ -35,7 +35,8 @@
 namespace telos::scenarios {
 
 bool launched_by_mpirun() {
-  return std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr || std::getenv("PMIX_RANK") != nullptr;
+  return std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr || std::getenv("PMIX_RANK") != nullptr ||
+         std::getenv("PMI_RANK") != nullptr;
 }
 
 #if !TELOS_HAVE_MPI
@@ -310,58 +311,64 @@ SweepReport coordinate(const MpiSession& session, const SweepSpec& spec,
   MPI_Bcast(start.data(), static_cast<int>(start.size()), MPI_BYTE, 0, MPI_COMM_WORLD);
   if (failure) std::rethrow_exception(failure);
 
-  std::vector<std::vector<Override> > cells(cell_count);
-  for (std::size_t c = 0; c < cell_count; ++c) cells[c] = spec.grid.cell(c);
-  SweepProgress progress(options.progress_stream, options.progress_style, report.total,
-                         report.already_done);
-  const std::size_t threads = options.threads == 0 ? 1 : options.threads;
-  const std::size_t chunk = options.mpi_chunk != 0 ? options.mpi_chunk : 4 * threads;
-  std::size_t next = 0;
-  int active = session.size() - 1;
   std::optional<InputError> rejected;
-  const auto idle_wait = std::chrono::microseconds(50);
-  while (active > 0) {
-    // Polling with a short sleep instead of a blocking receive: MPI's blocking calls spin, and
-    // rank 0 would take a whole core from the workers.
-    int flag = 0;
-    MPI_Status status;
-    MPI_Iprobe(MPI_ANY_SOURCE, kTagResult, MPI_COMM_WORLD, &flag, &status);
-    if (!flag) {
-      std::this_thread::sleep_for(idle_wait);
-      continue;
+  try {
+    std::vector<std::vector<Override> > cells(cell_count);
+    for (std::size_t c = 0; c < cell_count; ++c) cells[c] = spec.grid.cell(c);
+    SweepProgress progress(options.progress_stream, options.progress_style, report.total,
+                           report.already_done);
+    const std::size_t threads = options.threads == 0 ? 1 : options.threads;
+    const std::size_t chunk = options.mpi_chunk != 0 ? options.mpi_chunk : 4 * threads;
+    std::size_t next = 0;
+    int active = session.size() - 1;
+    const auto idle_wait = std::chrono::microseconds(50);
+    while (active > 0) {
+      // Polling with a short sleep instead of a blocking receive: MPI's blocking calls spin, and
+      // rank 0 would take a whole core from the workers.
+      int flag = 0;
+      MPI_Status status;
+      MPI_Iprobe(MPI_ANY_SOURCE, kTagResult, MPI_COMM_WORLD, &flag, &status);
+      if (!flag) {
+        std::this_thread::sleep_for(idle_wait);
+        continue;
+      }
+      auto result = decode(receive_bytes(status));
+      if (result.rejected && !rejected) rejected = std::move(result.rejected);
+      if (!rejected && !failure && next < todo.size()) {
+        const std::size_t n = std::min(chunk, todo.size() - next);
+        std::vector<char> bytes(n * sizeof(std::uint64_t));
+        std::memcpy(bytes.data(), todo.data() + next, bytes.size());
+        next += n;
+        send_bytes(bytes, status.MPI_SOURCE, kTagAssign);
+      } else {
+        MPI_Send(nullptr, 0, MPI_BYTE, status.MPI_SOURCE, kTagStop, MPI_COMM_WORLD);
+        --active;
+      }
+      if (result.records.empty() || failure) continue;
+      auto& batch = result.records;
+      std::sort(batch.begin(), batch.end(), [](const TrialRecord& a, const TrialRecord& b) {
+        return std::pair(a.cell, a.trial) < std::pair(b.cell, b.trial);
+      });
+      try {
+        db->write_trials(batch);
+      } catch (...) {
+        failure = std::current_exception();  // stop handing out work, let the workers finish
+        continue;
+      }
+      ++report.transactions;
+      report.ran += batch.size();
+      progress.trials_stored(batch.size());
+      for (const auto& r : batch) {
+        if (r.status.rfind("error: ", 0) == 0) ++report.errored;
+        if (--missing[r.cell] == 0) progress.cell_finished(r.cell, cell_count, cells[r.cell]);
+      }
     }
-    auto result = decode(receive_bytes(status));
-    if (result.rejected && !rejected) rejected = std::move(result.rejected);
-    if (!rejected && !failure && next < todo.size()) {
-      const std::size_t n = std::min(chunk, todo.size() - next);
-      std::vector<char> bytes(n * sizeof(std::uint64_t));
-      std::memcpy(bytes.data(), todo.data() + next, bytes.size());
-      next += n;
-      send_bytes(bytes, status.MPI_SOURCE, kTagAssign);
-    } else {
-      MPI_Send(nullptr, 0, MPI_BYTE, status.MPI_SOURCE, kTagStop, MPI_COMM_WORLD);
-      --active;
-    }
-    if (result.records.empty() || failure) continue;
-    auto& batch = result.records;
-    std::sort(batch.begin(), batch.end(), [](const TrialRecord& a, const TrialRecord& b) {
-      return std::pair(a.cell, a.trial) < std::pair(b.cell, b.trial);
-    });
-    try {
-      db->write_trials(batch);
-    } catch (...) {
-      failure = std::current_exception();  // stop handing out work, let the workers finish
-      continue;
-    }
-    ++report.transactions;
-    report.ran += batch.size();
-    progress.trials_stored(batch.size());
-    for (const auto& r : batch) {
-      if (r.status.rfind("error: ", 0) == 0) ++report.errored;
-      if (--missing[r.cell] == 0) progress.cell_finished(r.cell, cell_count, cells[r.cell]);
-    }
+    progress.finish();
+  } catch (const std::exception& e) {
+    // The workers would wait for rank 0 for ever: take the job down (the committed trials stay).
+    std::fprintf(stderr, "telos: MPI rank 0: %s\n", e.what());
+    MPI_Abort(MPI_COMM_WORLD, 1);
   }
-  progress.finish();
   if (failure) std::rethrow_exception(failure);
   if (rejected) throw *rejected;
   return report;
@@ -401,7 +408,13 @@ std::optional<SweepReport> run_sweep_mpi(const MpiSession& session, const TrialR
                  session.rank(), id.c_str(), start.data() + 1);
     MPI_Abort(MPI_COMM_WORLD, 2);
   }
-  work(runner, spec, options);
+  try {
+    work(runner, spec, options);
+  } catch (const std::exception& e) {
+    // Rank 0 would wait for this worker for ever: take the job down (the committed trials stay).
+    std::fprintf(stderr, "telos: MPI rank %d: %s\n", session.rank(), e.what());
+    MPI_Abort(MPI_COMM_WORLD, 1);
+  }
   return std::nullopt;
 }
 

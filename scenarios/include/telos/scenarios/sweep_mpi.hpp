@@ -12,8 +12,9 @@ namespace telos::scenarios {
 /// and `run_sweep_mpi` throw.
 [[nodiscard]] bool mpi_built();
 
-/// True when this process was started by `mpirun` / `mpiexec` (Open MPI's `OMPI_COMM_WORLD_SIZE`
-/// or PMIx's `PMIX_RANK` is set). A plain run never initialises MPI.
+/// True when this process was started by `mpirun` / `mpiexec` / `srun --mpi=…` (Open MPI's
+/// `OMPI_COMM_WORLD_SIZE`, PMIx's `PMIX_RANK` or PMI's `PMI_RANK` is set). A plain run never
+/// initialises MPI.
 [[nodiscard]] bool launched_by_mpirun();
 
 /// MPI for one process: `MPI_Init_thread` (funnelled: only the constructing thread calls MPI) on
@@ -47,7 +48,8 @@ class MpiSession {
 /// Returns the report on rank 0 and `std::nullopt` on the workers. Throws on rank 0 what
 /// `run_sweep` throws (a database of another sweep before any trial runs; a rejected cell after
 /// the workers stopped). Aborts the MPI job (`MPI_Abort`) when a worker's sweep id differs from
-/// rank 0's (ranks started with different arguments).
+/// rank 0's (ranks started with different arguments), or when any other exception would leave
+/// ranks waiting for each other (a database write error is rethrown after the workers stop).
 /// @pre session.size() >= 2, spec.trials >= 1 and spec.scenario_hash == runner.scenario_hash().
 std::optional<SweepReport> run_sweep_mpi(const MpiSession& session, const TrialRunner& runner,
                                          const SweepSpec& spec,
