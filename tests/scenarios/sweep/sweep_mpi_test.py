@@ -124,9 +124,15 @@ class MpiSweep(unittest.TestCase):
         seeded = plain(self.scenario, *GRID[:-6], "--trials", "3", "--seed", "12", "--db", db)
         self.assertEqual(seeded.returncode, 0, seeded.stderr)
         refused = mpirun(3, self.scenario, *GRID, "--db", db)
-        self.assertNotEqual(refused.returncode, 0)
+        self.assertNotEqual(refused.returncode, 0, refused.stdout + refused.stderr)
         self.assertEqual(refused.stderr.count("holds sweep"), 1, refused.stderr)
         self.assertIn("use another --db or remove the file", refused.stderr)
+        # A cell the loader rejects on a worker stops the sweep with rank 0's one line.
+        unknown = mpirun(3, self.scenario, "--grid", "foo.bar=1,2", "--progress", "none",
+                         "--db", self.fresh("unknown.db"))
+        self.assertNotEqual(unknown.returncode, 0, unknown.stdout + unknown.stderr)
+        self.assertEqual(unknown.stderr.count("foo.bar: unknown key (sweep cell 0: foo.bar=1)"),
+                         1, unknown.stderr)
         bad = mpirun(2, self.scenario, "--trials", "0")
         self.assertEqual(bad.stderr.count("--trials: expected a whole number >= 1, got 0"), 1,
                          bad.stderr)
