@@ -11,6 +11,7 @@ PACKAGES="
   libyaml-cpp-dev libcli11-dev libsqlite3-dev sqlite3 nlohmann-json3-dev
   python3-matplotlib python3-numpy python3-scipy
   clang libclang-rt-14-dev
+  openmpi-bin libopenmpi-dev
 "
 
 missing=""
