@@ -1,12 +1,12 @@
 // The MPI backend of the sweep: rank 0 coordinates and writes the database, ranks 1…N−1 run
 // trials. Protocol (point-to-point on MPI_COMM_WORLD, every payload a byte string):
 //   start    rank 0 → all (MPI_Bcast): 1 byte ok flag + the 16-digit sweep id
-//   result   worker → 0 (kTagResult): an optional rejection, then finished trial records; a
-//            worker's first message has no records and asks for work
-//   assign   0 → worker (kTagAssign): the global indices (cell · trials + trial) to run
+//   request  worker → 0 (kTagRequest): the worker's first message, asking for work
+//   result   worker → 0 (kTagResult): an optional rejection, then one chunk's trial records
+//   assign   0 → worker (kTagAssign): the global indices (cell · trials + trial) of a chunk
 //   stop     0 → worker (kTagStop): no more work; the worker returns
-// Rank 0 answers a result with the next assignment before it writes the records, so workers
-// run while it commits.
+// Rank 0 keeps two chunks assigned to each worker (the next one waits while it runs one), sends
+// them before it writes the records it got, and sends the stop once a worker has none left.
 #include "telos/scenarios/sweep_mpi.hpp"
 
 #include <algorithm>
@@ -60,6 +60,10 @@ namespace {
 constexpr int kTagResult = 1;
 constexpr int kTagAssign = 2;
 constexpr int kTagStop = 3;
+constexpr int kTagRequest = 4;
+// Chunks assigned to a worker ahead of its results, so that the next one is waiting when it
+// finishes one.
+constexpr int kAhead = 2;
 constexpr std::size_t kIdLength = 16;
 
 // Little helpers to write and read a byte string (native byte order: all ranks run the same
@@ -235,8 +239,10 @@ void work(const TrialRunner& runner, const SweepSpec& spec, const SweepOptions& 
 
   WorkerResult result;  // the first message: no records, a request for work
   std::mutex mutex;
+  int tag = kTagRequest;
   while (true) {
-    send_bytes(encode(result), 0, kTagResult);
+    send_bytes(encode(result), 0, tag);
+    tag = kTagResult;
     result = WorkerResult{};
     // As on rank 0: poll and sleep rather than spin in a blocking probe, so that waiting
     // workers leave the cores to rank 0 and the running ones.
@@ -321,26 +327,31 @@ SweepReport coordinate(const MpiSession& session, const SweepSpec& spec,
     const std::size_t chunk = options.mpi_chunk != 0 ? options.mpi_chunk : 4 * threads;
     std::size_t next = 0;
     int active = session.size() - 1;
+    std::vector<int> outstanding(static_cast<std::size_t>(session.size()), 0);
     const auto idle_wait = std::chrono::microseconds(50);
     while (active > 0) {
       // Polling with a short sleep instead of a blocking receive: MPI's blocking calls spin, and
       // rank 0 would take a whole core from the workers.
       int flag = 0;
       MPI_Status status;
-      MPI_Iprobe(MPI_ANY_SOURCE, kTagResult, MPI_COMM_WORLD, &flag, &status);
+      MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
       if (!flag) {
         std::this_thread::sleep_for(idle_wait);
         continue;
       }
       auto result = decode(receive_bytes(status));
       if (result.rejected && !rejected) rejected = std::move(result.rejected);
-      if (!rejected && !failure && next < todo.size()) {
+      int& ahead = outstanding[static_cast<std::size_t>(status.MPI_SOURCE)];
+      if (status.MPI_TAG == kTagResult) --ahead;
+      while (ahead < kAhead && !rejected && !failure && next < todo.size()) {
         const std::size_t n = std::min(chunk, todo.size() - next);
         std::vector<char> bytes(n * sizeof(std::uint64_t));
         std::memcpy(bytes.data(), todo.data() + next, bytes.size());
         next += n;
         send_bytes(bytes, status.MPI_SOURCE, kTagAssign);
-      } else {
+        ++ahead;
+      }
+      if (ahead == 0) {
         MPI_Send(nullptr, 0, MPI_BYTE, status.MPI_SOURCE, kTagStop, MPI_COMM_WORLD);
         --active;
       }
