@@ -58,7 +58,12 @@ RC_GTEST_PROP(InverseKinematics, FindsASolutionForAnyReachablePose, (std::uint64
   const Joints q = telos::testing::random_configuration(rng);
   RC_PRE(!world.collide(models::ArmState{q, 0.0}).in_collision);
   const Pose goal = models::MicoKinematics().end_effector_pose(q);
-  const InverseKinematics ik;
+  // Random restarts find every reachable pose only with enough of them: poses near the j2/j3
+  // limits or a wrist singularity have small basins (8 restarts of 100 iterations missed one).
+  IkOptions options;
+  options.random_seeds = 32;
+  options.max_iterations = 200;
+  const InverseKinematics ik(options);
   RandomStream ik_rng = rng.split("ik");
   const IkResult r = ik.solve(goal, telos::testing::random_configuration(rng), ik_rng, &world);
   RC_ASSERT(r.found());
