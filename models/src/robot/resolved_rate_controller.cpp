@@ -138,6 +138,8 @@ JointCommand ResolvedRateController::finish(const ArmState& state, const Joints&
   JointCommand out;
   out.scale = joint_speed_scale(direction, l.max_speed, max_scale);
   out.qdot = out.scale * direction;
+  // Rounding in the scale can leave a joint one ulp above its limit: pin it there.
+  out.qdot = out.qdot.cwiseMax(-l.max_speed).cwiseMin(l.max_speed);
   for (int i = 1; i <= 2; ++i) {
     // Stop exactly at the limit: never cross it, never jump back from beyond it.
     const double up = std::max(0.0, (l.upper(i) - state.q[i]) / dt_s);
@@ -150,7 +152,8 @@ JointCommand ResolvedRateController::finish(const ArmState& state, const Joints&
   }
   const double g_rate = std::clamp(gripper_rate, -l.gripper_max_rate, l.gripper_max_rate);
   const double g_next = std::clamp(state.gripper + g_rate * dt_s, 0.0, 1.0);
-  out.gripper_rate = (g_next - std::clamp(state.gripper, 0.0, 1.0)) / dt_s;
+  out.gripper_rate = std::clamp((g_next - std::clamp(state.gripper, 0.0, 1.0)) / dt_s,
+                                -l.gripper_max_rate, l.gripper_max_rate);
   return out;
 }
 
