@@ -9,9 +9,11 @@ PACKAGES="
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   librapidcheck-dev googletest libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev libsqlite3-dev sqlite3 nlohmann-json3-dev
-  python3-matplotlib python3-numpy python3-scipy
+  python3-matplotlib python3-numpy python3-scipy python3-pandas python3-statsmodels
   clang libclang-rt-14-dev
   openmpi-bin libopenmpi-dev
+  libroscpp-dev libgeometry-msgs-dev libsensor-msgs-dev libstd-msgs-dev catkin
+  ros-message-generation python3-rosmaster python3-roslaunch python3-rostopic rosout
 "
 
 missing=""
