@@ -9,5 +9,9 @@ telos_test(telos_core_tests
     rate_test.cpp
   DEPS telos::core
 )
-# Its own binary: it replaces the global operator new to count allocations.
-telos_test(telos_core_allocation_tests SOURCES kernel_allocation_test.cpp DEPS telos::core)
+# Its own binary: support/counting_new.cpp replaces the global operator new to count
+# allocations.
+telos_test(telos_core_allocation_tests
+  SOURCES kernel_allocation_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/counting_new.cpp
+  DEPS telos::core
+)

@@ -1,29 +1,8 @@
 // A kernel tick allocates no heap memory: this binary counts every global operator new.
 #include <gtest/gtest.h>
 
-// GCC 12 flags a malloc-based operator new replacement as mismatched under the sanitizers.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "core/toy_system.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return ::operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "support/counting_new.hpp"
 
 namespace telos {
 namespace {
@@ -45,18 +24,18 @@ TEST(KernelAllocation, ATickWithTenComponentsAllocatesNothing) {
   CountingSink sink;
   kernel.begin_trace(sink);
   kernel.step(ctx, &sink);  // warm-up
-  const long before = g_allocations.load();
+  const long before = telos::test::allocation_count();
   for (int i = 0; i < 1000; ++i) kernel.step(ctx, &sink);
-  const long after = g_allocations.load();
+  const long after = telos::test::allocation_count();
   EXPECT_EQ(after - before, 0);
   EXPECT_EQ(ctx.tick(), 1001);
   EXPECT_NE(sink.sum_, 0.0);
 }
 
 TEST(KernelAllocation, TheCounterSeesAnAllocation) {
-  const long before = g_allocations.load();
-  auto* p = new int(3);
-  const long after = g_allocations.load();
+  const long before = telos::test::allocation_count();
+  int* volatile p = new int(3);  // volatile: the compiler may not elide this allocation
+  const long after = telos::test::allocation_count();
   delete p;
   EXPECT_EQ(after - before, 1);
 }

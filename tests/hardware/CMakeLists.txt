@@ -27,5 +27,9 @@ add_dependencies(telos_hardware_fake_arm_tests telos-fake-arm)
 
 add_subdirectory(fuzz)
 
-# Its own binary: it replaces the global operator new to count allocations.
-telos_test(telos_hardware_allocation_tests SOURCES hil_allocation_test.cpp DEPS telos::hardware)
+# Its own binary: support/counting_new.cpp replaces the global operator new to count
+# allocations.
+telos_test(telos_hardware_allocation_tests
+  SOURCES hil_allocation_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/counting_new.cpp
+  DEPS telos::hardware
+)

@@ -6,34 +6,13 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <cstdlib>
-#include <new>
 
+#include "support/counting_new.hpp"
 #include "telos/hardware/arm_driver.hpp"
 #include "telos/hardware/bridge.hpp"
 #include "telos/hardware/pacer.hpp"
 #include "telos/hardware/udp_robot_link.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// These replacements pair malloc with free on purpose; GCC's -O1 inlining under the sanitizers
-// otherwise reports the (correct) pairing as new/free.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return ::operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace telos::hardware {
 namespace {
@@ -70,9 +49,9 @@ TEST(HilAllocation, BridgeAndDriverTicksAllocateNothing) {
     ::sendto(fd, s.data(), s.size(), 0, reinterpret_cast<sockaddr*>(&to_link), sizeof to_link);
   };
   for (std::int64_t k = 0; k < 10; ++k) tick(k);  // warm-up
-  const long before = g_allocations.load();
+  const long before = telos::test::allocation_count();
   for (std::int64_t k = 10; k < 210; ++k) tick(k);
-  const long after = g_allocations.load();
+  const long after = telos::test::allocation_count();
   ::close(fd);
   EXPECT_EQ(after - before, 0);
   EXPECT_GT(link.counters().states.accepted, 150U) << "the loop really exchanged packets";
@@ -80,9 +59,9 @@ TEST(HilAllocation, BridgeAndDriverTicksAllocateNothing) {
 }
 
 TEST(HilAllocation, TheCounterSeesAnAllocation) {
-  const long before = g_allocations.load();
-  auto* p = new int(3);
-  const long after = g_allocations.load();
+  const long before = telos::test::allocation_count();
+  int* volatile p = new int(3);  // volatile: the compiler may not elide this allocation
+  const long after = telos::test::allocation_count();
   delete p;
   EXPECT_EQ(after - before, 1);
 }

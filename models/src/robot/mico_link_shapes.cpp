@@ -30,10 +30,20 @@ constexpr double kFingerOpen = -0.20;   // proximal inward tilt when open (rad)
 constexpr double kFingerClosed = 0.30;  // proximal inward tilt when closed (rad)
 constexpr double kDistalBend = 0.44;    // distal phalanx bends further in (rad)
 
+// The shortest rotation that turns +z into the unit vector d: the quaternion half-way between
+// them, (1 + z·d, z × d) normalised; for d = -z (no unique half-way), a half turn about x.
+// Written out because Eigen's Quaternion::FromTwoVectors instantiates JacobiSVD for the
+// antiparallel case, which costs seconds of compile time for a case a capsule never needs.
+Quat rotation_from_z(const Vec3& d) {
+  const double w = 1.0 + d.z();
+  if (w < 1e-12) return Quat(0.0, 1.0, 0.0, 0.0);
+  return Quat(w, -d.y(), d.x(), 0.0).normalized();
+}
+
 // The pose of a segment a→b's centre with local z along it.
 Eigen::Isometry3d segment_pose(const Vec3& a, const Vec3& b) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = Quat::FromTwoVectors(Vec3::UnitZ(), (b - a).normalized()).toRotationMatrix();
+  t.linear() = rotation_from_z((b - a).normalized()).toRotationMatrix();
   t.translation() = 0.5 * (a + b);
   return t;
 }

@@ -2,30 +2,11 @@
 // counts every global operator new.
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cstdlib>
-#include <new>
 
 #include "models/inference/synthetic_log.hpp"
+#include "support/counting_new.hpp"
 #include "telos/models/inference/estimator_bank.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// GCC 12 cannot see that the replaced new and delete below pair malloc with free.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return ::operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace telos::models {
 namespace {
@@ -47,22 +28,22 @@ TEST(BankAllocation, AStepOfAllFourEstimatorsAllocatesNothing) {
   for (const auto& r : rows) inputs.push_back(testing::input_of(r, goals));
   const EstimatorBank bank(InferenceConfig{});
   BankState state = bank.make_state(goals.size());
-  const long before = g_allocations.load();
+  const long before = telos::test::allocation_count();
   double sum = 0.0;
   for (const auto& in : inputs) {
     bank.step(in, &state);
     sum += state.confidence(EstimatorKind::kRbii2);
   }
-  const long after = g_allocations.load();
+  const long after = telos::test::allocation_count();
   EXPECT_EQ(after - before, 0);
   EXPECT_GT(sum, 0.0);
   EXPECT_TRUE(state.features.action_valid);
 }
 
 TEST(BankAllocation, TheCounterSeesAnAllocation) {
-  const long before = g_allocations.load();
-  auto* p = new int(3);
-  const long after = g_allocations.load();
+  const long before = telos::test::allocation_count();
+  int* volatile p = new int(3);  // volatile: the compiler may not elide this allocation
+  const long after = telos::test::allocation_count();
   delete p;
   EXPECT_EQ(after - before, 1);
 }

@@ -12,5 +12,9 @@ telos_test(telos_operator_tests
     straight_line_reference_test.cpp
   DEPS telos::models
 )
-# Its own binary: it replaces the global operator new to count allocations.
-telos_test(telos_operator_allocation_tests SOURCES operator_allocation_test.cpp DEPS telos::models)
+# Its own binary: support/counting_new.cpp replaces the global operator new to count
+# allocations.
+telos_test(telos_operator_allocation_tests
+  SOURCES operator_allocation_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/counting_new.cpp
+  DEPS telos::models
+)

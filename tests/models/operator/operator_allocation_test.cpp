@@ -2,33 +2,11 @@
 // counts every global operator new.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "models/operator/kinematic_harness.hpp"
+#include "support/counting_new.hpp"
 #include "telos/models/operator/joystick_interface.hpp"
 #include "telos/models/operator/sip_n_puff_interface.hpp"
 #include "telos/models/operator/straight_line_reference.hpp"
-
-// With sanitizers GCC inlines the replaced operators and then sees free() on memory from
-// operator new; here both sides are malloc/free, so the pairing is consistent.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return ::operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace telos::models {
 namespace {
@@ -54,9 +32,9 @@ long allocations_over_ticks(const ControlInterface& interface) {
     arm.integrate(out.interface, 0.01);
   };
   step(0);  // plans the reference: allowed to allocate
-  const long before = g_allocations.load();
+  const long before = telos::test::allocation_count();
   for (std::int64_t t = 1; t < 2000; ++t) step(t);
-  return g_allocations.load() - before;
+  return telos::test::allocation_count() - before;
 }
 
 TEST(OperatorAllocation, JoystickTicksAllocateNothing) {
@@ -69,9 +47,9 @@ TEST(OperatorAllocation, SipNPuffTicksAllocateNothing) {
 
 TEST(OperatorAllocation, TheCounterSeesAReplan) {
   const StraightLineProvider lines;
-  const long before = g_allocations.load();
+  const long before = telos::test::allocation_count();
   const auto r = lines.plan({});
-  EXPECT_GT(g_allocations.load() - before, 0);
+  EXPECT_GT(telos::test::allocation_count() - before, 0);
   EXPECT_NE(r.reference, nullptr);
 }
 

@@ -6,6 +6,9 @@ telos_test(telos_models_robot_tests
     resolved_rate_controller_test.cpp
   DEPS telos::models
 )
-# Its own binary: it replaces the global operator new to count allocations.
-telos_test(telos_models_robot_allocation_tests SOURCES resolved_rate_allocation_test.cpp
-           DEPS telos::models)
+# Its own binary: support/counting_new.cpp replaces the global operator new to count
+# allocations.
+telos_test(telos_models_robot_allocation_tests
+  SOURCES resolved_rate_allocation_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/counting_new.cpp
+  DEPS telos::models
+)

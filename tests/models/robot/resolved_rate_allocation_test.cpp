@@ -2,30 +2,8 @@
 // binary counts every global operator new.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
+#include "support/counting_new.hpp"
 #include "telos/models/robot/resolved_rate_controller.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// The replacements below pair malloc with free; GCC cannot see that through the inlined
-// operator new of a sanitizer build and reports a mismatch.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return ::operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace telos::models {
 namespace {
@@ -37,9 +15,9 @@ TEST(ResolvedRateAllocation, AStepAllocatesNothing) {
   ArmCommand cmd;
   cmd.twist << 0.05, 0.02, -0.01, 0.1, 0.0, 0.05;
   cmd.gripper_rate = 0.3;
-  const long before = g_allocations.load();
+  const long before = telos::test::allocation_count();
   for (int i = 0; i < 1000; ++i) s = c.step(s, cmd, 0.01, i);
-  const long after = g_allocations.load();
+  const long after = telos::test::allocation_count();
   EXPECT_EQ(after - before, 0);
   EXPECT_GT(s.gripper, 0.5);  // the loop really ran
 }

@@ -4,6 +4,9 @@ telos_test(telos_models_world_tests
     scene_test.cpp
   DEPS telos::models Threads::Threads
 )
-# Its own binary: it replaces the global operator new to count allocations.
-telos_test(telos_models_world_allocation_tests SOURCES collision_allocation_test.cpp
-           DEPS telos::models)
+# Its own binary: support/counting_new.cpp replaces the global operator new to count
+# allocations.
+telos_test(telos_models_world_allocation_tests
+  SOURCES collision_allocation_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/counting_new.cpp
+  DEPS telos::models
+)

@@ -2,33 +2,12 @@
 // allocates no heap memory: this binary counts every global operator new.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <vector>
 
 #include "models/robot/arm_test_support.hpp"
 #include "models/world/scene_test_support.hpp"
+#include "support/counting_new.hpp"
 #include "telos/models/world/collision_world.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// The replacements below pair malloc with free; GCC cannot see that through the inlined
-// operator new of a sanitizer build and reports a mismatch.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return ::operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace telos::models {
 namespace {
@@ -47,13 +26,13 @@ TEST(CollisionAllocation, FreeTicksAllocateNothing) {
       ticks.emplace_back(from, to);
     }
   }
-  const long before = g_allocations.load();
+  const long before = telos::test::allocation_count();
   int events = 0;
   for (const auto& [from, to] : ticks) {
     if (w.check_tick(from, to, 1)) ++events;
     if (w.collide(to).in_collision) ++events;
   }
-  const long after = g_allocations.load();
+  const long after = telos::test::allocation_count();
   EXPECT_EQ(after - before, 0);
   EXPECT_EQ(events, 0);
 }

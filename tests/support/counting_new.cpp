@@ -1,0 +1,29 @@
+// Replaces the global operator new / delete with malloc / free that count each allocation.
+#include "support/counting_new.hpp"
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+// GCC 12 inlines the replaced operators under the sanitizers and then flags free() on memory
+// from operator new; both sides here are malloc / free, so the pairing is consistent.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+long telos::test::allocation_count() { return g_allocations.load(std::memory_order_relaxed); }
+
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return ::operator new(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
