@@ -22,3 +22,11 @@ telos_library(hardware
     telos::models
 )
 target_link_libraries(telos_hardware PRIVATE nlohmann_json::nlohmann_json)
+
+# The ROS 1 bridge (docs/ros.md): only when the ROS packages were found.
+if(TELOS_HAVE_ROS)
+  add_subdirectory(ros)
+  message(STATUS "telos: ROS 1 bridge: built (roscpp ${TELOS_ROS_roscpp_VERSION})")
+else()
+  message(STATUS "telos: ROS 1 bridge: not built (roscpp, sensor_msgs or gencpp not found)")
+endif()

@@ -1,0 +1,41 @@
+# The ROS 1 bridge against real ROS nodes on a real master (127.0.0.1). tools/test.sh and .ci/run
+# start a roscore and export ROS_MASTER_URI; without a reachable master these tests FAIL, saying
+# so (they do not skip).
+if(NOT TELOS_HAVE_ROS)
+  return()
+endif()
+
+# The stand-in kinova-ros driver and the /joy replayer: real child processes.
+if(NOT TARGET telos-fake-kinova-driver)
+  add_executable(telos-fake-kinova-driver fake_kinova_driver.cpp)
+  target_link_libraries(telos-fake-kinova-driver PRIVATE telos::kinova_msgs telos::hardware
+                                                         CLI11::CLI11 nlohmann_json::nlohmann_json)
+  telos_warnings(telos-fake-kinova-driver)
+endif()
+add_executable(telos-joy-replay joy_replay.cpp)
+target_link_libraries(telos-joy-replay PRIVATE telos::hardware_ros telos_ros_deps CLI11::CLI11)
+telos_warnings(telos-joy-replay)
+
+# Without a master: units, md5 sums, mapping files.
+telos_test(telos_hardware_ros_unit_tests
+  SOURCES kinova_units_test.cpp joy_mapping_test.cpp message_md5_test.cpp
+  DEPS telos::hardware_ros telos::kinova_msgs
+)
+
+# With the master: the link and the /joy input against real nodes (each test a few seconds).
+telos_test(telos_hardware_ros_graph_tests
+  SOURCES ros_link_test.cpp
+  DEPS telos::hardware_ros telos::kinova_msgs
+)
+target_compile_definitions(telos_hardware_ros_graph_tests PRIVATE
+  TELOS_FAKE_KINOVA_DRIVER="$<TARGET_FILE:telos-fake-kinova-driver>"
+  TELOS_JOY_REPLAY="$<TARGET_FILE:telos-joy-replay>")
+target_link_libraries(telos_hardware_ros_graph_tests PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(telos_hardware_ros_graph_tests telos-fake-kinova-driver telos-joy-replay)
+
+# telos hil --robot ros:… end to end (scripts; bounded; they kill their children by PID).
+add_test(NAME ros.hil_cli
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros_hil_cli_test.sh $<TARGET_FILE:telos>
+                 $<TARGET_FILE:telos-fake-kinova-driver> $<TARGET_FILE:telos-joy-replay>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(ros.hil_cli PROPERTIES TIMEOUT 240)

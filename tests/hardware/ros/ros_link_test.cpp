@@ -1,0 +1,178 @@
+// RosRobotLink and RosJoyInput against real nodes through the master of the environment
+// (tools/test.sh and .ci/run start one on 127.0.0.1). Each test starts its own stand-in driver
+// (telos-fake-kinova-driver) or /joy replayer under a unique namespace, bounded in time, and
+// kills it by PID on every way out. Without a reachable master every test fails, saying so.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "hardware/child_process.hpp"
+#include "telos/hardware/bridge.hpp"
+#include "telos/hardware/hil_loop.hpp"
+#include "telos/hardware/pacer.hpp"
+#include "telos/hardware/ros/ros_joy_input.hpp"
+#include "telos/hardware/ros/ros_node.hpp"
+#include "telos/hardware/ros/ros_robot_link.hpp"
+
+namespace telos::hardware::ros {
+namespace {
+
+using testing::ChildProcess;
+
+std::string master_uri() {
+  const char* uri = std::getenv("ROS_MASTER_URI");
+  return uri != nullptr ? uri : "(ROS_MASTER_URI unset)";
+}
+
+#define REQUIRE_MASTER()                                                                \
+  ASSERT_TRUE(ros_master_reachable())                                                   \
+      << "no ROS master answers at " << master_uri()                                    \
+      << ": these tests need one on 127.0.0.1 (tools/test.sh and .ci/run start it; by " \
+         "hand: roscore -p PORT and ROS_MASTER_URI=http://127.0.0.1:PORT)"
+
+/// A namespace no other test (or parallel ctest job) uses.
+std::string unique_prefix(const char* what) {
+  return "/telos_test_" + std::to_string(::getpid()) + "_" + what + "_driver";
+}
+
+/// The fake driver's exit line (after SIGTERM, or at its --max-s).
+nlohmann::json exit_line(ChildProcess& driver) {
+  driver.signal(SIGTERM);
+  for (int i = 0; i < 20; ++i) {
+    const auto line = driver.read_line(5.0);
+    if (!line) break;
+    const auto j = nlohmann::json::parse(*line, nullptr, false);
+    if (j.is_object() && j.value("event", "") == "exit") return j;
+  }
+  return {};
+}
+
+struct Run {
+  HilResult result;
+  RosLinkReport report;
+};
+
+/// A paced run of `ticks` with joint velocity `qdot` on every tick.
+Run run_against(const std::string& prefix, std::int64_t ticks, const std::array<double, 6>& qdot) {
+  RosLinkOptions options;
+  options.prefix = prefix;
+  RosRobotLink link(options);
+  EXPECT_TRUE(link.wait_for_driver(10.0)) << "the fake driver did not connect";
+  Bridge bridge(link, BridgeOptions{});
+  Pacer pacer;
+  Run run;
+  run.result = run_hil(pacer, bridge, HilRunOptions{.max_ticks = ticks}, [&](const HilTickInput&) {
+    HilCommand c;
+    c.velocity = qdot;
+    return c;
+  });
+  run.report = link.report();
+  return run;
+}
+
+ChildProcess start_driver(const std::string& prefix, std::vector<std::string> extra) {
+  std::vector<std::string> args = {"--prefix", prefix, "--max-s", "15"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return ChildProcess(TELOS_FAKE_KINOVA_DRIVER, args);
+}
+
+void expect_ready(ChildProcess& driver) {
+  const auto line = driver.read_line(10.0);
+  ASSERT_TRUE(line) << "the fake driver printed nothing";
+  EXPECT_NE(line->find("\"ready\""), std::string::npos) << *line;
+}
+
+TEST(RosLink, TenHertzFeedbackIsPredictedBetweenMessages) {
+  REQUIRE_MASTER();
+  const std::string prefix = unique_prefix("predict");
+  ChildProcess driver = start_driver(prefix, {"--rate-hz", "10"});
+  expect_ready(driver);
+  // 1.5 s at 0.2 rad/s on j1 and −0.1 rad/s on j3: the driver's arm moves j1 by 0.3 rad and j3
+  // by −0.15 rad (150 commands; the watchdog stops it 2 ticks after the last one).
+  const Run run = run_against(prefix, 150, {0.2, 0, -0.1, 0, 0, 0});
+  EXPECT_EQ(run.result.stop, HilStop::kCompleted) << run.result.status_text();
+  // 10 Hz: about 15 messages; every other tick of the 150 was a prediction.
+  EXPECT_GE(run.report.joint_states, 10U);
+  EXPECT_GE(run.report.predicted_states, 100U);
+  EXPECT_EQ(run.result.bridge.max_ticks_without_state, 0);
+  const nlohmann::json j = exit_line(driver);
+  ASSERT_TRUE(j.is_object()) << "no exit line from the fake driver";
+  EXPECT_TRUE(j["last_command_zero"].get<bool>()) << j.dump();
+  EXPECT_GE(j["joint_commands"].get<int>(), 150);
+  // Home pose j1 = 4.80469, j3 = 1.002. A few ticks of pipeline slack either way (±0.01 rad).
+  EXPECT_NEAR(j["q"][0].get<double>(), 4.80469 + 0.3, 0.01) << j.dump();
+  EXPECT_NEAR(j["q"][2].get<double>(), 1.002 - 0.15, 0.005) << j.dump();
+}
+
+TEST(RosLink, SilentDriverEndsTheRunWithMissingState) {
+  REQUIRE_MASTER();
+  const std::string prefix = unique_prefix("silent");
+  ChildProcess driver = start_driver(prefix, {"--rate-hz", "10", "--stop-publishing-after-s", "1"});
+  expect_ready(driver);
+  const Run run = run_against(prefix, 800, {0.1, 0, 0, 0, 0, 0});
+  EXPECT_EQ(run.result.stop, HilStop::kMissingState) << run.result.status_text();
+  // Silent from ~1 s of the driver's clock: predictions for feedback_timeout_s (0.3 s), then 10
+  // ticks without state: the run ends well before its 8 s.
+  EXPECT_LT(run.result.kernel_ticks, 300) << run.result.status_text();
+  const nlohmann::json j = exit_line(driver);
+  ASSERT_TRUE(j.is_object());
+  EXPECT_TRUE(j["last_command_zero"].get<bool>()) << j.dump();
+}
+
+TEST(RosLink, DeadDriverEndsTheRunUnreachable) {
+  REQUIRE_MASTER();
+  const std::string prefix = unique_prefix("dead");
+  ChildProcess driver = start_driver(prefix, {"--rate-hz", "100", "--die-after-s", "1"});
+  expect_ready(driver);
+  const Run run = run_against(prefix, 800, {0.1, 0, 0, 0, 0, 0});
+  EXPECT_EQ(run.result.stop, HilStop::kDriverUnreachable) << run.result.status_text();
+  EXPECT_TRUE(run.report.driver_gone);
+  EXPECT_LT(run.result.kernel_ticks, 300);
+  const auto status = driver.wait(5.0);
+  ASSERT_TRUE(status);
+  EXPECT_EQ(WEXITSTATUS(*status), 3);
+}
+
+TEST(RosJoy, ReplayedStreamIsMappedAndItsEndIsAFault) {
+  REQUIRE_MASTER();
+  const std::string topic = "/telos_test_" + std::to_string(::getpid()) + "/joy";
+  const std::string file = ::testing::TempDir() + "joy_" + std::to_string(::getpid()) + ".rec";
+  {
+    std::ofstream out(file);
+    // Full forward on axis 1 from the start; button 0 pressed twice (each 20 ms); then neutral.
+    out << "0.00 0 1 0 0 | 0\n0.10 0 1 0 0 | 1\n0.12 0 1 0 0 | 0\n0.30 0 1 0 0 | 1\n"
+           "0.32 0 1 0 0 | 0\n0.50 0 0 0 0 | 0\n";
+  }
+  const JoyMapping mapping = JoyMapping::parse(
+      "device joystick\naxis x 1\naxis y 0\naxis twist 3\nbutton mode 0\n", "test.joy");
+  RosJoyInput input(topic, mapping);
+  ChildProcess replay(TELOS_JOY_REPLAY, {file, "--topic", topic, "--wait-s", "10"});
+  ASSERT_TRUE(input.wait_for_publisher(10.0));
+  int presses = 0;
+  double max_x = 0.0;
+  bool neutral_at_end = false;
+  // Poll at 100 Hz for at most 5 s: the replay lasts 0.5 s, then its publisher goes away.
+  for (int i = 0; i < 500 && input.fault() == InputFault::kNone; ++i) {
+    const InputSample& s = input.poll();
+    presses += s.mode_presses;
+    max_x = std::max(max_x, s.x);
+    ::usleep(10'000);
+  }
+  const InputSample& after = input.poll();
+  neutral_at_end = after.x == 0.0 && !after.mode_button && !after.connected;
+  EXPECT_EQ(presses, 2);
+  EXPECT_DOUBLE_EQ(max_x, 1.0);
+  EXPECT_EQ(input.fault(), InputFault::kDeviceGone) << input.fault_message();
+  EXPECT_TRUE(neutral_at_end);
+  EXPECT_EQ(input.messages(), 6U);
+  std::remove(file.c_str());
+}
+
+}  // namespace
+}  // namespace telos::hardware::ros
