@@ -1,5 +1,7 @@
-// `telos hil SCENARIO --robot udp://HOST:PORT [--input sim | --input evdev:DEV --map FILE] ...`:
-// one trial of a scenario against a robot driver, paced by the wall clock (docs/hardware.md).
+// `telos hil SCENARIO --robot udp://HOST:PORT | ros:PREFIX
+//     [--input sim | --input evdev:DEV --map FILE | --input ros:TOPIC --map FILE] ...`:
+// one trial of a scenario against a robot driver, paced by the wall clock (docs/hardware.md,
+// docs/ros.md for the kinova-ros driver and /joy).
 //
 // Each paced tick: the driver's newest joint angles and gripper become the arm state, the kernel
 // (the simulation without its integrate phase) steps once, and the controller's joint velocities
@@ -22,6 +24,11 @@
 #include "telos/hardware/pacer.hpp"
 #include "telos/hardware/realtime.hpp"
 #include "telos/hardware/udp_robot_link.hpp"
+#if TELOS_HAVE_ROS
+#include "telos/hardware/ros/joy_mapping.hpp"
+#include "telos/hardware/ros/ros_joy_input.hpp"
+#include "telos/hardware/ros/ros_robot_link.hpp"
+#endif
 #include "telos/scenarios/scenario.hpp"
 #include "telos/scenarios/simulation.hpp"
 #include "telos/scenarios/trial_summary.hpp"
@@ -46,25 +53,56 @@ struct HilArgs {
 
 constexpr int kExitControllerFailed = 3;  // like `telos run`: the kernel failed
 constexpr int kExitHardwareFault = 4;     // the link, the driver or the pacer ended the run
+[[maybe_unused]] constexpr double kRosConnectTimeoutS = 10.0;  // driver / joy publisher, s
 
-/// The device path of `--input evdev:PATH`, or nothing for `--input sim`.
-std::optional<std::string> evdev_path(const HilArgs& args) {
-  constexpr std::string_view kPrefix = "evdev:";
+/// Which operator input `--input` names.
+struct InputChoice {
+  enum class Kind : std::uint8_t { kSim, kEvdev, kRos };
+  Kind kind = Kind::kSim;
+  std::string where;  ///< the evdev device path or the ROS topic
+};
+
+InputChoice input_choice(const HilArgs& args) {
   if (args.input == "sim") {
     if (!args.map.empty()) {
-      throw telos::InputError({"--map"}, "a mapping file needs --input evdev:/dev/input/eventN");
+      throw telos::InputError({"--map"},
+                              "a mapping file needs --input evdev:/dev/input/eventN or ros:TOPIC");
     }
-    return std::nullopt;
+    return {};
   }
-  if (args.input.starts_with(kPrefix) && args.input.size() > kPrefix.size()) {
-    if (args.map.empty()) {
-      throw telos::InputError({"--input"}, "--input evdev:... needs --map MAPFILE");
+  for (const auto& [prefix, kind] :
+       {std::pair{std::string_view("evdev:"), InputChoice::Kind::kEvdev},
+        std::pair{std::string_view("ros:"), InputChoice::Kind::kRos}}) {
+    if (args.input.starts_with(prefix) && args.input.size() > prefix.size()) {
+      if (args.map.empty()) {
+        throw telos::InputError({"--input"},
+                                "--input " + std::string(prefix) + "... needs --map MAPFILE");
+      }
+      return {kind, args.input.substr(prefix.size())};
     }
-    return args.input.substr(kPrefix.size());
   }
-  throw telos::InputError({"--input"},
-                          "expected 'sim' or 'evdev:/dev/input/eventN', got '" + args.input + "'");
+  throw telos::InputError(
+      {"--input"},
+      "expected 'sim', 'evdev:/dev/input/eventN' or 'ros:TOPIC', got '" + args.input + "'");
 }
+
+void check_device_kind(bool joystick, const std::string& map,
+                       const telos::scenarios::Scenario& scenario) {
+  if (joystick != (scenario.interface == telos::models::InterfaceKind::kJoystick)) {
+    throw telos::InputError(
+        {map}, std::string("the mapping is for a ") + (joystick ? "joystick" : "sip-n-puff") +
+                   " but the scenario's interface is " +
+                   std::string(telos::models::interface_kind_name(scenario.interface)));
+  }
+}
+
+#if !TELOS_HAVE_ROS
+[[noreturn]] void no_ros(const std::string& what) {
+  throw telos::InputError({what},
+                          "this telos was built without ROS (the ROS 1 packages were not "
+                          "found at configure time; see docs/ros.md)");
+}
+#endif
 
 /// SPEC §10's raw signal from one evdev sample. A press shorter than a tick still counts.
 telos::models::DeviceSignal to_signal(const hw::InputSample& sample) {
@@ -81,21 +119,33 @@ void hil(const HilArgs& args, int* exit_code) {
   for (const auto& s : args.sets) overrides.push_back(sc::parse_override(s));
   auto scenario = sc::load_scenario(args.scenario, overrides);
   if (args.seed) scenario.trial.seed = *args.seed;
+  const bool ros_robot = args.robot.starts_with("ros:");
   hw::UdpLinkOptions link_options;
-  link_options.driver = hw::parse_udp_url(args.robot);
-  const std::optional<std::string> device = evdev_path(args);
+#if TELOS_HAVE_ROS
+  hw::ros::RosLinkOptions ros_options;
+  ros_options.dt_s = scenario.trial.dt_s;
+  if (ros_robot) ros_options.prefix = hw::ros::parse_ros_robot_url(args.robot);
+#else
+  if (ros_robot) no_ros(args.robot);
+#endif
+  if (!ros_robot) link_options.driver = hw::parse_udp_url(args.robot);
+  const InputChoice choice = input_choice(args);
   std::optional<hw::EvdevInput> input;
-  if (device) {
+#if TELOS_HAVE_ROS
+  std::optional<hw::ros::JoyMapping> joy_mapping;
+  std::unique_ptr<hw::ros::RosJoyInput> joy;
+#endif
+  if (choice.kind == InputChoice::Kind::kEvdev) {
     hw::EvdevMapping mapping = hw::EvdevMapping::load(args.map);
-    const bool joystick = mapping.kind == hw::InputDeviceKind::kJoystick;
-    if (joystick != (scenario.interface == telos::models::InterfaceKind::kJoystick)) {
-      throw telos::InputError(
-          {args.map}, std::string("the mapping is for a ") +
-                          (joystick ? "joystick" : "sip-n-puff") +
-                          " but the scenario's interface is " +
-                          std::string(telos::models::interface_kind_name(scenario.interface)));
-    }
-    input.emplace(hw::EvdevInput::open(*device, std::move(mapping)));
+    check_device_kind(mapping.kind == hw::InputDeviceKind::kJoystick, args.map, scenario);
+    input.emplace(hw::EvdevInput::open(choice.where, std::move(mapping)));
+  } else if (choice.kind == InputChoice::Kind::kRos) {
+#if TELOS_HAVE_ROS
+    joy_mapping = hw::ros::JoyMapping::load(args.map);
+    check_device_kind(joy_mapping->kind == hw::InputDeviceKind::kJoystick, args.map, scenario);
+#else
+    no_ros(args.input);
+#endif
   }
   const double duration_s = args.duration_s.value_or(scenario.trial.time_limit_s);
   if (!(duration_s > 0.0) || duration_s > 86400.0) {
@@ -119,7 +169,28 @@ void hil(const HilArgs& args, int* exit_code) {
     const hw::RealtimeResult rt = hw::request_realtime();
     if (!args.quiet && !rt.message.empty()) std::printf("realtime: %s\n", rt.message.c_str());
   }
-  hw::UdpRobotLink link(link_options);
+  // The link (and the /joy input) join the ROS graph only now that every input was checked.
+  std::unique_ptr<hw::RobotLink> link_holder;
+#if TELOS_HAVE_ROS
+  hw::ros::RosRobotLink* ros_link = nullptr;
+  if (ros_robot) {
+    auto l = std::make_unique<hw::ros::RosRobotLink>(ros_options);
+    ros_link = l.get();
+    link_holder = std::move(l);
+  }
+  if (joy_mapping) {
+    joy = std::make_unique<hw::ros::RosJoyInput>(choice.where, *joy_mapping);
+  }
+  if (ros_link != nullptr && !ros_link->wait_for_driver(kRosConnectTimeoutS) && !args.quiet) {
+    std::printf("ros: the driver at %s did not connect within %.0f s\n", ros_options.prefix.c_str(),
+                kRosConnectTimeoutS);
+  }
+  if (joy && !joy->wait_for_publisher(kRosConnectTimeoutS) && !args.quiet) {
+    std::printf("ros: nothing publishes on %s yet\n", choice.where.c_str());
+  }
+#endif
+  if (!link_holder) link_holder = std::make_unique<hw::UdpRobotLink>(link_options);
+  hw::RobotLink& link = *link_holder;
   hw::Bridge bridge(link, hw::BridgeOptions{});
   hw::PacerOptions pacer_options;
   pacer_options.dt_s = scenario.trial.dt_s;
@@ -141,8 +212,13 @@ void hil(const HilArgs& args, int* exit_code) {
         state.arm.q[j] = in.state->joint_angle[static_cast<std::size_t>(j)];
       state.arm.gripper = in.state->gripper;
       state.world.set_state(state.arm);
-      if (input) {
-        const hw::InputSample& sample = input->poll();
+      const hw::InputSample* sample_ptr = nullptr;
+      if (input) sample_ptr = &input->poll();
+#if TELOS_HAVE_ROS
+      if (joy) sample_ptr = &joy->poll();
+#endif
+      if (sample_ptr != nullptr) {
+        const hw::InputSample& sample = *sample_ptr;
         state.external_signal = to_signal(sample);
         if (!sample.connected && !input_fault_noted) {
           bridge.note_fault(hw::HilFault::kInputDevice);
@@ -177,10 +253,28 @@ void hil(const HilArgs& args, int* exit_code) {
   if (hardware_fault) result.status = "failed: hil: " + hil_result.status_text();
   sc::write_file_atomically(out / "summary.json",
                             sc::summary_json(scenario, result, TELOS_VERSION));
-  sc::write_file_atomically(out / "timing.json", hil_result.to_json() + "\n");
+  std::string timing = hil_result.to_json();
+#if TELOS_HAVE_ROS
+  if (ros_link != nullptr) {
+    // The link's view of the driver's topics, beside the bridge's counters.
+    timing.pop_back();
+    timing += ",\"ros\":" + ros_link->report_json() + "}";
+  }
+#endif
+  sc::write_file_atomically(out / "timing.json", timing + "\n");
   if (input && input->fault() != hw::InputFault::kNone && !args.quiet) {
     std::printf("input: %s\n", input->fault_message().c_str());
   }
+#if TELOS_HAVE_ROS
+  if (joy && joy->fault() != hw::InputFault::kNone && !args.quiet) {
+    std::printf("input: %s\n", joy->fault_message().c_str());
+  }
+  if (ros_link != nullptr) {
+    const hw::ros::RosLinkReport r = ros_link->report();
+    if (r.master_lost) std::printf("ros: the master stopped answering\n");
+    if (r.driver_gone) std::printf("ros: the driver disconnected\n");
+  }
+#endif
   if (!args.quiet || hardware_fault) {
     if (!args.quiet) std::fputs(sc::summary_table(scenario, result).c_str(), stdout);
     const auto& lateness = hil_result.timing.lateness;
@@ -208,10 +302,15 @@ const bool registered = telos::cli::register_command(
        auto* cmd =
            app.add_subcommand("hil", "run one trial against a robot driver (hardware in the loop)");
        cmd->add_option("scenario", args->scenario, "scenario file (YAML)")->required();
-       cmd->add_option("--robot", args->robot, "robot driver, udp://A.B.C.D:PORT")->required();
+       cmd->add_option("--robot", args->robot,
+                       "robot driver: udp://A.B.C.D:PORT, or ros:PREFIX for the kinova-ros "
+                       "driver (e.g. ros:m1n6s200_driver)")
+           ->required();
        cmd->add_option("--input", args->input,
-                       "operator: 'sim' (simulated) or 'evdev:/dev/input/eventN' (a real device)");
-       cmd->add_option("--map", args->map, "evdev mapping file (with --input evdev:...)");
+                       "operator: 'sim' (simulated), 'evdev:/dev/input/eventN' (a real device) or "
+                       "'ros:TOPIC' (sensor_msgs/Joy, e.g. ros:/joy)");
+       cmd->add_option("--map", args->map,
+                       "mapping file (evdev with --input evdev:..., joy with --input ros:...)");
        cmd->add_option("--duration", args->duration_s,
                        "run at most S seconds (default: the scenario's trial.time_limit_s)");
        cmd->add_option("--seed", args->seed, "root seed (default: the scenario's trial.seed)");

@@ -126,6 +126,7 @@ double JoyAxis::normalize(double value) const {
 JoyMapping JoyMapping::parse(std::string_view text, const std::string& source) {
   JoyMapping m;
   bool have_device = false;
+  bool have_timeout = false;
   int line_number = 0;
   std::size_t pos = 0;
   while (pos <= text.size()) {
@@ -167,8 +168,15 @@ JoyMapping JoyMapping::parse(std::string_view text, const std::string& source) {
       if (m.mode_button) p.error(1, "button 'mode' mapped twice");
       m.mode_button = p.index(2, "a button");
       if (p.size() > 3) p.error(3, "unexpected text after the button index");
+    } else if (keyword == "timeout") {
+      if (have_timeout) p.error(0, "a second 'timeout' line");
+      m.timeout_s = p.number(1);
+      if (!(m.timeout_s > 0.0)) p.error(1, "expected a timeout > 0 s");
+      if (p.size() > 2) p.error(2, "unexpected text after the timeout");
+      have_timeout = true;
     } else {
-      p.error(0, "expected 'device', 'axis' or 'button', got '" + std::string(keyword) + "'");
+      p.error(0, "expected 'device', 'axis', 'button' or 'timeout', got '" + std::string(keyword) +
+                     "'");
     }
   }
   const InputLocation end(source, line_number);

@@ -24,6 +24,8 @@ struct RosJoyInput::Impl {
   int presses = 0;     // since the previous poll
   bool button_was_down = false;
   std::uint64_t messages = 0;
+  std::chrono::steady_clock::time_point newest_at{};
+  std::uint64_t stale_polls = 0;
   InputFault fault = InputFault::kNone;
   std::string fault_message;
 
@@ -54,6 +56,7 @@ struct RosJoyInput::Impl {
     if (sample->mode_button && !button_was_down) ++presses;
     button_was_down = sample->mode_button;
     newest = *sample;
+    newest_at = std::chrono::steady_clock::now();
   }
 };
 
@@ -91,6 +94,16 @@ const InputSample& RosJoyInput::poll() {
   if (s.fault != InputFault::kNone) {
     s.current = InputSample{};
     s.current.connected = false;
+    return s.current;
+  }
+  const bool stale = s.mapping.timeout_s > 0.0 && s.messages > 0 &&
+                     std::chrono::steady_clock::now() - s.newest_at >
+                         std::chrono::duration<double>(s.mapping.timeout_s);
+  if (stale) {
+    // Neutral until a fresh message arrives: the stick may be still, or the publisher dead.
+    ++s.stale_polls;
+    s.current = InputSample{};
+    s.presses = 0;
     return s.current;
   }
   s.current = s.newest;

@@ -85,6 +85,8 @@ struct RosRobotLink::Impl {
   CommandPacket last_command;
   std::uint32_t sequence = 0;
   bool had_publisher = false;
+  bool had_joint_subscriber = false;
+  bool had_cartesian_subscriber = false;
   bool driver_gone = false;
   bool master_lost = false;
   std::uint64_t predicted = 0;
@@ -127,12 +129,20 @@ struct RosRobotLink::Impl {
 
   [[nodiscard]] bool unreachable() const { return driver_gone || master_lost; }
 
+  // The driver is gone when its joint_state publisher unregistered, or when the connection of
+  // its command subscriber dropped (a killed node: roscpp keeps retrying the subscriber side,
+  // but the publisher side drops the link at once).
   void check_peers() {
-    if (state_sub.getNumPublishers() > 0) {
-      had_publisher = true;
-    } else if (had_publisher) {
-      driver_gone = true;
-    }
+    const auto watch = [this](std::uint32_t count, bool& had) {
+      if (count > 0) {
+        had = true;
+      } else if (had) {
+        driver_gone = true;
+      }
+    };
+    watch(state_sub.getNumPublishers(), had_publisher);
+    watch(joint_pub.getNumSubscribers(), had_joint_subscriber);
+    watch(cartesian_pub.getNumSubscribers(), had_cartesian_subscriber);
     if (!node->master_alive()) master_lost = true;
   }
 };

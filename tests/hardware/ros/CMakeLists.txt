@@ -8,7 +8,7 @@ endif()
 # The stand-in kinova-ros driver and the /joy replayer: real child processes.
 if(NOT TARGET telos-fake-kinova-driver)
   add_executable(telos-fake-kinova-driver fake_kinova_driver.cpp)
-  target_link_libraries(telos-fake-kinova-driver PRIVATE telos::kinova_msgs telos::hardware
+  target_link_libraries(telos-fake-kinova-driver PRIVATE telos::kinova_msgs telos::hardware_ros
                                                          CLI11::CLI11 nlohmann_json::nlohmann_json)
   telos_warnings(telos-fake-kinova-driver)
 endif()

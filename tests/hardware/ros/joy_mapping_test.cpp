@@ -29,7 +29,7 @@ std::string source_dir() {
 TEST(JoyMapping, ParsesAJoystick) {
   const JoyMapping m = JoyMapping::parse(
       "# pad\ndevice joystick\naxis x 1\naxis y 0 invert\naxis twist 3 -1 1 center 0.2\n"
-      "button mode 4\n",
+      "button mode 4\ntimeout 0.5\n",
       "joy.map");
   EXPECT_EQ(m.kind, InputDeviceKind::kJoystick);
   EXPECT_EQ(m.x->index, 1);
@@ -38,6 +38,7 @@ TEST(JoyMapping, ParsesAJoystick) {
   EXPECT_EQ(*m.mode_button, 4);
   EXPECT_EQ(m.max_axis_index(), 3);
   EXPECT_EQ(m.max_button_index(), 4);
+  EXPECT_DOUBLE_EQ(m.timeout_s, 0.5);
 }
 
 TEST(JoyMapping, NormalizesEachSideOfTheCentre) {

@@ -53,20 +53,21 @@ nlohmann::json exit_line(ChildProcess& driver) {
   return {};
 }
 
-struct Run {
+struct LinkRun {
   HilResult result;
   RosLinkReport report;
 };
 
 /// A paced run of `ticks` with joint velocity `qdot` on every tick.
-Run run_against(const std::string& prefix, std::int64_t ticks, const std::array<double, 6>& qdot) {
+LinkRun run_against(const std::string& prefix, std::int64_t ticks,
+                    const std::array<double, 6>& qdot) {
   RosLinkOptions options;
   options.prefix = prefix;
   RosRobotLink link(options);
   EXPECT_TRUE(link.wait_for_driver(10.0)) << "the fake driver did not connect";
   Bridge bridge(link, BridgeOptions{});
   Pacer pacer;
-  Run run;
+  LinkRun run;
   run.result = run_hil(pacer, bridge, HilRunOptions{.max_ticks = ticks}, [&](const HilTickInput&) {
     HilCommand c;
     c.velocity = qdot;
@@ -95,7 +96,7 @@ TEST(RosLink, TenHertzFeedbackIsPredictedBetweenMessages) {
   expect_ready(driver);
   // 1.5 s at 0.2 rad/s on j1 and −0.1 rad/s on j3: the driver's arm moves j1 by 0.3 rad and j3
   // by −0.15 rad (150 commands; the watchdog stops it 2 ticks after the last one).
-  const Run run = run_against(prefix, 150, {0.2, 0, -0.1, 0, 0, 0});
+  const LinkRun run = run_against(prefix, 150, {0.2, 0, -0.1, 0, 0, 0});
   EXPECT_EQ(run.result.stop, HilStop::kCompleted) << run.result.status_text();
   // 10 Hz: about 15 messages; every other tick of the 150 was a prediction.
   EXPECT_GE(run.report.joint_states, 10U);
@@ -115,7 +116,7 @@ TEST(RosLink, SilentDriverEndsTheRunWithMissingState) {
   const std::string prefix = unique_prefix("silent");
   ChildProcess driver = start_driver(prefix, {"--rate-hz", "10", "--stop-publishing-after-s", "1"});
   expect_ready(driver);
-  const Run run = run_against(prefix, 800, {0.1, 0, 0, 0, 0, 0});
+  const LinkRun run = run_against(prefix, 800, {0.1, 0, 0, 0, 0, 0});
   EXPECT_EQ(run.result.stop, HilStop::kMissingState) << run.result.status_text();
   // Silent from ~1 s of the driver's clock: predictions for feedback_timeout_s (0.3 s), then 10
   // ticks without state: the run ends well before its 8 s.
@@ -130,7 +131,7 @@ TEST(RosLink, DeadDriverEndsTheRunUnreachable) {
   const std::string prefix = unique_prefix("dead");
   ChildProcess driver = start_driver(prefix, {"--rate-hz", "100", "--die-after-s", "1"});
   expect_ready(driver);
-  const Run run = run_against(prefix, 800, {0.1, 0, 0, 0, 0, 0});
+  const LinkRun run = run_against(prefix, 800, {0.1, 0, 0, 0, 0, 0});
   EXPECT_EQ(run.result.stop, HilStop::kDriverUnreachable) << run.result.status_text();
   EXPECT_TRUE(run.report.driver_gone);
   EXPECT_LT(run.result.kernel_ticks, 300);

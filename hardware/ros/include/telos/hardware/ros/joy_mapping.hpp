@@ -33,12 +33,17 @@ struct JoyAxis {
 ///     axis y      0 invert
 ///     axis twist  3 -1 1 center 0
 ///     button mode 0                  # buttons[0]
+///     timeout 0.5                    # optional: older messages read as neutral
 ///
 /// A joystick needs axes x, y, twist and button mode; a Sip-N-Puff needs axis pressure.
 struct JoyMapping {
   InputDeviceKind kind = InputDeviceKind::kJoystick;
   std::optional<JoyAxis> x, y, twist, pressure;
   std::optional<int> mode_button;  ///< position in `Joy::buttons`
+  /// `timeout S`: a message older than this reads as neutral (0: never), s. joy_node repeats
+  /// its state at `autorepeat_rate`; with a timeout above that period, a joy node that died
+  /// without unregistering (which ROS 1 cannot tell from a still stick) stops the motion.
+  double timeout_s = 0.0;
 
   /// Parses mapping text; `source` names it in errors. Throws `telos::InputError` with
   /// `source:line:column` and what was expected.
