@@ -34,8 +34,10 @@ target_link_libraries(telos_hardware_ros_graph_tests PRIVATE nlohmann_json::nloh
 add_dependencies(telos_hardware_ros_graph_tests telos-fake-kinova-driver telos-joy-replay)
 
 # telos hil --robot ros:… end to end (scripts; bounded; they kill their children by PID).
-add_test(NAME ros.hil_cli
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros_hil_cli_test.sh $<TARGET_FILE:telos>
-                 $<TARGET_FILE:telos-fake-kinova-driver> $<TARGET_FILE:telos-joy-replay>
-                 ${PROJECT_SOURCE_DIR})
-set_tests_properties(ros.hil_cli PROPERTIES TIMEOUT 240)
+foreach(case match silent dead master joy bad)
+  add_test(NAME ros.hil_cli.${case}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros_hil_cli_test.sh ${case} $<TARGET_FILE:telos>
+                   $<TARGET_FILE:telos-fake-kinova-driver> $<TARGET_FILE:telos-joy-replay>
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(ros.hil_cli.${case} PROPERTIES TIMEOUT 90)
+endforeach()
