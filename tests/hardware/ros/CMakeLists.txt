@@ -19,6 +19,7 @@ telos_warnings(telos-joy-replay)
 # Without a master: units, md5 sums, mapping files.
 telos_test(telos_hardware_ros_unit_tests
   SOURCES kinova_units_test.cpp joy_mapping_test.cpp message_md5_test.cpp
+          ros_robot_link_url_test.cpp
   DEPS telos::hardware_ros telos::kinova_msgs
 )
 

@@ -134,6 +134,8 @@ TEST(RosLink, DeadDriverEndsTheRunUnreachable) {
   const LinkRun run = run_against(prefix, 800, {0.1, 0, 0, 0, 0, 0});
   EXPECT_EQ(run.result.stop, HilStop::kDriverUnreachable) << run.result.status_text();
   EXPECT_TRUE(run.report.driver_gone);
+  // The ticks between the loss and the end of the run published zero, not the 0.1 rad/s asked.
+  EXPECT_GT(run.report.zeroed_commands, 0U);
   EXPECT_LT(run.result.kernel_ticks, 300);
   const auto status = driver.wait(5.0);
   ASSERT_TRUE(status);
