@@ -36,6 +36,21 @@ std::string master_uri() {
       << ": these tests need one on 127.0.0.1 (tools/test.sh and .ci/run start it; by " \
          "hand: roscore -p PORT and ROS_MASTER_URI=http://127.0.0.1:PORT)"
 
+/// Holds the process's ROS node for the whole test program: ROS 1 initialises once per process,
+/// so tests run together in one process share it (ctest runs each in its own).
+class RosEnvironment final : public ::testing::Environment {
+ public:
+  void SetUp() override {
+    if (ros_master_reachable()) node_ = RosNode::acquire({.name = "telos_graph_tests"});
+  }
+  void TearDown() override { node_.reset(); }
+
+ private:
+  std::shared_ptr<RosNode> node_;
+};
+[[maybe_unused]] ::testing::Environment* const kRosEnvironment =
+    ::testing::AddGlobalTestEnvironment(new RosEnvironment);
+
 /// A namespace no other test (or parallel ctest job) uses.
 std::string unique_prefix(const char* what) {
   return "/telos_test_" + std::to_string(::getpid()) + "_" + what + "_driver";
