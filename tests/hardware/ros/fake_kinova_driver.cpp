@@ -3,10 +3,12 @@
 // <prefix>/in/joint_velocity (kinova_msgs/JointVelocity, deg/s) and <prefix>/in/cartesian_velocity
 // (kinova_msgs/PoseVelocity), integrates the project's MICO model (MicoPlant) at 100 Hz with a
 // 2-tick watchdog like the arm's, and publishes <prefix>/out/joint_state (sensor_msgs/JointState,
-// rad) and <prefix>/out/finger_position at --rate-hz. Faults on request: stop publishing, die.
+// rad) and <prefix>/out/finger_position at --rate-hz. Faults on request: stop publishing, die,
+// timed from the first command received (so that a slow client start does not matter).
 //
-// stdout: a first line {"event":"ready",...} once its topics are set up, and at exit one JSON
-// line {"event":"exit",...} with its counters and the last command it received.
+// stdout: a first line {"event":"ready",...} once its topics are set up, {"event":"commanded"}
+// when the first command arrives, and at exit one JSON line {"event":"exit",...} with its
+// counters and the last command it received.
 #include <kinova_msgs/FingerPosition.h>
 #include <kinova_msgs/JointVelocity.h>
 #include <kinova_msgs/PoseVelocity.h>
@@ -40,8 +42,8 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 struct Options {
   std::string prefix = "/m1n6s200_driver";
   double rate_hz = 10.0;                // joint-state feedback rate (kinova-ros: 10 Hz default)
-  double stop_publishing_after_s = -1;  // from then on: silent, still subscribed
-  double die_after_s = -1;              // exit at once with code 3, like a crash
+  double stop_publishing_after_s = -1;  // after the first command: silent, still subscribed
+  double die_after_s = -1;              // after the first command: exit at once with code 3
   double max_s = 60;
   int watchdog_ticks = 2;
   bool echo = false;  // benchmark: answer each joint command at once, effort[0] = its joint7
@@ -73,6 +75,7 @@ class FakeDriver {
                     .dump()
                     .c_str());
     std::fflush(stdout);
+    std::int64_t first_command_tick = -1;
     hw::Pacer pacer(
         hw::PacerOptions{.dt_s = kDt, .overrun_threshold_s = 0.002, .max_ticks_behind = 1'000'000});
     const auto publish_every =
@@ -86,13 +89,21 @@ class FakeDriver {
         break;
       }
       if (t >= o_.max_s) break;
-      if (o_.die_after_s >= 0 && t >= o_.die_after_s) {
+      const bool commanded = step();
+      if (commanded && first_command_tick < 0) {
+        first_command_tick = tick;
+        std::printf("%s\n", nlohmann::json{{"event", "commanded"}, {"t_s", t}}.dump().c_str());
+        std::fflush(stdout);
+      }
+      // Fault times count from the first command.
+      const double tc =
+          first_command_tick < 0 ? -1.0 : static_cast<double>(tick - first_command_tick) * kDt;
+      if (o_.die_after_s >= 0 && tc >= o_.die_after_s) {
         std::printf("%s\n", nlohmann::json{{"event", "die"}, {"t_s", t}}.dump().c_str());
         std::fflush(stdout);
         ::_exit(3);
       }
-      step();
-      const bool silent = o_.stop_publishing_after_s >= 0 && t >= o_.stop_publishing_after_s;
+      const bool silent = o_.stop_publishing_after_s >= 0 && tc >= o_.stop_publishing_after_s;
       if (!silent && !o_.echo && tick % publish_every == 0) publish_state(-1.0);
     }
     print_exit(reason);
@@ -129,8 +140,9 @@ class FakeDriver {
     last_ = newest_;
   }
 
-  // One 100 Hz tick of the arm: the newest command, held for at most `watchdog_ticks`.
-  void step() {
+  // One 100 Hz tick of the arm: the newest command, held for at most `watchdog_ticks`. True once
+  // any command has arrived.
+  bool step() {
     std::lock_guard lock(mutex_);
     if (fresh_ > 0) {
       fresh_ = 0;
@@ -157,6 +169,7 @@ class FakeDriver {
     bool moving = false;
     for (double v : qd_) moving = moving || v != 0.0;
     if (moving) ++ticks_moving_;
+    return joint_commands_ + cartesian_commands_ > 0;
   }
 
   // @pre mutex_ held, or called from the tick loop (takes it).
@@ -230,8 +243,10 @@ int main(int argc, char** argv) {
   CLI::App app{"stand-in kinova-ros driver over ROS 1 (tests, benchmark)"};
   app.add_option("--prefix", o.prefix, "driver namespace");
   app.add_option("--rate-hz", o.rate_hz, "joint_state publish rate (feedback_publish_rate)");
-  app.add_option("--stop-publishing-after-s", o.stop_publishing_after_s, "go silent after S s");
-  app.add_option("--die-after-s", o.die_after_s, "exit at once (code 3) after S s");
+  app.add_option("--stop-publishing-after-s", o.stop_publishing_after_s,
+                 "go silent S s after the first command");
+  app.add_option("--die-after-s", o.die_after_s,
+                 "exit at once (code 3) S s after the first command");
   app.add_option("--max-s", o.max_s, "exit after S s");
   app.add_option("--watchdog-ticks", o.watchdog_ticks,
                  "stop after this many ticks without command");

@@ -87,7 +87,7 @@ echo "$exit_line" | jq -e '.last_command_zero == true' > /dev/null ||
   fail "the driver's last command was not zero: $exit_line"
 }
 
-# 2. The driver goes silent after 1.5 s (still subscribed).
+# 2. The driver goes silent 1.5 s after its first command (still subscribed).
 case_silent() {
 start_driver "$ns/b_driver" "$work/fake2.log" --rate-hz 10 --stop-publishing-after-s 1.5 --max-s 30
 timeout 30 "$telos" hil "$scenario" --robot "ros:$ns/b_driver" --seed 1 "${sets[@]}" \
@@ -101,7 +101,7 @@ echo "$exit_line" | jq -e '.last_command_zero == true' > /dev/null ||
   fail "silent: the driver's last command was not zero: $exit_line"
 }
 
-# 3. The driver dies after 1.5 s.
+# 3. The driver dies 1.5 s after its first command.
 case_dead() {
 start_driver "$ns/c_driver" "$work/fake3.log" --rate-hz 10 --die-after-s 1.5 --max-s 30
 timeout 30 "$telos" hil "$scenario" --robot "ros:$ns/c_driver" --seed 1 "${sets[@]}" \
@@ -114,7 +114,7 @@ jq -r .status "$work/dead/summary.json" | grep -q "^failed: hil: driver-unreacha
   fail "dead summary: $(jq -r .status "$work/dead/summary.json")"
 }
 
-# 4. The master dies: a private roscore on its own port, killed by its PID after 2 s.
+# 4. The master dies: a private roscore on its own port, killed by its PID 1 s into the run.
 case_master() {
 port=$((20000 + $$ % 20000))
 mkdir -p "$work/roshome"
@@ -137,7 +137,12 @@ done
   timeout 30 "$telos" hil "$scenario" --robot ros:m1n6s200_driver --seed 1 "${sets[@]}" \
     --duration 20 --out "$work/nomaster" > "$work/nomaster.out" 2>&1 &
   hil_pid=$!
-  sleep 2.5
+  # Once the run drives the arm (however long telos took to start), 1 s more, then the master dies.
+  for _ in $(seq 1 300); do
+    grep -q '"event":"commanded"' "$work/fake4.log" && break
+    sleep 0.1
+  done
+  sleep 1
   kill -INT "$core_pid"
   wait "$hil_pid"
   echo "code $?" >> "$work/nomaster.out"
