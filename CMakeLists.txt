@@ -9,6 +9,14 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(TELOS_BUILD_TESTS "Build the test suite" ON)
 option(TELOS_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 
+# Unity builds: each target's sources compile in batches of up to 8 files per translation unit,
+# so the heavy headers (Eigen, FCL, GoogleTest, RapidCheck) are parsed and their templates
+# instantiated once per batch instead of once per file: about half the CPU time of a clean
+# build. -DTELOS_UNITY_BUILD=OFF compiles file by file (e.g. to check a file's own includes).
+option(TELOS_UNITY_BUILD "Compile each target's sources in batches (unity build)" ON)
+set(CMAKE_UNITY_BUILD ${TELOS_UNITY_BUILD})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+
 find_program(TELOS_CCACHE ccache)
 if(TELOS_CCACHE)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${TELOS_CCACHE})

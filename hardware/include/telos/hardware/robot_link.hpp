@@ -19,7 +19,8 @@ struct LinkCounters {
   ReceiveCounters states;            ///< what became of the state datagrams
 };
 
-/// A bidirectional link to a robot driver speaking the telos protocol (UDP now; ROS later).
+/// A bidirectional link to a robot driver: the telos UDP protocol (UdpRobotLink) or the
+/// kinova-ros driver's topics (hardware/ros, RosRobotLink), one command out and states back.
 /// Implementations never block and never throw once constructed.
 class RobotLink {
  public:
