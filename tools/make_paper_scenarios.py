@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Writes the scenario files of scenarios/paper/: the four tasks of the paper's Fig. 4 and the
-eight 2-4-goal scenes of its §5.3, each for the 3-axis joystick and the Sip-N-Puff.
+eight 2-4-goal scenes of its §5.3, and the training task of the study (§5.4, `telos study`),
+each for the 3-axis joystick and the Sip-N-Puff.
 
 Run from the repository root: tools/make_paper_scenarios.py. The files are committed; this
 script is how they were made, so that a change of layout is made once for all of them.
@@ -174,10 +175,24 @@ def scenes():
                objects, goals)
 
 
+def training():
+    # The study's training task (paper §5.4): a task-3-like layout of four objects, with other
+    # positions and heights, so that the training logs that fit a subject's beta* are not the
+    # logs of any task it is then tested on.
+    c1 = cylinder("mug_left", *polar(0.59, 10), 0.04, 0.11)
+    j1 = cylinder("can_left", *polar(0.63, -6), 0.033, 0.13)
+    j2 = cylinder("can_right", *polar(0.60, -24), 0.033, 0.13)
+    c2 = cylinder("mug_right", *polar(0.62, -41), 0.04, 0.11)
+    yield ("training", "Study training task: retrieve one of four objects (a task-3-like layout)",
+           [c1, j1, j2, c2],
+           [grasp_goal("mug_left", c1, 0.075), grasp_goal("can_left", j1, 0.08),
+            grasp_goal("can_right", j2, 0.08), grasp_goal("mug_right", c2, 0.075)])
+
+
 def main():
     os.makedirs(OUT, exist_ok=True)
     for interface in ("joystick", "sip-n-puff"):
-        for name, description, objects, goals in list(tasks()) + list(scenes()):
+        for name, description, objects, goals in list(tasks()) + list(scenes()) + list(training()):
             write(name, description, objects, goals, interface)
 
 

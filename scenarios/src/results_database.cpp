@@ -248,6 +248,14 @@ std::optional<StoredSweep> ResultsDatabase::sweep() const {
 }
 
 void ResultsDatabase::begin_sweep(const SweepSpec& spec, std::string_view version) {
+  std::vector<std::vector<Override>> cells;
+  cells.reserve(spec.grid.cell_count());
+  for (std::size_t c = 0; c < spec.grid.cell_count(); ++c) cells.push_back(spec.grid.cell(c));
+  begin_sweep(spec, version, cells);
+}
+
+void ResultsDatabase::begin_sweep(const SweepSpec& spec, std::string_view version,
+                                  std::span<const std::vector<Override>> cells) {
   TELOS_CHECK(spec.trials >= 1, "a sweep needs at least one trial per cell");
   const std::string id = spec.id();
   exec("BEGIN IMMEDIATE");
@@ -271,14 +279,14 @@ void ResultsDatabase::begin_sweep(const SweepSpec& spec, std::string_view versio
       s.bind(3, spec.grid.to_json());
       s.bind(4, static_cast<std::int64_t>(spec.trials));
       s.bind(5, std::to_string(spec.seed));
-      s.bind(6, static_cast<std::int64_t>(spec.grid.cell_count()));
+      s.bind(6, static_cast<std::int64_t>(cells.size()));
       s.bind(7, std::string(version));
       s.bind(8, utc_now());
       s.step();
     }
     Statement s(db_, "INSERT INTO cells (cell, axis, key, value) VALUES (?, ?, ?, ?)", path_);
-    for (std::size_t c = 0; c < spec.grid.cell_count(); ++c) {
-      const auto overrides = spec.grid.cell(c);
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      const auto& overrides = cells[c];
       for (std::size_t k = 0; k < overrides.size(); ++k) {
         s.bind(1, static_cast<std::int64_t>(c));
         s.bind(2, static_cast<std::int64_t>(k));

@@ -7,3 +7,8 @@ telos_test(telos_scenarios_tests
   DEPS telos::scenarios
 )
 add_subdirectory(sweep)
+# `telos study`: the study file, the population, the plan, β* per subject, the runner.
+telos_test(telos_study_tests
+  SOURCES study_test.cpp
+  DEPS telos::scenarios
+)

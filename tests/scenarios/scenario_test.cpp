@@ -139,10 +139,11 @@ TEST(Scenario, EveryPaperScenarioLoads) {
   for (const auto& entry :
        std::filesystem::directory_iterator(source_dir() / "scenarios" / "paper")) {
     if (entry.path().extension() != ".yaml") continue;
+    if (entry.path().stem() == "study") continue;  // the study file (docs/study.md)
     EXPECT_NO_THROW((void)load_scenario(entry.path())) << entry.path();
     ++n;
   }
-  EXPECT_EQ(n, 24);
+  EXPECT_EQ(n, 26);  // 4 tasks and 8 scenes of the paper, and the study's training task, x 2
   const Scenario s = load_scenario(paper("task3-sip-n-puff.yaml"));
   EXPECT_EQ(s.scene.goals().size(), 4u);
   EXPECT_EQ(s.interface, models::InterfaceKind::kSipNPuff);

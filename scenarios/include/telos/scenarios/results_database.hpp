@@ -60,6 +60,12 @@ class ResultsDatabase {
   /// holds a sweep, checks that it is the same one. Throws `telos::InputError` naming the file
   /// and both sweep ids when it holds a different sweep.
   void begin_sweep(const SweepSpec& spec, std::string_view version);
+  /// As `begin_sweep`, with the cells given explicitly instead of as the grid's product (a
+  /// study's cells, docs/study.md): `cells[c]` are cell c's (key, value) pairs, stored with
+  /// `axis` = their position in that list, and `cell_count` = `cells.size()`. The grid is
+  /// recorded as given (it names the keys and values the cells use).
+  void begin_sweep(const SweepSpec& spec, std::string_view version,
+                   std::span<const std::vector<Override>> cells);
   /// The sweep this database holds, if any.
   [[nodiscard]] std::optional<StoredSweep> sweep() const;
   /// The (cell, trial) keys of every stored trial, in (cell, trial) order.
@@ -88,6 +94,10 @@ class ResultsDatabase {
   [[nodiscard]] std::string dump() const;
 
   [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+  /// The open SQLite connection, for tables that other code keeps beside the sweep's own (a
+  /// study's subjects, docs/study.md). Never write the `sweep`, `cells`, `trials` or `metrics`
+  /// tables through it.
+  [[nodiscard]] sqlite3* connection() const { return db_; }
 
  private:
   ResultsDatabase(sqlite3* db, std::filesystem::path path);

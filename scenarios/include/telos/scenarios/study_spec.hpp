@@ -1,0 +1,95 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "telos/core/random_stream.hpp"
+#include "telos/models/inference/beta_fit.hpp"
+
+namespace telos::scenarios {
+
+/// How one operator parameter varies between the simulated subjects of a group.
+struct ParamDistribution {
+  enum class Kind : std::uint8_t { kFixed, kUniform, kNormal, kLogNormal };
+  Kind kind = Kind::kFixed;
+  double a = 0.0;  ///< the fixed value; uniform low; normal mean; log-normal median
+  double b = 0.0;  ///< uniform high; normal s.d.; log-normal s.d. of the natural log
+  double min = -std::numeric_limits<double>::infinity();  ///< draws are clipped to [min, max]
+  double max = std::numeric_limits<double>::infinity();
+
+  /// One draw, clipped to [min, max]. Uses exactly one stream value for every kind but fixed
+  /// (none) and normal / log-normal (the stream's own normal draw).
+  [[nodiscard]] double draw(RandomStream& rng) const;
+};
+
+/// One drawn operator parameter (`operator.params.<key>`) of a group.
+struct StudyParam {
+  std::string key;  ///< an `OperatorParams` key, e.g. "beta_true"
+  ParamDistribution distribution;
+};
+
+/// A group of subjects (the paper's subjects without motor impairment, or its end users).
+struct StudyGroup {
+  std::string name;                 ///< e.g. "novice", "end-user"
+  std::string profile;              ///< the operator profile the subjects start from
+  std::vector<std::size_t> counts;  ///< subjects per interface, in `StudySpec::interfaces` order
+  std::vector<StudyParam> params;   ///< drawn per subject, in file order
+};
+
+/// A task of stages one and two: one trial per goal plus one change-of-intent trial.
+struct StudyTask {
+  std::string name;      ///< e.g. "task1"
+  std::string scenario;  ///< file name relative to the study file; `{interface}` is replaced
+};
+
+/// The training task whose logs fit each subject's β* (paper §5.4).
+struct StudyTraining {
+  std::string scenario = "training-{interface}.yaml";  ///< as `StudyTask::scenario`
+  std::size_t repetitions = 2;                         ///< trials per goal, >= 1
+  models::AnnealingOptions annealing;                  ///< the β search (range [0, 20])
+};
+
+/// A study file (docs/study.md): the population, the training task and the tasks of the
+/// two stages. A plain value.
+struct StudySpec {
+  std::string name;                     ///< `name`, or the file's stem
+  std::string source;                   ///< the file it was read from
+  std::filesystem::path directory;      ///< where scenario file names are resolved
+  std::uint64_t seed = 1;               ///< the study seed; every subject and trial derives from it
+  std::vector<std::string> interfaces;  ///< "joystick" and/or "sip-n-puff", between subjects
+  std::vector<StudyGroup> groups;
+  StudyTraining training;
+  std::vector<StudyTask> tasks;
+  /// The estimators that drive assistance in stage two, in order ("rbii-1", "rbii-2").
+  std::vector<std::string> assisted = {"rbii-1", "rbii-2"};
+  /// FNV-1a of the file's content after the overrides, 16 hex digits.
+  std::string content_hash;
+
+  /// The scenario file `pattern` names for `interface`, resolved against `directory`.
+  [[nodiscard]] std::filesystem::path scenario_path(const std::string& pattern,
+                                                    const std::string& interface) const;
+  /// `pattern` with `{interface}` replaced (the name the database records).
+  [[nodiscard]] static std::string scenario_name(const std::string& pattern,
+                                                 const std::string& interface);
+};
+
+/// Command-line changes of a study file (`telos study --seed --subjects --tasks`).
+struct StudyOverrides {
+  std::optional<std::uint64_t> seed;
+  std::optional<std::size_t> subjects_per_cell;  ///< every (group, interface) gets this many
+  std::optional<std::size_t> tasks;              ///< keep the first N tasks, N >= 1
+};
+
+/// Reads and checks the study file at `path` and applies `overrides`. Every problem throws
+/// `telos::InputError` as `file:line:column: key.path: what was expected` (an unknown key, a
+/// bad distribution, an unknown interface, profile or estimator, a count of zero subjects).
+/// The scenario files it names are not read here.
+[[nodiscard]] StudySpec load_study(const std::filesystem::path& path,
+                                   const StudyOverrides& overrides = {});
+
+}  // namespace telos::scenarios

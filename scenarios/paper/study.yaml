@@ -1,0 +1,35 @@
+# The paper's autonomy inference study (§5.4) with simulated subjects: `telos study`.
+# Every key and the reason for every value that is not a default are in docs/study.md.
+name: paper-study
+description: "Autonomy inference study: 12 + 12 novice and 3 + 3 end-user subjects, between-subjects interface"
+seed: 1
+interfaces: [joystick, sip-n-puff]
+training:
+  scenario: "training-{interface}.yaml"
+  repetitions: 2
+  beta_range: [0, 20]
+tasks:
+  - {name: task1, scenario: "task1-{interface}.yaml"}
+  - {name: task2, scenario: "task2-{interface}.yaml"}
+  - {name: task3, scenario: "task3-{interface}.yaml"}
+  - {name: task4, scenario: "task4-{interface}.yaml"}
+assistance: [rbii-1, rbii-2]
+groups:
+  - name: novice
+    profile: novice
+    subjects: {joystick: 12, sip-n-puff: 12}
+    params:
+      beta_true: {lognormal: [4.0, 0.35], range: [1.0, 12.0]}
+      tremor_sd: {lognormal: [0.02, 0.3], range: [0.005, 0.08]}
+      reaction_delay_s: {normal: [0.2, 0.04], range: [0.1, 0.4]}
+      switch_time_joystick_s: {normal: [0.3, 0.05], range: [0.15, 0.6]}
+      switch_time_sip_n_puff_s: {normal: [0.6, 0.1], range: [0.3, 1.2]}
+  - name: end-user
+    profile: end-user
+    subjects: {joystick: 3, sip-n-puff: 3}
+    params:
+      beta_true: {lognormal: [1.5, 0.4], range: [0.3, 6.0]}
+      tremor_sd: {lognormal: [0.06, 0.35], range: [0.01, 0.2]}
+      reaction_delay_s: {normal: [0.3, 0.06], range: [0.15, 0.6]}
+      switch_time_joystick_s: {normal: [0.45, 0.08], range: [0.2, 0.9]}
+      switch_time_sip_n_puff_s: {normal: [0.9, 0.15], range: [0.45, 1.8]}

@@ -1,0 +1,262 @@
+#include "telos/scenarios/study_runner.hpp"
+
+#include <chrono>
+#include <exception>
+#include <future>
+#include <memory>
+#include <optional>
+#include <set>
+#include <stdexcept>
+
+#include "telos/core/input_error.hpp"
+#include "telos/core/random_stream.hpp"
+#include "telos/models/inference/beta_fit.hpp"
+#include "telos/scenarios/scenario.hpp"
+#include "telos/scenarios/thread_pool.hpp"
+
+namespace telos::scenarios {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct TrainingResult {
+  SubjectFit fit;
+  std::vector<TrialRecord> records;
+};
+
+struct TestResult {
+  std::vector<TrialRecord> records;
+  std::vector<double> cross;  // stage-one log-loss under each subject's β*
+  std::size_t trajectories = 0;
+};
+
+TrialRecord record_of(std::size_t cell, const StudyTrial& t, const TrialResult& r) {
+  return {cell, 0, t.seed, r.status, r.metric_list()};
+}
+
+Scenario scenario_of(const StudyPlan& plan, std::size_t trial, std::optional<double> beta) {
+  return load_scenario(plan.spec.directory / plan.trials[trial].scenario,
+                       plan.scenario_overrides(trial, beta));
+}
+
+void add_trajectory(const CapturedTrial& c, models::BetaObjective* objective) {
+  objective->begin_trajectory();
+  for (std::size_t k = 0; k < c.features.size(); ++k) {
+    objective->add_step(c.features[k], c.labels[k]);
+  }
+}
+
+TrainingResult train(const StudyPlan& plan, std::size_t subject) {
+  TrainingResult out;
+  std::optional<models::BetaObjective> objective;
+  double default_beta = 1.0;
+  for (const std::size_t index : plan.training_trials[subject]) {
+    const Simulation sim(scenario_of(plan, index, std::nullopt));
+    if (!objective) {
+      objective.emplace(sim.scenario().inference, sim.scenario().scene.goal_list().size());
+      default_beta = sim.scenario().inference.beta;
+    }
+    const CapturedTrial c = run_captured(sim, plan.trials[index].seed);
+    add_trajectory(c, &*objective);
+    out.records.push_back(record_of(index, plan.trials[index], c.result));
+  }
+  const std::string& id = plan.subjects[subject].id;
+  if (!objective || objective->trajectory_count() == 0) {
+    throw std::runtime_error("subject " + id + ": no training trial had an inference step");
+  }
+  // The fit's stream is the subject's own: nothing about another subject reaches it.
+  RandomStream rng = RandomStream::derive(plan.spec.seed, "study-beta-fit:" + id, 0);
+  const auto fit = models::fit_beta_annealing(*objective, plan.spec.training.annealing, rng);
+  out.fit.beta_star = fit.beta;
+  out.fit.fit_log_loss = fit.mean_log_loss;
+  out.fit.default_log_loss = objective->mean_log_loss(default_beta);
+  out.fit.evaluations = fit.evaluations;
+  out.fit.trajectories = objective->trajectory_count();
+  return out;
+}
+
+TestResult test(const StudyPlan& plan, std::size_t subject, const std::vector<double>& betas) {
+  TestResult out;
+  std::vector<std::optional<models::BetaObjective>> per_task(plan.spec.tasks.size());
+  for (const std::size_t index : plan.test_trials[subject]) {
+    const StudyTrial& t = plan.trials[index];
+    const Simulation sim(scenario_of(plan, index, betas[subject]));
+    if (t.stage == StudyStage::kTeleop) {
+      auto& objective = per_task[*t.task];
+      if (!objective) {
+        objective.emplace(sim.scenario().inference, sim.scenario().scene.goal_list().size());
+      }
+      const CapturedTrial c = run_captured(sim, t.seed);
+      add_trajectory(c, &*objective);
+      out.records.push_back(record_of(index, t, c.result));
+    } else {
+      out.records.push_back(record_of(index, t, sim.run(t.seed)));
+    }
+  }
+  for (const auto& o : per_task) {
+    if (o) out.trajectories += o->trajectory_count();
+  }
+  out.cross.resize(betas.size(), std::numeric_limits<double>::quiet_NaN());
+  if (out.trajectories == 0) return out;
+  for (std::size_t j = 0; j < betas.size(); ++j) {
+    double sum = 0.0;
+    for (const auto& o : per_task) {
+      if (o && o->trajectory_count() > 0) {
+        sum += static_cast<double>(o->trajectory_count()) * o->mean_log_loss(betas[j]);
+      }
+    }
+    out.cross[j] = sum / static_cast<double>(out.trajectories);
+  }
+  return out;
+}
+
+/// Runs `job(i)` for every i in `which` on `pool`; `done(i, result)` is called on this thread in
+/// the order of `which`, as each result is ready. The first exception stops the rest.
+template <class Result, class Job, class Done>
+void run_ordered(ThreadPool& pool, const std::vector<std::size_t>& which, Job job, Done done) {
+  std::vector<std::shared_ptr<std::promise<Result>>> promises;
+  std::vector<std::future<Result>> futures;
+  for (std::size_t k = 0; k < which.size(); ++k) {
+    promises.push_back(std::make_shared<std::promise<Result>>());
+    futures.push_back(promises.back()->get_future());
+  }
+  for (std::size_t k = 0; k < which.size(); ++k) {
+    pool.submit([p = promises[k], i = which[k], &job] {
+      try {
+        p->set_value(job(i));
+      } catch (...) {
+        p->set_exception(std::current_exception());
+      }
+    });
+  }
+  try {
+    for (std::size_t k = 0; k < which.size(); ++k) done(which[k], futures[k].get());
+  } catch (...) {
+    pool.cancel_pending();
+    pool.wait_idle();
+    throw;
+  }
+}
+
+}  // namespace
+
+CapturedTrial run_captured(const Simulation& sim, std::uint64_t seed) {
+  CapturedTrial out;
+  auto ctx = sim.make_context(seed);
+  const auto& kernel = sim.kernel();
+  const std::int64_t end = ctx.clock().ticks(sim.scenario().trial.time_limit_s);
+  constexpr auto kRbii2 = static_cast<std::size_t>(models::EstimatorKind::kRbii2);
+  KernelStatus status{KernelStatus::Kind::kRunning, "", ctx.tick()};
+  while (ctx.tick() < end) {
+    status = kernel.step(ctx);
+    const SimState& s = ctx.state();
+    if (s.records[kRbii2].size() > out.features.size()) {
+      out.features.push_back(s.bank.features);
+      out.labels.push_back(s.records[kRbii2].back().true_goal);
+    }
+    if (!status.running()) break;
+  }
+  out.result = sim.result(ctx, status, seed);
+  return out;
+}
+
+SubjectFit fit_subject(const StudyPlan& plan, std::size_t subject) {
+  return train(plan, subject).fit;
+}
+
+StudyReport run_study(const StudyPlan& plan, ResultsDatabase& db, const StudyOptions& options) {
+  const auto start = Clock::now();
+  StudyReport report;
+  report.id = plan.sweep.id();
+  report.subjects = plan.subjects.size();
+  report.total = plan.trials.size();
+  if (const auto stored = db.sweep(); stored && stored->id != report.id) {
+    throw InputError({db.path().string()},
+                     "holds sweep " + stored->id + " (scenario hash " + stored->spec.scenario_hash +
+                         ", seed " + std::to_string(stored->spec.seed) + "), not this study's " +
+                         report.id + " (hash " + plan.sweep.scenario_hash + ", seed " +
+                         std::to_string(plan.sweep.seed) +
+                         "); use another --out or remove the file");
+  }
+  ThreadPool pool(options.threads);
+  const std::size_t n = plan.subjects.size();
+  std::vector<std::size_t> everyone(n);
+  for (std::size_t i = 0; i < n; ++i) everyone[i] = i;
+
+  std::size_t finished = 0;  // trials run by this invocation
+  const auto progress = [&](const char* what, std::size_t subject, std::size_t of) {
+    if (options.progress == nullptr) return;
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+    const double rate = elapsed > 0 ? static_cast<double>(finished) / elapsed : 0.0;
+    std::fprintf(options.progress, "study: %s %zu/%zu (%s): %zu trials run, %.1f trials/s\n", what,
+                 subject, of, plan.subjects[subject - 1].id.c_str(), finished, rate);
+    std::fflush(options.progress);
+  };
+
+  // Training and the fits: every subject, always (cheap, and the cells record β*).
+  std::vector<TrainingResult> training(n);
+  run_ordered<TrainingResult>(
+      pool, everyone, [&](std::size_t i) { return train(plan, i); },
+      [&](std::size_t i, TrainingResult r) {
+        finished += r.records.size();
+        training[i] = std::move(r);
+        progress("trained subject", i + 1, n);
+      });
+  std::vector<double> betas(n);
+  for (std::size_t i = 0; i < n; ++i) betas[i] = training[i].fit.beta_star;
+
+  std::vector<std::vector<Override>> cells;
+  cells.reserve(plan.trials.size());
+  for (std::size_t c = 0; c < plan.trials.size(); ++c) {
+    cells.push_back(plan.cell(c, betas[plan.trials[c].subject]));
+  }
+  db.begin_sweep(plan.sweep, options.version, cells);
+  const StudyTables tables(db);
+  std::set<std::pair<std::size_t, std::size_t>> stored;
+  for (const auto& key : db.completed_trials()) stored.insert(key);
+  const auto write_new = [&](const std::vector<TrialRecord>& records) {
+    std::vector<TrialRecord> fresh;
+    for (const auto& r : records) {
+      if (!stored.count({r.cell, r.trial})) fresh.push_back(r);
+    }
+    if (!fresh.empty()) db.write_trials(fresh);
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& id = plan.subjects[i].id;
+    if (const auto fit = tables.read_subject(id)) {
+      if (!(*fit == training[i].fit)) {
+        throw InputError({db.path().string()},
+                         "subject " + id +
+                             ": the stored beta* differs from this run's (another telos build "
+                             "made the file); use another --out or remove the file");
+      }
+    }
+    write_new(training[i].records);
+    if (!tables.read_subject(id)) tables.write_subject(plan, i, training[i].fit);
+  }
+  training.clear();
+
+  // Stages one and two, subject by subject.
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (tables.has_cross(plan.subjects[i].id)) {
+      ++report.already_done;
+    } else {
+      todo.push_back(i);
+    }
+  }
+  run_ordered<TestResult>(
+      pool, todo, [&](std::size_t i) { return test(plan, i, betas); },
+      [&](std::size_t i, TestResult r) {
+        finished += r.records.size();
+        write_new(r.records);
+        tables.write_cross(plan, i, betas, r.cross, r.trajectories);
+        progress("subject", i + 1, n);
+      });
+  report.ran = finished;
+  report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return report;
+}
+
+}  // namespace telos::scenarios

@@ -1,0 +1,226 @@
+#include "telos/scenarios/study_spec.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "telos/core/input_error.hpp"
+#include "telos/models/inference/estimator_bank.hpp"
+#include "telos/models/operator/operator_params.hpp"
+#include "telos/scenarios/yaml_node.hpp"
+
+namespace telos::scenarios {
+
+namespace {
+
+constexpr std::string_view kInterfacePlaceholder = "{interface}";
+
+std::string hex16(std::uint64_t v) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+  return buf;
+}
+
+ParamDistribution read_distribution(const YamlNode& node) {
+  ParamDistribution d;
+  if (node.is_scalar()) {
+    d.kind = ParamDistribution::Kind::kFixed;
+    d.a = node.as_double();
+    return d;
+  }
+  if (!node.is_map()) node.fail("expected a number or a map {uniform|normal|lognormal: [a, b]}");
+  node.expect_keys({"uniform", "normal", "lognormal", "range"});
+  int kinds = 0;
+  if (auto u = node.find("uniform")) {
+    const auto v = u->as_doubles(2);
+    if (!(v[0] <= v[1])) u->fail("expected [low, high] with low <= high");
+    d = {ParamDistribution::Kind::kUniform, v[0], v[1]};
+    ++kinds;
+  }
+  if (auto n = node.find("normal")) {
+    const auto v = n->as_doubles(2);
+    if (!(v[1] >= 0)) n->fail("expected [mean, sd] with sd >= 0");
+    d = {ParamDistribution::Kind::kNormal, v[0], v[1]};
+    ++kinds;
+  }
+  if (auto l = node.find("lognormal")) {
+    const auto v = l->as_doubles(2);
+    if (!(v[0] > 0 && v[1] >= 0)) l->fail("expected [median, sd of log] with median > 0, sd >= 0");
+    d = {ParamDistribution::Kind::kLogNormal, v[0], v[1]};
+    ++kinds;
+  }
+  if (kinds != 1) node.fail("expected exactly one of uniform, normal, lognormal");
+  if (auto r = node.find("range")) {
+    const auto v = r->as_doubles(2);
+    if (!(v[0] <= v[1])) r->fail("expected [min, max] with min <= max");
+    d.min = v[0];
+    d.max = v[1];
+  }
+  return d;
+}
+
+StudyGroup read_group(const YamlNode& node, const std::vector<std::string>& interfaces) {
+  node.expect_keys({"name", "profile", "subjects", "params"});
+  node.require_keys({"name", "subjects"});
+  StudyGroup g;
+  g.name = node.at("name").as_string();
+  if (g.name.empty() || g.name.find_first_of(" /") != std::string::npos) {
+    node.at("name").fail("expected a non-empty name without spaces or '/'");
+  }
+  g.profile = node.has("profile") ? node.at("profile").as_choice({"novice", "end-user"}) : g.name;
+  (void)models::OperatorParams::profile(g.profile, node.location());
+  const auto subjects = node.at("subjects");
+  if (!subjects.is_map()) subjects.fail("expected a map {interface: count}");
+  g.counts.assign(interfaces.size(), 0);
+  for (const auto& key : subjects.keys()) {
+    const auto it = std::find(interfaces.begin(), interfaces.end(), key);
+    if (it == interfaces.end()) subjects.at(key).fail("not one of the study's interfaces");
+    const std::int64_t n = subjects.at(key).as_int();
+    if (n < 0 || n > 999) subjects.at(key).fail("expected a count in [0, 999]");
+    g.counts[static_cast<std::size_t>(it - interfaces.begin())] = static_cast<std::size_t>(n);
+  }
+  if (auto params = node.find("params")) {
+    models::OperatorParams probe = models::OperatorParams::profile(g.profile, node.location());
+    for (const auto& key : params->keys()) {
+      const auto value = params->at(key);
+      probe.set(key, 0.0, value.location());  // throws for an unknown key
+      g.params.push_back({key, read_distribution(value)});
+    }
+  }
+  return g;
+}
+
+}  // namespace
+
+double ParamDistribution::draw(RandomStream& rng) const {
+  double v = a;
+  switch (kind) {
+    case Kind::kFixed:
+      break;
+    case Kind::kUniform:
+      v = rng.uniform(a, b);
+      break;
+    case Kind::kNormal:
+      v = rng.normal(a, b);
+      break;
+    case Kind::kLogNormal:
+      v = a * std::exp(b * rng.normal());
+      break;
+  }
+  return std::clamp(v, min, max);
+}
+
+std::string StudySpec::scenario_name(const std::string& pattern, const std::string& interface) {
+  std::string out = pattern;
+  for (std::size_t at = out.find(kInterfacePlaceholder); at != std::string::npos;
+       at = out.find(kInterfacePlaceholder, at + interface.size())) {
+    out.replace(at, kInterfacePlaceholder.size(), interface);
+  }
+  return out;
+}
+
+std::filesystem::path StudySpec::scenario_path(const std::string& pattern,
+                                               const std::string& interface) const {
+  return (directory / scenario_name(pattern, interface)).lexically_normal();
+}
+
+StudySpec load_study(const std::filesystem::path& path, const StudyOverrides& overrides) {
+  const YamlNode root = YamlNode::load_file(path);
+  if (!root.is_map()) root.fail("expected a map (a study file, docs/study.md)");
+  root.expect_keys(
+      {"name", "description", "seed", "interfaces", "groups", "training", "tasks", "assistance"});
+  root.require_keys({"interfaces", "groups", "tasks"});
+  StudySpec s;
+  s.source = path.string();
+  s.directory = path.parent_path();
+  s.name = root.has("name") ? root.at("name").as_string() : path.stem().string();
+  if (root.has("seed")) s.seed = root.at("seed").as_uint();
+  for (const auto& i : root.at("interfaces").elements()) {
+    const std::string name = i.as_choice({"joystick", "sip-n-puff"});
+    if (std::find(s.interfaces.begin(), s.interfaces.end(), name) != s.interfaces.end()) {
+      i.fail("interface listed twice");
+    }
+    s.interfaces.push_back(name);
+  }
+  if (s.interfaces.empty()) root.at("interfaces").fail("expected at least one interface");
+  for (const auto& g : root.at("groups").elements()) {
+    s.groups.push_back(read_group(g, s.interfaces));
+    for (std::size_t k = 0; k + 1 < s.groups.size(); ++k) {
+      if (s.groups[k].name == s.groups.back().name) g.at("name").fail("group name used twice");
+    }
+  }
+  if (s.groups.empty()) root.at("groups").fail("expected at least one group");
+  if (auto t = root.find("training")) {
+    t->expect_keys({"scenario", "repetitions", "beta_range", "iterations"});
+    if (t->has("scenario")) s.training.scenario = t->at("scenario").as_string();
+    if (t->has("repetitions")) {
+      const std::int64_t r = t->at("repetitions").as_int();
+      if (r < 1 || r > 100) t->at("repetitions").fail("expected a count in [1, 100]");
+      s.training.repetitions = static_cast<std::size_t>(r);
+    }
+    if (t->has("beta_range")) {
+      const auto v = t->at("beta_range").as_doubles(2);
+      if (!(v[0] >= 0 && v[0] <= 1.0 && v[1] >= 1.0)) {
+        t->at("beta_range").fail("expected [min, max] with 0 <= min <= 1 <= max");
+      }
+      s.training.annealing.beta_min = v[0];
+      s.training.annealing.beta_max = v[1];
+    }
+    if (t->has("iterations")) {
+      const std::int64_t n = t->at("iterations").as_int();
+      if (n < 1 || n > 100000) t->at("iterations").fail("expected a count in [1, 100000]");
+      s.training.annealing.iterations = static_cast<int>(n);
+    }
+  }
+  for (const auto& t : root.at("tasks").elements()) {
+    t.expect_keys({"name", "scenario"});
+    t.require_keys({"name", "scenario"});
+    StudyTask task{t.at("name").as_string(), t.at("scenario").as_string()};
+    if (task.name.empty() || task.name == "training" ||
+        task.name.find_first_of(" /") != std::string::npos) {
+      t.at("name").fail("expected a name without spaces or '/', other than 'training'");
+    }
+    for (const auto& other : s.tasks) {
+      if (other.name == task.name) t.at("name").fail("task name used twice");
+    }
+    s.tasks.push_back(std::move(task));
+  }
+  if (s.tasks.empty()) root.at("tasks").fail("expected at least one task");
+  if (auto a = root.find("assistance")) {
+    s.assisted.clear();
+    for (const auto& e : a->elements()) {
+      const std::string name = e.as_choice({"amnesic", "memory", "rbii-1", "rbii-2"});
+      if (std::find(s.assisted.begin(), s.assisted.end(), name) != s.assisted.end()) {
+        e.fail("estimator listed twice");
+      }
+      s.assisted.push_back(name);
+    }
+  }
+
+  if (overrides.seed) s.seed = *overrides.seed;
+  if (overrides.subjects_per_cell) {
+    for (auto& g : s.groups) {
+      for (auto& c : g.counts) c = *overrides.subjects_per_cell;
+    }
+  }
+  if (overrides.tasks) {
+    if (*overrides.tasks < 1) throw InputError({"--tasks"}, "expected a count >= 1");
+    if (*overrides.tasks < s.tasks.size()) s.tasks.resize(*overrides.tasks);
+  }
+  std::size_t subjects = 0;
+  for (const auto& g : s.groups) {
+    for (const auto c : g.counts) subjects += c;
+  }
+  if (subjects == 0) root.at("groups").fail("expected at least one subject");
+
+  std::string identity = root.emit();
+  identity += "\nseed=" + std::to_string(s.seed) + "\ntasks=" + std::to_string(s.tasks.size());
+  for (const auto& g : s.groups) {
+    identity += "\n" + g.name;
+    for (const auto c : g.counts) identity += " " + std::to_string(c);
+  }
+  s.content_hash = hex16(hash_name(identity));
+  return s;
+}
+
+}  // namespace telos::scenarios

@@ -1,0 +1,225 @@
+#include "telos/scenarios/study_tables.hpp"
+
+#include <sqlite3.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+
+namespace telos::scenarios {
+
+namespace {
+
+constexpr const char* kSchema = R"sql(
+CREATE TABLE IF NOT EXISTS subjects (
+  subject TEXT NOT NULL PRIMARY KEY,
+  position INTEGER NOT NULL,
+  grp TEXT NOT NULL,
+  interface TEXT NOT NULL,
+  profile TEXT NOT NULL,
+  beta_star REAL,
+  fit_log_loss REAL,
+  default_log_loss REAL,
+  evaluations INTEGER NOT NULL,
+  trajectories INTEGER NOT NULL) WITHOUT ROWID;
+CREATE TABLE IF NOT EXISTS subject_params (
+  subject TEXT NOT NULL,
+  key TEXT NOT NULL,
+  value REAL NOT NULL,
+  PRIMARY KEY (subject, key)) WITHOUT ROWID;
+CREATE TABLE IF NOT EXISTS cross_log_loss (
+  subject TEXT NOT NULL,
+  beta_subject TEXT NOT NULL,
+  beta REAL NOT NULL,
+  log_loss REAL,
+  trajectories INTEGER NOT NULL,
+  PRIMARY KEY (subject, beta_subject)) WITHOUT ROWID;
+)sql";
+
+/// A prepared statement on the study's connection; errors name the database file.
+class Query {
+ public:
+  Query(const ResultsDatabase& db, const char* sql) : db_(db.connection()), path_(db.path()) {
+    if (sqlite3_prepare_v2(db_, sql, -1, &stmt_, nullptr) != SQLITE_OK) fail();
+  }
+  ~Query() { sqlite3_finalize(stmt_); }
+  Query(const Query&) = delete;
+  Query& operator=(const Query&) = delete;
+
+  void bind(int i, std::int64_t v) { sqlite3_bind_int64(stmt_, i, v); }
+  void bind(int i, const std::string& v) {
+    sqlite3_bind_text(stmt_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
+  }
+  void bind(int i, double v) {
+    if (std::isnan(v)) {
+      sqlite3_bind_null(stmt_, i);
+    } else {
+      sqlite3_bind_double(stmt_, i, v);
+    }
+  }
+  bool step() {
+    const int rc = sqlite3_step(stmt_);
+    if (rc == SQLITE_ROW) return true;
+    if (rc != SQLITE_DONE) fail();
+    return false;
+  }
+  void reset() {
+    sqlite3_reset(stmt_);
+    sqlite3_clear_bindings(stmt_);
+  }
+  [[nodiscard]] std::int64_t int_at(int i) const { return sqlite3_column_int64(stmt_, i); }
+  [[nodiscard]] double double_at(int i) const {
+    if (sqlite3_column_type(stmt_, i) == SQLITE_NULL) {
+      return std::numeric_limits<double>::quiet_NaN();
+    }
+    return sqlite3_column_double(stmt_, i);
+  }
+  [[nodiscard]] std::string text_at(int i) const {
+    const auto* p = sqlite3_column_text(stmt_, i);
+    return p ? std::string(reinterpret_cast<const char*>(p),
+                           static_cast<std::size_t>(sqlite3_column_bytes(stmt_, i)))
+             : std::string();
+  }
+
+ private:
+  [[noreturn]] void fail() const {
+    throw std::runtime_error(path_.string() + ": SQLite: " + sqlite3_errmsg(db_));
+  }
+  sqlite3* db_;
+  std::filesystem::path path_;
+  sqlite3_stmt* stmt_ = nullptr;
+};
+
+void exec(const ResultsDatabase& db, const char* sql) {
+  char* message = nullptr;
+  if (sqlite3_exec(db.connection(), sql, nullptr, nullptr, &message) != SQLITE_OK) {
+    const std::string what = message ? message : sqlite3_errmsg(db.connection());
+    sqlite3_free(message);
+    throw std::runtime_error(db.path().string() + ": SQLite: " + what);
+  }
+}
+
+/// Runs `body` in one transaction: all of it or nothing.
+template <class F>
+void transaction(const ResultsDatabase& db, F&& body) {
+  exec(db, "BEGIN IMMEDIATE");
+  try {
+    body();
+    exec(db, "COMMIT");
+  } catch (...) {
+    sqlite3_exec(db.connection(), "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+}
+
+std::string text(double v) {
+  if (std::isnan(v)) return "NULL";
+  return shortest_double(v);
+}
+
+}  // namespace
+
+StudyTables::StudyTables(const ResultsDatabase& db) : db_(&db) { exec(db, kSchema); }
+
+void StudyTables::write_subject(const StudyPlan& plan, std::size_t subject,
+                                const SubjectFit& fit) const {
+  const Subject& s = plan.subjects.at(subject);
+  transaction(*db_, [&] {
+    Query q(*db_,
+            "INSERT INTO subjects (subject, position, grp, interface, profile, beta_star, "
+            "fit_log_loss, default_log_loss, evaluations, trajectories) "
+            "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    q.bind(1, s.id);
+    q.bind(2, static_cast<std::int64_t>(subject));
+    q.bind(3, plan.spec.groups[s.group].name);
+    q.bind(4, plan.spec.interfaces[s.interface]);
+    q.bind(5, plan.spec.groups[s.group].profile);
+    q.bind(6, fit.beta_star);
+    q.bind(7, fit.fit_log_loss);
+    q.bind(8, fit.default_log_loss);
+    q.bind(9, static_cast<std::int64_t>(fit.evaluations));
+    q.bind(10, static_cast<std::int64_t>(fit.trajectories));
+    q.step();
+    Query p(*db_, "INSERT INTO subject_params (subject, key, value) VALUES (?, ?, ?)");
+    for (const auto& [key, value] : s.params) {
+      p.bind(1, s.id);
+      p.bind(2, key);
+      p.bind(3, value);
+      p.step();
+      p.reset();
+    }
+  });
+}
+
+std::optional<SubjectFit> StudyTables::read_subject(const std::string& id) const {
+  Query q(*db_,
+          "SELECT beta_star, fit_log_loss, default_log_loss, evaluations, trajectories "
+          "FROM subjects WHERE subject = ?");
+  q.bind(1, id);
+  if (!q.step()) return std::nullopt;
+  SubjectFit f;
+  f.beta_star = q.double_at(0);
+  f.fit_log_loss = q.double_at(1);
+  f.default_log_loss = q.double_at(2);
+  f.evaluations = static_cast<int>(q.int_at(3));
+  f.trajectories = static_cast<std::size_t>(q.int_at(4));
+  return f;
+}
+
+void StudyTables::write_cross(const StudyPlan& plan, std::size_t subject,
+                              const std::vector<double>& betas, const std::vector<double>& log_loss,
+                              std::size_t trajectories) const {
+  transaction(*db_, [&] {
+    Query q(*db_,
+            "INSERT INTO cross_log_loss (subject, beta_subject, beta, log_loss, trajectories) "
+            "VALUES (?, ?, ?, ?, ?)");
+    for (std::size_t j = 0; j < plan.subjects.size(); ++j) {
+      q.bind(1, plan.subjects.at(subject).id);
+      q.bind(2, plan.subjects[j].id);
+      q.bind(3, betas.at(j));
+      q.bind(4, log_loss.at(j));
+      q.bind(5, static_cast<std::int64_t>(trajectories));
+      q.step();
+      q.reset();
+    }
+  });
+}
+
+bool StudyTables::has_cross(const std::string& id) const {
+  Query q(*db_, "SELECT count(*) FROM cross_log_loss WHERE subject = ?");
+  q.bind(1, id);
+  return q.step() && q.int_at(0) > 0;
+}
+
+std::string StudyTables::dump() const {
+  std::string out;
+  {
+    Query q(*db_,
+            "SELECT subject, position, grp, interface, profile, beta_star, fit_log_loss, "
+            "default_log_loss, evaluations, trajectories FROM subjects ORDER BY subject");
+    while (q.step()) {
+      out += "subjects|" + q.text_at(0) + "|" + std::to_string(q.int_at(1)) + "|" + q.text_at(2) +
+             "|" + q.text_at(3) + "|" + q.text_at(4) + "|" + text(q.double_at(5)) + "|" +
+             text(q.double_at(6)) + "|" + text(q.double_at(7)) + "|" + std::to_string(q.int_at(8)) +
+             "|" + std::to_string(q.int_at(9)) + "\n";
+    }
+  }
+  {
+    Query q(*db_, "SELECT subject, key, value FROM subject_params ORDER BY subject, key");
+    while (q.step()) {
+      out +=
+          "subject_params|" + q.text_at(0) + "|" + q.text_at(1) + "|" + text(q.double_at(2)) + "\n";
+    }
+  }
+  Query q(*db_,
+          "SELECT subject, beta_subject, beta, log_loss, trajectories FROM cross_log_loss "
+          "ORDER BY subject, beta_subject");
+  while (q.step()) {
+    out += "cross_log_loss|" + q.text_at(0) + "|" + q.text_at(1) + "|" + text(q.double_at(2)) +
+           "|" + text(q.double_at(3)) + "|" + std::to_string(q.int_at(4)) + "\n";
+  }
+  return out;
+}
+
+}  // namespace telos::scenarios

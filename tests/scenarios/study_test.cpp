@@ -1,0 +1,326 @@
+// The study: its file, its population, its plan, β* fitting per subject and the runner.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+
+#include "telos/core/input_error.hpp"
+#include "telos/models/inference/beta_fit.hpp"
+#include "telos/scenarios/results_database.hpp"
+#include "telos/scenarios/scenario.hpp"
+#include "telos/scenarios/simulation.hpp"
+#include "telos/scenarios/study_plan.hpp"
+#include "telos/scenarios/study_runner.hpp"
+#include "telos/scenarios/study_spec.hpp"
+#include "telos/scenarios/study_tables.hpp"
+#include "telos/scenarios/subject_population.hpp"
+
+namespace telos::scenarios {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::filesystem::path paper_dir() {
+  const char* dir = std::getenv("TELOS_SOURCE_DIR");
+  return std::filesystem::path(dir != nullptr ? dir : ".") / "scenarios" / "paper";
+}
+
+std::filesystem::path scratch() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const auto dir = std::filesystem::temp_directory_path() /
+                   (std::string("telos_study_") + info->test_suite_name() + "_" + info->name());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+/// A study file in `dir` whose scenarios are the paper's (absolute paths); `groups` is its
+/// `groups:` section.
+std::filesystem::path write_study(const std::filesystem::path& dir, const std::string& body,
+                                  const std::string& name = "study.yaml") {
+  const auto path = dir / name;
+  std::ofstream(path) << body;
+  return path;
+}
+
+std::string tiny_study(const std::string& groups, const std::string& interfaces = "[joystick]",
+                       int repetitions = 1) {
+  const std::string p = paper_dir().string() + "/";
+  return "name: tiny\nseed: 7\ninterfaces: " + interfaces + "\ntraining: {scenario: \"" + p +
+         "training-{interface}.yaml\", repetitions: " + std::to_string(repetitions) +
+         "}\ntasks:\n  - {name: task1, scenario: \"" + p + "task1-{interface}.yaml\"}\ngroups:\n" +
+         groups;
+}
+
+const std::string kNovices =
+    "  - name: novice\n    subjects: {joystick: 2}\n    params:\n"
+    "      beta_true: {lognormal: [4.0, 0.35], range: [1, 12]}\n"
+    "      reaction_delay_s: {normal: [0.2, 0.04], range: [0.1, 0.4]}\n";
+
+StudyOptions quiet(std::size_t threads) {
+  StudyOptions o;
+  o.threads = threads;
+  o.progress = nullptr;
+  return o;
+}
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(StudySpec, ThePaperStudyLoadsWithThePaperCounts) {
+  const StudySpec s = load_study(paper_dir() / "study.yaml");
+  EXPECT_EQ(s.interfaces, (std::vector<std::string>{"joystick", "sip-n-puff"}));
+  ASSERT_EQ(s.groups.size(), 2u);
+  EXPECT_EQ(s.groups[0].name, "novice");
+  EXPECT_EQ(s.groups[0].counts, (std::vector<std::size_t>{12, 12}));
+  EXPECT_EQ(s.groups[1].name, "end-user");
+  EXPECT_EQ(s.groups[1].counts, (std::vector<std::size_t>{3, 3}));
+  EXPECT_EQ(s.tasks.size(), 4u);
+  EXPECT_EQ(s.assisted, (std::vector<std::string>{"rbii-1", "rbii-2"}));
+  // 30 subjects x (2 x 4 training + 3 stages x (2+1 + 3+1 + 4+1 + 3+1)) = 30 x 56.
+  const StudyPlan plan = plan_study(s);
+  EXPECT_EQ(plan.subjects.size(), 30u);
+  EXPECT_EQ(plan.trials.size(), 30u * 56u);
+}
+
+TEST(StudySpec, OverridesChangeCountsTasksAndSeedAndTheHash) {
+  const auto path = paper_dir() / "study.yaml";
+  const StudySpec base = load_study(path);
+  StudyOverrides o;
+  o.seed = 3;
+  o.subjects_per_cell = 2;
+  o.tasks = 1;
+  const StudySpec small = load_study(path, o);
+  EXPECT_EQ(small.seed, 3u);
+  EXPECT_EQ(small.groups[1].counts, (std::vector<std::size_t>{2, 2}));
+  EXPECT_EQ(small.tasks.size(), 1u);
+  EXPECT_NE(small.content_hash, base.content_hash);
+  EXPECT_EQ(load_study(path).content_hash, base.content_hash);
+}
+
+TEST(StudySpec, BadFilesNameTheKeyAndLine) {
+  const auto dir = scratch();
+  const auto bad = [&](const std::string& body) {
+    return error_of([&] { (void)load_study(write_study(dir, body)); });
+  };
+  EXPECT_THAT(bad(tiny_study("  - name: novice\n    subjects: {joystick: 1}\n    params:\n"
+                             "      beta_tru: 3\n")),
+              HasSubstr("beta_tru"));
+  EXPECT_THAT(bad(tiny_study("  - name: novice\n    subjects: {joystick: 1}\n    params:\n"
+                             "      beta_true: {uniform: [3, 1]}\n")),
+              HasSubstr("groups[0].params.beta_true.uniform"));
+  EXPECT_THAT(bad(tiny_study("  - name: novice\n    subjects: {trackball: 1}\n")),
+              HasSubstr("not one of the study's interfaces"));
+  EXPECT_THAT(bad(tiny_study("  - name: novice\n    subjects: {joystick: 0}\n")),
+              HasSubstr("at least one subject"));
+  EXPECT_THAT(bad(tiny_study(kNovices) + "colour: blue\n"), HasSubstr("colour"));
+  EXPECT_EQ(bad(tiny_study(kNovices)), "");
+}
+
+TEST(ParamDistribution, DrawsAreClippedAndFixedValuesDrawNothing) {
+  RandomStream rng(5);
+  const RandomStream copy = rng;
+  ParamDistribution fixed{ParamDistribution::Kind::kFixed, 0.25};
+  EXPECT_EQ(fixed.draw(rng), 0.25);
+  RandomStream untouched = copy;
+  EXPECT_EQ(rng.next_u64(), untouched.next_u64());
+  // A normal of s.d. 100 around 0 clipped to [0.1, 0.4] lands on the bounds most of the time.
+  ParamDistribution wide{ParamDistribution::Kind::kNormal, 0.0, 100.0, 0.1, 0.4};
+  for (int i = 0; i < 50; ++i) {
+    const double v = wide.draw(rng);
+    EXPECT_GE(v, 0.1);
+    EXPECT_LE(v, 0.4);
+  }
+  // A log-normal with s.d. 0 is its median.
+  ParamDistribution median{ParamDistribution::Kind::kLogNormal, 4.0, 0.0};
+  EXPECT_DOUBLE_EQ(median.draw(rng), 4.0);
+}
+
+RC_GTEST_PROP(SubjectPopulation, ASubjectDoesNotDependOnOtherSubjectsOrCounts,
+              (std::uint32_t seed, std::uint8_t a, std::uint8_t b)) {
+  StudyOverrides seeded;
+  seeded.seed = seed;
+  StudySpec spec = load_study(paper_dir() / "study.yaml", seeded);
+  const Subject s = draw_subject(spec, 0, 1, 2);
+  spec.groups[0].counts = {static_cast<std::size_t>(a % 5) + 2, 3};
+  spec.groups[1].counts = {static_cast<std::size_t>(b % 4), 1};
+  spec.groups[1].params.clear();
+  const auto population = draw_population(spec);
+  const auto it = std::find_if(population.begin(), population.end(),
+                               [&](const Subject& x) { return x.id == s.id; });
+  RC_ASSERT(it != population.end());
+  RC_ASSERT(*it == s);
+}
+
+TEST(SubjectPopulation, IdsAreUniqueAndParametersVaryAndStayInRange) {
+  const StudySpec spec = load_study(paper_dir() / "study.yaml");
+  const auto population = draw_population(spec);
+  std::set<std::string> ids;
+  std::set<double> betas;
+  for (const auto& s : population) {
+    ids.insert(s.id);
+    ASSERT_EQ(s.params.size(), 5u);
+    EXPECT_EQ(s.params[0].first, "beta_true");
+    betas.insert(s.params[0].second);
+    const double lo = spec.groups[s.group].params[0].distribution.min;
+    const double hi = spec.groups[s.group].params[0].distribution.max;
+    EXPECT_GE(s.params[0].second, lo);
+    EXPECT_LE(s.params[0].second, hi);
+  }
+  EXPECT_EQ(ids.size(), 30u);
+  EXPECT_EQ(betas.size(), 30u);
+  EXPECT_EQ(population.front().id, "novice-joystick-01");
+  EXPECT_EQ(population.back().id, "end-user-sip-n-puff-03");
+  const auto o = population.front().overrides(spec);
+  EXPECT_EQ(o[0].path, "operator.profile");
+  EXPECT_EQ(o[1].path, "operator.params.beta_true");
+  EXPECT_EQ(std::stod(o[1].value), population.front().params[0].second);
+}
+
+TEST(StudyPlan, TrialsArePairedAcrossStagesAndCellsAreReplayable) {
+  const auto dir = scratch();
+  const StudyPlan plan = plan_study(load_study(write_study(dir, tiny_study(kNovices))));
+  // Per subject: 4 training trials, then 3 stages x (2 goals + 1 change of intent).
+  ASSERT_EQ(plan.trials.size(), 2u * (4u + 9u));
+  const auto& t = plan.test_trials[0];
+  ASSERT_EQ(t.size(), 9u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(plan.trials[t[k]].seed, plan.trials[t[3 + k]].seed);  // teleop vs rbii-1
+    EXPECT_EQ(plan.trials[t[k]].seed, plan.trials[t[6 + k]].seed);  // teleop vs rbii-2
+  }
+  EXPECT_TRUE(plan.trials[t[2]].change_of_intent());
+  EXPECT_NE(plan.trials[t[0]].seed, plan.trials[t[1]].seed);
+  EXPECT_NE(plan.trials[t[0]].seed, plan.trials[plan.test_trials[1][0]].seed);
+  const auto ov = plan.scenario_overrides(t[8], 2.5);
+  const auto has = [&](const std::string& k, const std::string& v) {
+    return std::any_of(ov.begin(), ov.end(),
+                       [&](const Override& o) { return o.path == k && o.value == v; });
+  };
+  EXPECT_TRUE(has("assistance.estimator", "rbii-2"));
+  EXPECT_TRUE(has("operator.intent.change_probability", "1"));
+  EXPECT_TRUE(has("inference.beta", "2.5"));
+  EXPECT_TRUE(has("operator.profile", "novice"));
+  for (const auto& o : ov) EXPECT_NE(o.path.rfind("study.", 0), 0u) << o.path;
+  // Every cell's scenario overrides load.
+  for (std::size_t c = 0; c < plan.trials.size(); ++c) {
+    EXPECT_NO_THROW((void)load_scenario(plan.spec.directory / plan.trials[c].scenario,
+                                        plan.scenario_overrides(c, 1.5)));
+  }
+}
+
+TEST(StudyRunner, CapturedStepsScoreExactlyWhatRbii2Scored) {
+  // A captured trial's features, fed to BetaObjective at the trial's β, give bit for bit the
+  // trial's own rbii-2 log-loss: what β fitting sees is what the estimator saw.
+  const Simulation sim(load_scenario(paper_dir() / "task1-joystick.yaml",
+                                     {{"operator.goal", "bottle_left"},
+                                      {"inference.beta", "2.5"},
+                                      {"operator.intent.change_probability", "1"}}));
+  const CapturedTrial c = run_captured(sim, 11);
+  const TrialResult plain = sim.run(11);
+  EXPECT_EQ(c.result.metric_list(), plain.metric_list());
+  ASSERT_GT(c.features.size(), 10u);
+  ASSERT_EQ(c.features.size(), c.labels.size());
+  EXPECT_NE(c.labels.front(), c.labels.back()) << "the intent changed";
+  models::BetaObjective objective(sim.scenario().inference, 2);
+  objective.begin_trajectory();
+  for (std::size_t k = 0; k < c.features.size(); ++k)
+    objective.add_step(c.features[k], c.labels[k]);
+  const auto metrics = c.result.metric_list();
+  const auto it = std::find_if(metrics.begin(), metrics.end(),
+                               [](const auto& m) { return m.first == "rbii-2.log_loss"; });
+  ASSERT_NE(it, metrics.end());
+  EXPECT_EQ(objective.mean_log_loss(2.5), it->second);
+}
+
+TEST(StudyRunner, BetaStarUsesOnlyTheSubjectsOwnTrainingLogs) {
+  const auto dir = scratch();
+  const StudyPlan a = plan_study(load_study(write_study(dir, tiny_study(kNovices), "a.yaml")));
+  // Another subject added to the group, another group with other parameters: subject 1 is the
+  // same person with the same training trials, so its β* is bit for bit the same.
+  const std::string more =
+      "  - name: novice\n    subjects: {joystick: 3}\n    params:\n"
+      "      beta_true: {lognormal: [4.0, 0.35], range: [1, 12]}\n"
+      "      reaction_delay_s: {normal: [0.2, 0.04], range: [0.1, 0.4]}\n"
+      "  - name: end-user\n    subjects: {joystick: 1}\n    params:\n"
+      "      beta_true: 0.5\n";
+  const StudyPlan b = plan_study(load_study(write_study(dir, tiny_study(more), "b.yaml")));
+  ASSERT_EQ(a.subjects[1].id, b.subjects[1].id);
+  ASSERT_EQ(a.subjects[1], b.subjects[1]);
+  const SubjectFit fa = fit_subject(a, 1);
+  const SubjectFit fb = fit_subject(b, 1);
+  EXPECT_EQ(fa, fb);
+  EXPECT_GE(fa.beta_star, 0.0);
+  EXPECT_LE(fa.beta_star, 20.0);
+  EXPECT_LE(fa.fit_log_loss, fa.default_log_loss);
+  EXPECT_EQ(fa.trajectories, 4u);
+  // ... and a different subject (other parameters, other trials) fits a different β*.
+  EXPECT_NE(fit_subject(a, 0).beta_star, fa.beta_star);
+}
+
+TEST(StudyRunner, OneAndTwoThreadsStoreTheSameStudyAndAResumeRunsNothing) {
+  const auto dir = scratch();
+  const std::string one_subject =
+      "  - name: novice\n    subjects: {joystick: 2}\n    params:\n"
+      "      beta_true: {lognormal: [4.0, 0.35], range: [1, 12]}\n";
+  const StudyPlan plan = plan_study(load_study(write_study(dir, tiny_study(one_subject))));
+  std::string dumps[2];
+  for (int threads = 1; threads <= 2; ++threads) {
+    auto db = ResultsDatabase::open(dir / ("t" + std::to_string(threads) + ".db"));
+    const auto report =
+        run_study(plan, db, quiet(static_cast<std::size_t>(threads)));
+    EXPECT_EQ(report.total, 26u);
+    EXPECT_EQ(report.ran, 26u);
+    EXPECT_EQ(db.trial_count(), 26u);
+    dumps[threads - 1] = db.dump() + StudyTables(db).dump();
+  }
+  EXPECT_EQ(dumps[0], dumps[1]);
+  EXPECT_THAT(dumps[0], HasSubstr("cross_log_loss|novice-joystick-01|novice-joystick-02|"));
+  EXPECT_THAT(dumps[0], HasSubstr("|inference.beta|"));
+  // A rerun on the same database: training again (8 trials), nothing else, nothing added.
+  auto db = ResultsDatabase::open(dir / "t1.db");
+  const auto again = run_study(plan, db, quiet(2));
+  EXPECT_EQ(again.ran, 8u);
+  EXPECT_EQ(again.already_done, 2u);
+  EXPECT_EQ(db.dump() + StudyTables(db).dump(), dumps[0]);
+  // The own-β* entry of the cross matrix is the subject's mean stage-one rbii-2 log-loss.
+  double sum = 0.0;
+  int n = 0;
+  for (const auto& r : db.read_trials()) {
+    if (plan.trials[r.cell].stage != StudyStage::kTeleop || plan.trials[r.cell].subject != 0) {
+      continue;
+    }
+    for (const auto& [name, value] : r.metrics) {
+      if (name == "rbii-2.log_loss") {
+        sum += value;
+        ++n;
+      }
+    }
+  }
+  ASSERT_EQ(n, 3);
+  const std::string own = "cross_log_loss|novice-joystick-01|novice-joystick-01|";
+  const auto at = dumps[0].find(own);
+  ASSERT_NE(at, std::string::npos);
+  const std::string rest = dumps[0].substr(at + own.size());
+  const std::string loss =
+      rest.substr(rest.find('|') + 1, rest.find('|', rest.find('|') + 1) - rest.find('|') - 1);
+  EXPECT_NEAR(std::stod(loss), sum / n, 1e-12);
+  // A database of another study is refused before anything runs.
+  const StudyPlan other = plan_study(load_study(write_study(dir, tiny_study(kNovices), "o.yaml")));
+  EXPECT_THAT(error_of([&] { (void)run_study(other, db, quiet(1)); }),
+              HasSubstr("not this study's"));
+}
+
+}  // namespace
+}  // namespace telos::scenarios

@@ -1,0 +1,5 @@
+target_sources(telos PRIVATE ${CMAKE_CURRENT_LIST_DIR}/command_study.cpp)
+# The report script `telos study` runs at the end (overridable with --report-script or
+# $TELOS_STUDY_REPORT).
+target_compile_definitions(telos PRIVATE
+  TELOS_STUDY_REPORT_SCRIPT="${PROJECT_SOURCE_DIR}/tools/study_report.py")

@@ -1,0 +1,163 @@
+// `telos study`: the paper's study protocol (§5.4) with simulated subjects — training and a
+// β* fit per subject, stage one (teleoperation, four estimators online) and stage two (the same
+// trials assisted by rbii-1 and by rbii-2) — into a sweep-format database, then the report
+// (tools/study_report.py: report.md, figures, the claims table). See docs/study.md.
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "telos/command_registry.hpp"
+#include "telos/core/input_error.hpp"
+#include "telos/scenarios/results_database.hpp"
+#include "telos/scenarios/study_plan.hpp"
+#include "telos/scenarios/study_runner.hpp"
+#include "telos/scenarios/study_spec.hpp"
+
+extern char** environ;
+
+namespace {
+
+using telos::InputError;
+namespace ts = telos::scenarios;
+namespace fs = std::filesystem;
+
+struct StudyArgs {
+  std::string study;
+  std::string out;
+  long long seed = -1;
+  long long subjects = -1;
+  long long tasks = -1;
+  long long threads = 0;
+  bool report_only = false;
+  bool no_report = false;
+  std::string python = "/usr/bin/python3";
+  std::string report_script;
+  std::string progress = "lines";
+};
+
+/// Runs the report script on the study database; returns its exit status (or -1 when it could
+/// not be started).
+int run_report(const StudyArgs& args, const fs::path& db, const fs::path& out) {
+  std::string script = args.report_script;
+  if (script.empty()) {
+    const char* env = std::getenv("TELOS_STUDY_REPORT");
+    script = env != nullptr && *env != '\0' ? env : TELOS_STUDY_REPORT_SCRIPT;
+  }
+  std::vector<std::string> argv_s = {args.python, script,  "--db",
+                                     db.string(), "--out", out.string()};
+  std::vector<char*> argv;
+  for (auto& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  std::fflush(stdout);
+  std::fflush(stderr);
+  pid_t pid = 0;
+  if (posix_spawn(&pid, args.python.c_str(), nullptr, nullptr, argv.data(), environ) != 0) {
+    return -1;
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+  }
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+}
+
+void report_or_fail(const StudyArgs& args, const fs::path& db, const fs::path& out,
+                    int* exit_code) {
+  const int rc = run_report(args, db, out);
+  if (rc == 0) {
+    std::printf("report: %s\n", (out / "report.md").string().c_str());
+    return;
+  }
+  std::fprintf(stderr,
+               "telos study: the report failed (%s %s exited with %d); the database %s is kept: "
+               "fix the cause and run with --report-only\n",
+               args.python.c_str(), args.report_script.empty() ? "study_report.py" : "script", rc,
+               db.string().c_str());
+  *exit_code = 3;
+}
+
+void run(const StudyArgs& args, int* exit_code) {
+  if (args.out.empty()) throw InputError({"--out"}, "expected an output folder (--out DIR)");
+  const fs::path out(args.out);
+  const fs::path db_path = out / "study.db";
+  if (args.report_only) {
+    if (!fs::exists(db_path)) {
+      throw InputError({db_path.string()}, "no study database to report on (run the study first)");
+    }
+    (void)ts::ResultsDatabase::open_existing(db_path);  // a telos database, or a clear error
+    report_or_fail(args, db_path, out, exit_code);
+    return;
+  }
+  if (args.study.empty()) throw InputError({"telos study"}, "expected a STUDY file");
+  if (args.progress != "lines" && args.progress != "none") {
+    throw InputError({"--progress"}, "expected lines or none, got '" + args.progress + "'");
+  }
+  if (args.threads < 0) {
+    throw InputError({"--threads"}, "expected a whole number >= 0 (0: one per hardware thread)");
+  }
+  ts::StudyOverrides overrides;
+  if (args.seed >= 0) overrides.seed = static_cast<std::uint64_t>(args.seed);
+  if (args.subjects != -1) {
+    if (args.subjects < 1) throw InputError({"--subjects"}, "expected a whole number >= 1");
+    overrides.subjects_per_cell = static_cast<std::size_t>(args.subjects);
+  }
+  if (args.tasks != -1) {
+    if (args.tasks < 1) throw InputError({"--tasks"}, "expected a whole number >= 1");
+    overrides.tasks = static_cast<std::size_t>(args.tasks);
+  }
+  const ts::StudySpec spec = ts::load_study(args.study, overrides);
+  const ts::StudyPlan plan = ts::plan_study(spec);
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw InputError({out.string()}, "cannot create the folder: " + ec.message());
+  ts::StudyOptions options;
+  options.threads = static_cast<std::size_t>(args.threads);
+  options.version = TELOS_VERSION;
+  options.progress = args.progress == "none" ? nullptr : stderr;
+  ts::StudyReport report;
+  {
+    // Closed before the report runs, so that the file is complete on disk.
+    auto db = ts::ResultsDatabase::open(db_path);
+    report = ts::run_study(plan, db, options);
+  }
+  std::printf(
+      "study %s: %zu subjects, %zu trials (%zu run by this invocation, %zu subjects already "
+      "stored) in %.1f s (%.1f trials/s) into %s\n",
+      report.id.c_str(), report.subjects, report.total, report.ran, report.already_done,
+      report.seconds, report.seconds > 0 ? static_cast<double>(report.ran) / report.seconds : 0.0,
+      db_path.string().c_str());
+  if (!args.no_report) report_or_fail(args, db_path, out, exit_code);
+}
+
+void add_study_command(CLI::App& app, int* exit_code) {
+  auto args = std::make_shared<StudyArgs>();
+  auto* cmd = app.add_subcommand(
+      "study", "the paper's study with simulated subjects: database, figures and claims report");
+  cmd->add_option("study", args->study, "study file (YAML, docs/study.md)");
+  cmd->add_option("--out", args->out, "output folder: study.db, report.md, figures/")->required();
+  cmd->add_option("--seed", args->seed, "study seed (default: the file's)");
+  cmd->add_option("--subjects", args->subjects,
+                  "subjects per group and interface (default: the "
+                  "file's counts)");
+  cmd->add_option("--tasks", args->tasks, "use only the first N tasks of the file");
+  cmd->add_option("--threads", args->threads, "worker threads (default: one per hardware thread)");
+  cmd->add_option("--progress", args->progress, "lines (default) or none, on stderr");
+  cmd->add_flag("--report-only", args->report_only,
+                "only (re)write the report from an existing DIR/study.db");
+  cmd->add_flag("--no-report", args->no_report, "run the study, skip the report");
+  cmd->add_option("--python", args->python, "the Python interpreter (default /usr/bin/python3)");
+  cmd->add_option("--report-script", args->report_script,
+                  "the report script (default: tools/study_report.py of the source tree, or "
+                  "$TELOS_STUDY_REPORT)");
+  cmd->callback([args, exit_code] { run(*args, exit_code); });
+}
+
+const bool registered = telos::cli::register_command({"study", 45, add_study_command});
+
+}  // namespace
