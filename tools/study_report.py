@@ -378,6 +378,11 @@ def claim_change_log_loss(teleop):
 # Figures
 
 
+def layout(fig):
+    """Fixed margins: tight_layout costs more than drawing the figure."""
+    fig.subplots_adjust(left=0.09, right=0.98, top=0.86, bottom=0.12, wspace=0.22, hspace=0.45)
+
+
 def save(fig, out_dir, name):
     path = os.path.join(out_dir, name)
     fig.savefig(path, dpi=72, metadata={"Software": None})
@@ -437,7 +442,7 @@ def plot_progress(data, out_dir, metric, estimators, ylabel, fig_no):
         axes[0][0].legend(fontsize=7)
         fig.suptitle(f"Fig. {fig_no}: {ylabel} vs progress, stage one, {label} "
                      "(mean ± s.e. over subjects)", fontsize=9)
-        fig.tight_layout()
+        layout(fig)
         names.append(save(fig, out_dir, f"fig{fig_no}_{metric}_{suffix}.png"))
     return names
 
@@ -468,7 +473,7 @@ def plot_log_loss_bars(data, out_dir):
     axes[0][0].legend(fontsize=7)
     fig.suptitle("Fig. 8: mean log-loss over whole trajectories, stage one (mean ± s.e.)",
                  fontsize=9)
-    fig.tight_layout()
+    layout(fig)
     return [save(fig, out_dir, "fig8_mean_log_loss.png")]
 
 
@@ -513,7 +518,7 @@ def plot_own_beta(data, out_dir):
     ax.set_title("beta* per subject", fontsize=9)
     fig.suptitle("Fig. 9: benefit of the subject's own rationality index (mean ± s.e.)",
                  fontsize=9)
-    fig.tight_layout()
+    layout(fig)
     return [save(fig, out_dir, "fig9_own_vs_other_beta.png")]
 
 
@@ -548,7 +553,7 @@ def plot_task(data, out_dir):
                 ax.grid(axis="y", alpha=0.3)
         axes[0][0].legend(fontsize=7)
         fig.suptitle(f"Fig. 10: task time and mode switches, {label} (mean ± s.e.)", fontsize=9)
-        fig.tight_layout()
+        layout(fig)
         names.append(save(fig, out_dir, f"fig10_task_{suffix}.png"))
     return names
 

@@ -278,8 +278,7 @@ TEST(StudyRunner, OneAndTwoThreadsStoreTheSameStudyAndAResumeRunsNothing) {
   std::string dumps[2];
   for (int threads = 1; threads <= 2; ++threads) {
     auto db = ResultsDatabase::open(dir / ("t" + std::to_string(threads) + ".db"));
-    const auto report =
-        run_study(plan, db, quiet(static_cast<std::size_t>(threads)));
+    const auto report = run_study(plan, db, quiet(static_cast<std::size_t>(threads)));
     EXPECT_EQ(report.total, 26u);
     EXPECT_EQ(report.ran, 26u);
     EXPECT_EQ(db.trial_count(), 26u);
