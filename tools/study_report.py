@@ -68,6 +68,9 @@ def load(path):
         cross = pd.read_sql_query(
             "SELECT subject, beta_subject, beta, log_loss FROM cross_log_loss "
             "ORDER BY subject, beta_subject", con)
+        info = {}
+        if con.execute("SELECT count(*) FROM sqlite_master WHERE name = 'study_info'").fetchone()[0]:
+            info = dict(con.execute("SELECT key, value FROM study_info"))
         con.close()
     except (sqlite3.Error, TypeError, ValueError, pd.errors.DatabaseError) as e:
         raise ReportError(f"{path}: not a telos study database: {e}") from e
@@ -85,7 +88,7 @@ def load(path):
         rows.append(row)
     trials = pd.DataFrame(rows)
     return {"id": sweep[0], "seed": sweep[1], "version": sweep[2], "trials": trials,
-            "subjects": subjects, "params": params, "cross": cross}
+            "subjects": subjects, "params": params, "cross": cross, "info": info}
 
 
 # ---------------------------------------------------------------------------------------------
@@ -599,10 +602,99 @@ def cell_table(data):
     return lines
 
 
-EXPLANATIONS = {}
+# Why a claim can come out differently in the simulation: the model's reasons, not the data's.
+# Written from the committed default run (docs/reproduction.md); shown for the rows that do not
+# hold.
+EXPLANATIONS = {
+    "C2": "On change-of-intent trials RBII-2 does not beat the memory-based estimator overall "
+          "(the per-cell table shows where it wins and where it loses). Two things in the model cause it. (1) The memory-based score of Eq. 15 with an "
+          "additive path-length cost is lambda (|p_s - p_g| - |p_t - p_g|) + log P(g): the "
+          "length of the path so far is the same for every goal and cancels in the "
+          "normalisation, so the estimator remembers only the start point, not the path. After a "
+          "change of intent it recovers as soon as the hand's net progress toward the new goal "
+          "exceeds that toward the old one, and with lambda = 100 per metre (SPEC §5) a "
+          "centimetre of net progress is a factor e: it recovers fast, not slowly as the paper's "
+          "memory-based method did. (2) With the Sip-N-Puff a command is a sign on one axis, so "
+          "the action angle to u_r(g) is 0, pi or pi/2 for most goals alike (docs/operator.md, "
+          "'1-D commands'); the fitted beta* of Sip-N-Puff subjects is small and RBII-2 is left "
+          "with little more than RBII-1's soft proximity term (kappa = 2 per metre), which is "
+          "slower to become confident than memory's sharp score.",
+    "C3": "RBII-2's log-loss after a change of intent is dominated by how fast the belief "
+          "leaves the old goal; see C2 for why the memory-based estimator recovers quickly in "
+          "this model.",
+    "C8": "The log-loss objective is flat near beta* for rational operators (docs/operator.md, "
+          "'flat objective'): beta values a factor of two apart change RBII-2's log-loss by a few "
+          "hundredths of a nat, and with eight training trials the fitted beta* carries its own "
+          "noise, so the benefit of a subject's own beta* over another's is small.",
+    "C9": "The Sip-N-Puff beta* is poorly determined (1-D commands carry little about the goal, "
+          "docs/operator.md): a few Sip-N-Puff fits land far up the search range, which inflates "
+          "that mean; the medians show the paper's order more clearly than the means.",
+    "C10": "Task time depends on the subject's switching time and reaction delay, drawn per "
+           "subject; with few subjects the between-subjects test has little power.",
+    "C11": "Assistance pulls toward the MAP goal only once confidence passes delta1 = 0.3 "
+           "(SPEC §7); where the estimator is rarely confident early, or confidently wrong after "
+           "a change of intent, blending can cost time (the arm is pulled toward the old goal).",
+    "C12": "See C11: a wrong assisted goal after a change of intent adds corrections and mode "
+           "switches.",
+    "C13": "RBII-1 and RBII-2 differ only by the action term; where beta* is small (Sip-N-Puff) "
+           "they assist almost alike, so the time difference is small against the trial-to-trial "
+           "spread.",
+    "C15": "Each subject contributes one change-of-intent trial per task; with few subjects or "
+           "tasks the paired comparison has little power.",
+}
+
+# Rows that hold but differ from the paper in strength or detail: (rows, cell lines, data) ->
+# text or None.
+def note_c1(rows, cells, data):
+    t = data["trials"]
+    t = t[t.stage == "teleop"]
+    if t["amnesic.correct_confident_pct"].max() > 0:
+        return None
+    return ("The amnesic estimator is never confident here (0 % correct-confident in every "
+            "trial): its normalised hinge scores (Eq. 13, D = 1 m) differ by a few tenths at most "
+            "for goals 10-30 cm apart, so its confidence stays below delta1 = 0.3. The claim "
+            "holds by a wider margin than in the paper.")
 
 
-def write_report(data, out_dir, figures):
+def note_c8(rows, cells, data):
+    r = next(r for r in rows if r["id"] == "C8")
+    sig = sum(1 for _, _, c in cells if c["id"] == "C8" and c["holds"])
+    total = sum(1 for _, _, c in cells if c["id"] == "C8")
+    if r["p"] < 0.001 and sig == total:
+        return None
+    return (f"Weaker than the paper's p < 0.001: the effect is {fmt(r['effect'])} nats (p "
+            f"{fmt_p(r['p'])}) and significant in {sig} of {total} (group, interface) cells. The "
+            "log-loss objective is flat near beta* (docs/operator.md, 'flat objective'): across "
+            "the joystick subjects' beta* RBII-2's stage-one log-loss changes by a few hundredths "
+            "of a nat, and eight training trials leave noise in each fit.")
+
+
+def note_c9(rows, cells, data):
+    r = next(r for r in rows if r["id"] == "C9")
+    if not math.isnan(r["p"]) and r["p"] < 0.05:
+        return None
+    s = data["subjects"]
+    med = {i: s[s.interface == i].beta_star.median() for i in ["joystick", "sip-n-puff"]}
+    return ("The paper gives no test; the difference of means is not significant because "
+            "Sip-N-Puff fits are poorly determined (1-D commands, docs/operator.md) and one or a "
+            f"few land far up the search range (largest {fmt(s.beta_star.max())}). The medians, "
+            f"{fmt(med['joystick'])} (joystick) and {fmt(med['sip-n-puff'])} (Sip-N-Puff), show "
+            "the paper's order.")
+
+
+def note_c14(rows, cells, data):
+    r = next(r for r in rows if r["id"] == "C14")
+    if math.isnan(r["p"]) or r["p"] >= 0.05:
+        return None
+    return ("The paper found RBII-2 ahead on mode switches but not significantly; here the "
+            "difference is significant (the per-cell table shows which interface carries it; on "
+            "the Sip-N-Puff every switch is a hard puff or sip).")
+
+
+NOTES = [note_c1, note_c8, note_c9, note_c14]
+
+
+def write_report(data, report_path, fig_dir, figures, command=None):
     rows = claim_rows(data)
     subjects = data["subjects"]
     trials = data["trials"]
@@ -615,13 +707,20 @@ def write_report(data, out_dir, figures):
               f"({(trials.stage == 'training').sum()} training, "
               f"{(trials.stage == 'teleop').sum()} stage one, "
               f"{trials.stage.isin(['rbii-1', 'rbii-2']).sum()} stage two). "
-              "Regenerate with the command in docs/reproduction.md.")
+              "Written by tools/study_report.py from the study database (docs/study.md).")
     md.append("")
+    if command:
+        md.append("Made, from a build of this repository (`tools/build.sh release`), by")
+        md.append("")
+        md.append("```sh")
+        md.append(command)
+        md.append("```")
+        md.append("")
     md.append("## Subjects")
     md.append("")
-    md.append("| group | interface | n | beta_true (median) | beta* mean ± s.d. | beta* range | "
-              "stage-one task time (s) | completed |")
-    md.append("|---|---|---|---|---|---|---|---|")
+    md.append("| group | interface | n | beta_true (median) | beta* mean ± s.d. | beta* median | "
+              "beta* range | stage-one task time (s) | completed |")
+    md.append("|---|---|---|---|---|---|---|---|---|")
     params = data["params"]
     for g in groups:
         for i in interfaces:
@@ -632,7 +731,7 @@ def write_report(data, out_dir, figures):
             t = trials[trials.subject.isin(s.subject) & (trials.stage == "teleop")]
             sd = s.beta_star.std(ddof=1) if len(s) > 1 else math.nan
             md.append(f"| {g} | {i} | {len(s)} | {fmt(bt.median() if len(bt) else math.nan)} | "
-                      f"{fmt(s.beta_star.mean())} ± {fmt(sd)} | "
+                      f"{fmt(s.beta_star.mean())} ± {fmt(sd)} | {fmt(s.beta_star.median())} | "
                       f"{fmt(s.beta_star.min())}–{fmt(s.beta_star.max())} | "
                       f"{fmt(t['task.time_s'].mean())} | "
                       f"{fmt(100 * t['task.completed'].mean())} % |")
@@ -664,6 +763,20 @@ def write_report(data, out_dir, figures):
                                    "docs/study.md (not explained for this outcome).")
             md.append(f"* **{r['id']}** — {why}")
         md.append("")
+    lines = cell_table(data)
+    holding = {r["id"] for r in rows if r["holds"]}
+    notes = []
+    for note in NOTES:
+        cid = "C" + note.__name__.split("_c")[1]
+        text = note(rows, lines, data) if cid in holding else None
+        if text:
+            notes.append((cid, text))
+    if notes:
+        md.append("### Rows that hold, with a difference from the paper")
+        md.append("")
+        for cid, text in notes:
+            md.append(f"* **{cid}** — {text}")
+        md.append("")
     md.append("## Per group and interface")
     md.append("")
     md.append("The within-subject claims again, per cell (effect [95 % CI], p).")
@@ -671,7 +784,6 @@ def write_report(data, out_dir, figures):
     md.append("| # | " + " | ".join(f"{g}, {i}" for g in groups for i in interfaces
                                      if not subjects[(subjects.grp == g) &
                                                      (subjects.interface == i)].empty) + " |")
-    lines = cell_table(data)
     cols = [(g, i) for g in groups for i in interfaces
             if not subjects[(subjects.grp == g) & (subjects.interface == i)].empty]
     md.append("|---|" + "---|" * len(cols))
@@ -683,8 +795,8 @@ def write_report(data, out_dir, figures):
         cells = []
         for g, i in cols:
             r = next((r for gg, ii, r in lines if gg == g and ii == i and r["id"] == cid), None)
-            if r is None:
-                cells.append("–")
+            if r is None or r["n"] == 0:
+                cells.append("n/a")
             else:
                 mark = "" if r["holds"] else " ✗"
                 cells.append(f"{fmt(r['effect'])} [{fmt(r['lo'])}, {fmt(r['hi'])}], "
@@ -694,7 +806,8 @@ def write_report(data, out_dir, figures):
     md.append("## Figures")
     md.append("")
     for name in figures:
-        md.append(f"![{name}](figures/{name})")
+        rel = os.path.relpath(os.path.join(fig_dir, name), os.path.dirname(report_path) or ".")
+        md.append(f"![{name}]({rel})")
         md.append("")
     md.append("## Trial outcomes")
     md.append("")
@@ -708,7 +821,7 @@ def write_report(data, out_dir, figures):
                   f"{(t.status == 'time-limit').sum()} | "
                   f"{(~t.status.isin(['goal-reached', 'time-limit'])).sum()} |")
     md.append("")
-    with open(os.path.join(out_dir, "report.md"), "w") as f:
+    with open(report_path, "w") as f:
         f.write("\n".join(md))
     return rows
 
@@ -717,11 +830,16 @@ def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--db", required=True, help="the study database (OUT/study.db)")
     ap.add_argument("--out", required=True, help="folder for report.md and figures/")
+    ap.add_argument("--report", help="the report's path (default OUT/report.md)")
+    ap.add_argument("--figures", help="the figures' folder (default OUT/figures)")
+    ap.add_argument("--command", help="the command that made the study, shown in the report")
     ap.add_argument("--json", help="also write the claims as JSON here")
     args = ap.parse_args(argv)
+    report_path = args.report or os.path.join(args.out, "report.md")
     try:
         data = load(args.db)
-        fig_dir = os.path.join(args.out, "figures")
+        fig_dir = args.figures or os.path.join(args.out, "figures")
+        os.makedirs(os.path.dirname(os.path.abspath(report_path)), exist_ok=True)
         os.makedirs(fig_dir, exist_ok=True)
         plt.rcParams.update({"font.size": 8, "svg.hashsalt": "telos"})
         figures = []
@@ -731,14 +849,15 @@ def main(argv):
         figures += plot_log_loss_bars(data, fig_dir)
         figures += plot_own_beta(data, fig_dir)
         figures += plot_task(data, fig_dir)
-        rows = write_report(data, args.out, figures)
+        rows = write_report(data, report_path, fig_dir, figures,
+                            args.command or data["info"].get("command"))
         if args.json:
             with open(args.json, "w") as f:
                 json.dump(rows, f, indent=1, default=float)
     except ReportError as e:
         print(f"study_report.py: {e}", file=sys.stderr)
         return 2
-    print(f"study_report.py: wrote {os.path.join(args.out, 'report.md')} and "
+    print(f"study_report.py: wrote {report_path} and "
           f"{len(figures)} figures")
     return 0
 

@@ -35,6 +35,9 @@ CREATE TABLE IF NOT EXISTS cross_log_loss (
   log_loss REAL,
   trajectories INTEGER NOT NULL,
   PRIMARY KEY (subject, beta_subject)) WITHOUT ROWID;
+CREATE TABLE IF NOT EXISTS study_info (
+  key TEXT NOT NULL PRIMARY KEY,
+  value TEXT NOT NULL) WITHOUT ROWID;
 )sql";
 
 /// A prepared statement on the study's connection; errors name the database file.
@@ -192,8 +195,21 @@ bool StudyTables::has_cross(const std::string& id) const {
   return q.step() && q.int_at(0) > 0;
 }
 
+void StudyTables::set_info(const std::string& key, const std::string& value) const {
+  transaction(*db_, [&] {
+    Query q(*db_, "INSERT OR REPLACE INTO study_info (key, value) VALUES (?, ?)");
+    q.bind(1, key);
+    q.bind(2, value);
+    q.step();
+  });
+}
+
 std::string StudyTables::dump() const {
   std::string out;
+  {
+    Query q(*db_, "SELECT key, value FROM study_info ORDER BY key");
+    while (q.step()) out += "study_info|" + q.text_at(0) + "|" + q.text_at(1) + "\n";
+  }
   {
     Query q(*db_,
             "SELECT subject, position, grp, interface, profile, beta_star, fit_log_loss, "

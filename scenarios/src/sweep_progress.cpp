@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace telos::scenarios {
@@ -23,8 +24,13 @@ std::string format_duration(double seconds) {
 std::string format_progress_bar(std::size_t done, std::size_t total, double rate,
                                 std::size_t width) {
   const double fraction = total == 0 ? 1.0 : static_cast<double>(done) / static_cast<double>(total);
-  const auto filled = static_cast<std::size_t>(fraction * static_cast<double>(width));
-  std::string line = "[" + std::string(filled, '#') + std::string(width - filled, '.') + "]";
+  const auto filled =
+      std::min(width, static_cast<std::size_t>(fraction * static_cast<double>(width)));
+  // Appended piece by piece: GCC 12 at -O3 warns (-Wrestrict) on "[" + std::string(...).
+  std::string line = "[";
+  line.append(filled, '#');
+  line.append(width - filled, '.');
+  line += ']';
   char buf[160];
   const double eta = rate > 0.0 ? static_cast<double>(total - done) / rate : -1.0;
   std::snprintf(buf, sizeof buf, "  %zu/%zu trials (%.1f%%)  %.1f trials/s  ETA %s", done, total,

@@ -18,6 +18,7 @@
 #include "telos/scenarios/study_plan.hpp"
 #include "telos/scenarios/study_runner.hpp"
 #include "telos/scenarios/study_spec.hpp"
+#include "telos/scenarios/study_tables.hpp"
 
 extern char** environ;
 
@@ -39,7 +40,23 @@ struct StudyArgs {
   std::string python = "/usr/bin/python3";
   std::string report_script;
   std::string progress = "lines";
+  std::string report;   // the report's path (default OUT/report.md)
+  std::string figures;  // the figures' folder (default OUT/figures)
 };
+
+/// The command line that made the study, canonically (stored in the database, shown in the
+/// report).
+std::string command_line(const StudyArgs& a) {
+  std::string c = "telos study";
+  c += " " + a.study;
+  if (a.seed >= 0) c += " --seed " + std::to_string(a.seed);
+  if (a.subjects != -1) c += " --subjects " + std::to_string(a.subjects);
+  if (a.tasks != -1) c += " --tasks " + std::to_string(a.tasks);
+  c += " --out " + a.out;
+  if (!a.report.empty()) c += " --report " + a.report;
+  if (!a.figures.empty()) c += " --figures " + a.figures;
+  return c;
+}
 
 /// Runs the report script on the study database; returns its exit status (or -1 when it could
 /// not be started).
@@ -51,6 +68,8 @@ int run_report(const StudyArgs& args, const fs::path& db, const fs::path& out) {
   }
   std::vector<std::string> argv_s = {args.python, script,  "--db",
                                      db.string(), "--out", out.string()};
+  if (!args.report.empty()) argv_s.insert(argv_s.end(), {"--report", args.report});
+  if (!args.figures.empty()) argv_s.insert(argv_s.end(), {"--figures", args.figures});
   std::vector<char*> argv;
   for (auto& a : argv_s) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -71,7 +90,8 @@ void report_or_fail(const StudyArgs& args, const fs::path& db, const fs::path& o
                     int* exit_code) {
   const int rc = run_report(args, db, out);
   if (rc == 0) {
-    std::printf("report: %s\n", (out / "report.md").string().c_str());
+    const std::string path = args.report.empty() ? (out / "report.md").string() : args.report;
+    std::printf("report: %s\n", path.c_str());
     return;
   }
   std::fprintf(stderr,
@@ -125,6 +145,7 @@ void run(const StudyArgs& args, int* exit_code) {
     // Closed before the report runs, so that the file is complete on disk.
     auto db = ts::ResultsDatabase::open(db_path);
     report = ts::run_study(plan, db, options);
+    ts::StudyTables(db).set_info("command", command_line(args));
   }
   std::printf(
       "study %s: %zu subjects, %zu trials (%zu run by this invocation, %zu subjects already "
@@ -151,6 +172,8 @@ void add_study_command(CLI::App& app, int* exit_code) {
   cmd->add_flag("--report-only", args->report_only,
                 "only (re)write the report from an existing DIR/study.db");
   cmd->add_flag("--no-report", args->no_report, "run the study, skip the report");
+  cmd->add_option("--report", args->report, "write the report here (default DIR/report.md)");
+  cmd->add_option("--figures", args->figures, "write the figures here (default DIR/figures)");
   cmd->add_option("--python", args->python, "the Python interpreter (default /usr/bin/python3)");
   cmd->add_option("--report-script", args->report_script,
                   "the report script (default: tools/study_report.py of the source tree, or "

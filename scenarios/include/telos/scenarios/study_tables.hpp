@@ -23,9 +23,9 @@ struct SubjectFit {
 
 /// The study's own tables beside a sweep database's (docs/study.md): `subjects` (one row per
 /// subject: group, interface, β* and its losses), `subject_params` (long format: the drawn
-/// operator parameters) and `cross_log_loss` (subject i's stage-one trials scored by RBII-2 with
-/// subject j's β*, Fig. 9). Writes go through the database's connection, each call one
-/// transaction.
+/// operator parameters), `cross_log_loss` (subject i's stage-one trials scored by RBII-2 with
+/// subject j's β*, Fig. 9) and `study_info` (key, value: the command that made it). Writes go
+/// through the database's connection, each call one transaction.
 class StudyTables {
  public:
   /// Creates the tables in `db` when absent. @pre `db` outlives this object.
@@ -41,7 +41,10 @@ class StudyTables {
                    const std::vector<double>& log_loss, std::size_t trajectories) const;
   /// True when subject `id`'s row of the cross matrix is stored (its stages are complete).
   [[nodiscard]] bool has_cross(const std::string& id) const;
-  /// A canonical text dump of the three tables, rows in key order.
+  /// Stores `value` under `key` in `study_info` (replacing an earlier value), e.g. the command
+  /// that made the study, which the report shows.
+  void set_info(const std::string& key, const std::string& value) const;
+  /// A canonical text dump of the study's tables, rows in key order.
   [[nodiscard]] std::string dump() const;
 
  private:
