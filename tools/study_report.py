@@ -614,7 +614,8 @@ EXPLANATIONS = {
           "change of intent it recovers as soon as the hand's net progress toward the new goal "
           "exceeds that toward the old one, and with lambda = 100 per metre (SPEC §5) a "
           "centimetre of net progress is a factor e: it recovers fast, not slowly as the paper's "
-          "memory-based method did. (2) With the Sip-N-Puff a command is a sign on one axis, so "
+          "memory-based method did — and while it is wrong it is confidently wrong, which the "
+          "log-loss punishes (C3) but % correct-confident does not. (2) With the Sip-N-Puff a command is a sign on one axis, so "
           "the action angle to u_r(g) is 0, pi or pi/2 for most goals alike (docs/operator.md, "
           "'1-D commands'); the fitted beta* of Sip-N-Puff subjects is small and RBII-2 is left "
           "with little more than RBII-1's soft proximity term (kappa = 2 per metre), which is "
@@ -710,7 +711,8 @@ def write_report(data, report_path, fig_dir, figures, command=None):
               "Written by tools/study_report.py from the study database (docs/study.md).")
     md.append("")
     if command:
-        md.append("Made, from a build of this repository (`tools/build.sh release`), by")
+        md.append("Made by this command (`telos` being `build/release/tools/telos` after "
+                  "`tools/build.sh release`; `--threads` changes no byte of the results):")
         md.append("")
         md.append("```sh")
         md.append(command)

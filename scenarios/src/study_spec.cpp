@@ -213,11 +213,19 @@ StudySpec load_study(const std::filesystem::path& path, const StudyOverrides& ov
   }
   if (subjects == 0) root.at("groups").fail("expected at least one subject");
 
+  // Appended piece by piece: GCC 12 at -O3 warns (-Wrestrict) on "literal" + std::string.
   std::string identity = root.emit();
-  identity += "\nseed=" + std::to_string(s.seed) + "\ntasks=" + std::to_string(s.tasks.size());
+  identity += "\nseed=";
+  identity += std::to_string(s.seed);
+  identity += "\ntasks=";
+  identity += std::to_string(s.tasks.size());
   for (const auto& g : s.groups) {
-    identity += "\n" + g.name;
-    for (const auto c : g.counts) identity += " " + std::to_string(c);
+    identity += '\n';
+    identity += g.name;
+    for (const auto c : g.counts) {
+      identity += ' ';
+      identity += std::to_string(c);
+    }
   }
   s.content_hash = hex16(hash_name(identity));
   return s;
