@@ -124,6 +124,11 @@ std::filesystem::path StudySpec::scenario_path(const std::string& pattern,
   return (directory / scenario_name(pattern, interface)).lexically_normal();
 }
 
+bool is_study_file(const std::filesystem::path& path) {
+  const YamlNode root = YamlNode::load_file(path);
+  return root.is_map() && root.has("groups") && root.has("tasks");
+}
+
 StudySpec load_study(const std::filesystem::path& path, const StudyOverrides& overrides) {
   const YamlNode root = YamlNode::load_file(path);
   if (!root.is_map()) root.fail("expected a map (a study file, docs/study.md)");

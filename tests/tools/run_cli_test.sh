@@ -33,6 +33,8 @@ out=$("$telos" run "$scenario" --set inference.delta=0.9 --out "$work/d" 2>&1)
 echo "$out" | grep -q -- "--set inference.delta: inference.delta" || fail "override message: $out"
 
 out=$("$telos" validate "$src"/scenarios/paper/*.yaml 2>&1) || fail "validate: $out"
-[ "$(echo "$out" | grep -c '^ok ')" -eq 24 ] || fail "validate did not check 24 files"
+# 24 paper scenarios, the study's two training scenarios and the study file itself.
+[ "$(echo "$out" | grep -c '^ok ')" -eq 27 ] || fail "validate did not check 27 files"
+echo "$out" | grep -q '^ok .*study.yaml (study: 30 subjects, 1680 trials)$' || fail "study: $out"
 "$telos" validate "$work/typo.yaml" > /dev/null 2>&1 && fail "validate accepted a typo"
 echo "run CLI: all checks passed"

@@ -1,4 +1,5 @@
-// `telos validate FILE... [--set key=value ...] [--plan]`: checks scenario files without running.
+// `telos validate FILE... [--set key=value ...] [--plan]`: checks scenario files without running
+// (and study files, docs/study.md, with every scenario they name).
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -8,6 +9,8 @@
 #include "telos/core/input_error.hpp"
 #include "telos/scenarios/scenario.hpp"
 #include "telos/scenarios/simulation.hpp"
+#include "telos/scenarios/study_plan.hpp"
+#include "telos/scenarios/study_spec.hpp"
 
 namespace {
 
@@ -23,6 +26,13 @@ void validate(const ValidateArgs& args, int* exit_code) {
   int bad = 0;
   for (const auto& file : args.files) {
     try {
+      if (telos::scenarios::is_study_file(file)) {
+        // A study file (docs/study.md): the study and every scenario it names.
+        const auto plan = telos::scenarios::plan_study(telos::scenarios::load_study(file));
+        std::printf("ok %s (study: %zu subjects, %zu trials)\n", file.c_str(), plan.subjects.size(),
+                    plan.trials.size());
+        continue;
+      }
       auto scenario = telos::scenarios::load_scenario(file, overrides);
       if (args.plan) {
         const telos::scenarios::Simulation sim(std::move(scenario));

@@ -85,6 +85,10 @@ struct StudyOverrides {
   std::optional<std::size_t> tasks;              ///< keep the first N tasks, N >= 1
 };
 
+/// True when the YAML file at `path` is a study file rather than a scenario (a map with
+/// `groups` and `tasks`). Throws `telos::InputError` when it cannot be read or parsed.
+[[nodiscard]] bool is_study_file(const std::filesystem::path& path);
+
 /// Reads and checks the study file at `path` and applies `overrides`. Every problem throws
 /// `telos::InputError` as `file:line:column: key.path: what was expected` (an unknown key, a
 /// bad distribution, an unknown interface, profile or estimator, a count of zero subjects).
