@@ -26,7 +26,7 @@ struct Simulation::Parts {
   std::shared_ptr<const models::CollisionModel> collision;
   std::unique_ptr<models::ControlInterface> interface;
   std::unique_ptr<models::Operator> op;
-  std::unique_ptr<models::ReferenceProvider> references;
+  std::shared_ptr<const models::ReferenceProvider> references;
   models::EstimatorBank bank;
   models::ResolvedRateController controller;
   models::PotentialFieldConfig field;
@@ -341,6 +341,10 @@ std::unique_ptr<models::ControlInterface> make_interface(const Scenario& s) {
 }  // namespace
 
 Simulation::Simulation(Scenario scenario, SimulationOptions options)
+    : Simulation(std::move(scenario), options, nullptr) {}
+
+Simulation::Simulation(Scenario scenario, SimulationOptions options,
+                       std::shared_ptr<const models::ReferenceProvider> references)
     : scenario_(std::move(scenario)), options_(options) {
   const Scenario& s = scenario_;
   parts_ = std::make_unique<Parts>(s.inference);
@@ -356,7 +360,9 @@ Simulation::Simulation(Scenario scenario, SimulationOptions options)
   op.dt_s = s.trial.dt_s;
   op.source = s.source;
   p.op = std::make_unique<models::SimulatedOperator>(std::move(op));
-  p.references = make_reference_provider(s, p.collision);
+  p.references = references ? std::move(references)
+                            : std::shared_ptr<const models::ReferenceProvider>(
+                                  make_reference_provider(s, p.collision));
   p.field.v_max = s.speeds.max_linear;
   p.field.w_max = s.speeds.max_angular;
   const double period = 1.0 / (s.trial.dt_s * s.inference.rate_hz);
@@ -376,6 +382,10 @@ Simulation::Simulation(Scenario scenario, SimulationOptions options)
 }
 
 Simulation::~Simulation() = default;
+
+std::shared_ptr<const models::ReferenceProvider> Simulation::references() const {
+  return parts_->references;
+}
 
 Context<SimState> Simulation::make_context(std::uint64_t seed) const {
   const Parts& p = *parts_;

@@ -3,7 +3,9 @@
 #include <chrono>
 #include <exception>
 #include <future>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -40,6 +42,38 @@ Scenario scenario_of(const StudyPlan& plan, std::size_t trial, std::optional<dou
                        plan.scenario_overrides(trial, beta));
 }
 
+/// The reference providers of the study's scenario files, one per file, shared by every trial
+/// of it: a study overrides only operator, inference and assistance keys, never the world, the
+/// goals, the start, the planner or the clock, so the references from the start are planned
+/// once per file instead of once per trial (plans depend only on their requests: same trials).
+class SharedReferences {
+ public:
+  /// The simulation of `trial` of `plan`, with RBII-2's β set to `beta` (none: the file's).
+  std::unique_ptr<const Simulation> simulation(const StudyPlan& plan, std::size_t trial,
+                                               std::optional<double> beta) {
+    Scenario scenario = scenario_of(plan, trial, beta);
+    const std::string& key = plan.trials[trial].scenario;
+    std::shared_ptr<const models::ReferenceProvider> references;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (const auto it = providers_.find(key); it != providers_.end()) references = it->second;
+    }
+    if (references) {
+      return std::make_unique<const Simulation>(std::move(scenario), SimulationOptions{},
+                                                std::move(references));
+    }
+    // Planned outside the lock; two threads may plan the same file, with identical results.
+    auto sim = std::make_unique<const Simulation>(std::move(scenario));
+    std::lock_guard<std::mutex> lock(mutex_);
+    providers_.emplace(key, sim->references());
+    return sim;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::map<std::string, std::shared_ptr<const models::ReferenceProvider>> providers_;
+};
+
 void add_trajectory(const CapturedTrial& c, models::BetaObjective* objective) {
   objective->begin_trajectory();
   for (std::size_t k = 0; k < c.features.size(); ++k) {
@@ -47,12 +81,13 @@ void add_trajectory(const CapturedTrial& c, models::BetaObjective* objective) {
   }
 }
 
-TrainingResult train(const StudyPlan& plan, std::size_t subject) {
+TrainingResult train(const StudyPlan& plan, std::size_t subject, SharedReferences& shared) {
   TrainingResult out;
   std::optional<models::BetaObjective> objective;
   double default_beta = 1.0;
   for (const std::size_t index : plan.training_trials[subject]) {
-    const Simulation sim(scenario_of(plan, index, std::nullopt));
+    const auto sim_ptr = shared.simulation(plan, index, std::nullopt);
+    const Simulation& sim = *sim_ptr;
     if (!objective) {
       objective.emplace(sim.scenario().inference, sim.scenario().scene.goal_list().size());
       default_beta = sim.scenario().inference.beta;
@@ -76,12 +111,14 @@ TrainingResult train(const StudyPlan& plan, std::size_t subject) {
   return out;
 }
 
-TestResult test(const StudyPlan& plan, std::size_t subject, const std::vector<double>& betas) {
+TestResult test(const StudyPlan& plan, std::size_t subject, const std::vector<double>& betas,
+                SharedReferences& shared) {
   TestResult out;
   std::vector<std::optional<models::BetaObjective>> per_task(plan.spec.tasks.size());
   for (const std::size_t index : plan.test_trials[subject]) {
     const StudyTrial& t = plan.trials[index];
-    const Simulation sim(scenario_of(plan, index, betas[subject]));
+    const auto sim_ptr = shared.simulation(plan, index, betas[subject]);
+    const Simulation& sim = *sim_ptr;
     if (t.stage == StudyStage::kTeleop) {
       auto& objective = per_task[*t.task];
       if (!objective) {
@@ -162,7 +199,8 @@ CapturedTrial run_captured(const Simulation& sim, std::uint64_t seed) {
 }
 
 SubjectFit fit_subject(const StudyPlan& plan, std::size_t subject) {
-  return train(plan, subject).fit;
+  SharedReferences shared;
+  return train(plan, subject, shared).fit;
 }
 
 StudyReport run_study(const StudyPlan& plan, ResultsDatabase& db, const StudyOptions& options) {
@@ -179,6 +217,7 @@ StudyReport run_study(const StudyPlan& plan, ResultsDatabase& db, const StudyOpt
                          std::to_string(plan.sweep.seed) +
                          "); use another --out or remove the file");
   }
+  SharedReferences shared;
   ThreadPool pool(options.threads);
   const std::size_t n = plan.subjects.size();
   std::vector<std::size_t> everyone(n);
@@ -197,7 +236,7 @@ StudyReport run_study(const StudyPlan& plan, ResultsDatabase& db, const StudyOpt
   // Training and the fits: every subject, always (cheap, and the cells record β*).
   std::vector<TrainingResult> training(n);
   run_ordered<TrainingResult>(
-      pool, everyone, [&](std::size_t i) { return train(plan, i); },
+      pool, everyone, [&](std::size_t i) { return train(plan, i, shared); },
       [&](std::size_t i, TrainingResult r) {
         finished += r.records.size();
         training[i] = std::move(r);
@@ -247,7 +286,7 @@ StudyReport run_study(const StudyPlan& plan, ResultsDatabase& db, const StudyOpt
     }
   }
   run_ordered<TestResult>(
-      pool, todo, [&](std::size_t i) { return test(plan, i, betas); },
+      pool, todo, [&](std::size_t i) { return test(plan, i, betas, shared); },
       [&](std::size_t i, TestResult r) {
         finished += r.records.size();
         write_new(r.records);

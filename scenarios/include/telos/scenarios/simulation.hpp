@@ -113,12 +113,22 @@ class Simulation {
   /// Builds the simulation of `scenario`. Throws `telos::InputError` when a part of the scenario
   /// cannot be built (e.g. a goal without a reference).
   explicit Simulation(Scenario scenario, SimulationOptions options = {});
+  /// As above, with `references` as the operator's reference provider instead of making one (and
+  /// planning its references again). @pre `references` was made for a scenario with the same
+  /// world, goals, start, planner and tick — e.g. `references()` of another simulation of the
+  /// same task with other operator, inference or assistance values; plans depend only on their
+  /// requests, so every trial is the same as with a provider of its own.
+  Simulation(Scenario scenario, SimulationOptions options,
+             std::shared_ptr<const models::ReferenceProvider> references);
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
   [[nodiscard]] const Scenario& scenario() const { return scenario_; }
   [[nodiscard]] const SimulationOptions& options() const { return options_; }
+  /// The operator's reference provider (thread-safe, shared by every trial of this simulation),
+  /// for `SimulationOptions::references` of another simulation of the same scene.
+  [[nodiscard]] std::shared_ptr<const models::ReferenceProvider> references() const;
   [[nodiscard]] const Kernel<SimState>& kernel() const { return *kernel_; }
   /// The context of a trial seeded with `seed`, at tick 0.
   [[nodiscard]] Context<SimState> make_context(std::uint64_t seed) const;
