@@ -773,6 +773,17 @@ def write_report(data, report_path, fig_dir, figures, command=None):
         text = note(rows, lines, data) if cid in holding else None
         if text:
             notes.append((cid, text))
+    # Rows that hold overall but not in every (group, interface) cell.
+    noted = {cid for cid, _ in notes}
+    for r in rows:
+        if not r["holds"] or r["id"] in noted:
+            continue
+        missing = [f"{g}, {i} (n = {c['n']})" for g, i, c in lines
+                   if c["id"] == r["id"] and c["n"] > 0 and not c["holds"]]
+        if missing:
+            notes.append((r["id"], "Holds over all of the claim's subjects but not within " +
+                          "; ".join(missing) + " (see the per-cell table)."))
+    notes.sort(key=lambda n: int(n[0][1:]))
     if notes:
         md.append("### Rows that hold, with a difference from the paper")
         md.append("")
