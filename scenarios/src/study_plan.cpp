@@ -5,6 +5,7 @@
 
 #include "telos/core/input_error.hpp"
 #include "telos/core/random_stream.hpp"
+#include "telos/models/operator/operator_params.hpp"
 #include "telos/scenarios/scenario.hpp"
 
 namespace telos::scenarios {
@@ -95,6 +96,14 @@ StudyPlan plan_study(const StudySpec& spec) {
   StudyPlan plan;
   plan.spec = spec;
   plan.subjects = draw_population(spec);
+  // A drawn value the operator model cannot take is the study file's error, named by subject.
+  for (const auto& subject : plan.subjects) {
+    const InputLocation where(spec.source);
+    auto params = models::OperatorParams::profile(spec.groups[subject.group].profile, where);
+    for (const auto& [key, value] : subject.params) params.set(key, value, where);
+    params.validate(spec.source + ": subject " + subject.id + " (groups." +
+                    spec.groups[subject.group].name + ".params: add a range)");
+  }
 
   // Every scenario file once per interface: its goals and its content hash.
   std::string identity = spec.content_hash;

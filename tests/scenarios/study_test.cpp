@@ -2,6 +2,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
+#include <sqlite3.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -127,6 +128,14 @@ TEST(StudySpec, BadFilesNameTheKeyAndLine) {
               HasSubstr("at least one subject"));
   EXPECT_THAT(bad(tiny_study(kNovices) + "colour: blue\n"), HasSubstr("colour"));
   EXPECT_EQ(bad(tiny_study(kNovices)), "");
+  // A distribution that can draw a value the operator cannot take names the subject.
+  const auto negative =
+      write_study(dir,
+                  tiny_study("  - name: novice\n    subjects: {joystick: 3}\n    params:\n"
+                             "      tremor_sd: {uniform: [-2, -1]}\n"),
+                  "negative.yaml");
+  EXPECT_THAT(error_of([&] { (void)plan_study(load_study(negative)); }),
+              HasSubstr("subject novice-joystick-01"));
 }
 
 TEST(ParamDistribution, DrawsAreClippedAndFixedValuesDrawNothing) {
@@ -315,6 +324,23 @@ TEST(StudyRunner, OneAndTwoThreadsStoreTheSameStudyAndAResumeRunsNothing) {
   const std::string loss =
       rest.substr(rest.find('|') + 1, rest.find('|', rest.find('|') + 1) - rest.find('|') - 1);
   EXPECT_NEAR(std::stod(loss), sum / n, 1e-12);
+  // A study cut short in subject 2's stages (its cross row and some of its trials missing)
+  // resumes to the same rows.
+  {
+    auto cut = ResultsDatabase::open(dir / "t2.db");
+    const std::string last = std::to_string(plan.test_trials[1][4]);
+    const std::vector<std::string> cuts = {
+        "DELETE FROM cross_log_loss WHERE subject = 'novice-joystick-02'",
+        "DELETE FROM metrics WHERE cell >= " + last, "DELETE FROM trials WHERE cell >= " + last};
+    for (const auto& sql : cuts) {
+      ASSERT_EQ(sqlite3_exec(cut.connection(), sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK);
+    }
+    ASSERT_LT(cut.trial_count(), 26u);
+    const auto resumed = run_study(plan, cut, quiet(2));
+    EXPECT_EQ(resumed.already_done, 1u);
+    EXPECT_EQ(resumed.ran, 8u + 9u);
+    EXPECT_EQ(cut.dump() + StudyTables(cut).dump(), dumps[0]);
+  }
   // A database of another study is refused before anything runs.
   const StudyPlan other = plan_study(load_study(write_study(dir, tiny_study(kNovices), "o.yaml")));
   EXPECT_THAT(error_of([&] { (void)run_study(other, db, quiet(1)); }),
