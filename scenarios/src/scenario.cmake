@@ -6,3 +6,8 @@ target_sources(telos_scenarios PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/trial_summary.cpp
 )
 target_link_libraries(telos_scenarios PUBLIC nlohmann_json::nlohmann_json)
+# make_trial_runner stays an object of its own in the archive: a test tool links its own
+# make_trial_runner (tests/scenarios/sweep/toy_make_trial_runner.cpp) in its place, which works
+# only if no other symbol the tool needs pulls in this one's object.
+set_source_files_properties(${CMAKE_CURRENT_LIST_DIR}/trial_runner.cpp
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -8,6 +8,7 @@
 #include "telos/models/robot/joint_limits.hpp"
 #include "telos/models/robot/mico_kinematics.hpp"
 #include "telos/models/world/collision_world.hpp"
+#include "telos/scenarios/hex_id.hpp"
 #include "telos/scenarios/inference_section.hpp"
 
 namespace telos::scenarios {
@@ -15,12 +16,6 @@ namespace telos::scenarios {
 namespace {
 
 constexpr double kReachM = 0.75;  // farther than this from the shoulder no pose is reachable
-
-std::string hex64(std::uint64_t x) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(x));
-  return buf;
-}
 
 Vec3 read_position(const YamlNode& node) { return node.at("position").as_vec3(); }
 
@@ -235,7 +230,7 @@ Scenario read_scenario(const YamlNode& root) {
   s.name = root.has("name") ? root.at("name").as_string()
                             : std::filesystem::path(root.file()).stem().string();
   if (auto d = root.find("description")) s.description = d->as_string();
-  s.content_hash = hex64(root.content_hash());
+  s.content_hash = hex_id(root.content_hash());
   if (auto t = root.find("trial")) s.trial = read_trial(*t);
   s.scene = read_scene(root);
   s.start = kinova_home();

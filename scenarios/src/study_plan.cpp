@@ -6,6 +6,7 @@
 #include "telos/core/input_error.hpp"
 #include "telos/core/random_stream.hpp"
 #include "telos/models/operator/operator_params.hpp"
+#include "telos/scenarios/hex_id.hpp"
 #include "telos/scenarios/scenario.hpp"
 
 namespace telos::scenarios {
@@ -31,12 +32,6 @@ std::uint64_t trial_seed_of(std::uint64_t study_seed, const std::string& subject
                           (goal ? "goal:" + *goal : std::string("change-of-intent")) + "/" +
                           std::to_string(repetition);
   return mix64(mix64(study_seed) ^ hash_name(key)) >> 1;
-}
-
-std::string hex16(std::uint64_t v) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-  return buf;
 }
 
 void add_value(GridAxis* axis, const std::string& value) {
@@ -183,7 +178,7 @@ StudyPlan plan_study(const StudySpec& spec) {
     }
   }
 
-  plan.sweep.scenario_hash = hex16(hash_name(identity));
+  plan.sweep.scenario_hash = hex_id(hash_name(identity));
   for (auto& a : axes) plan.sweep.grid.add_axis(std::move(a), "study");
   plan.sweep.trials = 1;
   plan.sweep.seed = spec.seed;

@@ -7,6 +7,7 @@
 #include "telos/core/input_error.hpp"
 #include "telos/models/inference/estimator_bank.hpp"
 #include "telos/models/operator/operator_params.hpp"
+#include "telos/scenarios/hex_id.hpp"
 #include "telos/scenarios/yaml_node.hpp"
 
 namespace telos::scenarios {
@@ -14,12 +15,6 @@ namespace telos::scenarios {
 namespace {
 
 constexpr std::string_view kInterfacePlaceholder = "{interface}";
-
-std::string hex16(std::uint64_t v) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-  return buf;
-}
 
 ParamDistribution read_distribution(const YamlNode& node) {
   ParamDistribution d;
@@ -232,7 +227,7 @@ StudySpec load_study(const std::filesystem::path& path, const StudyOverrides& ov
       identity += std::to_string(c);
     }
   }
-  s.content_hash = hex16(hash_name(identity));
+  s.content_hash = hex_id(hash_name(identity));
   return s;
 }
 

@@ -51,6 +51,14 @@ std::string shortest(double v) {
 
 }  // namespace
 
+std::string describe_cell(std::size_t cell, const std::vector<Override>& values) {
+  std::string out = "sweep cell " + std::to_string(cell);
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    out += (k == 0 ? ": " : ", ") + values[k].path + "=" + values[k].value;
+  }
+  return out;
+}
+
 void SweepGrid::add_axis(GridAxis axis, std::string_view source) {
   if (axis.key.empty()) fail(source, "", "expected a key path before '='");
   if (axis.values.empty()) fail(source, axis.key, "expected at least one value");

@@ -25,6 +25,7 @@
 
 #include "telos/core/check.hpp"
 #include "telos/core/input_error.hpp"
+#include "telos/scenarios/sweep_grid.hpp"
 #include "telos/scenarios/thread_pool.hpp"
 
 #if TELOS_HAVE_MPI
@@ -191,14 +192,6 @@ std::vector<char> receive_bytes(const MPI_Status& probed) {
   MPI_Recv(bytes.data(), count, MPI_BYTE, probed.MPI_SOURCE, probed.MPI_TAG, MPI_COMM_WORLD,
            MPI_STATUS_IGNORE);
   return bytes;
-}
-
-std::string describe_cell(std::size_t cell, const std::vector<Override>& values) {
-  std::string out = "sweep cell " + std::to_string(cell);
-  for (std::size_t k = 0; k < values.size(); ++k) {
-    out += (k == 0 ? ": " : ", ") + values[k].path + "=" + values[k].value;
-  }
-  return out;
 }
 
 // Runs one trial as `run_sweep` does: a thrown InputError rejects the cell, any other exception

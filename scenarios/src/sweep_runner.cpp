@@ -9,6 +9,7 @@
 
 #include "telos/core/check.hpp"
 #include "telos/core/input_error.hpp"
+#include "telos/scenarios/sweep_grid.hpp"
 #include "telos/scenarios/thread_pool.hpp"
 
 namespace telos::scenarios {
@@ -24,14 +25,6 @@ struct Mailbox {
   std::optional<InputError> rejected;
   std::atomic<bool> stop{false};
 };
-
-std::string describe_cell(std::size_t cell, const std::vector<Override>& values) {
-  std::string out = "sweep cell " + std::to_string(cell);
-  for (std::size_t k = 0; k < values.size(); ++k) {
-    out += (k == 0 ? ": " : ", ") + values[k].path + "=" + values[k].value;
-  }
-  return out;
-}
 
 }  // namespace
 

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "telos/core/random_stream.hpp"
+#include "telos/scenarios/hex_id.hpp"
 
 namespace telos::scenarios {
 
@@ -10,10 +11,7 @@ std::string SweepSpec::id() const {
   // Fields separated by a byte that no field contains (the grid is JSON, the hash hex).
   const std::string text = "telos-sweep\x1f" + scenario_hash + "\x1f" + grid.to_json() + "\x1f" +
                            std::to_string(trials) + "\x1f" + std::to_string(seed);
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx",
-                static_cast<unsigned long long>(mix64(hash_name(text))));
-  return buf;
+  return hex_id(mix64(hash_name(text)));
 }
 
 std::uint64_t trial_seed(std::uint64_t sweep_seed, std::size_t cell, std::size_t trial) {

@@ -5,20 +5,14 @@
 
 #include <numbers>
 
+#include "support/input_error_text.hpp"
+
 namespace telos::scenarios {
 namespace {
 
 using ::testing::HasSubstr;
 
-template <class F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using telos::test::error_of;
 
 TEST(InferenceSection, ReadsGoalsWithQuaternionOrRpy) {
   const auto root = YamlNode::load_string(

@@ -6,29 +6,18 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "support/input_error_text.hpp"
+#include "support/source_tree.hpp"
+
 namespace telos::scenarios {
 namespace {
 
 using ::testing::HasSubstr;
 
-std::filesystem::path source_dir() {
-  const char* dir = std::getenv("TELOS_SOURCE_DIR");
-  return dir != nullptr ? std::filesystem::path(dir) : std::filesystem::path(".");
-}
+using telos::test::paper_scenario;
+using telos::test::source_dir;
 
-std::string paper(const std::string& name) {
-  return (source_dir() / "scenarios" / "paper" / name).string();
-}
-
-template <class F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using telos::test::error_of;
 
 // A small valid scenario; each bad-input test breaks one line of it.
 constexpr const char* kBase =
@@ -144,11 +133,11 @@ TEST(Scenario, EveryPaperScenarioLoads) {
     ++n;
   }
   EXPECT_EQ(n, 26);  // 4 tasks and 8 scenes of the paper, and the study's training task, x 2
-  const Scenario s = load_scenario(paper("task3-sip-n-puff.yaml"));
+  const Scenario s = load_scenario(paper_scenario("task3-sip-n-puff.yaml"));
   EXPECT_EQ(s.scene.goals().size(), 4u);
   EXPECT_EQ(s.interface, models::InterfaceKind::kSipNPuff);
   // Task 3's outer goals are task 2's outer grasp poses.
-  const Scenario t2 = load_scenario(paper("task2-joystick.yaml"));
+  const Scenario t2 = load_scenario(paper_scenario("task2-joystick.yaml"));
   EXPECT_EQ(s.scene.goals()[0].goal.pose.position, t2.scene.goals()[0].goal.pose.position);
   EXPECT_EQ(s.scene.goals()[3].goal.pose.position, t2.scene.goals()[2].goal.pose.position);
 }

@@ -5,17 +5,14 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "support/source_tree.hpp"
 #include "telos/core/memory_trace_sink.hpp"
 #include "telos/scenarios/trial_summary.hpp"
 
 namespace telos::scenarios {
 namespace {
 
-std::string paper(const std::string& name) {
-  const char* dir = std::getenv("TELOS_SOURCE_DIR");
-  return (std::filesystem::path(dir != nullptr ? dir : ".") / "scenarios" / "paper" / name)
-      .string();
-}
+using telos::test::paper_scenario;
 
 // A careful operator: high β_true, no tremor, no magnitude noise.
 std::vector<Override> careful(std::vector<Override> more = {}) {
@@ -27,8 +24,8 @@ std::vector<Override> careful(std::vector<Override> more = {}) {
 }
 
 TEST(Simulation, SameSeedGivesTheSameTraceAndSummaryBytes) {
-  const Simulation sim(
-      load_scenario(paper("task2-joystick.yaml"), {parse_override("trial.time_limit_s=5")}));
+  const Simulation sim(load_scenario(paper_scenario("task2-joystick.yaml"),
+                                     {parse_override("trial.time_limit_s=5")}));
   MemoryTraceSink a;
   MemoryTraceSink b;
   const TrialResult ra = sim.run(5, &a);
@@ -42,8 +39,8 @@ TEST(Simulation, SameSeedGivesTheSameTraceAndSummaryBytes) {
 }
 
 TEST(Simulation, ACopiedContextReplaysTheRestOfTheTrial) {
-  const Simulation sim(
-      load_scenario(paper("task1-joystick.yaml"), {parse_override("trial.time_limit_s=6")}));
+  const Simulation sim(load_scenario(paper_scenario("task1-joystick.yaml"),
+                                     {parse_override("trial.time_limit_s=6")}));
   auto ctx = sim.make_context(11);
   (void)sim.kernel().run_until(ctx, 200);
   auto copy = ctx;
@@ -57,7 +54,7 @@ TEST(Simulation, ACopiedContextReplaysTheRestOfTheTrial) {
 }
 
 TEST(Simulation, TraceHasTheDocumentedColumns) {
-  const Simulation sim(load_scenario(paper("task1-joystick.yaml")));
+  const Simulation sim(load_scenario(paper_scenario("task1-joystick.yaml")));
   std::vector<std::string> names;
   for (const auto& c : sim.kernel().columns()) names.push_back(c.name);
   for (const char* expected :
@@ -72,7 +69,7 @@ TEST(Simulation, TraceHasTheDocumentedColumns) {
 TEST(Simulation, ACarefulOperatorReachesEachGoalOfTaskOne) {
   for (const char* goal : {"bottle_left", "bottle_right"}) {
     const Simulation sim(
-        load_scenario(paper("task1-joystick.yaml"),
+        load_scenario(paper_scenario("task1-joystick.yaml"),
                       careful({parse_override(std::string("operator.goal=") + goal)})));
     const TrialResult r = sim.run(1);
     EXPECT_EQ(r.status, "goal-reached") << goal;
@@ -91,8 +88,8 @@ TEST(Simulation, ACarefulOperatorCompletesEveryGoalOfTaskTwoWithBothInterfaces) 
   for (const char* file : {"task2-joystick.yaml", "task2-sip-n-puff.yaml"}) {
     for (const char* goal : {"cup_left", "cup_middle", "cup_right"}) {
       const Simulation sim(load_scenario(
-          paper(file), careful({parse_override(std::string("operator.goal=") + goal),
-                                parse_override("operator.params.reaction_delay_s=0")})));
+          paper_scenario(file), careful({parse_override(std::string("operator.goal=") + goal),
+                                         parse_override("operator.params.reaction_delay_s=0")})));
       const TrialResult r = sim.run(3);
       EXPECT_EQ(r.status, "goal-reached") << file << " " << goal;
       EXPECT_EQ(r.task.collisions, 0) << file << " " << goal;
@@ -108,7 +105,7 @@ TEST(Simulation, SipNPuffIsSlowerAndSwitchesMoreThanTheJoystick) {
   double switches[2] = {0, 0};
   const char* files[2] = {"task2-joystick.yaml", "task2-sip-n-puff.yaml"};
   for (int i = 0; i < 2; ++i) {
-    const Simulation sim(load_scenario(paper(files[i])));
+    const Simulation sim(load_scenario(paper_scenario(files[i])));
     for (std::uint64_t seed = 1; seed <= 10; ++seed) {
       const TrialResult r = sim.run(seed);
       time[i] += r.task.time_s;
@@ -120,8 +117,8 @@ TEST(Simulation, SipNPuffIsSlowerAndSwitchesMoreThanTheJoystick) {
 }
 
 TEST(Simulation, MetricListNamesEveryEstimatorAndTheTask) {
-  const Simulation sim(
-      load_scenario(paper("task1-joystick.yaml"), {parse_override("trial.time_limit_s=3")}));
+  const Simulation sim(load_scenario(paper_scenario("task1-joystick.yaml"),
+                                     {parse_override("trial.time_limit_s=3")}));
   const auto metrics = sim.run(2).metric_list();
   const auto has = [&](const std::string& name) {
     return std::any_of(metrics.begin(), metrics.end(),

@@ -11,6 +11,8 @@
 #include <set>
 #include <string>
 
+#include "support/input_error_text.hpp"
+#include "support/source_tree.hpp"
 #include "telos/core/input_error.hpp"
 #include "telos/models/inference/beta_fit.hpp"
 #include "telos/scenarios/results_database.hpp"
@@ -27,10 +29,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-std::filesystem::path paper_dir() {
-  const char* dir = std::getenv("TELOS_SOURCE_DIR");
-  return std::filesystem::path(dir != nullptr ? dir : ".") / "scenarios" / "paper";
-}
+std::filesystem::path paper_dir() { return telos::test::source_dir() / "scenarios" / "paper"; }
 
 std::filesystem::path scratch() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
@@ -71,14 +70,7 @@ StudyOptions quiet(std::size_t threads) {
   return o;
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using telos::test::error_of;
 
 TEST(StudySpec, ThePaperStudyLoadsWithThePaperCounts) {
   const StudySpec s = load_study(paper_dir() / "study.yaml");

@@ -3,21 +3,15 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "support/input_error_text.hpp"
+
 namespace telos::scenarios {
 namespace {
 
 using ::testing::HasSubstr;
 
 // Runs `f` and returns the InputError's message ("" when nothing was thrown).
-template <class F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using telos::test::error_of;
 
 constexpr const char* kDoc =
     "trial:\n"

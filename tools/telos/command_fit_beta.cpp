@@ -81,7 +81,7 @@ void add_fit_beta(CLI::App& app, int* /*exit_code*/) {
   cmd->callback([options] { run_fit_beta(*options); });
 }
 
-const bool registered = register_command({"fit-beta", 21, add_fit_beta});
+const bool fit_beta_registered = register_command({"fit-beta", 21, add_fit_beta});
 
 }  // namespace
 }  // namespace telos::cli

@@ -296,7 +296,7 @@ void hil(const HilArgs& args, int* exit_code) {
   }
 }
 
-const bool registered = telos::cli::register_command(
+const bool hil_registered = telos::cli::register_command(
     {"hil", 30, [](CLI::App& app, int* exit_code) {
        auto args = std::make_shared<HilArgs>();
        auto* cmd =

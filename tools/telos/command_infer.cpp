@@ -377,7 +377,7 @@ void add_infer(CLI::App& app, int* /*exit_code*/) {
   cmd->callback([options] { run_infer(*options); });
 }
 
-const bool registered = register_command({"infer", 20, add_infer});
+const bool infer_registered = register_command({"infer", 20, add_infer});
 
 }  // namespace
 

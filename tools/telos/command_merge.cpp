@@ -52,6 +52,6 @@ void add_merge_command(CLI::App& app, int* exit_code) {
   cmd->callback([args, exit_code] { run(*args, exit_code); });
 }
 
-const bool registered = telos::cli::register_command({"merge", 45, add_merge_command});
+const bool merge_registered = telos::cli::register_command({"merge", 45, add_merge_command});
 
 }  // namespace

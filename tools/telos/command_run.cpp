@@ -54,7 +54,7 @@ void run(const RunArgs& args, int* exit_code) {
   if (result.status.starts_with("failed")) *exit_code = 3;
 }
 
-const bool registered = telos::cli::register_command(
+const bool run_registered = telos::cli::register_command(
     {"run", 10, [](CLI::App& app, int* exit_code) {
        auto args = std::make_shared<RunArgs>();
        auto* cmd = app.add_subcommand("run", "run one trial of a scenario");

@@ -181,6 +181,6 @@ void add_study_command(CLI::App& app, int* exit_code) {
   cmd->callback([args, exit_code] { run(*args, exit_code); });
 }
 
-const bool registered = telos::cli::register_command({"study", 45, add_study_command});
+const bool study_registered = telos::cli::register_command({"study", 45, add_study_command});
 
 }  // namespace

@@ -195,6 +195,6 @@ void add_sweep_command(CLI::App& app, int* exit_code) {
   cmd->callback([args, exit_code] { run(*args, exit_code); });
 }
 
-const bool registered = telos::cli::register_command({"sweep", 40, add_sweep_command});
+const bool sweep_registered = telos::cli::register_command({"sweep", 40, add_sweep_command});
 
 }  // namespace

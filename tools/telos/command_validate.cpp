@@ -46,7 +46,7 @@ void validate(const ValidateArgs& args, int* exit_code) {
   if (bad > 0) *exit_code = 2;
 }
 
-const bool registered = telos::cli::register_command(
+const bool validate_registered = telos::cli::register_command(
     {"validate", 15, [](CLI::App& app, int* exit_code) {
        auto args = std::make_shared<ValidateArgs>();
        auto* cmd = app.add_subcommand("validate", "check scenario files without running them");

@@ -5,7 +5,7 @@
 
 namespace {
 
-const bool registered = telos::cli::register_command(
+const bool version_registered = telos::cli::register_command(
     {"version", 1000, [](CLI::App& app, int* /*exit_code*/) {
        app.add_subcommand("version", "print the telos version")->callback([] {
          std::printf("telos %s\n", TELOS_VERSION);

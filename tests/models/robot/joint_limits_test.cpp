@@ -11,7 +11,7 @@
 namespace telos::models {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using std::numbers::pi;
 
 TEST(JointLimits, DefaultsAreKinovas) {
   // SPEC §0: 36°/s = 0.628319 rad/s on j1–j3, 48°/s = 0.837758 rad/s on j4–j6;
@@ -33,8 +33,8 @@ TEST(JointLimits, DefaultsAreKinovas) {
 }
 
 TEST(JointLimits, WrapAndDifferenceGoTheShortWay) {
-  EXPECT_NEAR(wrap_angle(-0.1), 2.0 * kPi - 0.1, 1e-12);
-  EXPECT_NEAR(wrap_angle(7.0), 7.0 - 2.0 * kPi, 1e-12);
+  EXPECT_NEAR(wrap_angle(-0.1), 2.0 * pi - 0.1, 1e-12);
+  EXPECT_NEAR(wrap_angle(7.0), 7.0 - 2.0 * pi, 1e-12);
   EXPECT_EQ(wrap_angle(-1e-18), 0.0);  // would round to 2π
   Joints from = Joints::Constant(3.0);
   Joints to = Joints::Constant(3.0);
@@ -43,7 +43,7 @@ TEST(JointLimits, WrapAndDifferenceGoTheShortWay) {
   from[1] = 1.0;
   to[1] = 5.0;  // j2 bounded: the whole +4
   const Joints d = joint_difference(to, from);
-  EXPECT_NEAR(d[0], 0.1 + 2.0 * kPi - 6.2, 1e-12);
+  EXPECT_NEAR(d[0], 0.1 + 2.0 * pi - 6.2, 1e-12);
   EXPECT_NEAR(d[1], 4.0, 1e-12);
   const Joints mid = interpolate_joints(from, to, 0.5);
   EXPECT_NEAR(mid[0], wrap_angle(6.2 + 0.5 * d[0]), 1e-12);
@@ -54,11 +54,11 @@ RC_GTEST_PROP(JointLimits, WrappedJointsStayInRangeAndKeepTheirAngle, (std::uint
   RandomStream rng(seed);
   const double a = rng.uniform(-1e4, 1e4) * (rng.bernoulli(0.5) ? 1.0 : 1e-3);
   const double w = wrap_angle(a);
-  RC_ASSERT(w >= 0.0 && w < 2.0 * kPi);
+  RC_ASSERT(w >= 0.0 && w < 2.0 * pi);
   RC_ASSERT(std::abs(std::sin(w) - std::sin(a)) < 1e-9 &&
             std::abs(std::cos(w) - std::cos(a)) < 1e-9);
   const double d = wrap_difference(a);
-  RC_ASSERT(d >= -kPi && d < kPi);
+  RC_ASSERT(d >= -pi && d < pi);
 }
 
 }  // namespace

@@ -11,7 +11,7 @@
 namespace telos::models {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using std::numbers::pi;
 
 TEST(MicoKinematics, KinovaHomePoseMatchesSpecToOneMillimetre) {
   // SPEC §0 check value: home q = (4.80469, 2.92482, 1.002, 4.20319, 1.4458, 1.3233) puts the
@@ -31,7 +31,7 @@ TEST(MicoKinematics, StraightUpMatchesSpecToOneMillimetre) {
   //   z = D1 + D2 + (D3 + k D4) + (k D4 + k D5) cos 60° + (k D5 + D6)
   //     = 0.2755 + 0.29 + 0.166082 + 0.042785 + 0.202782 = 0.9771
   const MicoKinematics k;
-  const Joints q = (Joints() << 0.0, kPi, kPi, 0.0, 0.0, 0.0).finished();
+  const Joints q = (Joints() << 0.0, pi, pi, 0.0, 0.0, 0.0).finished();
   const Vec3 p = k.end_effector(q).translation();
   EXPECT_NEAR(p.x(), 0.0, 1e-3);
   EXPECT_NEAR(p.y(), 0.0671, 1e-3);

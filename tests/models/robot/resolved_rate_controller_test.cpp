@@ -15,7 +15,7 @@ namespace telos::models {
 namespace {
 
 constexpr double kDt = 0.01;
-constexpr double kPi = std::numbers::pi;
+using std::numbers::pi;
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -40,7 +40,7 @@ TEST(ResolvedRateController, SmallTwistAtHomeIsRealisedExactly) {
 TEST(ResolvedRateController, DampingGrowsAtASingularity) {
   // Straight up (q = (0, π, π, 0, 0, 0)) joints 1 and 6 share an axis: det J = 0, so λ = λ_max.
   const ResolvedRateController c;
-  const Joints up = (Joints() << 0.0, kPi, kPi, 0.0, 0.0, 0.0).finished();
+  const Joints up = (Joints() << 0.0, pi, pi, 0.0, 0.0, 0.0).finished();
   Twist t = Twist::Zero();
   t[0] = 0.05;
   const JointCommand cmd = c.command({up, 0.0}, {t, 0.0}, kDt);
@@ -98,7 +98,7 @@ TEST(ResolvedRateController, BoundedJointStopsExactlyAtItsLimit) {
 TEST(ResolvedRateController, ContinuousJointsWrapIntoZeroToTwoPi) {
   const ResolvedRateController c;
   ArmState s{kHome, 0.0};
-  s.q[0] = 2.0 * kPi - 0.001;
+  s.q[0] = 2.0 * pi - 0.001;
   Joints qdot = Joints::Zero();
   qdot[0] = 0.5;  // +0.005 rad in a tick: lands at 0.004
   s = c.integrate(s, c.limit(s, qdot, 0.0, kDt), kDt);
@@ -189,7 +189,7 @@ RC_GTEST_PROP(ResolvedRateController, LimitsHoldForAnyFiniteCommand, (std::uint6
   const ArmState next = c.integrate(s, out, kDt);
   RC_ASSERT(l.within(next.q));
   RC_ASSERT(next.gripper >= 0.0 && next.gripper <= 1.0);
-  for (int i : {0, 3, 4, 5}) RC_ASSERT(next.q[i] >= 0.0 && next.q[i] < 2.0 * kPi);
+  for (int i : {0, 3, 4, 5}) RC_ASSERT(next.q[i] >= 0.0 && next.q[i] < 2.0 * pi);
 }
 
 }  // namespace

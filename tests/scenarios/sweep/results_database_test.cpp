@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "scenarios/sweep/test_files.hpp"
+#include "support/input_error_text.hpp"
 
 namespace telos::scenarios {
 namespace {
@@ -16,15 +17,7 @@ namespace {
 using ::testing::HasSubstr;
 using testing::scratch_dir;
 
-template <class F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using telos::test::error_of;
 
 SweepSpec spec_with_seed(std::uint64_t seed) {
   SweepSpec spec;

@@ -6,21 +6,15 @@
 
 #include <cstdlib>
 
+#include "support/input_error_text.hpp"
+
 namespace telos::scenarios {
 namespace {
 
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 
-template <class F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using telos::test::error_of;
 
 TEST(SweepGrid, RangeOfElevenDeltas) {
   // 0:0.5:11: value i = (0 * (10 - i) + 0.5 i) / 10 = i / 20, written in shortest form.

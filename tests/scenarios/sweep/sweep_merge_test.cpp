@@ -19,7 +19,7 @@ using testing::scratch_dir;
 using testing::ToyTrialRunner;
 
 // 3 x 2 cells x 5 trials = 30 trials: with 4 shards, shard sizes 8, 8, 7, 7.
-SweepSpec toy_spec(const TrialRunner& runner, std::uint64_t seed = 77) {
+SweepSpec merge_spec(const TrialRunner& runner, std::uint64_t seed = 77) {
   SweepSpec spec;
   spec.scenario_hash = runner.scenario_hash();
   spec.grid.add_axis(parse_grid_axis("inference.delta=0:0.5:3"));
@@ -77,7 +77,7 @@ TEST(SweepShard, ShardsPartitionTheTrialListByGlobalIndexModN) {
 TEST(SweepMerge, MergedShardsEqualASingleProcessRun) {
   const auto dir = scratch_dir();
   const ToyTrialRunner runner;
-  const auto spec = toy_spec(runner);
+  const auto spec = merge_spec(runner);
   run_into(dir / "whole.db", spec, quiet({}, 1));
   std::vector<std::filesystem::path> shards;
   std::set<std::pair<std::size_t, std::size_t>> seen;
@@ -112,7 +112,7 @@ TEST(SweepMerge, MergedShardsEqualASingleProcessRun) {
 TEST(SweepMerge, AShardResumedAfterAPartialRunCompletesIt) {
   const auto dir = scratch_dir();
   const ToyTrialRunner runner;
-  const auto spec = toy_spec(runner);
+  const auto spec = merge_spec(runner);
   // Shard 1/2 holds 15 trials; a killed run leaves the first 7 of them, then it is resumed.
   run_into(dir / "full1.db", spec, quiet({1, 2}));
   auto rows = ResultsDatabase::open_existing(dir / "full1.db").read_trials();
@@ -132,8 +132,8 @@ TEST(SweepMerge, AShardResumedAfterAPartialRunCompletesIt) {
 TEST(SweepMerge, RefusesShardsOfDifferentSweeps) {
   const auto dir = scratch_dir();
   const ToyTrialRunner runner;
-  run_into(dir / "a.db", toy_spec(runner, 1), quiet({1, 2}));
-  run_into(dir / "b.db", toy_spec(runner, 2), quiet({2, 2}));
+  run_into(dir / "a.db", merge_spec(runner, 1), quiet({1, 2}));
+  run_into(dir / "b.db", merge_spec(runner, 2), quiet({2, 2}));
   const std::vector<std::filesystem::path> inputs{dir / "a.db", dir / "b.db"};
   try {
     (void)merge_databases(dir / "out.db", inputs);
@@ -141,8 +141,8 @@ TEST(SweepMerge, RefusesShardsOfDifferentSweeps) {
   } catch (const InputError& e) {
     const std::string what = e.what();
     EXPECT_THAT(what,
-                HasSubstr((dir / "b.db").string() + ": holds sweep " + toy_spec(runner, 2).id()));
-    EXPECT_THAT(what, HasSubstr("not sweep " + toy_spec(runner, 1).id()));
+                HasSubstr((dir / "b.db").string() + ": holds sweep " + merge_spec(runner, 2).id()));
+    EXPECT_THAT(what, HasSubstr("not sweep " + merge_spec(runner, 1).id()));
     EXPECT_THAT(what, HasSubstr("seed 2)"));
     EXPECT_THAT(what, HasSubstr("shards of different sweeps cannot be merged"));
   }
@@ -152,7 +152,7 @@ TEST(SweepMerge, RefusesShardsOfDifferentSweeps) {
 TEST(SweepMerge, ReportsDuplicateAndMissingTrials) {
   const auto dir = scratch_dir();
   const ToyTrialRunner runner;
-  const auto spec = toy_spec(runner);
+  const auto spec = merge_spec(runner);
   for (std::size_t k = 1; k <= 3; ++k) {
     run_into(dir / ("s" + std::to_string(k) + ".db"), spec, quiet({k, 3}));
   }
@@ -201,7 +201,7 @@ TEST(SweepMerge, ReportsDuplicateAndMissingTrials) {
 TEST(SweepMerge, RefusesTheOutputAsAnInput) {
   const auto dir = scratch_dir();
   const ToyTrialRunner runner;
-  run_into(dir / "a.db", toy_spec(runner), quiet());
+  run_into(dir / "a.db", merge_spec(runner), quiet());
   const std::vector<std::filesystem::path> inputs{dir / "a.db"};
   EXPECT_THROW((void)merge_databases(dir / "a.db", inputs), InputError);
 }

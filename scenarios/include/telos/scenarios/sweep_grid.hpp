@@ -46,6 +46,9 @@ class SweepGrid {
   std::vector<GridAxis> axes_;
 };
 
+/// "sweep cell C: key=value, …": a cell and its overrides as error messages name them.
+[[nodiscard]] std::string describe_cell(std::size_t cell, const std::vector<Override>& values);
+
 /// `n` evenly spaced numbers from `a` to `b` inclusive: a, then (a (n-1-i) + b i) / (n-1), then b,
 /// each written in the shortest form that reads back exactly ("0.05", "10", "-1.5e-07").
 /// n = 1 gives `a` alone. @pre n >= 1, a and b finite.
