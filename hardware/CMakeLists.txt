@@ -11,6 +11,7 @@ telos_library(hardware
     src/fault_injector.cpp
     src/hil_loop.cpp
     src/lateness_histogram.cpp
+    src/mapping_line.cpp
     src/mico_plant.cpp
     src/pacer.cpp
     src/protocol.cpp

@@ -5,15 +5,11 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <fstream>
-#include <sstream>
-#include <utility>
-#include <vector>
 
 #include "telos/core/input_error.hpp"
+#include "telos/hardware/mapping_line.hpp"
 
 namespace telos::hardware {
 namespace {
@@ -70,85 +66,27 @@ constexpr std::array kCodes = {
     NamedCode{"KEY_ENTER", KEY_ENTER},
 };
 
-struct Token {
-  std::string_view text;
-  int column = 0;  // 1-based
-};
-
-std::vector<Token> tokenize(std::string_view line) {
-  std::vector<Token> out;
-  std::size_t i = 0;
-  while (i < line.size()) {
-    if (line[i] == '#') break;
-    if (line[i] == ' ' || line[i] == '\t' || line[i] == '\r') {
-      ++i;
-      continue;
+// An event code by name (ABS_X, BTN_TRIGGER, …) or number; `prefix` is the kind expected.
+std::uint16_t parse_code(const MappingLine& p, std::size_t at, std::string_view prefix) {
+  const std::string_view t = p.text(at);
+  if (const auto c = evdev_code(t)) {
+    if (!t.starts_with(prefix) && !(prefix == "BTN_" && t.starts_with("KEY_"))) {
+      p.error(at, "expected a " + std::string(prefix) + "* code, got '" + std::string(t) + "'");
     }
-    const std::size_t begin = i;
-    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r' &&
-           line[i] != '#') {
-      ++i;
-    }
-    out.push_back({line.substr(begin, i - begin), static_cast<int>(begin) + 1});
+    return *c;
   }
-  return out;
+  if (!t.empty() && (std::isdigit(static_cast<unsigned char>(t[0])) != 0)) {
+    const std::int32_t v = p.integer(at, "an event code");
+    if (v < 0 || v > 0x2FF) p.error(at, "event code out of range 0..0x2ff");
+    return static_cast<std::uint16_t>(v);
+  }
+  p.error(at, "unknown event code '" + std::string(t) + "' (expected e.g. " + std::string(prefix) +
+                  "X or a number)");
 }
 
-class LineParser {
- public:
-  LineParser(const std::string& source, int line, std::vector<Token> tokens)
-      : source_(source), line_(line), tokens_(std::move(tokens)) {}
-
-  [[noreturn]] void error(std::size_t at, const std::string& what) const {
-    const int col = at < tokens_.size()
-                        ? tokens_[at].column
-                        : (tokens_.empty() ? 1
-                                           : tokens_.back().column +
-                                                 static_cast<int>(tokens_.back().text.size()));
-    throw InputError(InputLocation(source_, line_, col), what);
-  }
-  [[nodiscard]] std::size_t size() const { return tokens_.size(); }
-  [[nodiscard]] std::string_view text(std::size_t at) const {
-    if (at >= tokens_.size()) error(at, "unexpected end of line");
-    return tokens_[at].text;
-  }
-  [[nodiscard]] std::int32_t integer(std::size_t at, const char* what) const {
-    const std::string_view t = text(at);
-    std::int64_t v = 0;
-    const bool hex = t.starts_with("0x") || t.starts_with("0X");
-    const char* b = t.data() + (hex ? 2 : 0);
-    const auto [end, ec] = std::from_chars(b, t.data() + t.size(), v, hex ? 16 : 10);
-    if (ec != std::errc{} || end != t.data() + t.size() || v < INT32_MIN || v > INT32_MAX) {
-      error(at, std::string("expected ") + what + " (an integer), got '" + std::string(t) + "'");
-    }
-    return static_cast<std::int32_t>(v);
-  }
-  [[nodiscard]] std::uint16_t code(std::size_t at, std::string_view prefix) const {
-    const std::string_view t = text(at);
-    if (const auto c = evdev_code(t)) {
-      if (!t.starts_with(prefix) && !(prefix == "BTN_" && t.starts_with("KEY_"))) {
-        error(at, "expected a " + std::string(prefix) + "* code, got '" + std::string(t) + "'");
-      }
-      return *c;
-    }
-    if (!t.empty() && (std::isdigit(static_cast<unsigned char>(t[0])) != 0)) {
-      const std::int32_t v = integer(at, "an event code");
-      if (v < 0 || v > 0x2FF) error(at, "event code out of range 0..0x2ff");
-      return static_cast<std::uint16_t>(v);
-    }
-    error(at, "unknown event code '" + std::string(t) + "' (expected e.g. " + std::string(prefix) +
-                  "X or a number)");
-  }
-
- private:
-  const std::string& source_;
-  int line_;
-  std::vector<Token> tokens_;
-};
-
-AxisMapping parse_axis(const LineParser& p) {
+AxisMapping parse_axis(const MappingLine& p) {
   AxisMapping a;
-  a.code = p.code(2, "ABS_");
+  a.code = parse_code(p, 2, "ABS_");
   a.min = p.integer(3, "the axis minimum");
   a.max = p.integer(4, "the axis maximum");
   if (a.min >= a.max) p.error(4, "expected max > min");
@@ -189,73 +127,31 @@ std::optional<std::uint16_t> evdev_code(std::string_view name) {
 EvdevMapping EvdevMapping::parse(std::string_view text, const std::string& source) {
   EvdevMapping m;
   bool have_device = false;
-  int line_number = 0;
-  std::size_t pos = 0;
-  while (pos <= text.size()) {
-    const std::size_t nl = text.find('\n', pos);
-    const std::string_view line =
-        text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
-    pos = nl == std::string_view::npos ? text.size() + 1 : nl + 1;
-    ++line_number;
-    const LineParser p(source, line_number, tokenize(line));
-    if (p.size() == 0) continue;
+  const int last_line = for_each_mapping_line(text, source, [&](const MappingLine& p) {
     const std::string_view keyword = p.text(0);
     if (keyword == "device") {
       if (have_device) p.error(0, "a second 'device' line");
-      if (p.text(1) == "joystick") {
-        m.kind = InputDeviceKind::kJoystick;
-      } else if (p.text(1) == "sip-n-puff") {
-        m.kind = InputDeviceKind::kSipAndPuff;
-      } else {
-        p.error(1, "expected 'joystick' or 'sip-n-puff', got '" + std::string(p.text(1)) + "'");
-      }
-      if (p.size() > 2) p.error(2, "unexpected text after the device kind");
+      m.kind = parse_device_line(p);
       have_device = true;
     } else if (keyword == "axis") {
-      const std::string_view signal = p.text(1);
-      std::optional<AxisMapping>* slot = signal == "x"          ? &m.x
-                                         : signal == "y"        ? &m.y
-                                         : signal == "twist"    ? &m.twist
-                                         : signal == "pressure" ? &m.pressure
-                                                                : nullptr;
-      if (slot == nullptr) {
-        p.error(1, "expected axis x, y, twist or pressure, got '" + std::string(signal) + "'");
-      }
-      if (slot->has_value()) p.error(1, "axis '" + std::string(signal) + "' mapped twice");
-      *slot = parse_axis(p);
+      axis_slot(m, p) = parse_axis(p);
     } else if (keyword == "button") {
       if (p.text(1) != "mode") {
         p.error(1, "expected button mode, got '" + std::string(p.text(1)) + "'");
       }
       if (m.mode_button) p.error(1, "button 'mode' mapped twice");
-      m.mode_button = p.code(2, "BTN_");
-      if (p.size() > 3) p.error(3, "unexpected text after the button code");
+      m.mode_button = parse_code(p, 2, "BTN_");
+      p.expect_end(2, "the button code");
     } else {
       p.error(0, "expected 'device', 'axis' or 'button', got '" + std::string(keyword) + "'");
     }
-  }
-  const InputLocation end(source, line_number);
-  if (!have_device) throw InputError(end, "missing 'device joystick' or 'device sip-n-puff'");
-  if (m.kind == InputDeviceKind::kJoystick) {
-    if (!m.x || !m.y || !m.twist || !m.mode_button) {
-      throw InputError(end, "a joystick needs axis x, axis y, axis twist and button mode");
-    }
-    if (m.pressure) throw InputError(end, "a joystick has no pressure axis");
-  } else {
-    if (!m.pressure) throw InputError(end, "a sip-n-puff needs axis pressure");
-    if (m.x || m.y || m.twist || m.mode_button) {
-      throw InputError(end, "a sip-n-puff has only the pressure axis");
-    }
-  }
+  });
+  check_mapped_signals(m, have_device, InputLocation(source, last_line));
   return m;
 }
 
 EvdevMapping EvdevMapping::load(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(InputLocation(path), "cannot read the evdev mapping file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse(ss.str(), path);
+  return parse(read_mapping_file(path, "evdev mapping file"), path);
 }
 
 }  // namespace telos::hardware

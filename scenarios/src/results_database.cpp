@@ -10,6 +10,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "sqlite_statement.hpp"
 #include "telos/core/check.hpp"
 #include "telos/core/input_error.hpp"
 
@@ -55,62 +56,6 @@ CREATE TABLE IF NOT EXISTS metrics (
   PRIMARY KEY (cell, trial, name)
 ) WITHOUT ROWID;
 )sql";
-
-// A prepared statement, finalised on scope exit.
-class Statement {
- public:
-  Statement(sqlite3* db, const char* sql, const std::filesystem::path& path) : db_(db) {
-    if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK) {
-      throw std::runtime_error(path.string() + ": SQLite: " + sqlite3_errmsg(db));
-    }
-  }
-  ~Statement() { sqlite3_finalize(stmt_); }
-  Statement(const Statement&) = delete;
-  Statement& operator=(const Statement&) = delete;
-
-  void bind(int i, std::int64_t v) { sqlite3_bind_int64(stmt_, i, v); }
-  void bind(int i, const std::string& v) {
-    sqlite3_bind_text(stmt_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
-  }
-  void bind(int i, double v) {
-    if (std::isnan(v)) {
-      sqlite3_bind_null(stmt_, i);
-    } else {
-      sqlite3_bind_double(stmt_, i, v);
-    }
-  }
-  /// Steps once: true while a row is available.
-  bool step() {
-    const int rc = sqlite3_step(stmt_);
-    if (rc == SQLITE_ROW) return true;
-    if (rc == SQLITE_DONE) return false;
-    last_error_ = rc;
-    throw std::runtime_error(std::string("SQLite: ") + sqlite3_errmsg(db_));
-  }
-  void reset() {
-    sqlite3_reset(stmt_);
-    sqlite3_clear_bindings(stmt_);
-  }
-  [[nodiscard]] std::int64_t int_at(int i) const { return sqlite3_column_int64(stmt_, i); }
-  [[nodiscard]] double double_at(int i) const {
-    if (sqlite3_column_type(stmt_, i) == SQLITE_NULL) {
-      return std::numeric_limits<double>::quiet_NaN();
-    }
-    return sqlite3_column_double(stmt_, i);
-  }
-  [[nodiscard]] std::string text_at(int i) const {
-    const auto* p = sqlite3_column_text(stmt_, i);
-    return p ? std::string(reinterpret_cast<const char*>(p),
-                           static_cast<std::size_t>(sqlite3_column_bytes(stmt_, i)))
-             : std::string();
-  }
-  [[nodiscard]] int last_error() const { return last_error_; }
-
- private:
-  sqlite3* db_;
-  sqlite3_stmt* stmt_ = nullptr;
-  int last_error_ = SQLITE_OK;
-};
 
 std::string utc_now() {
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
@@ -223,7 +168,7 @@ ResultsDatabase ResultsDatabase::open_existing(const std::filesystem::path& path
   ResultsDatabase db(open_checked(path, SQLITE_OPEN_READWRITE), path);
   int application_id = 0;
   {
-    Statement s(db.db_, "PRAGMA application_id", path);
+    SqliteStatement s(db.db_, "PRAGMA application_id", path);
     if (s.step()) application_id = static_cast<int>(s.int_at(0));
   }
   if (application_id != kApplicationId || !db.sweep()) {
@@ -233,8 +178,8 @@ ResultsDatabase ResultsDatabase::open_existing(const std::filesystem::path& path
 }
 
 std::optional<StoredSweep> ResultsDatabase::sweep() const {
-  Statement s(db_, "SELECT id, scenario_hash, grid, trials, seed, version, created FROM sweep",
-              path_);
+  SqliteStatement s(
+      db_, "SELECT id, scenario_hash, grid, trials, seed, version, created FROM sweep", path_);
   if (!s.step()) return std::nullopt;
   StoredSweep stored;
   stored.id = s.text_at(0);
@@ -270,10 +215,10 @@ void ResultsDatabase::begin_sweep(const SweepSpec& spec, std::string_view versio
       return;
     }
     {
-      Statement s(db_,
-                  "INSERT INTO sweep (id, scenario_hash, grid, trials, seed, cell_count, "
-                  "version, created) VALUES (?, ?, ?, ?, ?, ?, ?, ?)",
-                  path_);
+      SqliteStatement s(db_,
+                        "INSERT INTO sweep (id, scenario_hash, grid, trials, seed, cell_count, "
+                        "version, created) VALUES (?, ?, ?, ?, ?, ?, ?, ?)",
+                        path_);
       s.bind(1, id);
       s.bind(2, spec.scenario_hash);
       s.bind(3, spec.grid.to_json());
@@ -284,7 +229,7 @@ void ResultsDatabase::begin_sweep(const SweepSpec& spec, std::string_view versio
       s.bind(8, utc_now());
       s.step();
     }
-    Statement s(db_, "INSERT INTO cells (cell, axis, key, value) VALUES (?, ?, ?, ?)", path_);
+    SqliteStatement s(db_, "INSERT INTO cells (cell, axis, key, value) VALUES (?, ?, ?, ?)", path_);
     for (std::size_t c = 0; c < cells.size(); ++c) {
       const auto& overrides = cells[c];
       for (std::size_t k = 0; k < overrides.size(); ++k) {
@@ -304,7 +249,7 @@ void ResultsDatabase::begin_sweep(const SweepSpec& spec, std::string_view versio
 }
 
 std::vector<std::pair<std::size_t, std::size_t>> ResultsDatabase::completed_trials() const {
-  Statement s(db_, "SELECT cell, trial FROM trials ORDER BY cell, trial", path_);
+  SqliteStatement s(db_, "SELECT cell, trial FROM trials ORDER BY cell, trial", path_);
   std::vector<std::pair<std::size_t, std::size_t>> keys;
   while (s.step()) {
     keys.emplace_back(static_cast<std::size_t>(s.int_at(0)), static_cast<std::size_t>(s.int_at(1)));
@@ -313,7 +258,7 @@ std::vector<std::pair<std::size_t, std::size_t>> ResultsDatabase::completed_tria
 }
 
 std::size_t ResultsDatabase::trial_count() const {
-  Statement s(db_, "SELECT count(*) FROM trials", path_);
+  SqliteStatement s(db_, "SELECT count(*) FROM trials", path_);
   s.step();
   return static_cast<std::size_t>(s.int_at(0));
 }
@@ -331,9 +276,9 @@ void ResultsDatabase::write_trials(std::span<const TrialRecord> records) {
   }
   exec("BEGIN IMMEDIATE");
   try {
-    Statement trial(db_, "INSERT INTO trials (cell, trial, seed, status) VALUES (?, ?, ?, ?)",
-                    path_);
-    Statement metric(
+    SqliteStatement trial(db_, "INSERT INTO trials (cell, trial, seed, status) VALUES (?, ?, ?, ?)",
+                          path_);
+    SqliteStatement metric(
         db_, "INSERT INTO metrics (cell, trial, position, name, value) VALUES (?, ?, ?, ?, ?)",
         path_);
     for (const auto& r : records) {
@@ -371,7 +316,8 @@ void ResultsDatabase::write_trials(std::span<const TrialRecord> records) {
 std::vector<TrialRecord> ResultsDatabase::read_trials() const {
   std::vector<TrialRecord> records;
   {
-    Statement s(db_, "SELECT cell, trial, seed, status FROM trials ORDER BY cell, trial", path_);
+    SqliteStatement s(db_, "SELECT cell, trial, seed, status FROM trials ORDER BY cell, trial",
+                      path_);
     while (s.step()) {
       TrialRecord r;
       r.cell = static_cast<std::size_t>(s.int_at(0));
@@ -381,8 +327,8 @@ std::vector<TrialRecord> ResultsDatabase::read_trials() const {
       records.push_back(std::move(r));
     }
   }
-  Statement s(db_, "SELECT cell, trial, name, value FROM metrics ORDER BY cell, trial, position",
-              path_);
+  SqliteStatement s(
+      db_, "SELECT cell, trial, name, value FROM metrics ORDER BY cell, trial, position", path_);
   std::size_t at = 0;
   while (s.step()) {
     const auto cell = static_cast<std::size_t>(s.int_at(0));
@@ -403,7 +349,7 @@ std::vector<TrialRecord> ResultsDatabase::read_trials() const {
 
 void ResultsDatabase::for_each_trial(
     const std::function<void(std::size_t, std::size_t, const std::string&)>& visit) const {
-  Statement s(db_, "SELECT cell, trial, status FROM trials ORDER BY cell, trial", path_);
+  SqliteStatement s(db_, "SELECT cell, trial, status FROM trials ORDER BY cell, trial", path_);
   while (s.step()) {
     visit(static_cast<std::size_t>(s.int_at(0)), static_cast<std::size_t>(s.int_at(1)),
           s.text_at(2));
@@ -412,8 +358,8 @@ void ResultsDatabase::for_each_trial(
 
 void ResultsDatabase::for_each_metric(
     const std::function<void(std::size_t, std::size_t, const std::string&, double)>& visit) const {
-  Statement s(db_, "SELECT cell, trial, name, value FROM metrics ORDER BY cell, trial, position",
-              path_);
+  SqliteStatement s(
+      db_, "SELECT cell, trial, name, value FROM metrics ORDER BY cell, trial, position", path_);
   while (s.step()) {
     visit(static_cast<std::size_t>(s.int_at(0)), static_cast<std::size_t>(s.int_at(1)),
           s.text_at(2), s.double_at(3));
@@ -421,7 +367,8 @@ void ResultsDatabase::for_each_metric(
 }
 
 std::vector<std::string> ResultsDatabase::metric_names() const {
-  Statement s(db_, "SELECT name FROM metrics GROUP BY name ORDER BY min(position), name", path_);
+  SqliteStatement s(db_, "SELECT name FROM metrics GROUP BY name ORDER BY min(position), name",
+                    path_);
   std::vector<std::string> names;
   while (s.step()) names.push_back(s.text_at(0));
   return names;
@@ -431,11 +378,11 @@ std::vector<std::vector<Override>> ResultsDatabase::read_cells() const {
   std::vector<std::vector<Override>> cells;
   std::size_t cell_count = 0;
   {
-    Statement s(db_, "SELECT cell_count FROM sweep", path_);
+    SqliteStatement s(db_, "SELECT cell_count FROM sweep", path_);
     if (s.step()) cell_count = static_cast<std::size_t>(s.int_at(0));
   }
   cells.resize(cell_count);
-  Statement s(db_, "SELECT cell, key, value FROM cells ORDER BY cell, axis", path_);
+  SqliteStatement s(db_, "SELECT cell, key, value FROM cells ORDER BY cell, axis", path_);
   while (s.step()) {
     const auto cell = static_cast<std::size_t>(s.int_at(0));
     if (cell >= cells.size()) {
@@ -450,22 +397,23 @@ std::vector<std::vector<Override>> ResultsDatabase::read_cells() const {
 std::string ResultsDatabase::dump() const {
   std::string out;
   {
-    Statement s(db_, "SELECT cell, axis, key, value FROM cells ORDER BY cell, axis", path_);
+    SqliteStatement s(db_, "SELECT cell, axis, key, value FROM cells ORDER BY cell, axis", path_);
     while (s.step()) {
       out += "cells|" + std::to_string(s.int_at(0)) + "|" + std::to_string(s.int_at(1)) + "|" +
              s.text_at(2) + "|" + s.text_at(3) + "\n";
     }
   }
   {
-    Statement s(db_, "SELECT cell, trial, seed, status FROM trials ORDER BY cell, trial", path_);
+    SqliteStatement s(db_, "SELECT cell, trial, seed, status FROM trials ORDER BY cell, trial",
+                      path_);
     while (s.step()) {
       out += "trials|" + std::to_string(s.int_at(0)) + "|" + std::to_string(s.int_at(1)) + "|" +
              std::to_string(s.int_at(2)) + "|" + s.text_at(3) + "\n";
     }
   }
-  Statement s(db_,
-              "SELECT cell, trial, position, name, value FROM metrics ORDER BY cell, trial, name",
-              path_);
+  SqliteStatement s(
+      db_, "SELECT cell, trial, position, name, value FROM metrics ORDER BY cell, trial, name",
+      path_);
   while (s.step()) {
     out += "metrics|" + std::to_string(s.int_at(0)) + "|" + std::to_string(s.int_at(1)) + "|" +
            std::to_string(s.int_at(2)) + "|" + s.text_at(3) + "|" + format_double(s.double_at(4)) +

@@ -7,6 +7,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "sqlite_statement.hpp"
+
 namespace telos::scenarios {
 
 namespace {
@@ -40,59 +42,10 @@ CREATE TABLE IF NOT EXISTS study_info (
   value TEXT NOT NULL) WITHOUT ROWID;
 )sql";
 
-/// A prepared statement on the study's connection; errors name the database file.
-class Query {
- public:
-  Query(const ResultsDatabase& db, const char* sql) : db_(db.connection()), path_(db.path()) {
-    if (sqlite3_prepare_v2(db_, sql, -1, &stmt_, nullptr) != SQLITE_OK) fail();
-  }
-  ~Query() { sqlite3_finalize(stmt_); }
-  Query(const Query&) = delete;
-  Query& operator=(const Query&) = delete;
-
-  void bind(int i, std::int64_t v) { sqlite3_bind_int64(stmt_, i, v); }
-  void bind(int i, const std::string& v) {
-    sqlite3_bind_text(stmt_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
-  }
-  void bind(int i, double v) {
-    if (std::isnan(v)) {
-      sqlite3_bind_null(stmt_, i);
-    } else {
-      sqlite3_bind_double(stmt_, i, v);
-    }
-  }
-  bool step() {
-    const int rc = sqlite3_step(stmt_);
-    if (rc == SQLITE_ROW) return true;
-    if (rc != SQLITE_DONE) fail();
-    return false;
-  }
-  void reset() {
-    sqlite3_reset(stmt_);
-    sqlite3_clear_bindings(stmt_);
-  }
-  [[nodiscard]] std::int64_t int_at(int i) const { return sqlite3_column_int64(stmt_, i); }
-  [[nodiscard]] double double_at(int i) const {
-    if (sqlite3_column_type(stmt_, i) == SQLITE_NULL) {
-      return std::numeric_limits<double>::quiet_NaN();
-    }
-    return sqlite3_column_double(stmt_, i);
-  }
-  [[nodiscard]] std::string text_at(int i) const {
-    const auto* p = sqlite3_column_text(stmt_, i);
-    return p ? std::string(reinterpret_cast<const char*>(p),
-                           static_cast<std::size_t>(sqlite3_column_bytes(stmt_, i)))
-             : std::string();
-  }
-
- private:
-  [[noreturn]] void fail() const {
-    throw std::runtime_error(path_.string() + ": SQLite: " + sqlite3_errmsg(db_));
-  }
-  sqlite3* db_;
-  std::filesystem::path path_;
-  sqlite3_stmt* stmt_ = nullptr;
-};
+/// A statement on the study's connection; errors name the database file.
+SqliteStatement query(const ResultsDatabase& db, const char* sql) {
+  return SqliteStatement(db.connection(), sql, db.path());
+}
 
 void exec(const ResultsDatabase& db, const char* sql) {
   char* message = nullptr;
@@ -129,10 +82,11 @@ void StudyTables::write_subject(const StudyPlan& plan, std::size_t subject,
                                 const SubjectFit& fit) const {
   const Subject& s = plan.subjects.at(subject);
   transaction(*db_, [&] {
-    Query q(*db_,
-            "INSERT INTO subjects (subject, position, grp, interface, profile, beta_star, "
-            "fit_log_loss, default_log_loss, evaluations, trajectories) "
-            "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    SqliteStatement q =
+        query(*db_,
+              "INSERT INTO subjects (subject, position, grp, interface, profile, beta_star, "
+              "fit_log_loss, default_log_loss, evaluations, trajectories) "
+              "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     q.bind(1, s.id);
     q.bind(2, static_cast<std::int64_t>(subject));
     q.bind(3, plan.spec.groups[s.group].name);
@@ -144,7 +98,8 @@ void StudyTables::write_subject(const StudyPlan& plan, std::size_t subject,
     q.bind(9, static_cast<std::int64_t>(fit.evaluations));
     q.bind(10, static_cast<std::int64_t>(fit.trajectories));
     q.step();
-    Query p(*db_, "INSERT INTO subject_params (subject, key, value) VALUES (?, ?, ?)");
+    SqliteStatement p =
+        query(*db_, "INSERT INTO subject_params (subject, key, value) VALUES (?, ?, ?)");
     for (const auto& [key, value] : s.params) {
       p.bind(1, s.id);
       p.bind(2, key);
@@ -156,9 +111,10 @@ void StudyTables::write_subject(const StudyPlan& plan, std::size_t subject,
 }
 
 std::optional<SubjectFit> StudyTables::read_subject(const std::string& id) const {
-  Query q(*db_,
-          "SELECT beta_star, fit_log_loss, default_log_loss, evaluations, trajectories "
-          "FROM subjects WHERE subject = ?");
+  SqliteStatement q =
+      query(*db_,
+            "SELECT beta_star, fit_log_loss, default_log_loss, evaluations, trajectories "
+            "FROM subjects WHERE subject = ?");
   q.bind(1, id);
   if (!q.step()) return std::nullopt;
   SubjectFit f;
@@ -174,9 +130,10 @@ void StudyTables::write_cross(const StudyPlan& plan, std::size_t subject,
                               const std::vector<double>& betas, const std::vector<double>& log_loss,
                               std::size_t trajectories) const {
   transaction(*db_, [&] {
-    Query q(*db_,
-            "INSERT INTO cross_log_loss (subject, beta_subject, beta, log_loss, trajectories) "
-            "VALUES (?, ?, ?, ?, ?)");
+    SqliteStatement q =
+        query(*db_,
+              "INSERT INTO cross_log_loss (subject, beta_subject, beta, log_loss, trajectories) "
+              "VALUES (?, ?, ?, ?, ?)");
     for (std::size_t j = 0; j < plan.subjects.size(); ++j) {
       q.bind(1, plan.subjects.at(subject).id);
       q.bind(2, plan.subjects[j].id);
@@ -190,14 +147,14 @@ void StudyTables::write_cross(const StudyPlan& plan, std::size_t subject,
 }
 
 bool StudyTables::has_cross(const std::string& id) const {
-  Query q(*db_, "SELECT count(*) FROM cross_log_loss WHERE subject = ?");
+  SqliteStatement q = query(*db_, "SELECT count(*) FROM cross_log_loss WHERE subject = ?");
   q.bind(1, id);
   return q.step() && q.int_at(0) > 0;
 }
 
 void StudyTables::set_info(const std::string& key, const std::string& value) const {
   transaction(*db_, [&] {
-    Query q(*db_, "INSERT OR REPLACE INTO study_info (key, value) VALUES (?, ?)");
+    SqliteStatement q = query(*db_, "INSERT OR REPLACE INTO study_info (key, value) VALUES (?, ?)");
     q.bind(1, key);
     q.bind(2, value);
     q.step();
@@ -207,13 +164,14 @@ void StudyTables::set_info(const std::string& key, const std::string& value) con
 std::string StudyTables::dump() const {
   std::string out;
   {
-    Query q(*db_, "SELECT key, value FROM study_info ORDER BY key");
+    SqliteStatement q = query(*db_, "SELECT key, value FROM study_info ORDER BY key");
     while (q.step()) out += "study_info|" + q.text_at(0) + "|" + q.text_at(1) + "\n";
   }
   {
-    Query q(*db_,
-            "SELECT subject, position, grp, interface, profile, beta_star, fit_log_loss, "
-            "default_log_loss, evaluations, trajectories FROM subjects ORDER BY subject");
+    SqliteStatement q =
+        query(*db_,
+              "SELECT subject, position, grp, interface, profile, beta_star, fit_log_loss, "
+              "default_log_loss, evaluations, trajectories FROM subjects ORDER BY subject");
     while (q.step()) {
       out += "subjects|" + q.text_at(0) + "|" + std::to_string(q.int_at(1)) + "|" + q.text_at(2) +
              "|" + q.text_at(3) + "|" + q.text_at(4) + "|" + text(q.double_at(5)) + "|" +
@@ -222,15 +180,17 @@ std::string StudyTables::dump() const {
     }
   }
   {
-    Query q(*db_, "SELECT subject, key, value FROM subject_params ORDER BY subject, key");
+    SqliteStatement q =
+        query(*db_, "SELECT subject, key, value FROM subject_params ORDER BY subject, key");
     while (q.step()) {
       out +=
           "subject_params|" + q.text_at(0) + "|" + q.text_at(1) + "|" + text(q.double_at(2)) + "\n";
     }
   }
-  Query q(*db_,
-          "SELECT subject, beta_subject, beta, log_loss, trajectories FROM cross_log_loss "
-          "ORDER BY subject, beta_subject");
+  SqliteStatement q =
+      query(*db_,
+            "SELECT subject, beta_subject, beta, log_loss, trajectories FROM cross_log_loss "
+            "ORDER BY subject, beta_subject");
   while (q.step()) {
     out += "cross_log_loss|" + q.text_at(0) + "|" + q.text_at(1) + "|" + text(q.double_at(2)) +
            "|" + text(q.double_at(3)) + "|" + std::to_string(q.int_at(4)) + "\n";
