@@ -2,7 +2,8 @@
 # telos study on the paper's study file, small (2 subjects per group and interface, task 1):
 # it writes the database, every figure and the claims table; the same plots and summaries as a
 # sweep's work on it;
-# --report-only rewrites the same bytes; bad input and a failing report are clear errors.
+# two runs give the same database, report and figures; --report-only rewrites the same bytes;
+# bad input and a failing report are clear errors.
 set -u
 telos=$1
 src=$2
@@ -11,7 +12,9 @@ trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 study="$src/scenarios/paper/study.yaml"
 args=(study "$study" --subjects 2 --tasks 1 --threads 2 --progress none)
-out=$("$telos" "${args[@]}" --out "$work/a" 2>&1) || fail "small study: $out"
+# Relative --out (the command is recorded in the report), so that a second run elsewhere makes
+# the same command line.
+out=$(cd "$work" && "$telos" "${args[@]}" --out a 2>&1) || fail "small study: $out"
 echo "$out" | grep -q "8 subjects, 136 trials" || fail "expected 8 subjects x 17 trials: $out"
 [ -f "$work/a/report.md" ] || fail "no report.md"
 for f in fig6_correct_confident_pct_no_change fig6_correct_confident_pct_change \
@@ -29,6 +32,16 @@ db="$work/a/study.db"
 [ "$(sqlite3 "$db" 'SELECT COUNT(*) FROM subjects')" -eq 8 ] || fail "expected 8 subjects"
 [ "$(sqlite3 "$db" 'SELECT COUNT(*) FROM cross_log_loss')" -eq 64 ] || fail "expected 8 x 8 cross losses"
 sqlite3 "$db" "SELECT COUNT(DISTINCT beta_star) FROM subjects" | grep -qv '^1$' || fail "one beta* for all"
+# Determinism: a second run gives the same database (but for the sweep row's creation time),
+# the same report and the same figures, byte for byte.
+mkdir "$work/second"
+out=$(cd "$work/second" && "$telos" "${args[@]}" --out a 2>&1) || fail "second small study: $out"
+dump() { sqlite3 "$1" .dump | sed -E 's/[0-9]{4}-[0-9]{2}-[0-9]{2}T[0-9]{2}:[0-9]{2}:[0-9]{2}Z/TIME/'; }
+[ "$(dump "$db")" = "$(dump "$work/second/a/study.db")" ] || fail "two runs: the databases differ"
+cmp -s "$work/a/report.md" "$work/second/a/report.md" || fail "two runs: report.md differs"
+for f in "$work/a/figures"/*.png; do
+  cmp -s "$f" "$work/second/a/figures/$(basename "$f")" || fail "two runs: $(basename "$f") differs"
+done
 # The same plots and summaries as a sweep's work on it.
 "$telos" sweep --summary "$db" | grep -q "rbii-2.log_loss" || fail "telos sweep --summary"
 cp -r "$work/a/figures" "$work/figures-before"
