@@ -1,6 +1,11 @@
 # telos_warnings(target): the project's own warning set, private to each target.
 function(telos_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  # GCC 12 at -O3 reports -Wrestrict inside libstdc++'s own std::string concatenation (GCC bug
+  # 105329, fixed in GCC 13): a false positive in inlined library code, so off for GCC 12 only.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
 endfunction()
 
 # telos_library(name): one static library per top-level folder, aliased telos::<name>,
