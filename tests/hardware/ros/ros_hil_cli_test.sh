@@ -1,7 +1,8 @@
 #!/bin/bash
 # telos hil --robot ros:PREFIX against telos-fake-kinova-driver, through a real ROS master on
 # 127.0.0.1 (ROS_MASTER_URI from the environment: tools/test.sh and .ci/run start one):
-#  1. 10 Hz feedback (kinova-ros's default feedback_publish_rate), no faults: the trial ends like
+#  1. the README's default scenario (task 2, joystick) at 10 Hz feedback (kinova-ros's default
+#     feedback_publish_rate), no faults: the trial ends like
 #     `telos run` of the same scenario, overrides and seed (same status; task time within
 #     max(1 s, 10 %); rbii-2's correct-confident % within 10 points), and the last command the
 #     driver received is zero velocity;
@@ -60,12 +61,16 @@ scenario="$src/scenarios/paper/task1-joystick.yaml"
 sets=(--set operator.goal=bottle_left --set operator.params.beta_true=20
       --set operator.params.tremor_sd=0 --set operator.params.magnitude_noise_sd=0)
 
-# 1. 10 Hz feedback, no faults.
+# 1. The README's default scenario (task 2, joystick) with 10 Hz feedback and no faults.
 case_match() {
-"$telos" run "$scenario" --seed 1 "${sets[@]}" --out "$work/run" --quiet || fail "telos run"
+local default_scenario="$src/scenarios/paper/task2-joystick.yaml"
+local careful=(--set operator.params.beta_true=20 --set operator.params.tremor_sd=0
+               --set operator.params.magnitude_noise_sd=0)
+"$telos" run "$default_scenario" --seed 1 "${careful[@]}" --out "$work/run" --quiet ||
+  fail "telos run"
 start_driver "$ns/a_driver" "$work/fake1.log" --rate-hz 10 --max-s 40
-timeout 40 "$telos" hil "$scenario" --robot "ros:$ns/a_driver" --seed 1 "${sets[@]}" \
-  --duration 20 --out "$work/hil" > "$work/hil.out" 2>&1
+timeout 40 "$telos" hil "$default_scenario" --robot "ros:$ns/a_driver" --seed 1 "${careful[@]}" \
+  --duration 25 --out "$work/hil" > "$work/hil.out" 2>&1
 code=$?
 [ $code -eq 0 ] || fail "telos hil exit code $code: $(cat "$work/hil.out")"
 for f in trace.csv summary.json timing.json; do [ -s "$work/hil/$f" ] || fail "hil wrote no $f"; done
