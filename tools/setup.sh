@@ -8,7 +8,7 @@ PACKAGES="
   libeigen3-dev libfcl-dev libompl-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   librapidcheck-dev googletest libgtest-dev libgmock-dev libbenchmark-dev
-  libyaml-cpp-dev libcli11-dev libsqlite3-dev sqlite3 nlohmann-json3-dev
+  libyaml-cpp-dev libcli11-dev libsqlite3-dev sqlite3 nlohmann-json3-dev jq
   python3-matplotlib python3-numpy python3-scipy python3-pandas python3-statsmodels
   clang libclang-rt-14-dev
   openmpi-bin libopenmpi-dev
