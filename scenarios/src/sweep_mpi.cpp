@@ -23,6 +23,7 @@
 #include <thread>
 #include <vector>
 
+#include "stored_trials.hpp"
 #include "telos/core/check.hpp"
 #include "telos/core/input_error.hpp"
 #include "telos/scenarios/sweep_grid.hpp"
@@ -350,22 +351,14 @@ SweepReport coordinate(const MpiSession& session, const SweepSpec& spec,
       }
       if (result.records.empty() || failure) continue;
       auto& batch = result.records;
-      std::sort(batch.begin(), batch.end(), [](const TrialRecord& a, const TrialRecord& b) {
-        return std::pair(a.cell, a.trial) < std::pair(b.cell, b.trial);
-      });
+      sort_trials(batch);
       try {
         db->write_trials(batch);
       } catch (...) {
         failure = std::current_exception();  // stop handing out work, let the workers finish
         continue;
       }
-      ++report.transactions;
-      report.ran += batch.size();
-      progress.trials_stored(batch.size());
-      for (const auto& r : batch) {
-        if (r.status.rfind("error: ", 0) == 0) ++report.errored;
-        if (--missing[r.cell] == 0) progress.cell_finished(r.cell, cell_count, cells[r.cell]);
-      }
+      count_stored_trials(batch, report, progress, missing, cells);
     }
     progress.finish();
   } catch (const std::exception& e) {

@@ -7,6 +7,7 @@
 #include <mutex>
 #include <optional>
 
+#include "stored_trials.hpp"
 #include "telos/core/check.hpp"
 #include "telos/core/input_error.hpp"
 #include "telos/scenarios/sweep_grid.hpp"
@@ -135,19 +136,9 @@ SweepReport run_sweep(const TrialRunner& runner, const SweepSpec& spec, ResultsD
                      std::make_move_iterator(last));
         mailbox.finished.erase(mailbox.finished.begin(), last);
       }
-      // Canonical order within a transaction too, so even the file's insertion history does not
-      // depend on which worker finished first.
-      std::sort(batch.begin(), batch.end(), [](const TrialRecord& a, const TrialRecord& b) {
-        return std::pair(a.cell, a.trial) < std::pair(b.cell, b.trial);
-      });
+      sort_trials(batch);
       db.write_trials(batch);
-      ++report.transactions;
-      report.ran += batch.size();
-      progress.trials_stored(batch.size());
-      for (const auto& r : batch) {
-        if (r.status.rfind("error: ", 0) == 0) ++report.errored;
-        if (--missing[r.cell] == 0) progress.cell_finished(r.cell, cell_count, cells[r.cell]);
-      }
+      count_stored_trials(batch, report, progress, missing, cells);
     }
   }
   progress.finish();
