@@ -89,7 +89,11 @@ void OperatorParams::set(std::string_view key, double value, const InputLocation
       return;
     }
   }
-  throw InputError(where, "unknown operator parameter \"" + std::string(key) + "\"");
+  std::string known;
+  for (const Field& f : kFields)
+    known += (known.empty() ? "" : ", ") + std::string(f.key.substr(9));
+  throw InputError(
+      where, "unknown operator parameter \"" + std::string(key) + "\": expected one of " + known);
 }
 
 std::span<const std::string_view> OperatorParams::keys() { return kKeys; }

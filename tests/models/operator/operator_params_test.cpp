@@ -42,6 +42,10 @@ TEST(OperatorParams, SetOverridesOneValueByKeyWithOrWithoutPrefix) {
   EXPECT_EQ(p.reaction_delay_s, OperatorParams::end_user().reaction_delay_s);
   EXPECT_THAT([&] { p.set("operator.bravery", 1.0, InputLocation("s.yaml", 9)); },
               ThrowsMessage<InputError>(HasSubstr("s.yaml:9: unknown operator parameter")));
+  // ... and says what was expected: every key, without its "operator." prefix.
+  EXPECT_THAT([&] { p.set("reaction_delay", 1.0, InputLocation("s.yaml", 9)); },
+              ThrowsMessage<InputError>(HasSubstr(
+                  "\"reaction_delay\": expected one of beta_true, reaction_delay_s, tremor_sd")));
   EXPECT_EQ(OperatorParams::keys().size(), 17u);
   for (const auto key : OperatorParams::keys()) EXPECT_NO_THROW(p.set(key, 0.05, {})) << key;
 }
