@@ -6,6 +6,6 @@ telos_library(scenarios
   DEPS
     telos::planners telos::models telos::core yaml-cpp
 )
-foreach(area inference_section scenario simulation sweep study)
+foreach(area inference_section scenario simulation sweep study replay)
   include(src/${area}.cmake OPTIONAL)
 endforeach()

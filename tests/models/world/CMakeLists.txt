@@ -2,6 +2,7 @@ telos_test(telos_models_world_tests
   SOURCES
     collision_world_test.cpp
     scene_test.cpp
+    scene_shapes_test.cpp
   DEPS telos::models Threads::Threads
 )
 # Its own binary: support/counting_new.cpp replaces the global operator new to count

@@ -1,0 +1,171 @@
+#!/bin/bash
+# telos replay in a real headless browser (Debian's chromium, started and stopped here, each run
+# bounded by `timeout`): a short trial of the paper's task 2 becomes one self-contained page that
+# loads with no errors; its scene holds the MICO's 11 link meshes, the table and every object,
+# and one mesh per goal; opened at #tick=K it shows row K's belief of every estimator and row K's
+# mode; a screenshot at the page's fixed camera has arm-coloured pixels inside the arm's box on
+# the page, and none there when the arm is hidden. Then the command's errors, key frames, and a
+# stored sweep trial replayed.
+#
+# Usage: replay_browser_test.sh TELOS SOURCE_DIR [SCREENSHOT_COPY.png]
+# The optional third argument keeps the screenshot (docs/figures/replay/replay.png is made so).
+set -u
+telos=$1
+src=$2
+keep=${3:-}
+py=/usr/bin/python3
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+command -v chromium > /dev/null || fail "chromium is not installed (tools/setup.sh installs it)"
+
+scenario="$src/scenarios/paper/task2-joystick.yaml"
+limit=trial.time_limit_s=4
+"$telos" run "$scenario" --seed 3 --out "$work/run" --set "$limit" --quiet || fail "run"
+"$telos" replay "$work/run/trace.csv" --out "$work/replay.html" --set "$limit" --quiet || fail "replay"
+page="$work/replay.html"
+grep -q '<script src=\|<link \|import(' "$page" && fail "the page loads something from outside itself"
+grep -q 'WebGLRenderer' "$page" || fail "three.js is not inlined"
+
+# One headless browser run, bounded; the browser is killed by its PID if it overstays.
+browse() {  # browse OUTPUT_OPTION FRAGMENT
+  local profile
+  profile=$(mktemp -d -p "$work")
+  timeout -k 5 90 chromium --headless --no-sandbox --disable-gpu --enable-unsafe-swiftshader \
+    --use-angle=swiftshader --user-data-dir="$profile" --no-first-run --disable-extensions \
+    --window-size=1280,800 --hide-scrollbars --virtual-time-budget=8000 \
+    --enable-logging=stderr --v=0 "$1" "file://$page#$2" 2>> "$work/chromium.log"
+}
+
+K=250
+browse --dump-dom "tick=$K&estimator=rbii-1" > "$work/dom.html" || fail "chromium --dump-dom"
+browse --screenshot="$work/shot.png" "tick=$K" > /dev/null || fail "chromium --screenshot"
+browse --screenshot="$work/no-arm.png" "tick=$K&arm=hidden" > /dev/null || fail "screenshot 2"
+[ -s "$work/shot.png" ] && [ -s "$work/no-arm.png" ] || fail "no screenshot written"
+# The page's own console, as chromium logs it: no uncaught exception, no console.error.
+grep -E 'Uncaught|CONSOLE.*(Error|error)' "$work/chromium.log" && fail "the page logged errors"
+objects=$(grep -c '^    - {name: .*shape:' "$scenario")
+
+"$py" - "$work/dom.html" "$work/run/trace.csv" "$K" "$objects" "$work/shot.png" \
+  "$work/no-arm.png" <<'EOF' || fail "page checks"
+import csv, re, sys
+from html.parser import HTMLParser
+import matplotlib.image as mpimg
+
+dom_path, trace_path, k, objects, shot, no_arm = sys.argv[1:]
+k, objects = int(k), int(objects)
+
+class Page(HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.body, self.cells, self.ids, self.stack = {}, {}, {}, []
+    def handle_starttag(self, tag, attrs):
+        a = dict(attrs)
+        if tag == "body":
+            self.body = a
+        self.stack.append(a)
+    def handle_endtag(self, tag):
+        if self.stack:
+            self.stack.pop()
+    def handle_data(self, data):
+        if not self.stack:
+            return
+        a = self.stack[-1]
+        if "data-estimator" in a and "data-goal" in a:
+            self.cells[(a["data-estimator"], a["data-goal"])] = (a.get("data-p"), data)
+        if "id" in a:
+            self.ids[a["id"]] = self.ids.get(a["id"], "") + data
+
+page = Page()
+page.feed(open(dom_path, encoding="utf-8").read())
+b = page.body
+def check(ok, what):
+    if not ok:
+        sys.exit("page: " + what)
+check(b.get("data-ready") == "1", "never finished loading: %s" % page.ids.get("errors"))
+check(b.get("data-errors") == "0", "errors: %s" % page.ids.get("errors"))
+check(b.get("data-tick") == str(k), "not at tick %d: %s" % (k, b.get("data-tick")))
+
+with open(trace_path, newline="") as f:
+    rows = list(csv.reader(f))
+header, row = rows[0], rows[1 + k]
+col = {name: i for i, name in enumerate(header)}
+estimators = [c[:-4] for c in header if c.endswith(".map")]
+goals = [c[len(estimators[0]) + 3:] for c in header if c.startswith(estimators[0] + ".p.")]
+check(len(estimators) >= 4, "expected at least four estimators in the trace")
+check(b.get("data-links") == "11", "link meshes: %s" % b.get("data-links"))
+check(b.get("data-objects") == str(1 + objects), "object meshes: %s" % b.get("data-objects"))
+check(b.get("data-goals") == str(len(goals)), "goal meshes: %s" % b.get("data-goals"))
+check(page.ids.get("mode") == row[col["mode"]], "mode %r, trace %r" % (page.ids.get("mode"), row[col["mode"]]))
+check(page.ids.get("map") == row[col["rbii-1.map"]], "MAP %r" % page.ids.get("map"))
+moved = 0
+for e in estimators:
+    for g in goals:
+        shown = page.cells.get((e, g))
+        check(shown is not None and shown[0] is not None, "no belief cell for %s %s" % (e, g))
+        want = float(row[col["%s.p.%s" % (e, g)]])
+        check(abs(float(shown[0]) - want) <= 1e-12, "%s p(%s) = %s, trace %r" % (e, g, shown, want))
+        check(abs(float(shown[1]) - want) <= 5.1e-5, "%s p(%s) reads %s, trace %r" % (e, g, shown, want))
+        moved += abs(want - 1.0 / len(goals)) > 1e-3
+check(moved > 0, "row %d's beliefs are all uniform: pick another tick" % k)
+
+def arm_pixels(path):
+    img = mpimg.imread(path)[:, :, :3]
+    x0, y0, x1, y1 = (int(v) for v in b["data-arm-bbox"].split(","))
+    check(0 <= x0 < x1 <= img.shape[1] and 0 <= y0 < y1 <= img.shape[0], "arm box %s" % b["data-arm-bbox"])
+    box = img[y0:y1, x0:x1]
+    r, g, bl = box[..., 0], box[..., 1], box[..., 2]
+    return int(((bl - r > 0.25) & (bl - g > 0.1)).sum()), box.size // 3
+with_arm, area = arm_pixels(shot)
+without, _ = arm_pixels(no_arm)
+check(with_arm > 0.05 * area, "only %d of %d pixels in the arm's box are arm-coloured" % (with_arm, area))
+check(without < 0.01 * area, "%d arm-coloured pixels with the arm hidden" % without)
+print("page: %d link, %s object, %s goal meshes; %d arm pixels (%d hidden)"
+      % (11, b["data-objects"], b["data-goals"], with_arm, without))
+EOF
+[ -n "$keep" ] && cp "$work/shot.png" "$keep"
+
+# Key frames: one 300 dpi PNG per time.
+"$telos" replay "$work/run/trace.csv" --set "$limit" --out "$work/r2.html" --frames 0.5,3.5 --png "$work/frames" \
+  --quiet || fail "key frames"
+[ "$(ls "$work/frames" | grep -c '^frame-.*\.png$')" -eq 2 ] || fail "expected two frames: $(ls "$work/frames")"
+"$py" -c "
+import matplotlib.image as m, sys
+h, w = m.imread('$work/frames/frame-000050.png').shape[:2]
+sys.exit(0 if w > 1000 and h > 1000 else 'frame is %dx%d, not 300 dpi' % (w, h))" || fail "frame size"
+
+# Errors: one line, exit 2.
+expect_error() {  # expect_error PATTERN ARGS...
+  local pattern=$1
+  shift
+  local out
+  out=$("$telos" replay "$@" 2>&1)
+  [ $? -eq 2 ] || fail "exit code for $*: $out"
+  echo "$out" | grep -q -- "$pattern" || fail "message for $*: $out"
+}
+cp -r "$work/run" "$work/edited"
+sed -i 's/"scenario_hash": "[0-9a-f]*"/"scenario_hash": "0123456789abcdef"/' "$work/edited/summary.json"
+expect_error "scenario_hash 0123456789abcdef is not that of" "$work/edited/trace.csv"
+expect_error "the run had other --set values" "$work/run/trace.csv" --set "$limit" \
+  --set inference.beta=3
+expect_error "the run had other --set values" "$work/run/trace.csv"
+expect_error "expected times in seconds" "$work/run/trace.csv" --set "$limit" --frames 1,x \
+  --png "$work/f2"
+mkdir -p "$work/bad"
+head -3 "$work/run/trace.csv" | sed '3s/^\([^,]*\),[^,]*,/\1,zz,/' > "$work/bad/trace.csv"
+expect_error "trace.csv:3:.*column 'q1': expected a finite number, got 'zz'" "$work/bad/trace.csv" \
+  --scenario "$scenario" --set "$limit"
+
+# A stored sweep trial, run again: the same trial, and the title names the sweep, cell and seed.
+"$telos" sweep "$scenario" --beta 0.5,2 --trials 1 --set trial.time_limit_s=2 --progress none \
+  --db "$work/sweep.db" > /dev/null || fail "sweep"
+seed=$(sqlite3 "$work/sweep.db" "SELECT seed FROM trials WHERE cell = 1 AND trial = 0")
+"$telos" replay --db "$work/sweep.db" --cell 1 --trial 0 --scenario "$scenario" \
+  --set trial.time_limit_s=2 --out "$work/sweep.html" --quiet || fail "replay --db"
+title=$(grep -o '<title>[^<]*</title>' "$work/sweep.html")
+echo "$title" | grep -q "cell 1 (inference.beta=2) · trial 0 · seed $seed" || fail "title: $title"
+expect_error "the sweep's scenario hash is" --db "$work/sweep.db" --cell 1 --trial 0 \
+  --scenario "$scenario"
+expect_error "no stored trial at cell 1, trial 5" --db "$work/sweep.db" --cell 1 --trial 5 \
+  --scenario "$scenario" --set trial.time_limit_s=2
+echo "replay: all checks passed"
