@@ -12,3 +12,8 @@ telos_test(telos_study_tests
   SOURCES study_test.cpp
   DEPS telos::scenarios
 )
+# `telos replay`: the trace reader, the page data and the page assembly (docs/replay.md).
+telos_test(telos_replay_tests
+  SOURCES replay_test.cpp
+  DEPS telos::scenarios
+)

@@ -125,6 +125,32 @@ print("page: %d link, %s object, %s goal meshes; %d arm pixels (%d hidden)"
 EOF
 [ -n "$keep" ] && cp "$work/shot.png" "$keep"
 
+# Estimators come from the trace's columns: a fifth one (rbii-2's columns copied under another
+# name) gets its own option, column and numbers.
+mkdir -p "$work/five"
+"$py" - "$work/run/trace.csv" "$work/five/trace.csv" <<'EOF' || fail "five: trace"
+import csv, sys
+rows = list(csv.reader(open(sys.argv[1], newline="")))
+extra = [i for i, c in enumerate(rows[0]) if c.startswith("rbii-2.")]
+with open(sys.argv[2], "w", newline="") as f:
+    w = csv.writer(f, lineterminator="\n")
+    w.writerow(rows[0] + [rows[0][i].replace("rbii-2.", "rbii-2-adaptive.", 1) for i in extra])
+    for r in rows[1:]:
+        w.writerow(r + [r[i] for i in extra])
+EOF
+"$telos" replay "$work/five/trace.csv" --scenario "$scenario" --set "$limit" --no-references \
+  --out "$work/five.html" --quiet || fail "replay of five estimators"
+page="$work/five.html"
+browse --dump-dom "tick=$K&estimator=rbii-2-adaptive" > "$work/five.dom" || fail "five: dump-dom"
+grep -q 'data-ready="1" data-errors="0"' "$work/five.dom" || fail "five: the page did not load cleanly"
+[ "$(grep -o '<option value="[a-z0-9-]*"' "$work/five.dom" | grep -c 'rbii\|amnesic\|memory')" -eq 5 ] \
+  || fail "five: expected five estimator options"
+[ "$(grep -o '<th data-estimator="[a-z0-9-]*"' "$work/five.dom" | wc -l)" -eq 5 ] \
+  || fail "five: expected five estimator columns"
+grep -q 'data-estimator="rbii-2-adaptive" data-goal="cup_right"' "$work/five.dom" \
+  || fail "five: no belief cell of the fifth estimator"
+page="$work/replay.html"
+
 # Key frames: one 300 dpi PNG per time.
 "$telos" replay "$work/run/trace.csv" --set "$limit" --out "$work/r2.html" --frames 0.5,3.5 --png "$work/frames" \
   --quiet || fail "key frames"

@@ -9,6 +9,7 @@ goal starred, the end-effector path so far, the current reference path, and u_h 
 arrows. One file per time, `frame-<tick>.png` at 300 dpi (or `.svg`).
 
 Usage: replay_frames.py DATA.json --out DIR --times T1 T2 ... [--estimator E] [--format png|svg]
+                        [--quiet]
 """
 import argparse
 import json
@@ -165,6 +166,7 @@ def main():
     parser.add_argument("--times", type=float, nargs="+", required=True)
     parser.add_argument("--estimator")
     parser.add_argument("--format", choices=("png", "svg"), default="png")
+    parser.add_argument("--quiet", action="store_true", help="print nothing on success")
     args = parser.parse_args()
     with open(args.data, encoding="utf-8") as f:
         data = json.load(f)
@@ -178,7 +180,8 @@ def main():
         tick = min(last, max(0, int(round(t / data["dt"]))))
         path = os.path.join(args.out, "frame-%06d.%s" % (tick, args.format))
         draw_frame(data, tick, estimator, path)
-        print("wrote %s (t = %.2f s)" % (path, data["t"][tick]))
+        if not args.quiet:
+            print("wrote %s (t = %.2f s)" % (path, data["t"][tick]))
 
 
 if __name__ == "__main__":

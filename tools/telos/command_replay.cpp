@@ -124,6 +124,7 @@ void write_frames(const ReplayArgs& a, const nlohmann::json& data, int* exit_cod
                                    a.svg ? "svg" : "png",
                                    "--times"};
   for (const double t : times) argv.push_back(std::to_string(t));
+  if (a.quiet) argv.emplace_back("--quiet");
   const int rc = run_child(argv);
   fs::remove(data_path);
   if (rc != 0) {
