@@ -12,5 +12,6 @@ add_test(NAME cli.study_small
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_cli_test.sh $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.study_small PROPERTIES TIMEOUT 300)
 add_test(NAME cli.replay_browser
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/replay_browser_test.sh $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/replay_browser_test.sh $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE:telos-fake-arm>)
 set_tests_properties(cli.replay_browser PROPERTIES TIMEOUT 400)

@@ -7,15 +7,17 @@
 # the page, and none there when the arm is hidden. Then the command's errors, key frames, and a
 # stored sweep trial replayed.
 #
-# Usage: replay_browser_test.sh TELOS SOURCE_DIR [SCREENSHOT_COPY.png]
-# The optional third argument keeps the screenshot (docs/figures/replay/replay.png is made so).
+# Usage: replay_browser_test.sh TELOS SOURCE_DIR FAKE_ARM [SCREENSHOT_COPY.png]
+# The optional fourth argument keeps the screenshot (docs/figures/replay/replay.png is made so).
 set -u
 telos=$1
 src=$2
-keep=${3:-}
+fake=$3
+keep=${4:-}
 py=/usr/bin/python3
 work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+fake_pid=""
+trap '[ -n "$fake_pid" ] && kill "$fake_pid" 2> /dev/null; rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 command -v chromium > /dev/null || fail "chromium is not installed (tools/setup.sh installs it)"
 
@@ -194,4 +196,25 @@ expect_error "the sweep's scenario hash is" --db "$work/sweep.db" --cell 1 --tri
   --scenario "$scenario"
 expect_error "no stored trial at cell 1, trial 5" --db "$work/sweep.db" --cell 1 --trial 5 \
   --scenario "$scenario" --set trial.time_limit_s=2
+# A HIL trace (telos hil against telos-fake-arm for 2 s, both bounded): the measured joints drive
+# the arm, and the page loads as for a simulated trial.
+"$fake" --port 0 --max-s 20 > "$work/fake.log" 2>&1 &
+fake_pid=$!
+port=""
+for _ in $(seq 1 50); do
+  port=$(head -1 "$work/fake.log" | sed -n 's/.*"event":"listening","port":\([0-9]*\).*/\1/p')
+  [ -n "$port" ] && break
+  sleep 0.1
+done
+[ -n "$port" ] || fail "the fake arm did not start: $(cat "$work/fake.log")"
+hil_scenario="$src/scenarios/paper/task1-joystick.yaml"
+timeout 30 "$telos" hil "$hil_scenario" --robot "udp://127.0.0.1:$port" --input sim --seed 1 \
+  --duration 2 --out "$work/hil" > "$work/hil.out" 2>&1 || fail "telos hil: $(cat "$work/hil.out")"
+kill "$fake_pid" 2> /dev/null
+fake_pid=""
+"$telos" replay "$work/hil/trace.csv" --out "$work/hil.html" --quiet || fail "replay of a HIL trace"
+page="$work/hil.html"
+browse --dump-dom "tick=100" > "$work/hil.dom" || fail "hil: dump-dom"
+grep -q 'data-ready="1" data-errors="0" data-tick="100"' "$work/hil.dom" \
+  || fail "hil: the page did not load cleanly at tick 100"
 echo "replay: all checks passed"
