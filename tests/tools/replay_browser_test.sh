@@ -196,6 +196,22 @@ expect_error "the sweep's scenario hash is" --db "$work/sweep.db" --cell 1 --tri
   --scenario "$scenario"
 expect_error "no stored trial at cell 1, trial 5" --db "$work/sweep.db" --cell 1 --trial 5 \
   --scenario "$scenario" --set trial.time_limit_s=2
+# A stored study trial (stage two, RBII-2 at the subject's β*): its scenario is found beside the
+# study file; a value the study did not use makes it end otherwise, which is an error.
+study="$src/scenarios/paper/study.yaml"
+"$telos" study "$study" --subjects 1 --tasks 1 --threads 2 --progress none --no-report \
+  --out "$work/study" > /dev/null || fail "study"
+cell=$(sqlite3 "$work/study/study.db" \
+  "SELECT cell FROM cells WHERE key = 'assistance.estimator' AND value = 'rbii-2' LIMIT 1")
+seed=$(sqlite3 "$work/study/study.db" "SELECT seed FROM trials WHERE cell = $cell AND trial = 0")
+"$telos" replay --db "$work/study/study.db" --cell "$cell" --trial 0 --scenario "$study" \
+  --out "$work/study.html" --quiet || fail "replay of a study trial"
+title=$(grep -o '<title>[^<]*</title>' "$work/study.html")
+echo "$title" | grep -q "^<title>study [0-9a-f]* · cell $cell (.*inference.beta=.*) · trial 0 · seed $seed<" \
+  || fail "study title: $title"
+expect_error "cell $cell trial 0 re-ran to" --db "$work/study/study.db" --cell "$cell" --trial 0 \
+  --scenario "$study" --set operator.params.magnitude_noise_sd=0.5
+
 # A HIL trace (telos hil against telos-fake-arm for 2 s, both bounded): the measured joints drive
 # the arm, and the page loads as for a simulated trial.
 "$fake" --port 0 --max-s 20 > "$work/fake.log" 2>&1 &
@@ -208,13 +224,20 @@ for _ in $(seq 1 50); do
 done
 [ -n "$port" ] || fail "the fake arm did not start: $(cat "$work/fake.log")"
 hil_scenario="$src/scenarios/paper/task1-joystick.yaml"
+# On a loaded machine the pacer may end the run early (exit 4, "fell-behind"); the trace up to
+# there is still a HIL trace, which is all this needs.
 timeout 30 "$telos" hil "$hil_scenario" --robot "udp://127.0.0.1:$port" --input sim --seed 1 \
-  --duration 2 --out "$work/hil" > "$work/hil.out" 2>&1 || fail "telos hil: $(cat "$work/hil.out")"
+  --duration 2 --out "$work/hil" > "$work/hil.out" 2>&1
+code=$?
+[ $code -eq 0 ] || [ $code -eq 4 ] || fail "telos hil exit code $code: $(cat "$work/hil.out")"
 kill "$fake_pid" 2> /dev/null
 fake_pid=""
+rows=$(($(wc -l < "$work/hil/trace.csv") - 1))
+[ "$rows" -ge 2 ] || fail "the HIL trace has $rows rows"
 "$telos" replay "$work/hil/trace.csv" --out "$work/hil.html" --quiet || fail "replay of a HIL trace"
 page="$work/hil.html"
-browse --dump-dom "tick=100" > "$work/hil.dom" || fail "hil: dump-dom"
-grep -q 'data-ready="1" data-errors="0" data-tick="100"' "$work/hil.dom" \
-  || fail "hil: the page did not load cleanly at tick 100"
+tick=$((rows / 2))
+browse --dump-dom "tick=$tick" > "$work/hil.dom" || fail "hil: dump-dom"
+grep -q "data-ready=\"1\" data-errors=\"0\" data-tick=\"$tick\"" "$work/hil.dom" \
+  || fail "hil: the page did not load cleanly at tick $tick"
 echo "replay: all checks passed"
