@@ -95,8 +95,12 @@ ReplaySource locate_replay(const fs::path& trace, const std::optional<fs::path>&
                            out.scenario.content_hash +
                            "): the file changed, or the run had other --set values");
     }
-    out.title = out.scenario.name + " · seed " + std::to_string(summary->value("seed", 0ULL)) +
-                " · " + summary->value("status", std::string());
+    const auto& seed = (*summary)["seed"];
+    const auto& status = (*summary)["status"];
+    out.title = out.scenario.name;
+    if (seed.is_number_unsigned())
+      out.title += " · seed " + std::to_string(seed.get<std::uint64_t>());
+    if (status.is_string()) out.title += " · " + status.get<std::string>();
   } else {
     out.title = out.scenario.name;
   }
