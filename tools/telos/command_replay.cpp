@@ -140,12 +140,14 @@ void run(const ReplayArgs& a, int* exit_code) {
   for (const auto& s : a.sets) overrides.push_back(ts::parse_override(s));
   if (!a.frames.empty() && a.png.empty()) throw InputError({"--frames"}, "expected --png DIR too");
   const auto assets = ts::load_replay_assets(a.assets, a.three_js);
-  char scratch_template[] = "/tmp/telos-replay-XXXXXX";
   const bool needs_scratch = !a.db.empty() && a.trial_out.empty();
-  const fs::path scratch = needs_scratch && mkdtemp(scratch_template) != nullptr
+  std::string scratch_template = (fs::temp_directory_path() / "telos-replay-XXXXXX").string();
+  const fs::path scratch = needs_scratch && mkdtemp(scratch_template.data()) != nullptr
                                ? fs::path(scratch_template)
                                : fs::path();
-  if (needs_scratch && scratch.empty()) throw InputError({"/tmp"}, "cannot make a scratch folder");
+  if (needs_scratch && scratch.empty()) {
+    throw InputError({scratch_template}, "cannot make a scratch folder for the re-run trial");
+  }
   try {
     const ts::ReplaySource source = source_of(a, overrides, scratch);
     const nlohmann::json data = ts::replay_data_of(source, !a.no_references);
