@@ -4,8 +4,8 @@
 # loads with no errors; its scene holds the MICO's 11 link meshes, the table and every object,
 # and one mesh per goal; opened at #tick=K it shows row K's belief of every estimator and row K's
 # mode; a screenshot at the page's fixed camera has arm-coloured pixels inside the arm's box on
-# the page, and none there when the arm is hidden. Then the command's errors, key frames, and a
-# stored sweep trial replayed.
+# the page, and none there when the arm is hidden. Then: a trace with a fifth estimator, key
+# frames, the command's errors, stored sweep and study trials re-run, and a HIL trace.
 #
 # Usage: replay_browser_test.sh TELOS SOURCE_DIR FAKE_ARM [SCREENSHOT_COPY.png]
 # The optional fourth argument keeps the screenshot (docs/figures/replay/replay.png is made so).
@@ -240,4 +240,5 @@ tick=$((rows / 2))
 browse --dump-dom "tick=$tick" > "$work/hil.dom" || fail "hil: dump-dom"
 grep -q "data-ready=\"1\" data-errors=\"0\" data-tick=\"$tick\"" "$work/hil.dom" \
   || fail "hil: the page did not load cleanly at tick $tick"
+grep -E 'Uncaught|CONSOLE.*(Error|error)' "$work/chromium.log" && fail "a page logged errors"
 echo "replay: all checks passed"
