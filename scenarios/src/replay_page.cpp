@@ -52,13 +52,6 @@ std::string script_safe(std::string text) {
   return text;
 }
 
-void replace_all(std::string* page, const std::string& marker, const std::string& with) {
-  for (std::size_t at = page->find(marker); at != std::string::npos;
-       at = page->find(marker, at + with.size())) {
-    page->replace(at, marker.size(), with);
-  }
-}
-
 }  // namespace
 
 ReplayAssets load_replay_assets(const std::filesystem::path& folder,
@@ -77,27 +70,34 @@ ReplayAssets load_replay_assets(const std::filesystem::path& folder,
 }
 
 std::string replay_html(const ReplayAssets& assets, const nlohmann::json& data) {
-  std::string page = assets.page;
-  // The title first: the inlined code and data may contain the other markers' text.
-  replace_all(&page, "@TITLE@", html_escape(data.value("title", std::string("telos replay"))));
-  const std::size_t data_at = page.find("/*@DATA@*/");
-  const std::size_t script_at = page.find("/*@SCRIPT@*/");
-  const std::size_t three_at = page.find("/*@THREE@*/");
-  TELOS_CHECK(data_at != std::string::npos && script_at != std::string::npos &&
-                  three_at != std::string::npos,
-              "replay template marker missing");
-  // Replace from the last marker to the first so earlier offsets stay valid.
+  // Every marker is found in the template itself, then replaced from the last to the first, so
+  // neither offsets nor marker-like text in the title, code or data can mislead a replacement.
   struct Part {
     std::size_t at;
     std::size_t size;
-    std::string text;
+    const std::string* text;
   };
-  std::vector<Part> parts = {{data_at, 10, script_safe(data.dump())},
-                             {script_at, 12, script_safe(assets.script)},
-                             {three_at, 11, script_safe(assets.three_js)}};
+  const std::string title = html_escape(data.value("title", std::string("telos replay")));
+  const std::string data_text = script_safe(data.dump());
+  const std::string script = script_safe(assets.script);
+  const std::string three = script_safe(assets.three_js);
+  std::vector<Part> parts;
+  const std::string& page = assets.page;
+  for (const auto& [marker, text] : {std::pair<std::string, const std::string*>{"@TITLE@", &title},
+                                     {"/*@DATA@*/", &data_text},
+                                     {"/*@SCRIPT@*/", &script},
+                                     {"/*@THREE@*/", &three}}) {
+    const std::size_t before = parts.size();
+    for (std::size_t at = page.find(marker); at != std::string::npos;
+         at = page.find(marker, at + marker.size())) {
+      parts.push_back({at, marker.size(), text});
+    }
+    TELOS_CHECK(parts.size() > before, "replay template marker missing");
+  }
   std::sort(parts.begin(), parts.end(), [](const Part& a, const Part& b) { return a.at > b.at; });
-  for (const auto& p : parts) page.replace(p.at, p.size, p.text);
-  return page;
+  std::string out = page;
+  for (const auto& p : parts) out.replace(p.at, p.size, *p.text);
+  return out;
 }
 
 }  // namespace telos::scenarios

@@ -202,6 +202,10 @@ TEST(ReplayPage, InlinesEverythingAndNothingClosesItsScriptEarly) {
             "\\\"c\\\"\"};</script>"
             "<script>draw(D); // /*@DATA@*/ stays a comment</script>");
   EXPECT_EQ(nlohmann::json::parse(std::string("\"<\\/script>\"")), "</script>");
+  // Marker text inside the title or the data is left as it is.
+  const std::string tricky = replay_html(assets, {{"title", "/*@DATA@*/ @TITLE@"}});
+  EXPECT_EQ(tricky.substr(0, 40), "<title>/*@DATA@*/ @TITLE@</title><h1>/*@");
+  EXPECT_NE(tricky.find("const D = {\"title\":\"/*@DATA@*/ @TITLE@\"};"), std::string::npos);
 }
 
 }  // namespace

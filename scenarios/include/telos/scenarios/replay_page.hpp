@@ -22,7 +22,8 @@ struct ReplayAssets {
 /// One self-contained HTML page: `assets.page` with three.js, the page's script and `data` (as
 /// `replay_data` makes it) inlined where the template's markers `/*@THREE@*/`, `/*@SCRIPT@*/`
 /// and `/*@DATA@*/` stand, and every `@TITLE@` replaced by `data["title"]`, HTML-escaped. Nothing
-/// is fetched when the page opens. @pre the template holds each marker once.
+/// is fetched when the page opens. @pre the template holds every marker (`load_replay_assets`
+/// checks).
 [[nodiscard]] std::string replay_html(const ReplayAssets& assets, const nlohmann::json& data);
 
 }  // namespace telos::scenarios
