@@ -10,6 +10,7 @@ telos_library(hardware
     src/evdev_mapping.cpp
     src/fault_injector.cpp
     src/hil_loop.cpp
+    src/hil_status_line.cpp
     src/lateness_histogram.cpp
     src/mapping_line.cpp
     src/mico_plant.cpp

@@ -1,5 +1,7 @@
 #include "telos/hardware/hil_loop.hpp"
 
+#include <array>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 namespace telos::hardware {
@@ -10,7 +12,6 @@ HilResult run_hil(Pacer& pacer, Bridge& bridge, const HilRunOptions& options, co
   const std::array<double, 6> zero{};
   while (true) {
     const TickSlot slot = pacer.next();
-    if (slot.overrun) bridge.note_fault(HilFault::kOverrun);
     if (slot.stop) {
       bridge.note_fault(HilFault::kFellBehind);
       bridge.finish(kernel_tick, HilStop::kFellBehind);
@@ -58,6 +59,12 @@ HilResult run_hil(Pacer& pacer, Bridge& bridge, const HilRunOptions& options, co
   result.timing = pacer.report();
   result.bridge = bridge.report();
   result.link = bridge.link().counters();
+  result.overrun_fault_fraction = options.overrun_fault_fraction;
+  result.overrun_fault =
+      result.timing.overruns > 0 &&
+      static_cast<double>(result.timing.overruns) >
+          options.overrun_fault_fraction * static_cast<double>(result.timing.ticks);
+  if (result.overrun_fault) bridge.note_fault(HilFault::kOverrun);
   for (int i = 0; i < kHilFaultCount; ++i) {
     if (bridge.has_fault(static_cast<HilFault>(i))) {
       result.faults.emplace_back(hil_fault_name(static_cast<HilFault>(i)));
@@ -80,6 +87,16 @@ std::string HilResult::status_text() const {
   return s;
 }
 
+std::string HilResult::overrun_text() const {
+  std::array<char, 160> text{};
+  std::snprintf(text.data(), text.size(),
+                "%lld overruns (> %g ms late) of %lld ticks, %s the %g %% allowed",
+                static_cast<long long>(timing.overruns), timing.overrun_threshold_s * 1e3,
+                static_cast<long long>(timing.ticks), overrun_fault ? "more than" : "within",
+                overrun_fault_fraction * 100.0);
+  return text.data();
+}
+
 std::string HilResult::to_json() const {
   nlohmann::json j;
   j["status"] = std::string(hil_stop_name(stop));
@@ -91,6 +108,8 @@ std::string HilResult::to_json() const {
                  {"ticks", timing.ticks},
                  {"overruns", timing.overruns},
                  {"overrun_threshold_s", timing.overrun_threshold_s},
+                 {"overrun_fault_fraction", overrun_fault_fraction},
+                 {"overrun_fault", overrun_fault},
                  {"ticks_lost", timing.slip},
                  {"max_ticks_behind", timing.max_ticks_behind},
                  {"fell_behind", timing.fell_behind},

@@ -35,7 +35,9 @@ models::Goal read_goal(const YamlNode& node, std::initializer_list<std::string_v
     bool extra = false;
     for (const auto e : extra_keys) extra = extra || key == e;
     if (!known && !extra) {
-      node.at(key).fail("unknown key; expected name, position, orientation or rpy");
+      std::string expected = "name, position, orientation, rpy";
+      for (const auto e : extra_keys) expected += ", " + std::string(e);
+      node.at(key).fail("unknown key; expected one of: " + expected);
     }
   }
   models::Goal g;

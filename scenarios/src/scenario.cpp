@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <sstream>
 
 #include "telos/core/random_stream.hpp"
 #include "telos/models/robot/joint_limits.hpp"
@@ -116,13 +117,46 @@ void read_robot(const YamlNode& node, Scenario* s) {
   if (auto g = node.find("gripper")) s->start_gripper = g->as_double_in(0.0, 1.0);
 }
 
+void read_pressure_thresholds(const YamlNode& node, InterfaceThresholds* t) {
+  if (auto v = node.find("soft_threshold")) t->soft_threshold = v->as_positive();
+  if (auto v = node.find("dead_band_threshold")) t->dead_band_threshold = v->as_positive();
+  if (auto v = node.find("hard_threshold")) t->hard_threshold = v->as_positive();
+  if (!(t->soft_threshold < t->dead_band_threshold && t->dead_band_threshold < t->hard_threshold &&
+        t->hard_threshold < 1.0)) {
+    std::ostringstream got;
+    got << t->soft_threshold << ", " << t->dead_band_threshold << ", " << t->hard_threshold;
+    // Reported at the first threshold given (the one a --set names), else at the section.
+    std::optional<YamlNode> at;
+    for (const auto* key : {"soft_threshold", "dead_band_threshold", "hard_threshold"}) {
+      if (!at) at = node.find(key);
+    }
+    (at ? *at : node)
+        .fail("expected 0 < soft_threshold < dead_band_threshold < hard_threshold < 1, got " +
+              got.str());
+  }
+}
+
 void read_interface(const YamlNode& node, Scenario* s) {
-  node.expect_keys({"type", "max_linear", "max_angular", "max_gripper"});
+  node.expect_keys({"type", "max_linear", "max_angular", "max_gripper", "dead_zone",
+                    "soft_threshold", "dead_band_threshold", "hard_threshold"});
   const std::string type = node.at("type").as_choice({"joystick", "sip-n-puff"});
   s->interface = *models::parse_interface_kind(type);
   if (auto v = node.find("max_linear")) s->speeds.max_linear = v->as_positive();
   if (auto v = node.find("max_angular")) s->speeds.max_angular = v->as_positive();
   if (auto v = node.find("max_gripper")) s->speeds.max_gripper = v->as_positive();
+  const bool joystick = s->interface == models::InterfaceKind::kJoystick;
+  for (const auto* key : {"soft_threshold", "dead_band_threshold", "hard_threshold"}) {
+    if (joystick && node.has(key))
+      node.at(key).fail("a pressure threshold of the sip-n-puff, not of the joystick");
+  }
+  if (!joystick && node.has("dead_zone"))
+    node.at("dead_zone").fail("the dead zone of the joystick, not of the sip-n-puff");
+  if (auto v = node.find("dead_zone")) {
+    s->thresholds.dead_zone = v->as_non_negative();
+    if (s->thresholds.dead_zone >= 1.0)
+      v->fail("expected a dead zone in [0, 1), got " + v->as_string());
+  }
+  if (!joystick) read_pressure_thresholds(node, &s->thresholds);
 }
 
 void read_operator(const YamlNode& node, const models::Scene& scene, Scenario* s) {
@@ -148,7 +182,11 @@ void read_operator(const YamlNode& node, const models::Scene& scene, Scenario* s
     const std::string name = n.as_string();
     const auto goals = scene.goal_list();
     const auto i = models::find_goal(goals, name);
-    if (!i) n.fail("no goal called '" + name + "'");
+    if (!i) {
+      std::string names;
+      for (const auto& g : goals) names += (names.empty() ? "" : ", ") + g.name;
+      n.fail("no goal called '" + name + "'; expected one of: " + names);
+    }
     return *i;
   };
   models::IntentDrawOptions draw;
@@ -222,6 +260,11 @@ Joints kinova_home() {
 }
 
 Scenario read_scenario(const YamlNode& root) {
+  if (root.is_map() && root.has("groups") && root.has("tasks")) {
+    throw InputError({root.file()},
+                     "this is a study file (it has 'groups' and 'tasks'), not a scenario: run it "
+                     "with telos study (docs/study.md)");
+  }
   root.expect_keys({"name", "description", "trial", "world", "goals", "robot", "interface",
                     "operator", "inference", "assistance", "planner"});
   root.require_keys({"world", "goals", "interface"});

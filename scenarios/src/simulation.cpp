@@ -331,10 +331,14 @@ std::unique_ptr<models::ControlInterface> make_interface(const Scenario& s) {
   if (s.interface == models::InterfaceKind::kJoystick) {
     models::JoystickOptions o;
     o.speeds = s.speeds;
+    o.dead_zone = s.thresholds.dead_zone;
     return std::make_unique<models::JoystickInterface>(o);
   }
   models::SipNPuffOptions o;
   o.speeds = s.speeds;
+  o.soft_threshold = s.thresholds.soft_threshold;
+  o.dead_band_threshold = s.thresholds.dead_band_threshold;
+  o.hard_threshold = s.thresholds.hard_threshold;
   return std::make_unique<models::SipNPuffInterface>(o);
 }
 

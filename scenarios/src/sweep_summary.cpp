@@ -194,11 +194,78 @@ SweepSummary summarize(const ResultsDatabase& db) {
   return summary;
 }
 
+std::vector<std::string> default_summary_metrics() {
+  std::vector<std::string> names;
+  for (const char* e : {"amnesic", "memory", "rbii-1", "rbii-2"}) {
+    names.push_back(std::string(e) + ".correct_confident_pct");
+    names.push_back(std::string(e) + ".log_loss");
+  }
+  for (const char* t : {"task.completed", "task.time_s", "task.mode_switches"}) {
+    names.emplace_back(t);
+  }
+  return names;
+}
+
+namespace {
+
+bool selects(std::string_view pattern, std::string_view name) {
+  if (pattern == "all") return true;
+  if (pattern.ends_with('*')) return name.starts_with(pattern.substr(0, pattern.size() - 1));
+  return pattern == name;
+}
+
+}  // namespace
+
+SweepSummary select_metrics(SweepSummary summary, const std::vector<std::string>& names,
+                            std::string_view source, bool skip_missing) {
+  std::vector<std::string> stored;
+  for (const auto& cell : summary.cells) {
+    if (!cell.metrics.empty()) {
+      for (const auto& m : cell.metrics) stored.push_back(m.name);
+      break;
+    }
+  }
+  // The stored metrics' positions, in the order the names select them (each at most once).
+  std::vector<std::size_t> order;
+  for (const auto& pattern : names) {
+    bool matched = false;
+    for (std::size_t i = 0; i < stored.size(); ++i) {
+      if (!selects(pattern, stored[i])) continue;
+      matched = true;
+      if (std::find(order.begin(), order.end(), i) == order.end()) order.push_back(i);
+    }
+    if (!matched && !skip_missing) {
+      std::string known;
+      for (const auto& n : stored) known += (known.empty() ? "" : ", ") + n;
+      throw InputError({std::string(source)}, "no metric '" + pattern +
+                                                  "' in the database; expected 'all', a prefix "
+                                                  "ending in '*' or one of: " +
+                                                  known);
+    }
+  }
+  for (auto& cell : summary.cells) {
+    if (cell.metrics.size() != stored.size()) continue;  // a cell without metrics keeps none
+    std::vector<MetricSummary> kept;
+    kept.reserve(order.size());
+    for (const std::size_t i : order) kept.push_back(std::move(cell.metrics[i]));
+    cell.metrics = std::move(kept);
+  }
+  return summary;
+}
+
+std::size_t stored_cell_count(const SweepSummary& summary) {
+  return static_cast<std::size_t>(std::count_if(summary.cells.begin(), summary.cells.end(),
+                                                [](const CellSummary& c) { return c.trials > 0; }));
+}
+
 void print_summary_table(std::ostream& out, const SweepSummary& summary) {
   const auto& spec = summary.sweep.spec;
-  out << "sweep " << summary.sweep.id << "  scenario " << spec.scenario_hash << "  "
-      << spec.grid.cell_count() << " cells x " << spec.trials << " trials  seed " << spec.seed
-      << "  telos " << summary.sweep.version << "  created " << summary.sweep.created << "\n\n";
+  const std::size_t stored = stored_cell_count(summary);
+  out << "sweep " << summary.sweep.id << "  scenario " << spec.scenario_hash << "  " << stored
+      << (stored == 1 ? " cell" : " cells");
+  if (stored != spec.grid.cell_count()) out << " (of a grid of " << spec.grid.cell_count() << ")";
+  out << " x " << spec.trials << " trials  seed " << spec.seed << "  telos "
+      << summary.sweep.version << "  created " << summary.sweep.created << "\n\n";
 
   std::vector<std::string> header{"cell"};
   for (const auto& axis : spec.grid.axes()) header.push_back(axis.key);
@@ -207,6 +274,7 @@ void print_summary_table(std::ostream& out, const SweepSummary& summary) {
 
   std::vector<std::vector<std::string>> rows;
   for (const auto& cell : summary.cells) {
+    if (cell.trials == 0) continue;
     for (const auto& m : cell.metrics) {
       std::vector<std::string> row{std::to_string(cell.cell)};
       for (const auto& v : cell.values) row.push_back(v.value);
@@ -241,6 +309,7 @@ void print_summary_table(std::ostream& out, const SweepSummary& summary) {
 
   out << "\nstatuses\n";
   for (const auto& cell : summary.cells) {
+    if (cell.trials == 0) continue;
     out << "  cell " << cell.cell << ": " << cell.trials << " trials";
     for (const auto& [status, count] : cell.statuses) out << ", " << count << " " << status;
     out << "\n";

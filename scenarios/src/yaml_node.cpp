@@ -160,7 +160,14 @@ std::string YamlNode::emit() const {
 std::uint64_t YamlNode::content_hash() const { return hash_name(emit()); }
 
 void YamlNode::fail(const std::string& what) const {
-  throw InputError(location(), (path_.empty() ? std::string("(top level)") : path_) + ": " + what);
+  InputLocation where = location();
+  // A value set by `--set key.path` is located as "--set key.path": naming the path again would
+  // print the key twice.
+  if (path_.empty() || where.file != "--set " + path_) {
+    throw InputError(std::move(where),
+                     (path_.empty() ? std::string("(top level)") : path_) + ": " + what);
+  }
+  throw InputError(std::move(where), what);
 }
 
 std::string YamlNode::child_path(std::string_view key) const {

@@ -168,8 +168,37 @@ TEST(HilLoop, FallingBehindStopsSafelyWithoutABurst) {
   EXPECT_EQ(r.timing.slip, 4);
   EXPECT_EQ(r.kernel_ticks, 31) << "not one more tick after the hiccup";
   EXPECT_TRUE(has(r, "fell-behind"));
-  EXPECT_TRUE(has(r, "overrun"));
+  // The hiccup's late tick is counted, but one late tick in 31 is not the overrun fault (> 5 %).
+  EXPECT_EQ(r.timing.overruns, 1);
+  EXPECT_FALSE(has(r, "overrun"));
   expect_ends_with_stop(rig.link, 3);
+}
+
+TEST(HilLoop, OverrunsAreACountAndAFaultOnlyAboveTheirShareOfTicks) {
+  // A step that takes 11.5 ms makes the next tick start 1.5 ms late: over the 1 ms threshold,
+  // less than a whole tick (nothing is lost).
+  const auto run_with_late_ticks = [](int every) {
+    Rig rig;
+    return rig.run(200, [&](const HilTickInput& in) {
+      if (in.tick > 0 && in.tick % every == 0) rig.clock.advance(11'500'000);
+      return joint_velocity(0.0);
+    });
+  };
+  const HilResult few = run_with_late_ticks(50);  // ticks 50, 100, 150: 3 of ~200, 1.5 %
+  EXPECT_EQ(few.stop, HilStop::kCompleted);
+  EXPECT_EQ(few.timing.overruns, 3);
+  EXPECT_FALSE(few.overrun_fault);
+  EXPECT_FALSE(has(few, "overrun"));
+  EXPECT_EQ(few.status_text(), "completed");
+  EXPECT_NE(few.overrun_text().find("3 overruns (> 1 ms late) of "), std::string::npos);
+  EXPECT_NE(few.overrun_text().find(", within the 5 % allowed"), std::string::npos);
+
+  const HilResult many = run_with_late_ticks(10);  // 19 of ~200, 9.5 %
+  EXPECT_EQ(many.timing.overruns, 19);
+  EXPECT_TRUE(many.overrun_fault);
+  EXPECT_TRUE(has(many, "overrun"));
+  EXPECT_NE(many.overrun_text().find(", more than the 5 % allowed"), std::string::npos);
+  EXPECT_NE(many.to_json().find("\"overrun_fault\":true"), std::string::npos);
 }
 
 TEST(HilLoop, ControllerVerdictsEndTheRun) {

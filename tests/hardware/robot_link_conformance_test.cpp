@@ -34,30 +34,48 @@ class LinkHarness {
   virtual void settle() {}
 };
 
+/// The driver is a real UDP socket on the loopback, of IPv4 (127.0.0.1) or IPv6 (::1).
 class UdpHarness final : public LinkHarness {
  public:
-  UdpHarness() {
-    fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
-    sockaddr_in a{};
-    a.sin_family = AF_INET;
-    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    EXPECT_EQ(::bind(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
-    socklen_t len = sizeof a;
+  explicit UdpHarness(bool ipv6 = false) {
+    const int family = ipv6 ? AF_INET6 : AF_INET;
+    fd_ = ::socket(family, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+    EXPECT_GE(fd_, 0);
+    sockaddr_storage a{};
+    socklen_t len = 0;
+    if (ipv6) {
+      auto* v6 = reinterpret_cast<sockaddr_in6*>(&a);
+      v6->sin6_family = AF_INET6;
+      v6->sin6_addr = in6addr_loopback;
+      len = sizeof(sockaddr_in6);
+    } else {
+      auto* v4 = reinterpret_cast<sockaddr_in*>(&a);
+      v4->sin_family = AF_INET;
+      v4->sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+      len = sizeof(sockaddr_in);
+    }
+    EXPECT_EQ(::bind(fd_, reinterpret_cast<sockaddr*>(&a), len), 0);
     ::getsockname(fd_, reinterpret_cast<sockaddr*>(&a), &len);
-    link_ =
-        std::make_unique<UdpRobotLink>(UdpLinkOptions{.driver = {"127.0.0.1", ntohs(a.sin_port)}});
-    to_link_.sin_family = AF_INET;
-    to_link_.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    to_link_.sin_port = htons(link_->local_port());
+    const std::uint16_t port = ntohs(ipv6 ? reinterpret_cast<sockaddr_in6*>(&a)->sin6_port
+                                          : reinterpret_cast<sockaddr_in*>(&a)->sin_port);
+    link_ = std::make_unique<UdpRobotLink>(
+        UdpLinkOptions{.driver = {ipv6 ? "::1" : "127.0.0.1", port}});
+    to_link_ = a;
+    to_link_len_ = len;
+    if (ipv6) {
+      reinterpret_cast<sockaddr_in6*>(&to_link_)->sin6_port = htons(link_->local_port());
+    } else {
+      reinterpret_cast<sockaddr_in*>(&to_link_)->sin_port = htons(link_->local_port());
+    }
   }
   ~UdpHarness() override {
     if (fd_ >= 0) ::close(fd_);
   }
   RobotLink& link() override { return *link_; }
   void from_driver(std::span<const std::uint8_t> d) override {
-    EXPECT_EQ(::sendto(fd_, d.data(), d.size(), 0, reinterpret_cast<sockaddr*>(&to_link_),
-                       sizeof to_link_),
-              static_cast<ssize_t>(d.size()));
+    EXPECT_EQ(
+        ::sendto(fd_, d.data(), d.size(), 0, reinterpret_cast<sockaddr*>(&to_link_), to_link_len_),
+        static_cast<ssize_t>(d.size()));
   }
   std::vector<CommandPacket> at_driver() override {
     settle();
@@ -80,7 +98,8 @@ class UdpHarness final : public LinkHarness {
  private:
   int fd_ = -1;
   std::unique_ptr<UdpRobotLink> link_;
-  sockaddr_in to_link_{};
+  sockaddr_storage to_link_{};
+  socklen_t to_link_len_ = 0;
   std::vector<CommandPacket> received_;
 };
 
@@ -176,14 +195,14 @@ TEST_P(RobotLinkConformance, AKilledDriverIsReportedUnreachable) {
   EXPECT_FALSE(h_->link().describe().empty());
 }
 
-INSTANTIATE_TEST_SUITE_P(Links, RobotLinkConformance,
-                         ::testing::Values(Factory([] { return std::make_unique<UdpHarness>(); }),
-                                           Factory([] {
-                                             return std::make_unique<InProcessHarness>();
-                                           })),
-                         [](const ::testing::TestParamInfo<Factory>& info) {
-                           return info.index == 0 ? std::string("Udp") : std::string("InProcess");
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Links, RobotLinkConformance,
+    ::testing::Values(Factory([] { return std::make_unique<UdpHarness>(); }),
+                      Factory([] { return std::make_unique<InProcessHarness>(); }),
+                      Factory([] { return std::make_unique<UdpHarness>(true); })),
+    [](const ::testing::TestParamInfo<Factory>& info) {
+      return std::string(info.index == 0 ? "Udp" : info.index == 1 ? "InProcess" : "UdpIpv6");
+    });
 
 TEST(UdpUrl, ParsesAndRejectsWithTheReason) {
   const UdpEndpoint e = parse_udp_url("udp://127.0.0.1:40001");
@@ -201,7 +220,22 @@ TEST(UdpUrl, ParsesAndRejectsWithTheReason) {
   EXPECT_NE(message("udp://127.0.0.1").find("missing ':PORT'"), std::string::npos);
   EXPECT_NE(message("udp://127.0.0.1:0").find("port in 1..65535"), std::string::npos);
   EXPECT_NE(message("udp://127.0.0.1:70000").find("port in 1..65535"), std::string::npos);
-  EXPECT_NE(message("udp://localhost:5").find("IPv4 address"), std::string::npos);
+  // IPv6 in brackets, and host names that resolve to the loopback only.
+  const UdpEndpoint v6 = parse_udp_url("udp://[::1]:40002");
+  EXPECT_EQ(v6.host, "::1");
+  EXPECT_EQ(v6.port, 40002);
+  const UdpEndpoint local = parse_udp_url("udp://localhost:40003");
+  EXPECT_TRUE(local.host == "127.0.0.1" || local.host == "::1") << local.host;
+  EXPECT_EQ(local.port, 40003);
+  EXPECT_NE(message("udp://::1:5").find("needs brackets: udp://[::1]:5"), std::string::npos);
+  EXPECT_NE(message("udp://[::1]5").find("expected udp://[IPv6]:PORT"), std::string::npos);
+  EXPECT_NE(message("udp://[localhost]:5").find("IPv6 address in brackets"), std::string::npos);
+  EXPECT_NE(message("udp://[::1]:0").find("port in 1..65535"), std::string::npos);
+}
+
+TEST(UdpUrl, DescribesAnIpv6DriverInBrackets) {
+  const UdpRobotLink link(UdpLinkOptions{.driver = parse_udp_url("udp://[::1]:40004")});
+  EXPECT_EQ(link.describe(), "udp://[::1]:40004");
 }
 
 }  // namespace

@@ -102,7 +102,52 @@ TEST(Scenario, BadInputNamesFileLineColumnAndKey) {
               HasSubstr("goals[1].object: no object called 'c'"));
   // A bad override names itself.
   EXPECT_THAT(error_of([&] { (void)read(kBase, {parse_override("trial.dt=-1")}); }),
-              HasSubstr("--set trial.dt: trial.dt: expected a positive number"));
+              HasSubstr("--set trial.dt: expected a positive number"));
+}
+
+TEST(Scenario, InterfaceThresholdsAreKeysOfTheirOwnDevice) {
+  // Defaults: a dead zone of 0.05; Sip-N-Puff thresholds 0.002 / 0.3 / 0.5.
+  const Scenario d = read(kBase);
+  EXPECT_EQ(d.thresholds.dead_zone, 0.05);
+  EXPECT_EQ(d.thresholds.soft_threshold, 0.002);
+  EXPECT_EQ(d.thresholds.dead_band_threshold, 0.3);
+  EXPECT_EQ(d.thresholds.hard_threshold, 0.5);
+  EXPECT_EQ(read(kBase, {parse_override("interface.dead_zone=0.1")}).thresholds.dead_zone, 0.1);
+  const Scenario sip = read(kBase, {parse_override("interface={type: sip-n-puff, "
+                                                   "soft_threshold: 0.01, hard_threshold: 0.7}")});
+  EXPECT_EQ(sip.thresholds.soft_threshold, 0.01);
+  EXPECT_EQ(sip.thresholds.dead_band_threshold, 0.3);
+  EXPECT_EQ(sip.thresholds.hard_threshold, 0.7);
+  // Out of range, out of order, or for the other device: the key and what was expected.
+  EXPECT_EQ(error_of([&] { (void)read(kBase, {parse_override("interface.dead_zone=1")}); }),
+            "--set interface.dead_zone: expected a dead zone in [0, 1), got 1");
+  EXPECT_EQ(error_of([&] { (void)read(kBase, {parse_override("interface.hard_threshold=0.4")}); }),
+            "--set interface.hard_threshold: a pressure threshold of the sip-n-puff, not of the "
+            "joystick");
+  EXPECT_EQ(error_of([&] {
+              (void)read(kBase, {parse_override("interface={type: sip-n-puff, dead_zone: 0.1}")});
+            }),
+            "--set interface: interface.dead_zone: the dead zone of the joystick, not of the "
+            "sip-n-puff");
+  EXPECT_EQ(error_of([&] {
+              (void)read(kBase,
+                         {parse_override("interface={type: sip-n-puff, hard_threshold: 0.25}")});
+            }),
+            "--set interface: interface.hard_threshold: expected 0 < soft_threshold < "
+            "dead_band_threshold < hard_threshold < 1, got 0.002, 0.3, 0.25");
+}
+
+TEST(Scenario, AStudyFileIsRefusedAsOne) {
+  EXPECT_EQ(error_of([] {
+              (void)read_scenario(YamlNode::load_string("groups: []\ntasks: []\n", "st.yaml"));
+            }),
+            "st.yaml: this is a study file (it has 'groups' and 'tasks'), not a scenario: run it "
+            "with telos study (docs/study.md)");
+}
+
+TEST(Scenario, AnUnknownGoalListsTheGoals) {
+  EXPECT_EQ(error_of([&] { (void)read(kBase, {parse_override("operator.goal=c")}); }),
+            "--set operator.goal: no goal called 'c'; expected one of: a, b");
 }
 
 TEST(Scenario, StartOutOfLimitsOrInCollisionIsRejected) {

@@ -76,7 +76,7 @@ TEST(YamlNode, OverridesReplaceValuesAndNameThemselvesInErrors) {
   EXPECT_EQ(root.at("trial").at("dt").as_double(), 0.02);
   EXPECT_EQ(root.at("world").at("objects").at(1).at("size").as_vec3(), Vec3(1, 2, 3));
   EXPECT_EQ(error_of([&] { (void)root.at("trial").at("seed").as_uint(); }),
-            "--set trial.seed: trial.seed: expected a non-negative integer, got '-4'");
+            "--set trial.seed: expected a non-negative integer, got '-4'");
   EXPECT_THAT(error_of([] { (void)parse_override("novalue"); }),
               HasSubstr("expected key.path=value"));
   EXPECT_THAT(error_of([] {

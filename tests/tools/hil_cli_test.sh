@@ -6,7 +6,10 @@
 #     trace.csv, summary.json and timing.json still written;
 #  3. a joystick through evdev (a FIFO of input_event records) drives the interface, and its
 #     loss reads as neutral and is recorded;
-#  4. bad input (URL, mapping file) is one line and exit code 2.
+#  4. bad input (URL, mapping file, a study file) is one line and exit code 2;
+# and: a status line per second when stdout is not a terminal, overruns as a count against their
+# threshold, udp://localhost and --set before the scenario work, no driver on udp://[::1] prints
+# only the failure.
 # Every fake arm is bounded by --max-s and killed by its PID on every way out.
 set -u
 telos=$1
@@ -78,6 +81,31 @@ grep -q "^hil: completed" "$work/hil.out" || fail "no HIL status line: $(cat "$w
 [ "$(head -1 "$work/hil/trace.csv")" = "$(head -1 "$work/run/trace.csv" | sed 's/,collision,collision_a,collision_b//')" ] ||
   fail "trace header differs from telos run's"
 
+# The run printed a status line per second of the trial (not a terminal: whole lines), with the
+# time, mode, MAP goal and confidence, alpha and the link, and its overruns as a count.
+status_lines=$(grep -c '^t [0-9.]* s  mode [a-z-]*  rbii-2 [a-z_]* C [0-9.]*  alpha [0-9.]*  link ' "$work/hil.out")
+completed_s=$(jq -r '.kernel_ticks' "$work/hil/timing.json")
+[ "$status_lines" -eq $(( (completed_s + 99) / 100 )) ] ||
+  fail "expected one status line per second of $completed_s ticks, got $status_lines: $(head -3 "$work/hil.out")"
+grep -q '^t 0.00 s  mode translation  rbii-2 ' "$work/hil.out" || fail "first status line: $(head -1 "$work/hil.out")"
+grep -q '^hil: completed.* overruns (> 1 ms late) of [0-9]* ticks, \(within\|more than\) the 5 % allowed$' "$work/hil.out" ||
+  fail "overruns are not a count against the threshold: $(grep '^hil:' "$work/hil.out")"
+
+# udp://localhost:PORT (a name of the loopback) and --set before the scenario; --status none.
+start_fake_arm "$work/fake-local.log" --max-s 10
+timeout 15 "$telos" hil --set operator.goal=bottle_left "$scenario" --robot "udp://localhost:$port" \
+  --duration 1 --status none --out "$work/local" > "$work/local.out" 2>&1 || fail "localhost: $(cat "$work/local.out")"
+grep -q "^hil: completed.* 100 ticks on udp://127.0.0.1:$port" "$work/local.out" ||
+  fail "localhost run: $(cat "$work/local.out")"
+grep -q '^t ' "$work/local.out" && fail "--status none printed status lines"
+
+# No driver on [::1]: only the failure, one line, no table of zeros; exit code 4.
+out=$(timeout 15 "$telos" hil "$scenario" --robot "udp://[::1]:$port" --duration 5 --out "$work/none" 2>&1)
+code=$?
+[ $code -eq 4 ] || fail "no driver: exit code $code: $out"
+[ "$(echo "$out" | wc -l)" -eq 1 ] || fail "no driver: more than the failure: $out"
+echo "$out" | grep -q "^hil: \(no-driver\|driver-unreachable\).*udp://\[::1\]:$port" || fail "no driver: $out"
+
 # 2. The driver dies after 1 s.
 start_fake_arm "$work/fake2.log" --max-s 10 --die-after-s 1
 timeout 20 "$telos" hil "$scenario" --robot "udp://127.0.0.1:$port" --input sim --seed 1 \
@@ -129,6 +157,12 @@ awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
   fail "evdev trace: no motion while the device was there, motion after, or a wrong y_t"
 
 # 4. Bad input: one line, exit code 2, before anything is sent.
+out=$("$telos" hil "$src/scenarios/paper/study.yaml" --robot "udp://127.0.0.1:1" --out "$work/bad" 2>&1)
+[ $? -eq 2 ] || fail "hil accepted a study file: $out"
+echo "$out" | grep -q "this is a study file" || fail "study file message: $out"
+out=$("$telos" hil "$scenario" --robot "udp://::1:5" --out "$work/bad" 2>&1)
+[ $? -eq 2 ] || fail "IPv6 without brackets accepted: $out"
+echo "$out" | grep -q "needs brackets" || fail "IPv6 without brackets: $out"
 out=$("$telos" hil "$scenario" --robot "tcp://127.0.0.1:1" --out "$work/bad" 2>&1)
 [ $? -eq 2 ] || fail "bad URL accepted: $out"
 [ "$(echo "$out" | wc -l)" -eq 1 ] || fail "bad URL: more than one line: $out"

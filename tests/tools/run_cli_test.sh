@@ -1,6 +1,8 @@
 #!/bin/bash
 # telos run: two runs with the same scenario and seed write byte-identical trace.csv and
-# summary.json; a broken scenario fails with file:line:column and leaves no output behind.
+# summary.json; a broken scenario fails with file:line:column and leaves no output behind;
+# --set works in any position, names its key once and lists valid goals; a study file is
+# refused; the interface's dead zone and pressure thresholds are real scenario keys.
 set -u
 telos=$1
 src=$2
@@ -30,7 +32,51 @@ echo "$out" | grep -q "typo.yaml:7:3: trial.time_limt_s: unknown key" || fail "t
 
 out=$("$telos" run "$scenario" --set inference.delta=0.9 --out "$work/d" 2>&1)
 [ $? -eq 2 ] || fail "delta out of range accepted"
-echo "$out" | grep -q -- "--set inference.delta: inference.delta" || fail "override message: $out"
+[ "$out" = "telos: --set inference.delta: expected a value in [0, 0.666667] for 3 goals, got 0.9" ] ||
+  fail "override message (the key once, then what was expected): $out"
+
+# --set takes one value wherever it stands: before the scenario, between, after.
+"$telos" run --set trial.time_limit_s=5 "$scenario" --seed 7 --out "$work/e" --quiet ||
+  fail "--set before the scenario"
+cmp -s "$work/a/trace.csv" "$work/e/trace.csv" || fail "--set before the scenario: another trace"
+"$telos" validate --set operator.goal=cup_right "$scenario" > /dev/null || fail "validate --set first"
+# A bad goal lists the goals there are.
+out=$("$telos" run --set operator.goal=cup_leftt "$scenario" --out "$work/f" 2>&1)
+[ $? -eq 2 ] || fail "an unknown goal was accepted"
+[ "$out" = "telos: --set operator.goal: no goal called 'cup_leftt'; expected one of: cup_left, cup_middle, cup_right" ] ||
+  fail "unknown goal message: $out"
+# A study file is not a scenario.
+out=$("$telos" run "$src/scenarios/paper/study.yaml" --out "$work/g" 2>&1)
+[ $? -eq 2 ] || fail "telos run accepted a study file"
+echo "$out" | grep -q "study.yaml: this is a study file .*telos study" || fail "study file message: $out"
+[ "$(echo "$out" | wc -l)" -eq 1 ] || fail "study file: more than one line: $out"
+[ -e "$work/g" ] && fail "a study file given to run left an output folder"
+
+# interface.dead_zone and the Sip-N-Puff thresholds are scenario keys: the defaults give the
+# same trace as no key; other values change what the interface reads.
+"$telos" run "$scenario" --seed 7 --set trial.time_limit_s=5 --set interface.dead_zone=0.05 \
+  --out "$work/dz" --quiet || fail "dead_zone 0.05"
+cmp -s "$work/a/trace.csv" "$work/dz/trace.csv" || fail "the default dead zone changed the trace"
+"$telos" run "$scenario" --seed 7 --set trial.time_limit_s=5 --set interface.dead_zone=0.6 \
+  --out "$work/dz6" --quiet || fail "dead_zone 0.6"
+cmp -s "$work/a/trace.csv" "$work/dz6/trace.csv" && fail "a dead zone of 0.6 changed nothing"
+sip="$src/scenarios/paper/task2-sip-n-puff.yaml"
+sip_args=(--seed 3 --set trial.time_limit_s=5 --quiet)
+"$telos" run "$sip" "${sip_args[@]}" --out "$work/s0" || fail "sip-n-puff"
+"$telos" run "$sip" "${sip_args[@]}" --set interface.soft_threshold=0.002 \
+  --set interface.dead_band_threshold=0.3 --set interface.hard_threshold=0.5 --out "$work/s1" ||
+  fail "sip-n-puff with the default thresholds"
+cmp -s "$work/s0/trace.csv" "$work/s1/trace.csv" || fail "the default thresholds changed the trace"
+"$telos" run "$sip" "${sip_args[@]}" --set interface.soft_threshold=0.25 --out "$work/s2" ||
+  fail "sip-n-puff with soft_threshold 0.25"
+cmp -s "$work/s0/trace.csv" "$work/s2/trace.csv" && fail "soft_threshold 0.25 changed nothing"
+out=$("$telos" validate "$sip" --set interface.hard_threshold=0.2 2>&1)
+[ $? -eq 2 ] || fail "hard threshold below the dead band accepted"
+echo "$out" | grep -q -- "--set interface.hard_threshold: expected 0 < soft_threshold < dead_band_threshold < hard_threshold < 1, got 0.002, 0.3, 0.2" ||
+  fail "threshold order message: $out"
+out=$("$telos" validate "$scenario" --set interface.soft_threshold=0.1 2>&1)
+[ $? -eq 2 ] || fail "a pressure threshold on the joystick accepted"
+echo "$out" | grep -q "not of the joystick" || fail "joystick threshold message: $out"
 
 out=$("$telos" validate "$src"/scenarios/paper/*.yaml 2>&1) || fail "validate: $out"
 # 24 paper scenarios, the study's two training scenarios and the study file itself.

@@ -21,9 +21,11 @@
 #include "telos/hardware/evdev_input.hpp"
 #include "telos/hardware/evdev_mapping.hpp"
 #include "telos/hardware/hil_loop.hpp"
+#include "telos/hardware/hil_status_line.hpp"
 #include "telos/hardware/pacer.hpp"
 #include "telos/hardware/realtime.hpp"
 #include "telos/hardware/udp_robot_link.hpp"
+#include "telos/set_option.hpp"
 #if TELOS_HAVE_ROS
 #include "telos/hardware/ros/joy_mapping.hpp"
 #include "telos/hardware/ros/ros_joy_input.hpp"
@@ -47,6 +49,7 @@ struct HilArgs {
   std::optional<std::uint64_t> seed;
   std::string out;
   std::vector<std::string> sets;
+  std::string status = "auto";
   bool realtime = false;
   bool quiet = false;
 };
@@ -113,11 +116,61 @@ telos::models::DeviceSignal to_signal(const hw::InputSample& sample) {
   return s;
 }
 
+hw::StatusStyle status_style(const HilArgs& args) {
+  if (args.quiet || args.status == "none") return hw::StatusStyle::kNone;
+  if (args.status == "auto") return hw::automatic_status_style(stdout);
+  if (args.status == "live") return hw::StatusStyle::kLive;
+  if (args.status == "lines") return hw::StatusStyle::kLines;
+  throw telos::InputError({"--status"},
+                          "expected auto, live, lines or none, got '" + args.status + "'");
+}
+
+/// The live status of the tick just stepped: the assisting estimator's view (RBII-2's without
+/// assistance) and the link's health.
+hw::HilStatus tick_status(const sc::Scenario& scenario, const sc::SimState& state,
+                          const hw::Bridge& bridge, const hw::HilTickInput& in, double t_s) {
+  const auto estimator =
+      scenario.assistance.estimator.value_or(telos::models::EstimatorKind::kRbii2);
+  hw::HilStatus s;
+  s.t_s = t_s;
+  s.mode = telos::models::control_mode_name(state.user.mode);
+  s.estimator = telos::models::estimator_name(estimator);
+  s.map_goal = scenario.scene.goals()[state.bank.map(estimator)].goal.name;
+  s.confidence = state.bank.confidence(estimator);
+  s.alpha = state.alpha;
+  s.fresh = in.fresh;
+  s.states_lost = bridge.link().counters().states.lost;
+  s.ticks_without_state = bridge.report().ticks_without_state;
+  return s;
+}
+
+/// Prints the outcome: the trial's table, the status, timing and overrun count, and the files
+/// written; when no state ever arrived, only the failure.
+void print_outcome(const HilArgs& args, const sc::Scenario& scenario, const sc::TrialResult& result,
+                   const hw::HilResult& hil_result, const hw::RobotLink& link,
+                   const std::filesystem::path& out, bool hardware_fault) {
+  if (args.quiet && !hardware_fault) return;
+  if (hil_result.kernel_ticks == 0) {
+    // No state ever came: there was no trial, so no table of zeros and no files to point at.
+    std::fprintf(stderr, "hil: %s; no state ever came from %s\n", hil_result.status_text().c_str(),
+                 link.describe().c_str());
+    return;
+  }
+  if (!args.quiet) std::fputs(sc::summary_table(scenario, result).c_str(), stdout);
+  const auto& lateness = hil_result.timing.lateness;
+  std::printf("hil: %s; %lld ticks on %s, lateness p50 %.3f ms p99 %.3f ms max %.3f ms, %s\n",
+              hil_result.status_text().c_str(), static_cast<long long>(hil_result.kernel_ticks),
+              link.describe().c_str(), lateness.p50_s * 1e3, lateness.p99_s * 1e3,
+              lateness.max_s * 1e3, hil_result.overrun_text().c_str());
+  if (!args.quiet) {
+    std::printf("wrote %s, %s and %s\n", (out / "trace.csv").c_str(),
+                (out / "summary.json").c_str(), (out / "timing.json").c_str());
+  }
+}
+
 void hil(const HilArgs& args, int* exit_code) {
   // Every input is checked before anything moves.
-  std::vector<sc::Override> overrides;
-  for (const auto& s : args.sets) overrides.push_back(sc::parse_override(s));
-  auto scenario = sc::load_scenario(args.scenario, overrides);
+  auto scenario = sc::load_scenario(args.scenario, telos::cli::parse_set_options(args.sets));
   if (args.seed) scenario.trial.seed = *args.seed;
   const bool ros_robot = args.robot.starts_with("ros:");
   hw::UdpLinkOptions link_options;
@@ -130,6 +183,7 @@ void hil(const HilArgs& args, int* exit_code) {
 #endif
   if (!ros_robot) link_options.driver = hw::parse_udp_url(args.robot);
   const InputChoice choice = input_choice(args);
+  const hw::StatusStyle style = status_style(args);
   std::optional<hw::EvdevInput> input;
 #if TELOS_HAVE_ROS
   std::optional<hw::ros::JoyMapping> joy_mapping;
@@ -202,6 +256,7 @@ void hil(const HilArgs& args, int* exit_code) {
   const auto trace_tmp = out / "trace.csv.tmp";
   telos::KernelStatus status{telos::KernelStatus::Kind::kRunning, "", 0};
   hw::HilResult hil_result;
+  hw::HilStatusLine status_line(style, stdout, scenario.trial.dt_s);
   {
     telos::CsvTraceWriter trace(trace_tmp);
     kernel.begin_trace(trace);
@@ -226,6 +281,8 @@ void hil(const HilArgs& args, int* exit_code) {
         }
       }
       status = kernel.step(ctx, &trace);
+      status_line.update(in.tick,
+                         tick_status(scenario, ctx.state(), bridge, in, ctx.clock().time(in.tick)));
       hw::HilCommand cmd;
       if (status.kind == telos::KernelStatus::Kind::kFailed) {
         cmd.verdict = hw::HilCommand::Verdict::kFail;
@@ -243,6 +300,7 @@ void hil(const HilArgs& args, int* exit_code) {
     });
     trace.end();
   }
+  status_line.finish();
   std::filesystem::rename(trace_tmp, trace_path, ec);
   if (ec)
     throw telos::InputError({trace_path.string()}, "cannot rename into place: " + ec.message());
@@ -275,20 +333,7 @@ void hil(const HilArgs& args, int* exit_code) {
     if (r.driver_gone) std::printf("ros: the driver disconnected\n");
   }
 #endif
-  if (!args.quiet || hardware_fault) {
-    if (!args.quiet) std::fputs(sc::summary_table(scenario, result).c_str(), stdout);
-    const auto& lateness = hil_result.timing.lateness;
-    std::printf(
-        "hil: %s; %lld ticks on %s, lateness p50 %.3f ms p99 %.3f ms max %.3f ms, "
-        "%lld overruns\n",
-        hil_result.status_text().c_str(), static_cast<long long>(hil_result.kernel_ticks),
-        link.describe().c_str(), lateness.p50_s * 1e3, lateness.p99_s * 1e3, lateness.max_s * 1e3,
-        static_cast<long long>(hil_result.timing.overruns));
-    if (!args.quiet) {
-      std::printf("wrote %s, %s and %s\n", trace_path.c_str(), (out / "summary.json").c_str(),
-                  (out / "timing.json").c_str());
-    }
-  }
+  print_outcome(args, scenario, result, hil_result, link, out, hardware_fault);
   if (hardware_fault) {
     *exit_code = kExitHardwareFault;
   } else if (result.status.starts_with("failed")) {
@@ -303,7 +348,8 @@ const bool hil_registered = telos::cli::register_command(
            app.add_subcommand("hil", "run one trial against a robot driver (hardware in the loop)");
        cmd->add_option("scenario", args->scenario, "scenario file (YAML)")->required();
        cmd->add_option("--robot", args->robot,
-                       "robot driver: udp://A.B.C.D:PORT, or ros:PREFIX for the kinova-ros "
+                       "robot driver: udp://HOST:PORT (127.0.0.1, [::1], localhost), or ros:PREFIX "
+                       "for the kinova-ros "
                        "driver (e.g. ros:m1n6s200_driver)")
            ->required();
        cmd->add_option("--input", args->input,
@@ -315,8 +361,11 @@ const bool hil_registered = telos::cli::register_command(
                        "run at most S seconds (default: the scenario's trial.time_limit_s)");
        cmd->add_option("--seed", args->seed, "root seed (default: the scenario's trial.seed)");
        cmd->add_option("--out", args->out, "output folder (default: out/<scenario name>-hil)");
-       cmd->add_option("--set", args->sets, "override a scenario value: key.path=value")
-           ->take_all();
+       telos::cli::add_set_option(cmd, &args->sets);
+       cmd->add_option("--status", args->status,
+                       "live status (time, mode, MAP goal and confidence, alpha, link): auto (a "
+                       "line rewritten in place on a terminal, else one line per second), live, "
+                       "lines or none");
        cmd->add_flag("--realtime", args->realtime,
                      "ask for SCHED_FIFO and locked memory (best effort)");
        cmd->add_flag("--quiet", args->quiet, "print nothing unless the run ended by a fault");

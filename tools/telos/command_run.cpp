@@ -11,6 +11,7 @@
 #include "telos/scenarios/scenario.hpp"
 #include "telos/scenarios/simulation.hpp"
 #include "telos/scenarios/trial_summary.hpp"
+#include "telos/set_option.hpp"
 
 namespace {
 
@@ -23,9 +24,8 @@ struct RunArgs {
 };
 
 void run(const RunArgs& args, int* exit_code) {
-  std::vector<telos::scenarios::Override> overrides;
-  for (const auto& s : args.sets) overrides.push_back(telos::scenarios::parse_override(s));
-  auto scenario = telos::scenarios::load_scenario(args.scenario, overrides);
+  auto scenario =
+      telos::scenarios::load_scenario(args.scenario, telos::cli::parse_set_options(args.sets));
   if (args.seed) scenario.trial.seed = *args.seed;
   const std::filesystem::path out = args.out.empty() ? std::filesystem::path("out") / scenario.name
                                                      : std::filesystem::path(args.out);
@@ -61,8 +61,7 @@ const bool run_registered = telos::cli::register_command(
        cmd->add_option("scenario", args->scenario, "scenario file (YAML)")->required();
        cmd->add_option("--seed", args->seed, "root seed (default: the scenario's trial.seed)");
        cmd->add_option("--out", args->out, "output folder (default: out/<scenario name>)");
-       cmd->add_option("--set", args->sets, "override a scenario value: key.path=value")
-           ->take_all();
+       telos::cli::add_set_option(cmd, &args->sets);
        cmd->add_flag("--quiet", args->quiet, "print nothing on success");
        cmd->callback([args, exit_code] { run(*args, exit_code); });
      }});

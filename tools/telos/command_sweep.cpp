@@ -16,6 +16,7 @@
 #include "telos/scenarios/sweep_runner.hpp"
 #include "telos/scenarios/sweep_summary.hpp"
 #include "telos/scenarios/trial_runner.hpp"
+#include "telos/set_option.hpp"
 
 namespace {
 
@@ -35,6 +36,7 @@ struct SweepArgs {
   std::string progress = "auto";
   std::string summary;
   std::string summary_csv;
+  std::vector<std::string> metrics;
   std::string shard;
 };
 
@@ -42,12 +44,21 @@ void print_summary(const SweepArgs& args) {
   if (!args.scenario.empty()) {
     throw InputError({"telos sweep"}, "give either SCENARIO or --summary FILE.db, not both");
   }
-  const auto summary = ts::summarize(ts::ResultsDatabase::open_existing(args.summary));
+  auto summary = ts::summarize(ts::ResultsDatabase::open_existing(args.summary));
+  // --metrics selects for the table and the CSV; without it the table shows the compact default
+  // and the CSV every metric.
+  if (!args.metrics.empty())
+    summary = ts::select_metrics(std::move(summary), args.metrics, "--metrics");
   if (args.summary_csv == "-") {
     ts::write_summary_csv(std::cout, summary);
     return;
   }
-  ts::print_summary_table(std::cout, summary);
+  if (args.metrics.empty()) {
+    ts::print_summary_table(
+        std::cout, ts::select_metrics(summary, ts::default_summary_metrics(), "--metrics", true));
+  } else {
+    ts::print_summary_table(std::cout, summary);
+  }
   if (!args.summary_csv.empty()) {
     std::ofstream out(args.summary_csv);
     if (!out) throw InputError({args.summary_csv}, "cannot open the file for writing");
@@ -95,6 +106,7 @@ void sweep(const SweepArgs& args, int* exit_code, const ts::MpiSession* mpi) {
   if (!args.summary_csv.empty()) {
     throw InputError({"--summary-csv"}, "needs --summary FILE.db");
   }
+  if (!args.metrics.empty()) throw InputError({"--metrics"}, "needs --summary FILE.db");
   if (args.scenario.empty()) {
     throw InputError({"telos sweep"}, "expected a SCENARIO file (or --summary FILE.db)");
   }
@@ -122,8 +134,7 @@ void sweep(const SweepArgs& args, int* exit_code, const ts::MpiSession* mpi) {
   options.version = TELOS_VERSION;
   options.progress_style = progress_style(args.progress);
   if (!args.shard.empty()) options.shard = ts::parse_shard(args.shard, "--shard");
-  std::vector<ts::Override> overrides;
-  for (const auto& s : args.set) overrides.push_back(ts::parse_override(s, "--set"));
+  const auto overrides = telos::cli::parse_set_options(args.set);
 
   const auto runner = ts::make_trial_runner(args.scenario, overrides);
   spec.scenario_hash = runner->scenario_hash();
@@ -183,8 +194,7 @@ void add_sweep_command(CLI::App& app, int* exit_code) {
                   "rank, default 1)");
   cmd->add_option("--seed", args->seed, "sweep seed; every trial seed derives from it (default 1)");
   cmd->add_option("--db", args->db, "results database (default: <scenario>.sweep.db)");
-  cmd->add_option("--set", args->set, "override a scenario value: key.path=value (repeatable)")
-      ->allow_extra_args(false);
+  telos::cli::add_set_option(cmd, &args->set);
   cmd->add_option("--progress", args->progress, "auto (bar on a terminal), bar, lines or none");
   cmd->add_option("--shard", args->shard,
                   "run only slice K of N (K/N, 1 <= K <= N): trial i of the sweep's (cell, trial) "
@@ -192,6 +202,12 @@ void add_sweep_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--summary", args->summary, "print per-cell means with 95% intervals of FILE.db");
   cmd->add_option("--summary-csv", args->summary_csv,
                   "with --summary: also write CSV here ('-': CSV to stdout only)");
+  cmd->add_option("--metrics", args->metrics,
+                  "with --summary: the metrics to show, comma-separated: names, prefixes ending "
+                  "in '*', or 'all' (default: % correct-confident and log-loss per estimator, "
+                  "task completion, time and mode switches)")
+      ->delimiter(',')
+      ->allow_extra_args(false);
   cmd->callback([args, exit_code] { run(*args, exit_code); });
 }
 

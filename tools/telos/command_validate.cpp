@@ -11,6 +11,7 @@
 #include "telos/scenarios/simulation.hpp"
 #include "telos/scenarios/study_plan.hpp"
 #include "telos/scenarios/study_spec.hpp"
+#include "telos/set_option.hpp"
 
 namespace {
 
@@ -21,8 +22,7 @@ struct ValidateArgs {
 };
 
 void validate(const ValidateArgs& args, int* exit_code) {
-  std::vector<telos::scenarios::Override> overrides;
-  for (const auto& s : args.sets) overrides.push_back(telos::scenarios::parse_override(s));
+  const auto overrides = telos::cli::parse_set_options(args.sets);
   int bad = 0;
   for (const auto& file : args.files) {
     try {
@@ -51,7 +51,7 @@ const bool validate_registered = telos::cli::register_command(
        auto args = std::make_shared<ValidateArgs>();
        auto* cmd = app.add_subcommand("validate", "check scenario files without running them");
        cmd->add_option("files", args->files, "scenario files (YAML)")->required();
-       cmd->add_option("--set", args->sets, "override a value in every file: key.path=value");
+       telos::cli::add_set_option(cmd, &args->sets, "override a value in every file");
        cmd->add_flag("--plan", args->plan, "also plan every goal's reference");
        cmd->callback([args, exit_code] { validate(*args, exit_code); });
      }});

@@ -38,6 +38,7 @@ add_executable(telos_sweep_cli
   ${PROJECT_SOURCE_DIR}/tools/telos/command_registry.cpp
   ${PROJECT_SOURCE_DIR}/tools/telos/command_merge.cpp
   ${PROJECT_SOURCE_DIR}/tools/telos/command_sweep.cpp
+  ${PROJECT_SOURCE_DIR}/tools/telos/set_option.cpp
   toy_make_trial_runner.cpp
 )
 target_include_directories(telos_sweep_cli PRIVATE ${PROJECT_SOURCE_DIR}/tools

@@ -71,8 +71,11 @@ class SweepCli(unittest.TestCase):
         result = telos("--summary", self.db)
         self.assertEqual(result.returncode, 0, result.stderr)
         self.assertIn("cell  inference.delta  inference.beta  assistance.estimator  metric", result.stdout)
-        self.assertIn("rbii-2.log_loss_at_100", result.stdout)
+        self.assertNotIn("rbii-2.log_loss_at_100", result.stdout)  # the compact default
         self.assertIn("27 cells x 3 trials", result.stdout)
+        every = telos("--summary", self.db, "--metrics", "all")
+        self.assertEqual(every.returncode, 0, every.stderr)
+        self.assertIn("rbii-2.log_loss_at_100", every.stdout)
         csv = telos("--summary", self.db, "--summary-csv", "-")
         self.assertEqual(csv.returncode, 0, csv.stderr)
         lines = csv.stdout.splitlines()

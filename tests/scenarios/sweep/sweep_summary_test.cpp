@@ -8,11 +8,13 @@
 #include <sstream>
 
 #include "scenarios/sweep/test_files.hpp"
+#include "telos/core/input_error.hpp"
 
 namespace telos::scenarios {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 TEST(SweepSummary, StudentTQuantilesMatchTheTable) {
@@ -100,9 +102,39 @@ TEST_F(SummaryOfADatabase, PrintsAnAlignedTable) {
                               "   0  1               y       3    10       10        10\n"
                               "   1  20              x       1     5        -         -\n"
                               "   1  20              y       0     -        -         -\n"
-                              "   2  30              x       0     -        -         -\n"));
+                              "\nstatuses\n"));
   EXPECT_THAT(text, HasSubstr("cell 0: 4 trials, 3 goal-reached, 1 time-limit\n"));
-  EXPECT_THAT(text, HasSubstr("3 cells x 4 trials  seed 3  telos 9.9"));
+  // Cell 2 has no trial: it is left out, and the header counts the cells stored.
+  EXPECT_THAT(text, Not(HasSubstr("cell 2:")));
+  EXPECT_THAT(text, HasSubstr("  2 cells (of a grid of 3) x 4 trials  seed 3  telos 9.9"));
+  EXPECT_EQ(stored_cell_count(summarize(ResultsDatabase::open_existing(path_))), 2u);
+}
+
+TEST_F(SummaryOfADatabase, SelectsMetricsByNameAndPrefixInTheOrderGiven) {
+  const auto summary = summarize(ResultsDatabase::open_existing(path_));
+  const auto names = [](const CellSummary& c) {
+    std::vector<std::string> n;
+    for (const auto& m : c.metrics) n.push_back(m.name);
+    return n;
+  };
+  using V = std::vector<std::string>;
+  EXPECT_EQ(names(select_metrics(summary, {"y", "x"}, "--metrics").cells[0]), (V{"y", "x"}));
+  EXPECT_EQ(names(select_metrics(summary, {"y"}, "--metrics").cells[1]), (V{"y"}));
+  EXPECT_EQ(names(select_metrics(summary, {"all"}, "--metrics").cells[2]), (V{"x", "y"}));
+  EXPECT_EQ(names(select_metrics(summary, {"*", "x"}, "--metrics").cells[0]), (V{"x", "y"}));
+  // The values travel with their metric.
+  EXPECT_EQ(select_metrics(summary, {"y"}, "--metrics").cells[0].metrics[0].mean, 10.0);
+  try {
+    (void)select_metrics(summary, {"x", "z"}, "--metrics");
+    ADD_FAILURE() << "an unknown metric was accepted";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "--metrics: no metric 'z' in the database; expected 'all', a prefix ending in "
+                 "'*' or one of: x, y");
+  }
+  // The default list skips what a database lacks.
+  EXPECT_EQ(names(select_metrics(summary, {"z", "x"}, "--metrics", true).cells[0]), (V{"x"}));
+  EXPECT_EQ(default_summary_metrics().size(), 11u);
 }
 
 TEST_F(SummaryOfADatabase, WritesCsv) {

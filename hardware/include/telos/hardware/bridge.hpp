@@ -109,6 +109,7 @@ class Bridge {
   [[nodiscard]] const BridgeReport& report() const { return report_; }
   [[nodiscard]] const BridgeOptions& options() const { return options_; }
   [[nodiscard]] RobotLink& link() { return *link_; }
+  [[nodiscard]] const RobotLink& link() const { return *link_; }
 
  private:
   void transmit(std::int64_t tick, const SafeCommand& safe, std::uint16_t extra_flags);

@@ -35,6 +35,10 @@ using HilStep = std::function<HilCommand(const HilTickInput&)>;
 
 struct HilRunOptions {
   std::int64_t max_ticks = 0;  ///< kernel ticks to run (e.g. duration / dt); the run then completes
+  /// Overruns (ticks that started later than the pacer's threshold) are counted; the run lists
+  /// the `overrun` fault only when they exceed this fraction of its ticks. A few late ticks are
+  /// normal on a desktop kernel and not a fault.
+  double overrun_fault_fraction = 0.05;
 };
 
 /// The outcome of `run_hil`.
@@ -48,10 +52,17 @@ struct HilResult {
   LinkCounters link;
   std::vector<std::string> faults;  ///< names of every `HilFault` observed, in enum order
 
+  /// Whether the overruns exceeded `HilRunOptions::overrun_fault_fraction` of the ticks.
+  bool overrun_fault = false;
+  double overrun_fault_fraction = 0.0;  ///< the threshold the run used
+
   /// One line: "completed" or e.g. "missing-state after 57 ticks; faults: state-loss, …".
   [[nodiscard]] std::string status_text() const;
   /// The timing report and counters as a JSON object (written next to `telos run`'s summary).
   [[nodiscard]] std::string to_json() const;
+  /// The overrun count against its threshold, e.g. "3 overruns (> 1 ms late) of 6000 ticks,
+  /// within the 5 % allowed".
+  [[nodiscard]] std::string overrun_text() const;
 };
 
 /// Runs a paced hardware-in-the-loop trial:

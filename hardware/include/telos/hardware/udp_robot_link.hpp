@@ -8,23 +8,28 @@
 
 namespace telos::hardware {
 
-/// An IPv4 UDP address.
+/// A UDP address: a numeric IPv4 or IPv6 host and a port.
 struct UdpEndpoint {
-  std::string host = "127.0.0.1";  ///< dotted quad
+  std::string host = "127.0.0.1";  ///< dotted quad, or IPv6 text without brackets ("::1")
   std::uint16_t port = 0;
 };
 
-/// Parses "udp://A.B.C.D:PORT" (PORT in 1..65535). Throws `telos::InputError` naming the URL and
-/// what was expected.
+/// Parses "udp://HOST:PORT" (PORT in 1..65535). HOST is an IPv4 address (`127.0.0.1`), an IPv6
+/// address in brackets (`[::1]`), or a host name that resolves to loopback addresses only
+/// (`localhost`, looked up in the system's host table): it becomes the first IPv4 loopback
+/// address it resolves to, else `::1`. A name that resolves to anything but loopback, or not at
+/// all, is rejected. Throws `telos::InputError` naming the URL and what was expected.
 [[nodiscard]] UdpEndpoint parse_udp_url(std::string_view url);
 
 struct UdpLinkOptions {
-  UdpEndpoint driver;                    ///< where the driver listens
-  std::string local_host = "127.0.0.1";  ///< the address telos binds (port chosen by the OS)
+  UdpEndpoint driver;  ///< where the driver listens
+  /// The address telos binds (port chosen by the OS); empty: the loopback address of the
+  /// driver's family (127.0.0.1 or ::1).
+  std::string local_host{};
 };
 
-/// The protocol over a connected, non-blocking IPv4 UDP socket. Connecting means only datagrams
-/// from the driver's address are received and a dead driver shows up as ECONNREFUSED.
+/// The protocol over a connected, non-blocking IPv4 or IPv6 UDP socket. Connecting means only
+/// datagrams from the driver's address are received and a dead driver shows up as ECONNREFUSED.
 class UdpRobotLink final : public RobotLink {
  public:
   /// Opens and connects the socket. Throws `telos::InputError` when the address is invalid or

@@ -10,7 +10,9 @@
 #include "telos/models/inference/estimator_bank.hpp"
 #include "telos/models/inference/inference_config.hpp"
 #include "telos/models/operator/control_interface.hpp"
+#include "telos/models/operator/joystick_interface.hpp"
 #include "telos/models/operator/simulated_operator.hpp"
+#include "telos/models/operator/sip_n_puff_interface.hpp"
 #include "telos/models/world/scene.hpp"
 #include "telos/scenarios/yaml_node.hpp"
 
@@ -39,6 +41,17 @@ struct PlannerSettings {
   std::uint64_t seed = 1;               ///< seed of every plan, so a scenario plans once
 };
 
+/// The `interface` section's input thresholds (docs/operator.md); the speeds are in
+/// `Scenario::speeds`. Each applies to one device: the dead zone to the joystick, the pressure
+/// thresholds (on |p|, full scale 1) to the Sip-N-Puff.
+struct InterfaceThresholds {
+  double dead_zone = models::JoystickOptions{}.dead_zone;  ///< `interface.dead_zone`, in [0, 1)
+  double soft_threshold = models::SipNPuffOptions{}.soft_threshold;  ///< `interface.soft_threshold`
+  /// `interface.dead_band_threshold`
+  double dead_band_threshold = models::SipNPuffOptions{}.dead_band_threshold;
+  double hard_threshold = models::SipNPuffOptions{}.hard_threshold;  ///< `interface.hard_threshold`
+};
+
 /// A scenario file, read and checked: everything one trial needs. A plain value.
 struct Scenario {
   std::string name;         ///< `name`, or the file's stem
@@ -53,6 +66,7 @@ struct Scenario {
   double start_gripper = 0.0;     ///< `robot.gripper` (0 open … 1 closed)
   models::InterfaceKind interface = models::InterfaceKind::kJoystick;
   models::InterfaceSpeeds speeds;  ///< `interface.max_linear`, `interface.max_angular`, …
+  InterfaceThresholds thresholds;  ///< `interface.dead_zone`, `interface.soft_threshold`, …
   models::OperatorParams operator_params;
   std::string operator_profile = "novice";
   models::IntentSpec intent;  ///< `operator.intent`

@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -45,8 +46,25 @@ struct SweepSummary {
 /// Summarises every cell of `db`. Throws `telos::InputError` when it holds no sweep.
 [[nodiscard]] SweepSummary summarize(const ResultsDatabase& db);
 
+/// The metrics `telos sweep --summary` prints unless told otherwise: per estimator %
+/// correct-confident and log-loss, and the task's completion, time and mode switches.
+[[nodiscard]] std::vector<std::string> default_summary_metrics();
+
+/// Keeps, in every cell, only the metrics `names` selects, in the order of `names`: a name is a
+/// metric ("rbii-2.log_loss"), a prefix ending in '*' ("rbii-2.*"), or "all" (every metric).
+/// Names that match nothing throw `telos::InputError` naming `source` and the stored metrics,
+/// unless `skip_missing` (for the default list, which a database may lack parts of).
+[[nodiscard]] SweepSummary select_metrics(SweepSummary summary,
+                                          const std::vector<std::string>& names,
+                                          std::string_view source, bool skip_missing = false);
+
+/// The number of cells with at least one stored trial.
+[[nodiscard]] std::size_t stored_cell_count(const SweepSummary& summary);
+
 /// Prints `summary` as aligned text: a header naming the sweep, then one row per (cell, metric)
-/// with the cell's values, n, mean and the 95 % interval, then each cell's status counts.
+/// with the cell's values, n, mean and the 95 % interval, then each cell's status counts. Cells
+/// without a stored trial are left out; the header counts the cells stored, and the grid's size
+/// when it is larger.
 void print_summary_table(std::ostream& out, const SweepSummary& summary);
 /// Writes `summary` as CSV: `cell,<key>…,metric,n,mean,sd,ci95_low,ci95_high` (empty fields for
 /// NaN), one row per (cell, metric).
