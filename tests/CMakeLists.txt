@@ -12,3 +12,6 @@ endforeach()
 # No global, implementation-defined or clock-seeded randomness anywhere in our sources.
 add_test(NAME lint.no_global_randomness
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint_randomness.sh ${PROJECT_SOURCE_DIR})
+# README.md and docs/ stand alone: no references to files outside the repository, no machine paths.
+add_test(NAME lint.docs_stand_alone
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint_docs.sh ${PROJECT_SOURCE_DIR})

@@ -11,3 +11,9 @@ add_test(NAME cli.hil
 add_test(NAME cli.study_small
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_cli_test.sh $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.study_small PROPERTIES TIMEOUT 300)
+# Every scenario key docs/scenario.md and docs/operator.md name is accepted, and every accepted
+# key is documented (the loader is asked through telos validate).
+add_test(NAME cli.scenario_keys_documented
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scenario_keys_doc_test.py
+                 $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.scenario_keys_documented PROPERTIES TIMEOUT 120)
