@@ -15,3 +15,9 @@ add_test(NAME cli.replay_browser
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/replay_browser_test.sh $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR}
                  $<TARGET_FILE:telos-fake-arm>)
 set_tests_properties(cli.replay_browser PROPERTIES TIMEOUT 400)
+# Every scenario key docs/scenario.md and docs/operator.md name is accepted, and every accepted
+# key is documented (the loader is asked through telos validate).
+add_test(NAME cli.scenario_keys_documented
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scenario_keys_doc_test.py
+                 $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.scenario_keys_documented PROPERTIES TIMEOUT 120)
