@@ -33,3 +33,11 @@ groups:
       reaction_delay_s: {normal: [0.3, 0.06], range: [0.15, 0.6]}
       switch_time_joystick_s: {normal: [0.45, 0.08], range: [0.2, 0.9]}
       switch_time_sip_n_puff_s: {normal: [0.9, 0.15], range: [0.45, 1.8]}
+# Every claim's verdict is also judged at these settings (docs/study.md, "Robustness"): other
+# study seeds, a grid of the memory-based estimator's cost scale λ (1/m) and RBII's proximity
+# scale κ (1/m) around the defaults, and each operator model (today the scenarios' own).
+robustness:
+  seeds: [1, 9173, 4421]
+  memory_cost_scale: [30, 100, 300]
+  kappa: [1, 2, 4]
+  operators: [boltzmann]

@@ -70,6 +70,7 @@ std::vector<Override> StudyPlan::cell(std::size_t index, std::optional<double> b
   out.push_back({kChangeKey, t.change_of_intent() ? "1" : "0"});
   out.push_back({kRepetitionKey, std::to_string(t.repetition)});
   for (auto& o : s.overrides(spec)) out.push_back(std::move(o));
+  for (const auto& o : spec.settings) out.push_back(o);
   if (t.stage != StudyStage::kTraining && beta_star) {
     out.push_back({"inference.beta", shortest_double(*beta_star)});
   }

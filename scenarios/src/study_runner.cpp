@@ -224,7 +224,14 @@ StudyReport run_study(const StudyPlan& plan, ResultsDatabase& db, const StudyOpt
   for (std::size_t i = 0; i < n; ++i) everyone[i] = i;
 
   std::size_t finished = 0;  // trials run by this invocation
-  const auto progress = [&](const char* what, std::size_t subject, std::size_t of) {
+  SweepProgress bar(options.progress, options.progress_style, plan.trials.size(), 0);
+  const bool lines = bar.style() == ProgressStyle::kLines;
+  const auto progress = [&](const char* what, std::size_t subject, std::size_t of,
+                            std::size_t trials) {
+    if (!lines) {
+      bar.trials_stored(trials);
+      return;
+    }
     if (options.progress == nullptr) return;
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
     const double rate = elapsed > 0 ? static_cast<double>(finished) / elapsed : 0.0;
@@ -240,7 +247,7 @@ StudyReport run_study(const StudyPlan& plan, ResultsDatabase& db, const StudyOpt
       [&](std::size_t i, TrainingResult r) {
         finished += r.records.size();
         training[i] = std::move(r);
-        progress("trained subject", i + 1, n);
+        progress("trained subject", i + 1, n, training[i].records.size());
       });
   std::vector<double> betas(n);
   for (std::size_t i = 0; i < n; ++i) betas[i] = training[i].fit.beta_star;
@@ -291,8 +298,13 @@ StudyReport run_study(const StudyPlan& plan, ResultsDatabase& db, const StudyOpt
         finished += r.records.size();
         write_new(r.records);
         tables.write_cross(plan, i, betas, r.cross, r.trajectories);
-        progress("subject", i + 1, n);
+        progress("subject", i + 1, n, r.records.size());
       });
+  if (!lines) {
+    // Subjects stored before this run count as done for the bar.
+    bar.trials_stored(plan.trials.size() - std::min(plan.trials.size(), finished));
+    bar.finish();
+  }
   report.ran = finished;
   report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return report;

@@ -127,8 +127,8 @@ bool is_study_file(const std::filesystem::path& path) {
 StudySpec load_study(const std::filesystem::path& path, const StudyOverrides& overrides) {
   const YamlNode root = YamlNode::load_file(path);
   if (!root.is_map()) root.fail("expected a map (a study file, docs/study.md)");
-  root.expect_keys(
-      {"name", "description", "seed", "interfaces", "groups", "training", "tasks", "assistance"});
+  root.expect_keys({"name", "description", "seed", "interfaces", "groups", "training", "tasks",
+                    "assistance", "robustness"});
   root.require_keys({"interfaces", "groups", "tasks"});
   StudySpec s;
   s.source = path.string();
@@ -196,6 +196,8 @@ StudySpec load_study(const std::filesystem::path& path, const StudyOverrides& ov
       s.assisted.push_back(name);
     }
   }
+
+  if (auto r = root.find("robustness")) s.robustness = read_robustness(*r);
 
   if (overrides.seed) s.seed = *overrides.seed;
   if (overrides.subjects_per_cell) {

@@ -5,7 +5,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include "telos/core/input_error.hpp"
+
 namespace telos::scenarios {
+
+ProgressStyle parse_progress_style(const std::string& name) {
+  if (name == "auto") return ProgressStyle::kAutomatic;
+  if (name == "bar") return ProgressStyle::kBar;
+  if (name == "lines") return ProgressStyle::kLines;
+  if (name == "none") return ProgressStyle::kNone;
+  throw InputError({"--progress"}, "expected auto, bar, lines or none, got '" + name + "'");
+}
 
 std::string format_duration(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0.0) return "--";

@@ -4,10 +4,12 @@
 #include <rapidcheck/gtest.h>
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <string>
 
@@ -19,6 +21,7 @@
 #include "telos/scenarios/scenario.hpp"
 #include "telos/scenarios/simulation.hpp"
 #include "telos/scenarios/study_plan.hpp"
+#include "telos/scenarios/study_robustness.hpp"
 #include "telos/scenarios/study_runner.hpp"
 #include "telos/scenarios/study_spec.hpp"
 #include "telos/scenarios/study_tables.hpp"
@@ -268,6 +271,131 @@ TEST(StudyRunner, BetaStarUsesOnlyTheSubjectsOwnTrainingLogs) {
   EXPECT_EQ(fa.trajectories, 4u);
   // ... and a different subject (other parameters, other trials) fits a different β*.
   EXPECT_NE(fit_subject(a, 0).beta_star, fa.beta_star);
+}
+
+const std::string kOneNovice =
+    "  - name: novice\n    subjects: {joystick: 1}\n    params:\n"
+    "      beta_true: {lognormal: [4.0, 0.35], range: [1, 12]}\n";
+
+const std::string kRobustness =
+    "robustness:\n  seeds: [7, 8]\n  memory_cost_scale: [100, 30]\n  kappa: [2, 4]\n"
+    "  operators: [boltzmann, {name: other, set: {operator.params.tremor_sd: 0.05}}]\n";
+
+TEST(StudyRobustness, TheSectionIsReadAndBadEntriesNameTheKey) {
+  const auto dir = scratch();
+  const StudySpec s = load_study(write_study(dir, tiny_study(kOneNovice) + kRobustness));
+  EXPECT_EQ(s.robustness.seeds, (std::vector<std::uint64_t>{7, 8}));
+  EXPECT_EQ(s.robustness.memory_cost_scales, (std::vector<double>{100, 30}));
+  EXPECT_EQ(s.robustness.kappas, (std::vector<double>{2, 4}));
+  ASSERT_EQ(s.robustness.operators.size(), 2u);
+  EXPECT_EQ(s.robustness.operators[1].settings[0].path, "operator.params.tremor_sd");
+  const auto bad = [&](const std::string& section) {
+    return error_of(
+        [&] { (void)load_study(write_study(dir, tiny_study(kOneNovice) + section, "bad.yaml")); });
+  };
+  EXPECT_THAT(bad("robustness: {lambda: [1]}\n"), HasSubstr("lambda"));
+  EXPECT_THAT(bad("robustness: {kappa: [2, 2]}\n"), HasSubstr("robustness.kappa[1]"));
+  EXPECT_THAT(bad("robustness: {kappa: [0]}\n"), HasSubstr("robustness.kappa[0]"));
+  EXPECT_THAT(bad("robustness: {seeds: [1, 1]}\n"), HasSubstr("seed listed twice"));
+  EXPECT_THAT(bad("robustness: {operators: [{name: x, set: {operator.goal: a}}]}\n"),
+              HasSubstr("the scenarios' own"));
+}
+
+TEST(StudyRobustness, VariantsLeaveOutTheStudysOwnSettingAndLambdaStopsAfterStageOne) {
+  const auto dir = scratch();
+  const StudyPlan plan =
+      plan_study(load_study(write_study(dir, tiny_study(kOneNovice) + kRobustness)));
+  const auto variants = robustness_variants(plan);
+  std::vector<std::string> names;
+  for (const auto& v : variants) names.push_back(v.name);
+  // Seed 7, λ = 100 and κ = 2 are the study's own (its seed; the scenarios' defaults).
+  EXPECT_EQ(names, (std::vector<std::string>{"seed-8", "lambda-30", "kappa-4", "operator-other"}));
+  EXPECT_EQ(variants[1].scope, VariantScope::kStageOne);
+  EXPECT_EQ(variants[2].scope, VariantScope::kAllStages);
+  std::set<std::string> hashes = {plan.spec.content_hash};
+  for (const auto& v : variants) hashes.insert(variant_spec(plan.spec, v).content_hash);
+  EXPECT_EQ(hashes.size(), 5u);
+  const StudyPlan lambda = plan_study(variant_spec(plan.spec, variants[1]));
+  for (const auto& t : lambda.trials) EXPECT_NE(t.stage, StudyStage::kAssisted);
+  const auto cell = lambda.cell(lambda.test_trials[0][0], 2.0);
+  EXPECT_TRUE(std::any_of(cell.begin(), cell.end(), [](const Override& o) {
+    return o.path == "inference.memory_cost_scale" && o.value == "30";
+  }));
+  // A seed run draws other trial seeds; a λ run keeps them (its trials pair with the study's).
+  const StudyPlan seed = plan_study(variant_spec(plan.spec, variants[0]));
+  EXPECT_NE(seed.trials[0].seed, plan.trials[0].seed);
+  EXPECT_EQ(lambda.trials[0].seed, plan.trials[0].seed);
+}
+
+/// Stage-one metrics of `db`'s trials, by cell: name -> value.
+std::map<std::size_t, std::map<std::string, double>> stage_one(const ResultsDatabase& db,
+                                                               const StudyPlan& plan) {
+  std::map<std::size_t, std::map<std::string, double>> out;
+  for (const auto& r : db.read_trials()) {
+    if (plan.trials[r.cell].stage != StudyStage::kTeleop) continue;
+    for (const auto& [name, value] : r.metrics) out[r.cell][name] = value;
+  }
+  return out;
+}
+
+TEST(StudyRobustness, StageOneMovesAlikeUnderEveryLambdaAndKappaAndOnlyTheirEstimatorsChange) {
+  // Why the λ x κ grid can combine runs: stage one is unassisted, so λ changes only the
+  // memory-based estimator's figures and κ only RBII-1's and RBII-2's.
+  const auto dir = scratch();
+  const StudyPlan plan =
+      plan_study(load_study(write_study(dir, tiny_study(kOneNovice) + kRobustness)));
+  const auto variants = robustness_variants(plan);
+  const auto run = [&](const StudyPlan& p, const std::string& name) {
+    auto db = ResultsDatabase::open(dir / name);
+    (void)run_study(p, db, quiet(2));
+    return stage_one(db, p);
+  };
+  const auto base = run(plan, "base.db");
+  const auto lambda = run(plan_study(variant_spec(plan.spec, variants[1])), "lambda.db");
+  const auto kappa = run(plan_study(variant_spec(plan.spec, variants[2])), "kappa.db");
+  ASSERT_EQ(base.size(), 3u);  // task 1: 2 goals + change of intent
+  int memory_moved = 0;
+  int rbii_moved = 0;
+  for (const auto& [cell, metrics] : base) {
+    for (const auto& [name, value] : metrics) {
+      const bool memory = name.rfind("memory.", 0) == 0;
+      const bool rbii = name.rfind("rbii-", 0) == 0;
+      const double l = lambda.at(cell).at(name);
+      const double k = kappa.at(cell).at(name);
+      if (!memory) {
+        EXPECT_TRUE(l == value || (std::isnan(l) && std::isnan(value))) << name;
+      }
+      if (!rbii) {
+        EXPECT_TRUE(k == value || (std::isnan(k) && std::isnan(value))) << name;
+      }
+      memory_moved += memory && l != value;
+      rbii_moved += rbii && k != value;
+    }
+  }
+  EXPECT_GT(memory_moved, 0);
+  EXPECT_GT(rbii_moved, 0);
+}
+
+TEST(StudyRobustness, RunsAreListedInTheStudyAndAResumeRunsOnlyTraining) {
+  const auto dir = scratch();
+  const StudyPlan plan = plan_study(load_study(
+      write_study(dir, tiny_study(kOneNovice) + "robustness: {memory_cost_scale: [30]}\n")));
+  {
+    auto db = ResultsDatabase::open(dir / "study.db");
+    (void)run_study(plan, db, quiet(2));
+  }
+  const auto first = run_robustness(plan, dir, quiet(2), "cmd");
+  EXPECT_EQ(first.runs, 1u);
+  EXPECT_EQ(first.trials, 4u + 3u);  // training (1 x 4 goals) and stage one (2 goals + change)
+  EXPECT_EQ(first.ran, 7u);
+  const auto again = run_robustness(plan, dir, quiet(1), "cmd");
+  EXPECT_EQ(again.ran, 4u);  // training only: the stored stages are kept
+  auto db = ResultsDatabase::open(dir / "study.db");
+  EXPECT_THAT(StudyTables(db).dump(),
+              HasSubstr("study_info|robustness|lambda-30 memory_cost_scale 30 stage-one\n"));
+  auto variant = ResultsDatabase::open(dir / "robustness" / "lambda-30" / "study.db");
+  EXPECT_EQ(variant.trial_count(), 7u);
+  EXPECT_THAT(StudyTables(variant).dump(), HasSubstr("memory_cost_scale=30"));
 }
 
 TEST(StudyRunner, OneAndTwoThreadsStoreTheSameStudyAndAResumeRunsNothing) {

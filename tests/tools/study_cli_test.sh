@@ -3,6 +3,8 @@
 # it writes the database, every figure and the claims table; the same plots and summaries as a
 # sweep's work on it;
 # two runs give the same database, report and figures; --report-only rewrites the same bytes;
+# a constant paired difference reads "no variance", time-limit trials are counted, the
+# explanations follow the data; the robustness runs are listed and reported;
 # bad input and a failing report are clear errors.
 set -u
 telos=$1
@@ -11,7 +13,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 study="$src/scenarios/paper/study.yaml"
-args=(study "$study" --subjects 2 --tasks 1 --threads 2 --progress none)
+args=(study "$study" --subjects 2 --tasks 1 --threads 2 --progress none --no-robustness)
 # Relative --out (the command is recorded in the report), so that a second run elsewhere makes
 # the same command line.
 out=$(cd "$work" && "$telos" "${args[@]}" --out a 2>&1) || fail "small study: $out"
@@ -23,11 +25,33 @@ for f in fig6_correct_confident_pct_no_change fig6_correct_confident_pct_change 
   [ -s "$work/a/figures/$f.png" ] || fail "missing figure $f.png"
   grep -q "figures/$f.png" "$work/a/report.md" || fail "report.md does not show $f.png"
 done
-for c in C1 C2 C3 C4 C5 C6 C7 C8 C9 C10 C11 C12 C13 C14 C15; do
+for c in C1 C2 C3 C4 C5 C6 C7 C8 C9 C10 C11 C12 C13 C14 C15 C16; do
   grep -q "^| $c | " "$work/a/report.md" || fail "claims table lacks $c"
 done
-grep -Eq '^\| C1 \|.*\| (holds|\*\*does not hold\*\*) \|$' "$work/a/report.md" || fail "C1 has no verdict"
+grep -Eq '^\| C1 \|.*\| test \| (holds|\*\*[a-z0-9 ]+\*\*) \|' "$work/a/report.md" || fail "C1 has no verdict"
+grep -q "^## Out of scope" "$work/a/report.md" || fail "no scope section"
+grep -q "Fig. 11 and Table 1" "$work/a/report.md" || fail "the scope does not name Fig. 11 / Table 1"
 db="$work/a/study.db"
+# Mode switches of the joystick cells: the same number in every pair (0 in this small study),
+# so the paired test has no variance; the report says so instead of printing p < 0.001.
+grep -E '^\| C12 \|' "$work/a/report.md" | grep -q "p no variance" || fail "C12: no 'no variance'"
+# Censored trials: the report's count of time-limit trials equals the database's.
+limits=$(sqlite3 "$db" "SELECT COUNT(*) FROM trials t JOIN cells c ON c.cell = t.cell AND
+  c.key = 'study.stage' WHERE t.status = 'time-limit' AND c.value IN ('rbii-1', 'rbii-2')")
+[ "$limits" -ge 1 ] || fail "expected a time-limit trial in stage two of the small study"
+counted=$(grep -E '^\| (novice|end-user) \|' "$work/a/report.md" | awk -F'|' '{split($11, a, "/"); s += a[2]} END {print s}')
+[ "$counted" -eq "$limits" ] || fail "report counts $counted time-limit trials, database $limits"
+grep -E '^\| C13 \|' "$work/a/report.md" | grep -q "1 rbii-1" || fail "C13 does not show its censored trial"
+grep -q "time-limit trial(s) (1 rbii-1) are left out" "$work/a/report.md" || fail "no censoring explanation"
+# The explanations are computed from the data: change the data, and they change.
+mkdir "$work/changed"
+cp "$db" "$work/changed/study.db"
+sqlite3 "$work/changed/study.db" "UPDATE metrics SET value = value + 40 WHERE name = 'rbii-2.correct_confident_pct'"
+"$telos" study --report-only --no-robustness --out "$work/changed" > /dev/null || fail "report on changed data"
+why() { sed -n '/^### Where the simulation disagrees/,/^## /p' "$1"; }
+[ -n "$(why "$work/a/report.md")" ] || fail "no explanations"
+[ "$(why "$work/a/report.md")" != "$(why "$work/changed/report.md")" ] || fail "explanations ignore the data"
+grep -E '^\* \*\*C2\*\*' "$work/a/report.md" | grep -q "novice, sip-n-puff" || fail "C2's text names no cell"
 [ "$(sqlite3 "$db" 'SELECT COUNT(*) FROM trials')" -eq 136 ] || fail "expected 136 stored trials"
 [ "$(sqlite3 "$db" 'SELECT COUNT(*) FROM subjects')" -eq 8 ] || fail "expected 8 subjects"
 [ "$(sqlite3 "$db" 'SELECT COUNT(*) FROM cross_log_loss')" -eq 64 ] || fail "expected 8 x 8 cross losses"
@@ -59,4 +83,22 @@ out=$("$telos" study "$work/none.yaml" --out "$work/b" 2>&1); [ $? -eq 2 ] || fa
 "$telos" study --report-only --out "$work/a" --report-script "$work/none.py" > /dev/null 2>&1
 [ $? -eq 3 ] || fail "a failing report script must exit 3"
 [ -f "$db" ] || fail "the database is gone after a failing report"
+# Robustness: a study file with a robustness section runs its variants (a second seed and one
+# λ, stage one only) beside the study, lists them in the database and reports a table.
+sed -e '/^robustness:/,$d' -e "s|\"\([a-z0-9]*-{interface}.yaml\)\"|\"$src/scenarios/paper/\1\"|" \
+    "$study" > "$work/robust.yaml"
+printf 'robustness:\n  seeds: [1, 2]\n  memory_cost_scale: [30]\n' >> "$work/robust.yaml"
+out=$("$telos" study "$work/robust.yaml" --subjects 1 --tasks 1 --threads 2 --progress none \
+      --out "$work/r" 2>&1) || fail "robust study: $out"
+echo "$out" | grep -q "robustness: 2 runs, 112 trials" || fail "expected 2 runs (68 + 44 trials): $out"
+[ -f "$work/r/robustness/seed-2/study.db" ] && [ -f "$work/r/robustness/lambda-30/study.db" ] ||
+  fail "robustness databases missing"
+grep -q "^## Robustness" "$work/r/report.md" || fail "no robustness section"
+grep -q "| seed 1, λ 100, κ 2 | seed 2 | λ 30, κ 2 | robust? |" "$work/r/report.md" ||
+  fail "robustness table header: $(grep -A2 '^## Robustness' "$work/r/report.md")"
+[ "$(grep -cE '^\| C[0-9]+ \| .* \| (robust: holds in all|holds at no setting|holds here|fails here).* \|$' \
+     "$work/r/report.md")" -eq 16 ] || fail "robustness table lacks a claim's summary"
+grep -q "^Build: " "$work/r/report.md" || fail "the report does not name the build"
+grep -q -- "--subjects 1 --tasks 1 --threads 2 --progress none --out $work/r" "$work/r/report.md" ||
+  fail "the report does not give the actual command line"
 echo "study CLI: all checks passed"

@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,9 +18,11 @@
 #include "telos/core/input_error.hpp"
 #include "telos/scenarios/results_database.hpp"
 #include "telos/scenarios/study_plan.hpp"
+#include "telos/scenarios/study_robustness.hpp"
 #include "telos/scenarios/study_runner.hpp"
 #include "telos/scenarios/study_spec.hpp"
 #include "telos/scenarios/study_tables.hpp"
+#include "telos/scenarios/sweep_progress.hpp"
 
 extern char** environ;
 
@@ -39,23 +43,40 @@ struct StudyArgs {
   bool no_report = false;
   std::string python = "/usr/bin/python3";
   std::string report_script;
-  std::string progress = "lines";
+  std::string progress = "auto";
+  bool no_robustness = false;
   std::string report;   // the report's path (default OUT/report.md)
   std::string figures;  // the figures' folder (default OUT/figures)
 };
 
-/// The command line that made the study, canonically (stored in the database, shown in the
-/// report).
+/// The command line this process was started with, words separated by spaces (Linux's
+/// /proc/self/cmdline), or a canonical reconstruction when it cannot be read.
 std::string command_line(const StudyArgs& a) {
-  std::string c = "telos study";
-  c += " " + a.study;
+  std::ifstream in("/proc/self/cmdline", std::ios::binary);
+  std::string raw((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!raw.empty()) {
+    if (raw.back() == '\0') raw.pop_back();
+    for (char& c : raw) {
+      if (c == '\0') c = ' ';
+    }
+    return raw;
+  }
+  std::string c = "telos study " + a.study;
   if (a.seed >= 0) c += " --seed " + std::to_string(a.seed);
   if (a.subjects != -1) c += " --subjects " + std::to_string(a.subjects);
   if (a.tasks != -1) c += " --tasks " + std::to_string(a.tasks);
-  c += " --out " + a.out;
-  if (!a.report.empty()) c += " --report " + a.report;
-  if (!a.figures.empty()) c += " --figures " + a.figures;
-  return c;
+  return c + " --out " + a.out;
+}
+
+/// The binary and build that ran the study: "<path of the executable> (telos <version>,
+/// <build type> build)".
+std::string build_description() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  std::string type = TELOS_BUILD_TYPE;
+  if (type.empty()) type = "unspecified";
+  return (ec ? std::string("telos") : exe.string()) + " (telos " + TELOS_VERSION + ", " + type +
+         " build)";
 }
 
 /// Runs the report script on the study database; returns its exit status (or -1 when it could
@@ -115,9 +136,7 @@ void run(const StudyArgs& args, int* exit_code) {
     return;
   }
   if (args.study.empty()) throw InputError({"telos study"}, "expected a STUDY file");
-  if (args.progress != "lines" && args.progress != "none") {
-    throw InputError({"--progress"}, "expected lines or none, got '" + args.progress + "'");
-  }
+  const ts::ProgressStyle style = ts::parse_progress_style(args.progress);
   if (args.threads < 0) {
     throw InputError({"--threads"}, "expected a whole number >= 0 (0: one per hardware thread)");
   }
@@ -139,13 +158,17 @@ void run(const StudyArgs& args, int* exit_code) {
   ts::StudyOptions options;
   options.threads = static_cast<std::size_t>(args.threads);
   options.version = TELOS_VERSION;
-  options.progress = args.progress == "none" ? nullptr : stderr;
+  options.progress = style == ts::ProgressStyle::kNone ? nullptr : stderr;
+  options.progress_style = style;
+  const std::string command = command_line(args);
   ts::StudyReport report;
   {
     // Closed before the report runs, so that the file is complete on disk.
     auto db = ts::ResultsDatabase::open(db_path);
     report = ts::run_study(plan, db, options);
-    ts::StudyTables(db).set_info("command", command_line(args));
+    const ts::StudyTables tables(db);
+    tables.set_info("command", command);
+    tables.set_info("build", build_description());
   }
   std::printf(
       "study %s: %zu subjects, %zu trials (%zu run by this invocation, %zu subjects already "
@@ -153,6 +176,11 @@ void run(const StudyArgs& args, int* exit_code) {
       report.id.c_str(), report.subjects, report.total, report.ran, report.already_done,
       report.seconds, report.seconds > 0 ? static_cast<double>(report.ran) / report.seconds : 0.0,
       db_path.string().c_str());
+  if (!args.no_robustness && !plan.spec.robustness.empty()) {
+    const ts::RobustnessReport r = ts::run_robustness(plan, out, options, command);
+    std::printf("robustness: %zu runs, %zu trials (%zu run by this invocation) in %.1f s into %s\n",
+                r.runs, r.trials, r.ran, r.seconds, (out / "robustness").string().c_str());
+  }
   if (!args.no_report) report_or_fail(args, db_path, out, exit_code);
 }
 
@@ -168,7 +196,10 @@ void add_study_command(CLI::App& app, int* exit_code) {
                   "file's counts)");
   cmd->add_option("--tasks", args->tasks, "use only the first N tasks of the file");
   cmd->add_option("--threads", args->threads, "worker threads (default: one per hardware thread)");
-  cmd->add_option("--progress", args->progress, "lines (default) or none, on stderr");
+  cmd->add_option("--progress", args->progress,
+                  "auto (default: a bar on a terminal, else lines), bar, lines or none, on stderr");
+  cmd->add_flag("--no-robustness", args->no_robustness,
+                "skip the runs of the study file's robustness section");
   cmd->add_flag("--report-only", args->report_only,
                 "only (re)write the report from an existing DIR/study.db");
   cmd->add_flag("--no-report", args->no_report, "run the study, skip the report");

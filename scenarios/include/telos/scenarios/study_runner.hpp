@@ -11,6 +11,7 @@
 #include "telos/scenarios/simulation.hpp"
 #include "telos/scenarios/study_plan.hpp"
 #include "telos/scenarios/study_tables.hpp"
+#include "telos/scenarios/sweep_progress.hpp"
 
 namespace telos::scenarios {
 
@@ -34,7 +35,10 @@ struct CapturedTrial {
 struct StudyOptions {
   std::size_t threads = 0;          ///< worker threads; 0 = hardware concurrency
   std::string version = "unknown";  ///< recorded in a new database's `sweep` row
-  std::FILE* progress = stderr;     ///< one line per finished subject; nullptr: quiet
+  std::FILE* progress = stderr;     ///< where progress goes; nullptr: quiet
+  /// kBar: the sweep's bar (trials done / total, rate, ETA); kLines: one line per trained and
+  /// per finished subject; kAutomatic: a bar on a terminal, else lines; kNone: quiet.
+  ProgressStyle progress_style = ProgressStyle::kLines;
 };
 
 /// What a study run did.

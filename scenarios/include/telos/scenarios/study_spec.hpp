@@ -10,6 +10,8 @@
 
 #include "telos/core/random_stream.hpp"
 #include "telos/models/inference/beta_fit.hpp"
+#include "telos/scenarios/study_robustness.hpp"
+#include "telos/scenarios/yaml_node.hpp"
 
 namespace telos::scenarios {
 
@@ -69,6 +71,11 @@ struct StudySpec {
   std::vector<std::string> assisted = {"rbii-1", "rbii-2"};
   /// FNV-1a of the file's content after the overrides, 16 hex digits.
   std::string content_hash;
+  /// Scenario keys set on every trial (a robustness run's setting, e.g. `inference.kappa`);
+  /// empty for the study file itself.
+  std::vector<Override> settings;
+  /// The settings the report checks every claim against (`robustness:`, docs/study.md).
+  StudyRobustness robustness;
 
   /// The scenario file `pattern` names for `interface`, resolved against `directory`.
   [[nodiscard]] std::filesystem::path scenario_path(const std::string& pattern,

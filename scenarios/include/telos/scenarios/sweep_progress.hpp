@@ -51,6 +51,10 @@ class SweepProgress {
   bool drawn_ = false;
 };
 
+/// The style a `--progress` value names: "auto", "bar", "lines" or "none". Throws
+/// `telos::InputError` (key `--progress`) for anything else.
+[[nodiscard]] ProgressStyle parse_progress_style(const std::string& name);
+
 /// "12s", "3m05s", "2h01m" (seconds rounded up; "--" when not finite or negative).
 [[nodiscard]] std::string format_duration(double seconds);
 /// The bar line: "[#####.....]  540/12100 trials (4.5%)  35.2 trials/s  ETA 5m29s". `rate` in
