@@ -10,6 +10,7 @@ PACKAGES="
   librapidcheck-dev googletest libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev libsqlite3-dev sqlite3 nlohmann-json3-dev jq
   python3-matplotlib python3-numpy python3-scipy python3-pandas python3-statsmodels
+  python3-yaml python3-pil
   clang libclang-rt-14-dev
   openmpi-bin libopenmpi-dev
   libroscpp-dev libgeometry-msgs-dev libsensor-msgs-dev libstd-msgs-dev catkin

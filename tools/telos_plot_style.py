@@ -119,8 +119,10 @@ def positive_dpi(text):
 
 
 def configure(plt):
-    """The shared rc settings (fonts, and a fixed SVG id salt for reproducible files)."""
-    plt.rcParams.update({"font.size": 8, "svg.hashsalt": "telos", "pdf.compression": 6})
+    """The shared rc settings: fonts, SVG text kept as text (editable, searchable), and a fixed
+    SVG id salt for reproducible files."""
+    plt.rcParams.update({"font.size": 8, "svg.hashsalt": "telos", "svg.fonttype": "none",
+                         "pdf.compression": 6})
 
 
 def save_figure(plt, fig, out_dir, stem, fmt=DEFAULT_FORMAT, dpi=DEFAULT_DPI):

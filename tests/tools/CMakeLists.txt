@@ -11,3 +11,9 @@ add_test(NAME cli.hil
 add_test(NAME cli.study_small
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_cli_test.sh $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.study_small PROPERTIES TIMEOUT 300)
+# The study report's statistics, claim logic and the shared plot style (Debian's Python).
+add_test(NAME python.study_report
+         COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/python
+                 -p "test_*.py")
+set_tests_properties(python.study_report PROPERTIES
+                     ENVIRONMENT "MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120)

@@ -68,15 +68,22 @@ std::string command_line(const StudyArgs& a) {
   return c + " --out " + a.out;
 }
 
-/// The binary and build that ran the study: "<path of the executable> (telos <version>,
-/// <build type> build)".
+/// The binary and build that ran the study: "<the executable, relative to the working
+/// directory> (telos <version>, <build type> build)".
 std::string build_description() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   std::string type = TELOS_BUILD_TYPE;
   if (type.empty()) type = "unspecified";
-  return (ec ? std::string("telos") : exe.string()) + " (telos " + TELOS_VERSION + ", " + type +
-         " build)";
+  // Relative to the working directory when below it (no machine path in a committed report).
+  std::string shown = "telos";
+  if (!ec) {
+    shown = exe.filename().string();
+    const fs::path cwd = fs::current_path(ec);
+    const fs::path rel = ec ? fs::path() : exe.lexically_relative(cwd);
+    if (!rel.empty() && *rel.begin() != "..") shown = rel.string();
+  }
+  return shown + " (telos " + TELOS_VERSION + ", " + type + " build)";
 }
 
 /// Runs the report script on the study database; returns its exit status (or -1 when it could

@@ -27,12 +27,13 @@ def run_script(*argv):
     return types.SimpleNamespace(returncode=code, stdout=out.getvalue(), stderr=err.getvalue())
 
 
-def write_summaries(folder):
+def write_summaries(folder, interfaces=("joystick", "sip-n-puff"),
+                    modes=("none", "rbii-1", "rbii-2")):
     """12 summaries: 2 interfaces x 3 assistance modes x 2 seeds, with the simulation's names."""
     os.makedirs(folder, exist_ok=True)
     n = 0
-    for interface in ("joystick", "sip-n-puff"):
-        for assistance in ("none", "rbii-1", "rbii-2"):
+    for interface in interfaces:
+        for assistance in modes:
             for seed in (1, 2):
                 metrics = {"task.time_s": 30.0 + seed + (10 if assistance == "none" else 0),
                            "task.mode_switches": 8 + seed, "task.collisions": 0,
@@ -110,6 +111,76 @@ class PlotResults(unittest.TestCase):
                                 capture_output=True, text=True, check=False)
         self.assertEqual(result.returncode, 0, result.stderr)
         self.assert_png(os.path.join(ARGS.workdir, "program", "log_loss_bars.png"))
+
+    def test_formats_and_dpi_read_back_from_the_files(self):
+        from PIL import Image
+        out = os.path.join(ARGS.workdir, "formats")
+        self.assertEqual(run_script("--json", self.json_dir, "--out", out, "--plot",
+                                    "logloss").returncode, 0)
+        with Image.open(os.path.join(out, "log_loss_bars.png")) as im:  # default: 200 dpi PNG
+            self.assertAlmostEqual(im.info["dpi"][0], 200, places=2)
+            self.assertEqual(im.size, (1300, 880))  # 6.5 x 4.4 inches
+        self.assertEqual(run_script("--json", self.json_dir, "--out", out, "--plot", "logloss",
+                                    "--dpi", "300").returncode, 0)
+        with Image.open(os.path.join(out, "log_loss_bars.png")) as im:
+            self.assertAlmostEqual(im.info["dpi"][0], 300, places=2)
+            self.assertEqual(im.size, (1950, 1320))
+        for fmt, magic in (("pdf", b"%PDF"), ("svg", b"<?xml")):
+            self.assertEqual(run_script("--json", self.json_dir, "--out", out, "--plot",
+                                        "logloss", "--format", fmt).returncode, 0)
+            with open(os.path.join(out, f"log_loss_bars.{fmt}"), "rb") as f:
+                self.assertEqual(f.read(len(magic)), magic)
+        with contextlib.redirect_stderr(io.StringIO()), self.assertRaises(SystemExit) as e:
+            PLOT.main(["--json", self.json_dir, "--out", out, "--format", "gif"])
+        self.assertEqual(e.exception.code, 2)
+
+    def svg_text(self, *argv):
+        out = os.path.join(ARGS.workdir, "svg")
+        shutil.rmtree(out, ignore_errors=True)
+        result = run_script(*argv, "--out", out, "--format", "svg")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        return {name: open(os.path.join(out, name), encoding="utf-8").read()
+                for name in os.listdir(out)}
+
+    def test_panels_name_the_interface_and_captions_state_n(self):
+        folder = os.path.join(ARGS.workdir, "joystick_only")
+        write_summaries(folder, interfaces=("joystick",))
+        svg = self.svg_text("--json", folder, "--plot", "progress")
+        text = svg["progress_correct_confident.svg"]
+        self.assertIn("3-axis joystick (n = 2 trials)", text)  # 2 teleoperated trials
+        self.assertNotIn(">all", text)
+        self.assertIn("mean ± s.e. over n trials", text)
+
+    def test_the_task_plot_is_drawn_for_teleoperation_alone(self):
+        folder = os.path.join(ARGS.workdir, "teleop_only")
+        write_summaries(folder, modes=("none",))
+        svg = self.svg_text("--json", folder, "--plot", "task")
+        self.assertIn("Teleop", svg["task_bars.svg"])
+        self.assertIn("n = 2 trials", svg["task_bars.svg"])
+
+    def test_a_database_names_its_scenario_for_unswept_axes(self):
+        scenario = os.path.join(ARGS.workdir, "scenario.yaml")
+        with open(scenario, "w", encoding="utf-8") as f:
+            f.write("interface: {type: sip-n-puff}\nassistance: {estimator: none}\n")
+        svg = self.svg_text("--db", self.db, "--plot", "progress", "--scenario", scenario,
+                            "--where", "assistance.estimator=none")
+        self.assertIn("Sip-N-Puff", svg["progress_log_loss.svg"])
+
+    def test_heatmap_labels_are_dark_on_light_cells(self):
+        svg = self.svg_text("--db", self.db, "--plot", "heatmap")
+        text = svg["heatmap_correct_confident.svg"]
+        # The cells' values are the 8-point labels: default (black) text on the light cells,
+        # white on the dark ones; both occur on this grid.
+        dark = text.count('<text style="font: 8px')
+        light = text.count('<text style="fill: #ffffff; font: 8px')
+        self.assertGreater(dark, 0, "no dark label")
+        self.assertGreater(light, 0, "no white label")
+        self.assertEqual(dark + light, 9)
+
+    def test_one_standard_error_helper(self):
+        m, se = PLOT.mean_se([4.0])
+        self.assertEqual(m, 4.0)
+        self.assertTrue(se != se)  # n = 1: not defined (nan), as in the study report
 
     def test_bad_input_is_one_line_and_nonzero(self):
         out = os.path.join(ARGS.workdir, "bad")
