@@ -80,6 +80,8 @@ done
 out=$("$telos" study "$study" --subjects 0 --out "$work/b" 2>&1); [ $? -eq 2 ] || fail "--subjects 0: $out"
 echo "$out" | grep -q -- "--subjects" || fail "message for --subjects 0: $out"
 out=$("$telos" study "$work/none.yaml" --out "$work/b" 2>&1); [ $? -eq 2 ] || fail "missing file"
+out=$("$telos" study "$study" --progress dots --out "$work/b" 2>&1); [ $? -eq 2 ] || fail "--progress dots"
+echo "$out" | grep -q "expected auto, bar, lines or none" || fail "message for --progress dots: $out"
 "$telos" study --report-only --out "$work/a" --report-script "$work/none.py" > /dev/null 2>&1
 [ $? -eq 3 ] || fail "a failing report script must exit 3"
 [ -f "$db" ] || fail "the database is gone after a failing report"
@@ -88,8 +90,10 @@ out=$("$telos" study "$work/none.yaml" --out "$work/b" 2>&1); [ $? -eq 2 ] || fa
 sed -e '/^robustness:/,$d' -e "s|\"\([a-z0-9]*-{interface}.yaml\)\"|\"$src/scenarios/paper/\1\"|" \
     "$study" > "$work/robust.yaml"
 printf 'robustness:\n  seeds: [1, 2]\n  memory_cost_scale: [30]\n' >> "$work/robust.yaml"
-out=$("$telos" study "$work/robust.yaml" --subjects 1 --tasks 1 --threads 2 --progress none \
+out=$("$telos" study "$work/robust.yaml" --subjects 1 --tasks 1 --threads 2 --progress bar \
       --out "$work/r" 2>&1) || fail "robust study: $out"
+# --progress bar: the sweep's bar, with trials done / total and an ETA.
+echo "$out" | tr '\r' '\n' | grep -Eq '^\[#+\]  68/68 trials \(100.0%\) .* ETA ' || fail "no progress bar: $out"
 echo "$out" | grep -q "robustness: 2 runs, 112 trials" || fail "expected 2 runs (68 + 44 trials): $out"
 [ -f "$work/r/robustness/seed-2/study.db" ] && [ -f "$work/r/robustness/lambda-30/study.db" ] ||
   fail "robustness databases missing"
@@ -99,6 +103,6 @@ grep -q "| seed 1, λ 100, κ 2 | seed 2 | λ 30, κ 2 | robust? |" "$work/r/rep
 [ "$(grep -cE '^\| C[0-9]+ \| .* \| (robust: holds in all|holds at no setting|holds here|fails here).* \|$' \
      "$work/r/report.md")" -eq 16 ] || fail "robustness table lacks a claim's summary"
 grep -q "^Build: " "$work/r/report.md" || fail "the report does not name the build"
-grep -q -- "--subjects 1 --tasks 1 --threads 2 --progress none --out $work/r" "$work/r/report.md" ||
+grep -q -- "--subjects 1 --tasks 1 --threads 2 --progress bar --out $work/r" "$work/r/report.md" ||
   fail "the report does not give the actual command line"
 echo "study CLI: all checks passed"

@@ -287,7 +287,7 @@ CLAIMS = [
           "Fig. 8)", "stage one, per estimator (smallest shown)", "nats", True,
           ["group", "interface"], change_log_loss_measure),
     Claim("C16", "Memory-based inference is more often confidently wrong than RBII "
-          "(% incorrect-confident, §6.1)", "stage one", "pp", False,
+          "(% incorrect-confident, §7)", "stage one", "pp", False,
           ["group", "interface", "coi"],
           estimator_measure("incorrect_confident_pct", "memory", ["rbii-1", "rbii-2"], True,
                             PAPER_ESTIMATORS)),

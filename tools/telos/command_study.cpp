@@ -98,6 +98,7 @@ int run_report(const StudyArgs& args, const fs::path& db, const fs::path& out) {
                                      db.string(), "--out", out.string()};
   if (!args.report.empty()) argv_s.insert(argv_s.end(), {"--report", args.report});
   if (!args.figures.empty()) argv_s.insert(argv_s.end(), {"--figures", args.figures});
+  if (args.no_robustness) argv_s.emplace_back("--no-robustness");
   std::vector<char*> argv;
   for (auto& a : argv_s) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -206,7 +207,7 @@ void add_study_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--progress", args->progress,
                   "auto (default: a bar on a terminal, else lines), bar, lines or none, on stderr");
   cmd->add_flag("--no-robustness", args->no_robustness,
-                "skip the runs of the study file's robustness section");
+                "skip the runs of the study file's robustness section and its table");
   cmd->add_flag("--report-only", args->report_only,
                 "only (re)write the report from an existing DIR/study.db");
   cmd->add_flag("--no-report", args->no_report, "run the study, skip the report");
