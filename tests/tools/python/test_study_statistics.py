@@ -15,6 +15,7 @@ sys.path.insert(0, os.path.abspath(TOOLS))
 
 import telos_plot_style as style  # noqa: E402
 from studyreport import claims as cl  # noqa: E402
+from studyreport import robustness as rb  # noqa: E402
 from studyreport import statistics as st  # noqa: E402
 from studyreport.loading import with_memory_from  # noqa: E402
 
@@ -175,6 +176,20 @@ class ClaimLogic(unittest.TestCase):
         out = with_memory_from({"trials": mine, "path": "a"}, {"trials": theirs, "path": "b"})
         self.assertEqual(out["trials"]["memory.log_loss"].iloc[0], 5.0)
         self.assertEqual(out["trials"]["rbii-2.log_loss"].iloc[0], 2.0)
+
+
+class RobustnessSummary(unittest.TestCase):
+    CHOSEN = [("study", "seed 1, λ 100, κ 2", None, {}), ("seed", "seed 9", None, {})] + [
+        ("grid", f"λ {l}, κ {k}", None, {"λ": l, "κ": k})
+        for k in ("2", "4") for l in ("100", "30", "300") if (l, k) != ("100", "2")]
+
+    def test_a_claim_that_turns_with_lambda_alone_is_named_by_lambda(self):
+        turned = [False, False] + [c[3]["λ"] == "300" for c in self.CHOSEN[2:]]
+        self.assertEqual(rb.turning_points(self.CHOSEN, turned), ["λ 300 (at every κ)"])
+
+    def test_otherwise_the_settings_are_listed(self):
+        turned = [False, True] + [c[1] == "λ 30, κ 4" for c in self.CHOSEN[2:]]
+        self.assertEqual(rb.turning_points(self.CHOSEN, turned), ["seed 9", "λ 30, κ 4"])
 
 
 class PlotStyle(unittest.TestCase):
