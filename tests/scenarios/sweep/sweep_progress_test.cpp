@@ -4,6 +4,8 @@
 
 #include <limits>
 
+#include "telos/core/input_error.hpp"
+
 namespace telos::scenarios {
 namespace {
 
@@ -24,6 +26,22 @@ TEST(SweepProgress, BarShowsDoneRateAndEta) {
   EXPECT_EQ(format_progress_bar(10, 10, 4.0, 4),
             "[####]  10/10 trials (100.0%)  4.0 trials/s  ETA 0s");
   EXPECT_EQ(format_progress_bar(0, 10, 0.0, 4), "[....]  0/10 trials (0.0%)  0.0 trials/s  ETA --");
+}
+
+TEST(SweepProgress, ParsedStylesAndAClearErrorForOthers) {
+  EXPECT_EQ(parse_progress_style("auto"), ProgressStyle::kAutomatic);
+  EXPECT_EQ(parse_progress_style("bar"), ProgressStyle::kBar);
+  EXPECT_EQ(parse_progress_style("lines"), ProgressStyle::kLines);
+  EXPECT_EQ(parse_progress_style("none"), ProgressStyle::kNone);
+  try {
+    (void)parse_progress_style("dots");
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--progress"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("expected auto, bar, lines or none, got 'dots'"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(SweepProgress, AutomaticIsLinesWhenNotATerminal) {
