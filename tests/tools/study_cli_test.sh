@@ -42,7 +42,12 @@ limits=$(sqlite3 "$db" "SELECT COUNT(*) FROM trials t JOIN cells c ON c.cell = t
 counted=$(grep -E '^\| (novice|end-user) \|' "$work/a/report.md" | awk -F'|' '{split($11, a, "/"); s += a[2]} END {print s}')
 [ "$counted" -eq "$limits" ] || fail "report counts $counted time-limit trials, database $limits"
 grep -E '^\| C13 \|' "$work/a/report.md" | grep -q "1 rbii-1" || fail "C13 does not show its censored trial"
-grep -q "time-limit trial(s) (1 rbii-1) are left out" "$work/a/report.md" || fail "no censoring explanation"
+# ... and the explanation names the trial that decides it, as the database has it.
+limited=$(sqlite3 "$db" "SELECT s.value FROM trials t JOIN cells s ON s.cell = t.cell AND
+  s.key = 'study.subject' JOIN cells g ON g.cell = t.cell AND g.key = 'study.stage'
+  WHERE t.status = 'time-limit' AND g.value = 'rbii-1' LIMIT 1")
+grep -q "time-limit trial(s) (1 rbii-1: $limited task1 .* (rbii-1)) are left out" "$work/a/report.md" ||
+  fail "no censoring explanation naming $limited"
 # The explanations are computed from the data: change the data, and they change.
 mkdir "$work/changed"
 cp "$db" "$work/changed/study.db"

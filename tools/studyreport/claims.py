@@ -61,7 +61,7 @@ class Claim:
 def empty_result():
     return {"effect": math.nan, "lo": math.nan, "hi": math.nan, "vs": "", "p": math.nan,
             "anova": math.nan, "n": 0, "no_variance": False, "test": "", "censored": {},
-            "all_lo_positive": False, "effect_uncensored": math.nan}
+            "all_lo_positive": False, "effect_uncensored": math.nan, "censored_trials": []}
 
 
 def compare(table, pairs, higher, family, anova=True):
@@ -126,7 +126,13 @@ def censored_pairs(trials, stages):
     limit = t[t.status == "time-limit"]
     keys = set(map(tuple, limit[PAIR_KEYS].values.tolist()))
     counts = {s: int((limit.stage == s).sum()) for s in stages}
-    return keys, counts
+    return keys, counts, [trial_name(r) for r in limit.to_dict("records")]
+
+
+def trial_name(row):
+    """A trial as the report names it: "novice-joystick-03 task2 change of intent (rbii-1)"."""
+    what = "change of intent" if row["coi"] == 1 else f"goal {row['goal']}"
+    return f"{row['subject']} {row['task']} {what} ({row['stage']})"
 
 
 def drop_keys(trials, keys):
@@ -142,7 +148,7 @@ def stage_measure(metric, worse, others, levels):
     censored trial pairs left out; `effect_uncensored` is the effect with them."""
     def measure(trials, data):
         t = trials[trials.stage.isin(levels)]
-        keys, counts = censored_pairs(t, levels)
+        keys, counts, names = censored_pairs(t, levels)
         kept = drop_keys(t, keys)
         pairs = [(o, worse) for o in others]
         k = len(levels)
@@ -152,6 +158,7 @@ def stage_measure(metric, worse, others, levels):
         r["effect_uncensored"] = compare(full, pairs, False, 1, anova=False)["effect"] \
             if len(full) else math.nan
         r["censored"] = counts
+        r["censored_trials"] = names
         return r
     return measure
 
@@ -211,6 +218,7 @@ def interface_time_measure(trials, data):
     r["effect"], r["lo"], r["hi"], r["p"] = st.welch(a.values, b.values)
     r["n"], r["test"] = len(a) + len(b), "Welch t"
     r["censored"] = {"teleop": int(limit.sum())}
+    r["censored_trials"] = [trial_name(x) for x in t[limit].to_dict("records")]
     r["all_lo_positive"] = not math.isnan(r["lo"]) and r["lo"] > 0
     return r
 

@@ -69,9 +69,13 @@ def explain(row):
         r = c["result"]
         excluded = sum(r["censored"].values()) if r["censored"] else 0
         if excluded:
-            parts.append(f"in {c['name']} {excluded} time-limit trial(s) ({censored_text(r)}) "
-                         f"are left out with their pairs; with them the effect would be "
-                         f"{fmt(r['effect_uncensored'])} {claim.unit}")
+            names = r.get("censored_trials", [])
+            shown = ", ".join(names[:4]) + (f" and {len(names) - 4} more" if len(names) > 4 else "")
+            with_them = fmt(r["effect_uncensored"])
+            parts.append(f"in {c['name']} {excluded} time-limit trial(s) ({censored_text(r)}: "
+                         f"{shown}) are left out with their pairs"
+                         + (f"; with them the effect would be {with_them} {claim.unit}"
+                            if with_them != "–" else ""))
     holding = [c["name"] for c in row["cells"] if c["outcome"] == Outcome.HOLDS]
     if holding:
         parts.append("it holds in " + "; ".join(holding))
