@@ -11,6 +11,7 @@ PACKAGES="
   libyaml-cpp-dev libcli11-dev libsqlite3-dev sqlite3 nlohmann-json3-dev jq
   python3-matplotlib python3-numpy python3-scipy python3-pandas python3-statsmodels
   libjs-three chromium
+  python3-yaml python3-pil
   clang libclang-rt-14-dev
   openmpi-bin libopenmpi-dev
   libroscpp-dev libgeometry-msgs-dev libsensor-msgs-dev libstd-msgs-dev catkin

@@ -21,3 +21,9 @@ add_test(NAME cli.scenario_keys_documented
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scenario_keys_doc_test.py
                  $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.scenario_keys_documented PROPERTIES TIMEOUT 120)
+# The study report's statistics, claim logic and the shared plot style (Debian's Python).
+add_test(NAME python.study_report
+         COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/python
+                 -p "test_*.py")
+set_tests_properties(python.study_report PROPERTIES
+                     ENVIRONMENT "MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120)
