@@ -5,7 +5,7 @@ add_executable(telos
   telos/command_registry.cpp
   telos/main.cpp
 )
-foreach(command version infer fit_beta run validate sweep plot hil study merge)
+foreach(command version infer fit_beta fit run validate sweep plot hil study merge)
   include(telos/command_${command}.cmake OPTIONAL)
 endforeach()
 target_include_directories(telos PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,1 +1,2 @@
-target_sources(telos_scenarios PRIVATE ${CMAKE_CURRENT_LIST_DIR}/inference_section.cpp)
+target_sources(telos_scenarios PRIVATE ${CMAKE_CURRENT_LIST_DIR}/inference_section.cpp
+                                       ${CMAKE_CURRENT_LIST_DIR}/fit_file.cpp)

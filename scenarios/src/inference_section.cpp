@@ -1,6 +1,7 @@
 #include "telos/scenarios/inference_section.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 namespace telos::scenarios {
@@ -62,19 +63,47 @@ std::vector<models::Goal> read_goals(const YamlNode& list,
   return goals;
 }
 
+namespace {
+
+bool from_override(const YamlNode& node) { return node.location().file.starts_with("--set "); }
+
+// Which of the two parametrisations of the transition a section's reader skips.
+enum class Superseded : std::uint8_t { kNone, kDelta, kSwitchRate };
+
+// Δ per step and the switch rate are two parametrisations of one transition (SPEC §3): a
+// section gives one of them. An override (--set, a sweep's grid) of either replaces the other
+// when the file gives it; both in the file, or both overridden, is an error.
+Superseded superseded_parametrisation(const YamlNode& node) {
+  const auto delta = node.find("delta");
+  const auto rate = node.find("switch_rate_hz");
+  if (!delta || !rate) return Superseded::kNone;
+  if (from_override(*rate) && !from_override(*delta)) return Superseded::kDelta;
+  if (from_override(*delta) && !from_override(*rate)) return Superseded::kSwitchRate;
+  rate->fail("expected either delta (per inference step) or switch_rate_hz (per second), not both");
+}
+
+}  // namespace
+
 models::InferenceConfig read_inference(const YamlNode& node, std::size_t n_goals) {
   if (!node.is_map()) node.fail("expected a map of inference parameters");
   models::InferenceConfig config;
+  const Superseded superseded = superseded_parametrisation(node);
   for (const auto& key : node.keys()) {
     const auto value = node.at(key);
-    if (key == "subspace") {
+    if ((key == "delta" && superseded == Superseded::kDelta) ||
+        (key == "switch_rate_hz" && superseded == Superseded::kSwitchRate)) {
+      continue;
+    }
+    if (key == "switch_rate_hz") {
+      config.switch_rate_hz = value.as_double();
+    } else if (key == "subspace") {
       config.subspace = *models::parse_action_subspace(value.as_choice({"active-mode", "full"}));
     } else if (key == "prior") {
       config.prior = value.as_doubles(n_goals);
     } else if (const auto p = models::find_inference_parameter(key)) {
       config.*(p->member) = value.as_double();
     } else {
-      std::string allowed = "subspace, prior";
+      std::string allowed = "subspace, prior, switch_rate_hz";
       for (const auto& param : models::inference_parameters()) {
         allowed += ", " + std::string(param.key);
       }
@@ -101,6 +130,26 @@ models::InferenceConfig read_inference(const YamlNode& node, std::size_t n_goals
     throw InputError(node.location(), problem->message + " (the default value)");
   }
   return config;
+}
+
+GoalFile load_goal_file(const std::filesystem::path& path,
+                        const std::vector<std::string>& overrides) {
+  std::vector<Override> parsed;
+  for (const auto& o : overrides) parsed.push_back(parse_override(o));
+  const auto root = YamlNode::load_file(path, parsed);
+  if (!root.is_map()) root.fail("expected a map with a 'goals' list");
+  GoalFile out;
+  // A full scenario's goals may name the object they grasp.
+  out.goals = read_goals(root.at("goals"), {"object"});
+  if (const auto section = root.find("inference")) {
+    out.config = read_inference(*section, out.goals.size());
+  } else if (const auto problem = out.config.find_problem(out.goals.size())) {
+    throw InputError(root.at("goals").location(),
+                     problem->message +
+                         " (the default value; set it in an 'inference' section "
+                         "or with --set)");
+  }
+  return out;
 }
 
 }  // namespace telos::scenarios

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "support/input_error_text.hpp"
+#include "telos/models/inference/transition.hpp"
 
 namespace telos::scenarios {
 namespace {
@@ -71,6 +72,41 @@ TEST(InferenceSection, ReadsAndChecksInferenceParameters) {
   const auto unknown = YamlNode::load_string("inference:\n  betta: 1\n", "u.yaml");
   EXPECT_THAT(error_of([&] { (void)read_inference(unknown.at("inference"), 3); }),
               HasSubstr("u.yaml:2:10: inference.betta: unknown key"));
+}
+
+std::string inference_error(const std::string& yaml, const std::vector<Override>& o = {}) {
+  try {
+    (void)read_inference(YamlNode::load_string(yaml, "f.yaml", o).at("inference"), 2);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(InferenceSection, GivesEitherDeltaOrTheSwitchRate) {
+  const std::string both = "inference:\n  delta: 0.1\n  switch_rate_hz: 0.5\n";
+  EXPECT_EQ(inference_error(both),
+            "f.yaml:3:19: inference.switch_rate_hz: expected either delta (per inference step) "
+            "or switch_rate_hz (per second), not both");
+  const auto rate = read_inference(
+      YamlNode::load_string("inference: {switch_rate_hz: 0.25}\n", "f.yaml").at("inference"), 2);
+  EXPECT_EQ(rate.switch_rate_hz, 0.25);
+  EXPECT_EQ(rate.step_delta(2, 0.1), models::switch_delta(0.25, 0.1, 2));
+  // An override (a --set, a sweep's grid) of one parametrisation replaces the file's other one.
+  const auto swept = read_inference(YamlNode::load_string("inference: {delta: 0.1}\n", "f.yaml",
+                                                          {{"inference.switch_rate_hz", "0.5"}})
+                                        .at("inference"),
+                                    2);
+  EXPECT_EQ(swept.switch_rate_hz, 0.5);
+  const auto back = read_inference(YamlNode::load_string("inference: {switch_rate_hz: 0.5}\n",
+                                                         "f.yaml", {{"inference.delta", "0.2"}})
+                                       .at("inference"),
+                                   2);
+  EXPECT_FALSE(back.switch_rate_hz.has_value());
+  EXPECT_EQ(back.delta, 0.2);
+  EXPECT_EQ(back.step_delta(2, 5.0), 0.2);
+  EXPECT_EQ(inference_error("inference: {switch_rate_hz: -1}\n"),
+            "f.yaml:1:29: inference.switch_rate_hz: expected a finite rate >= 0 (Hz), got -1");
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
-// `telos fit-beta`: a user's rationality index β* from their labelled logs (SPEC §8).
+// `telos fit-beta`: a user's rationality index β* from their labelled logs (SPEC §8); the
+// one-parameter case of `telos fit`, kept with its own output.
 #include <cstdint>
 #include <cstdio>
 #include <memory>
@@ -9,10 +10,9 @@
 #include "telos/command_registry.hpp"
 #include "telos/core/input_error.hpp"
 #include "telos/core/random_stream.hpp"
-#include "telos/models/assist/potential_field.hpp"
 #include "telos/models/inference/beta_fit.hpp"
-#include "telos/models/inference/inference_input.hpp"
-#include "telos/models/inference/step_features.hpp"
+#include "telos/models/inference/teleop_log.hpp"
+#include "telos/scenarios/inference_section.hpp"
 
 namespace telos::cli {
 namespace {
@@ -25,31 +25,13 @@ struct FitOptions {
 };
 
 void run_fit_beta(const FitOptions& o) {
-  const GoalFile gf = load_goal_file(o.goals, o.overrides);
-  const std::size_t n = gf.goals.size();
-  models::BetaObjective objective(gf.config, n);
-  models::StepFeatures features;
-  std::vector<Twist> autonomy(n);
+  const auto gf = scenarios::load_goal_file(o.goals, o.overrides);
+  models::BetaObjective objective(gf.config, gf.goals.size());
   for (const auto& path : o.logs) {
-    const TeleopLog log = read_teleop_log(path, gf.goals);
-    if (!log.has_goal) {
-      throw InputError(InputLocation(log.file, 1),
-                       "expected a 'goal' column: fitting β needs the true goal of every row");
-    }
-    models::PotentialFieldConfig field;
-    field.rotation = log.has_orientation;
+    const auto log = models::read_labelled_log(path, gf.goals, gf.config.subspace, "fitting β");
     objective.begin_trajectory();
-    for (const LogRow& row : log.rows) {
-      models::potential_field_twists(row.pose, gf.goals, {}, field, autonomy);
-      models::InferenceInput in;
-      in.time_s = row.t;
-      in.end_effector = row.pose;
-      in.user_twist = row.user_twist;
-      in.mode = row.mode;
-      in.autonomy_twists = autonomy;
-      in.goals = gf.goals;
-      models::compute_step_features(in, gf.config.subspace, &features);
-      objective.add_step(features, *row.goal);
+    for (std::size_t i = 0; i < log.features.size(); ++i) {
+      objective.add_step(log.features[i], log.true_goals[i]);
     }
   }
   RandomStream rng = RandomStream::derive(o.seed, "fit-beta", 0);

@@ -27,7 +27,10 @@ void AngleWindow::reset(std::size_t n_goals, std::size_t capacity) {
 void AngleWindow::evict(double t, double window_s) {
   const std::size_t n = sums_.size();
   const std::size_t cap = times_.size();
-  while (count_ > 0 && t - times_[head_] >= window_s) {
+  // Membership is decided with a tolerance, not by rounding: at 10 Hz, t − t_s for a sample
+  // exactly W old comes out a few ulp either side of W depending on the tick.
+  const double leave_age = window_s - kWindowToleranceS;
+  while (count_ > 0 && t - times_[head_] >= leave_age) {
     const std::int64_t* row = &samples_[head_ * n];
     for (std::size_t g = 0; g < n; ++g) sums_[g] -= row[g];
     head_ = head_ + 1 == cap ? 0 : head_ + 1;

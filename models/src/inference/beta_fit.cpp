@@ -1,11 +1,13 @@
 #include "telos/models/inference/beta_fit.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
 #include "telos/core/check.hpp"
 #include "telos/models/inference/action_source.hpp"
+#include "telos/models/inference/annealing.hpp"
 #include "telos/models/inference/belief.hpp"
 #include "telos/models/inference/transition.hpp"
 #include "telos/models/metrics/estimator_metrics.hpp"
@@ -51,6 +53,9 @@ void BetaObjective::add_step(const StepFeatures& features, std::size_t true_goal
   const bool has = ActionSource::update_mean(features, config_.window_s, &window_, mean_scratch_);
   mean_angle_.insert(mean_angle_.end(), mean_scratch_.begin(), mean_scratch_.end());
   has_action_.push_back(has ? 1 : 0);
+  const bool first = starts_.back() == true_goal_.size();
+  step_delta_.push_back(first ? 0.0 : config_.step_delta(n_, features.time_s - last_time_s_));
+  last_time_s_ = features.time_s;
   true_goal_.push_back(true_goal);
 }
 
@@ -74,7 +79,7 @@ double BetaObjective::mean_log_loss(double beta) const {
         for (std::size_t g = 0; g < n_; ++g) action[g] = mean[g] * -beta;
         fuse_log_likelihood(action, fused);
       }
-      rbii_update(fused, config_.delta, log_prior_, i == begin, &belief);
+      rbii_update(fused, step_delta_[i], log_prior_, i == begin, &belief);
       loss += step_log_loss(belief.probability(true_goal_[i]));
     }
     total += loss / static_cast<double>(end - begin);
@@ -84,43 +89,15 @@ double BetaObjective::mean_log_loss(double beta) const {
   return total / static_cast<double>(trajectories);
 }
 
-namespace {
-double reflect(double x, double lo, double hi) {
-  if (hi <= lo) return lo;
-  // Reflect at the bounds until inside (a proposal is at most a few ranges away).
-  for (int i = 0; i < 64 && (x < lo || x > hi); ++i) x = x < lo ? 2.0 * lo - x : 2.0 * hi - x;
-  return std::clamp(x, lo, hi);
-}
-}  // namespace
-
 BetaFitResult fit_beta_annealing(const BetaObjective& objective, const AnnealingOptions& o,
                                  RandomStream& rng) {
-  TELOS_CHECK(o.beta_min <= o.start_beta && o.start_beta <= o.beta_max, "start in range");
-  TELOS_CHECK(o.iterations >= 1, "at least one proposal");
-  TELOS_CHECK(o.initial_step > 0.0 && o.final_step > 0.0, "positive proposal steps");
-  TELOS_CHECK(o.initial_temperature > 0.0 && o.final_temperature > 0.0, "positive temperatures");
-  double x = o.start_beta;
-  double fx = objective.mean_log_loss(x);
-  BetaFitResult best{x, fx, 1};
-  for (int k = 0; k < o.iterations; ++k) {
-    const double frac = o.iterations == 1 ? 1.0 : static_cast<double>(k) / (o.iterations - 1);
-    const double step = o.initial_step * std::pow(o.final_step / o.initial_step, frac);
-    const double temperature =
-        o.initial_temperature * std::pow(o.final_temperature / o.initial_temperature, frac);
-    const double y = reflect(x + step * rng.normal(), o.beta_min, o.beta_max);
-    const double fy = objective.mean_log_loss(y);
-    ++best.evaluations;
-    const double u = rng.uniform();  // drawn every time so the stream's use is fixed
-    if (fy <= fx || u < std::exp(-(fy - fx) / temperature)) {
-      x = y;
-      fx = fy;
-    }
-    if (fy < best.mean_log_loss) {
-      best.beta = y;
-      best.mean_log_loss = fy;
-    }
-  }
-  return best;
+  const std::array<SearchDimension, 1> dims = {
+      {{o.beta_min, o.beta_max, o.start_beta, o.initial_step, o.final_step}}};
+  const AnnealingSchedule schedule{o.iterations, o.initial_temperature, o.final_temperature};
+  const auto found =
+      anneal([&](std::span<const double> x) { return objective.mean_log_loss(x[0]); }, dims,
+             schedule, rng);
+  return {found.x[0], found.value, found.evaluations};
 }
 
 BetaFitResult fit_beta_grid(const BetaObjective& objective, double beta_min, double beta_max,

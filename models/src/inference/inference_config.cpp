@@ -7,6 +7,7 @@
 
 #include "telos/core/check.hpp"
 #include "telos/core/input_error.hpp"
+#include "telos/models/inference/transition.hpp"
 
 namespace telos::models {
 
@@ -79,6 +80,9 @@ std::optional<InferenceConfig::Problem> InferenceConfig::find_problem(std::size_
   }
   const auto finite_at_least = [](double v, double lo) { return std::isfinite(v) && v >= lo; };
   const auto finite_positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (switch_rate_hz && !finite_at_least(*switch_rate_hz, 0.0)) {
+    return problem("switch_rate_hz", "a finite rate >= 0 (Hz)", *switch_rate_hz);
+  }
   if (!finite_at_least(beta, 0.0)) return problem("beta", "a finite value >= 0", beta);
   if (!finite_at_least(kappa, 0.0)) return problem("kappa", "a finite value >= 0 (1/m)", kappa);
   if (!finite_positive(max_distance)) {
@@ -109,6 +113,11 @@ std::optional<InferenceConfig::Problem> InferenceConfig::find_problem(std::size_
     }
   }
   return std::nullopt;
+}
+
+double InferenceConfig::step_delta(std::size_t n_goals, double dt_s) const {
+  if (!switch_rate_hz) return delta;
+  return switch_delta(*switch_rate_hz, dt_s, n_goals);
 }
 
 void InferenceConfig::validate(std::size_t n_goals) const {

@@ -29,6 +29,7 @@ void RbiiEstimator::reset(std::size_t n_goals, EstimatorState* state) const {
   state->map = decision.map;
   state->confidence = decision.confidence;
   state->started = false;
+  state->last_time_s = 0.0;
 }
 
 void RbiiEstimator::step(const StepFeatures& features, EstimatorState* state) const {
@@ -50,8 +51,11 @@ void RbiiEstimator::step(const StepFeatures& features, EstimatorState* state) co
       fuse_log_likelihood(state->source_out, state->fused);
     }
   }
-  rbii_update(state->fused, config_.delta, state->log_prior, !state->started, &state->belief);
+  const double delta =
+      state->started ? config_.step_delta(n, features.time_s - state->last_time_s) : 0.0;
+  rbii_update(state->fused, delta, state->log_prior, !state->started, &state->belief);
   state->started = true;
+  state->last_time_s = features.time_s;
   const auto decision = state->belief.decide();
   state->map = decision.map;
   state->confidence = decision.confidence;

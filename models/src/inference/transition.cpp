@@ -39,6 +39,17 @@ void predict_transition(const Belief& belief, double delta, std::span<double> lo
   for (std::size_t i = 0; i < n; ++i) log_out[i] = log_add_exp(log_a + logs[i], log_c);
 }
 
+double switch_delta(double rate_hz, double dt_s, std::size_t n_goals) {
+  TELOS_CHECK(std::isfinite(rate_hz) && rate_hz >= 0.0, "a switch rate >= 0");
+  TELOS_CHECK(std::isfinite(dt_s) && dt_s >= 0.0, "a step length >= 0");
+  TELOS_CHECK(n_goals >= 1, "at least one goal");
+  if (n_goals == 1) return 0.0;
+  const double n = static_cast<double>(n_goals);
+  const double ratio = n / (n - 1.0);
+  // −expm1 keeps Δ ≈ h·Δt exact for tiny steps, where 1 − exp would cancel.
+  return -std::expm1(-rate_hz * dt_s * ratio) / ratio;
+}
+
 Eigen::MatrixXd transition_matrix(std::size_t n_goals, double delta) {
   TELOS_CHECK(n_goals >= 1, "at least one goal");
   const auto n = static_cast<Eigen::Index>(n_goals);

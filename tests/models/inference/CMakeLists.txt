@@ -5,6 +5,8 @@ telos_test(telos_models_inference_tests
     estimator_bank_test.cpp
     inference_config_test.cpp
     rbii_update_property_test.cpp
+    switch_rate_test.cpp
+    parameter_fit_test.cpp
     worked_examples_test.cpp
   DEPS telos::models
 )

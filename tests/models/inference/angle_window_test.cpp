@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <numbers>
 #include <vector>
 
@@ -33,6 +35,41 @@ TEST(AngleWindow, MeansTheSamplesOfTheLastWindow) {
   EXPECT_NEAR(m[0], 5.0 / 3.0, 1e-12);  // (2 + 3 + 0) / 3
   w.evict(10.0, 1.0);
   EXPECT_TRUE(w.empty());
+}
+
+// SPEC §4.2: membership of (t − W, t] is decided with a tolerance of 1e-9 s. With step times
+// t = tick · dt at exact multiples of the inference step, t − t_s for a sample W old rounds to
+// either side of W; the window must still hold exactly W · rate samples once full.
+TEST(AngleWindow, HoldsExactlyTwentySamplesAtTenHertzTicks) {
+  AngleWindow w;
+  w.reset(1, 22);
+  const double dt = 0.01;  // kernel tick (s); inference every 10th tick
+  for (std::int64_t i = 0; i < 20000; ++i) {
+    const double t = static_cast<double>(10 * i) * dt;
+    w.evict(t, 2.0);
+    w.push(t, std::vector<double>{0.5});
+    ASSERT_EQ(w.count(), static_cast<std::size_t>(std::min<std::int64_t>(i + 1, 20)))
+        << "step " << i << " at t = " << t;
+  }
+  // The same at 18 Hz steps (t = k / 18): a window of 2 s holds 36 samples.
+  w.reset(1, 40);
+  for (std::int64_t k = 0; k < 20000; ++k) {
+    const double t = static_cast<double>(k) / 18.0;
+    w.evict(t, 2.0);
+    w.push(t, std::vector<double>{0.5});
+    ASSERT_EQ(w.count(), static_cast<std::size_t>(std::min<std::int64_t>(k + 1, 36)))
+        << "step " << k;
+  }
+}
+
+TEST(AngleWindow, BoundaryToleranceIsOneNanosecond) {
+  AngleWindow w;
+  w.reset(1, 4);
+  w.push(0.0, std::vector<double>{1.0});
+  w.evict(1.0 - 2e-9, 1.0);  // age W − 2e-9: still inside
+  EXPECT_EQ(w.count(), 1u);
+  w.evict(1.0 - 0.5e-9, 1.0);  // age within 1e-9 of W: has left
+  EXPECT_EQ(w.count(), 0u);
 }
 
 TEST(AngleWindow, FixedPointSumsDoNotDrift) {

@@ -11,15 +11,7 @@
 namespace telos::models {
 namespace {
 
-std::vector<Goal> goals() {
-  std::vector<Goal> g(3);
-  const Vec3 p[3] = {Vec3(0.4, 0.2, 0.0), Vec3(0.4, -0.2, 0.0), Vec3(0.3, 0.0, 0.25)};
-  for (int i = 0; i < 3; ++i) {
-    g[i].name = std::string(1, static_cast<char>('A' + i));
-    g[i].pose.position = p[i];
-  }
-  return g;
-}
+std::vector<Goal> goals() { return testing::three_goals(); }
 
 // A few labelled trajectories of an operator with β_true = 3, one with a change of intent.
 std::vector<std::vector<testing::SyntheticRow>> logs() {

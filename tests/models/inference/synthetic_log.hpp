@@ -4,6 +4,7 @@
 // line (β_true), and the intent may change once.
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "telos/core/boltzmann_direction.hpp"
@@ -60,6 +61,17 @@ inline std::vector<SyntheticRow> synthetic_log(const std::vector<Goal>& goals,
     p += o.speed * o.dt * dir;
   }
   return rows;
+}
+
+// Three goals 0.4 m from the origin's neighbourhood, named A, B, C (the fit tests' scene).
+inline std::vector<Goal> three_goals() {
+  std::vector<Goal> g(3);
+  const Vec3 p[3] = {Vec3(0.4, 0.2, 0.0), Vec3(0.4, -0.2, 0.0), Vec3(0.3, 0.0, 0.25)};
+  for (int i = 0; i < 3; ++i) {
+    g[i].name = std::string(1, static_cast<char>('A' + i));
+    g[i].pose.position = p[i];
+  }
+  return g;
 }
 
 inline InferenceInput input_of(const SyntheticRow& r, const std::vector<Goal>& goals) {

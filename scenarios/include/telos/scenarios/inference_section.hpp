@@ -7,7 +7,9 @@
 /// rotation Rz(yaw) Ry(pitch) Rx(roll)) instead of `orientation`; without either the goal's
 /// orientation is the identity.
 
+#include <filesystem>
 #include <initializer_list>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -37,5 +39,18 @@ namespace telos::scenarios {
 /// (`active-mode` | `full`) and `prior` (one positive weight per goal, in goal order). Every
 /// value is checked (`models::InferenceConfig::validate`) with the error at its line.
 [[nodiscard]] models::InferenceConfig read_inference(const YamlNode& node, std::size_t n_goals);
+
+/// The `goals` and `inference` sections of a goal file (or of a full scenario file: its other
+/// top-level sections are left to the scenario loader), as `telos infer` and the fits read it.
+struct GoalFile {
+  std::vector<models::Goal> goals;
+  models::InferenceConfig config;
+};
+
+/// Reads the goal file at `path` with `overrides` ("key.path=value", as `--set` gives them).
+/// Throws `telos::InputError` with file:line:column for every problem, including a
+/// configuration invalid for the goal count.
+[[nodiscard]] GoalFile load_goal_file(const std::filesystem::path& path,
+                                      const std::vector<std::string>& overrides);
 
 }  // namespace telos::scenarios

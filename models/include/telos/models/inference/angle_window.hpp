@@ -7,16 +7,23 @@
 
 namespace telos::models {
 
+/// Tolerance of the window's boundary (s): a sample whose age `t − t_s` is at least
+/// `W − kWindowToleranceS` has left the window (SPEC §4.2), so membership never depends on how
+/// the step times round.
+inline constexpr double kWindowToleranceS = 1e-9;
+
 /// The moving average of SPEC §4.2: the per-goal mean of the action samples whose time lies in
-/// `(t − W, t]`. Samples are kept in a ring buffer; per-goal sums are held in 64-bit fixed point
-/// (2^−40 rad) so adding and dropping samples is exact and the mean never drifts over a long run.
-/// A sample's angle is therefore rounded to 2^−40 rad (about 1e−12).
+/// `(t − W, t]` (a sample whose age is within `kWindowToleranceS` of W has left). Samples are kept
+/// in a ring buffer; per-goal sums are held in 64-bit fixed point (2^−40 rad) so adding and
+/// dropping samples is exact and the mean never drifts over a long run. A sample's angle is
+/// therefore rounded to 2^−40 rad (about 1e−12).
 class AngleWindow {
  public:
   /// Sizes for `n_goals` and room for `capacity` samples, and empties the window.
   /// @pre n_goals >= 1, capacity >= 1.
   void reset(std::size_t n_goals, std::size_t capacity);
-  /// Drops samples with `t − time >= window_s` (no longer in `(t − W, t]`).
+  /// Drops samples with `t − time >= window_s − kWindowToleranceS` (no longer in `(t − W, t]`,
+  /// decided with that tolerance).
   void evict(double t, double window_s);
   /// Adds the samples `angles` (one per goal, each in [0, π]) taken at time `t`.
   /// Allocates only when the window already holds `capacity` samples (the capacity doubles).

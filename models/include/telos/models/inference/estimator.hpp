@@ -28,6 +28,7 @@ struct EstimatorState {
   std::size_t map = 0;               ///< `belief.map_index()` after the last step
   double confidence = 0.0;           ///< `belief.confidence()` after the last step
   bool started = false;              ///< false until the first step (Algorithm 1's initialisation)
+  double last_time_s = 0.0;          ///< the time of the last step (s), for a step's own Δt
   std::vector<double> log_prior;     ///< log P(g_0)
   std::vector<SourceState> sources;  ///< one per observation source (RBII)
   std::vector<double> fused;         ///< scratch: the fused log-likelihoods of a step

@@ -24,7 +24,11 @@ enum class ActionSubspace : std::uint8_t {
 /// Every parameter of intent inference and arbitration (SPEC §2–§7), with SPEC's defaults.
 /// One value of this struct configures all four estimators, the α schedule and β fitting.
 struct InferenceConfig {
-  double delta = 0.1;                ///< Δ: probability of a change of goal per inference step
+  double delta = 0.1;  ///< Δ: probability of a change of goal per inference step
+  /// h: rate of goal changes per second (Hz). When set, each step's Δ is
+  /// `(n−1)/n · (1 − exp(−h·Δt·n/(n−1)))` from that step's own Δt and `delta` is not used
+  /// (SPEC §3); file readers refuse a section that sets both.
+  std::optional<double> switch_rate_hz;
   double beta = 1.0;                 ///< β: rationality index of the action model (1/rad)
   double kappa = 2.0;                ///< κ: proximity scale (1/m); does not follow max_distance
   double max_distance = 1.0;         ///< D: amnesic hinge distance (m)
@@ -52,6 +56,11 @@ struct InferenceConfig {
     std::string message;
   };
   [[nodiscard]] std::optional<Problem> find_problem(std::size_t n_goals) const;
+
+  /// The probability of a change of goal over a step of `dt_s` seconds for `n_goals` goals:
+  /// `delta`, or the switch rate's Δ(Δt) when `switch_rate_hz` is set.
+  /// @pre the configuration was validated for `n_goals`; dt_s >= 0.
+  [[nodiscard]] double step_delta(std::size_t n_goals, double dt_s) const;
 
   friend bool operator==(const InferenceConfig&, const InferenceConfig&) = default;
 };

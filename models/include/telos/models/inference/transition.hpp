@@ -14,6 +14,14 @@ namespace telos::models {
 /// @pre `delta` in [0, (n−1)/n], `log_out.size() == belief.size()`.
 void predict_transition(const Belief& belief, double delta, std::span<double> log_out);
 
+/// Δ over a step of `dt_s` seconds for a goal-switch rate `rate_hz` (SPEC §3): the chance that a
+/// continuous-time Markov chain which leaves its goal at rate h and jumps uniformly to one of
+/// the other n − 1 goals is elsewhere after Δt,
+/// `Δ(Δt) = (n−1)/n · (1 − exp(−h·Δt·n/(n−1)))`, 0 for one goal. Always in [0, (n−1)/n];
+/// `Δ ≈ h·Δt` for small Δt; two steps of Δt compose (Eq. 10) to one of 2Δt.
+/// @pre rate_hz >= 0 and dt_s >= 0, both finite; n_goals >= 1.
+[[nodiscard]] double switch_delta(double rate_hz, double dt_s, std::size_t n_goals);
+
 /// The n×n matrix `T(i, j) = P(g_t = i | g_{t−1} = j)` of Eq. 10 (columns sum to 1), for tests
 /// and documentation: the closed form above is `T b`. @pre n >= 1, Δ in range.
 [[nodiscard]] Eigen::MatrixXd transition_matrix(std::size_t n_goals, double delta);

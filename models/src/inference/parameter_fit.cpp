@@ -1,0 +1,295 @@
+#include "telos/models/inference/parameter_fit.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "telos/core/check.hpp"
+#include "telos/core/input_error.hpp"
+#include "telos/models/inference/action_source.hpp"
+#include "telos/models/inference/belief.hpp"
+#include "telos/models/inference/transition.hpp"
+#include "telos/models/metrics/estimator_metrics.hpp"
+
+namespace telos::models {
+
+namespace {
+
+constexpr std::array<FitParameter, 4> kFitParameters = {{
+    {"beta", 0.0, 20.0, 4.0, 0.01},
+    {"switch_rate_hz", 0.0, 2.0, 0.4, 0.001},
+    {"kappa", 0.0, 100.0, 20.0, 0.05},
+    {"window_s", 0.1, 5.0, 1.0, 0.005},
+}};
+
+std::string known_keys() {
+  std::string s;
+  for (const auto& p : kFitParameters) s += (s.empty() ? "" : ", ") + std::string(p.key);
+  return s;
+}
+
+// Points per parameter of the coarse grid: at most 81 evaluations for up to four parameters.
+std::size_t grid_points(std::size_t dims) {
+  constexpr std::array<std::size_t, 5> kPoints = {1, 9, 6, 4, 3};
+  return dims < kPoints.size() ? kPoints[dims] : 2;
+}
+
+}  // namespace
+
+std::span<const FitParameter> fit_parameters() { return kFitParameters; }
+
+std::optional<FitParameter> find_fit_parameter(std::string_view key) {
+  for (const auto& p : kFitParameters) {
+    if (p.key == key) return p;
+  }
+  return std::nullopt;
+}
+
+double fit_parameter_value(const InferenceConfig& config, std::string_view key) {
+  if (key == "switch_rate_hz") return config.switch_rate_hz.value_or(0.0);
+  const auto p = find_inference_parameter(key);
+  TELOS_CHECK(p.has_value(), "a fittable parameter is an inference parameter");
+  return config.*(p->member);
+}
+
+void set_fit_parameter(InferenceConfig* config, std::string_view key, double value) {
+  if (key == "switch_rate_hz") {
+    config->switch_rate_hz = value;
+    return;
+  }
+  const auto p = find_inference_parameter(key);
+  TELOS_CHECK(p.has_value(), "a fittable parameter is an inference parameter");
+  config->*(p->member) = value;
+}
+
+LogLossObjective::LogLossObjective(const InferenceConfig& base, std::size_t n_goals)
+    : base_(base), n_(n_goals) {
+  base_.validate(n_goals);
+  log_prior_.resize(n_goals);
+  log_prior(base_, log_prior_);
+}
+
+std::size_t LogLossObjective::step_count() const {
+  std::size_t k = 0;
+  for (const auto& log : logs_) k += log.true_goal.size();
+  return k;
+}
+
+void LogLossObjective::add_log(std::vector<StepFeatures> features,
+                               std::vector<std::size_t> true_goals) {
+  TELOS_CHECK(!features.empty() && features.size() == true_goals.size(),
+              "a labelled log with at least one step");
+  Log log;
+  log.features = std::move(features);
+  log.true_goal = std::move(true_goals);
+  AngleWindow window;
+  window.reset(n_, expected_window_samples(base_.window_s, base_.rate_hz));
+  std::vector<double> mean(n_);
+  log.mean_angle.reserve(log.features.size() * n_);
+  for (std::size_t i = 0; i < log.features.size(); ++i) {
+    TELOS_CHECK(log.features[i].size() == n_ && log.true_goal[i] < n_,
+                "one feature per goal, goal in range");
+    const bool has = ActionSource::update_mean(log.features[i], base_.window_s, &window, mean);
+    log.mean_angle.insert(log.mean_angle.end(), mean.begin(), mean.end());
+    log.has_action.push_back(has ? 1 : 0);
+  }
+  logs_.push_back(std::move(log));
+}
+
+double LogLossObjective::log_loss(const Log& log, const InferenceConfig& config) const {
+  // The same arithmetic as RbiiEstimator over ProximitySource and ActionSource.
+  const bool cached_window = config.window_s == base_.window_s;
+  AngleWindow window;
+  if (!cached_window) window.reset(n_, expected_window_samples(config.window_s, config.rate_hz));
+  Belief belief(n_);
+  std::vector<double> fused(n_);
+  std::vector<double> action(n_);
+  double loss = 0.0;
+  for (std::size_t i = 0; i < log.features.size(); ++i) {
+    const StepFeatures& f = log.features[i];
+    for (std::size_t g = 0; g < n_; ++g) fused[g] = -config.kappa * f.distance[g];
+    shift_to_zero_max(fused);
+    bool has = false;
+    if (cached_window) {
+      has = log.has_action[i] != 0;
+      if (has) std::copy_n(&log.mean_angle[i * n_], n_, action.begin());
+    } else {
+      has = ActionSource::update_mean(f, config.window_s, &window, action);
+    }
+    if (has) {
+      for (double& a : action) a *= -config.beta;
+      fuse_log_likelihood(action, fused);
+    }
+    const double delta =
+        i == 0 ? 0.0 : config.step_delta(n_, f.time_s - log.features[i - 1].time_s);
+    rbii_update(fused, delta, log_prior_, i == 0, &belief);
+    loss += step_log_loss(belief.probability(log.true_goal[i]));
+  }
+  return loss / static_cast<double>(log.features.size());
+}
+
+double LogLossObjective::mean_log_loss(const InferenceConfig& config,
+                                       std::span<const std::size_t> subset) const {
+  TELOS_CHECK(!subset.empty(), "the objective needs a log");
+  double total = 0.0;
+  for (const std::size_t k : subset) {
+    TELOS_CHECK(k < logs_.size(), "a log index in range");
+    total += log_loss(logs_[k], config);
+  }
+  return total / static_cast<double>(subset.size());
+}
+
+namespace {
+
+InferenceConfig with_values(const InferenceConfig& base, std::span<const std::string> keys,
+                            std::span<const double> x) {
+  InferenceConfig c = base;
+  for (std::size_t i = 0; i < keys.size(); ++i) set_fit_parameter(&c, keys[i], x[i]);
+  return c;
+}
+
+std::vector<FitParameter> parameters_of(std::span<const std::string> keys) {
+  std::vector<FitParameter> out;
+  for (const auto& k : keys) {
+    const auto p = find_fit_parameter(k);
+    TELOS_CHECK(p.has_value(), "a fittable parameter");
+    out.push_back(*p);
+  }
+  return out;
+}
+
+double grid_value(const FitParameter& p, std::size_t i, std::size_t points) {
+  if (points <= 1) return p.lo;
+  return p.lo + (p.hi - p.lo) * static_cast<double>(i) / static_cast<double>(points - 1);
+}
+
+}  // namespace
+
+ParameterValues fit_parameter_values(const LogLossObjective& objective,
+                                     std::span<const std::string> keys,
+                                     std::span<const std::size_t> subset,
+                                     const AnnealingSchedule& schedule, RandomStream& rng) {
+  TELOS_CHECK(!keys.empty(), "at least one parameter to fit");
+  const std::vector<FitParameter> params = parameters_of(keys);
+  const std::size_t d = params.size();
+  const auto f = [&](std::span<const double> x) {
+    return objective.mean_log_loss(with_values(objective.base(), keys, x), subset);
+  };
+  // Coarse grid, in odometer order; ties keep the earlier point.
+  const std::size_t points = grid_points(d);
+  std::vector<std::size_t> index(d, 0);
+  std::vector<double> x(d);
+  std::vector<double> best_x;
+  double best = std::numeric_limits<double>::infinity();
+  int evaluations = 0;
+  for (;;) {
+    for (std::size_t i = 0; i < d; ++i) x[i] = grid_value(params[i], index[i], points);
+    const double v = f(x);
+    ++evaluations;
+    if (v < best) {
+      best = v;
+      best_x = x;
+    }
+    std::size_t k = 0;
+    while (k < d && ++index[k] == points) index[k++] = 0;
+    if (k == d) break;
+  }
+  std::vector<SearchDimension> dims;
+  for (std::size_t i = 0; i < d; ++i) {
+    dims.push_back(
+        {params[i].lo, params[i].hi, best_x[i], params[i].initial_step, params[i].final_step});
+  }
+  const SearchResult found = anneal(f, dims, schedule, rng);
+  ParameterValues out{best_x, best, evaluations + found.evaluations};
+  if (found.value < best) {
+    out.values = found.x;
+    out.loss = found.value;
+  }
+  return out;
+}
+
+namespace {
+
+void check_options(const LogLossObjective& objective, const CrossValidationOptions& o) {
+  if (o.keys.empty()) throw InputError("--params: expected at least one parameter to fit");
+  for (std::size_t i = 0; i < o.keys.size(); ++i) {
+    if (!find_fit_parameter(o.keys[i])) {
+      throw InputError("--params: unknown parameter '" + o.keys[i] +
+                       "'; expected one or more of: " + known_keys());
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (o.keys[j] == o.keys[i]) {
+        throw InputError("--params: parameter '" + o.keys[i] + "' is named twice");
+      }
+    }
+  }
+  if (o.folds < 2) {
+    throw InputError("--folds: expected at least 2 folds, got " + std::to_string(o.folds));
+  }
+  if (objective.log_count() < o.folds) {
+    throw InputError("--folds: expected at least as many logs as folds (" +
+                     std::to_string(o.folds) + "), got " + std::to_string(objective.log_count()) +
+                     " logs");
+  }
+}
+
+ParameterDiagnosis diagnose(const LogLossObjective& objective, std::span<const std::string> keys,
+                            std::span<const double> values, std::size_t which,
+                            std::span<const std::size_t> all) {
+  const FitParameter p = *find_fit_parameter(keys[which]);
+  const double v = values[which];
+  const double width = p.hi - p.lo;
+  ParameterDiagnosis d;
+  d.at_lower_bound = v - p.lo <= 0.01 * width;
+  d.at_upper_bound = p.hi - v <= 0.01 * width;
+  // A profile of the objective along this parameter's range, the others held at their values.
+  constexpr std::size_t kProfilePoints = 9;
+  std::vector<double> x(values.begin(), values.end());
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -lo;
+  for (std::size_t i = 0; i < kProfilePoints; ++i) {
+    x[which] = grid_value(p, i, kProfilePoints);
+    const double f = objective.mean_log_loss(with_values(objective.base(), keys, x), all);
+    lo = std::min(lo, f);
+    hi = std::max(hi, f);
+  }
+  d.flat = hi - lo < kFlatObjective;
+  return d;
+}
+
+}  // namespace
+
+CrossValidatedFit fit_parameters_cv(const LogLossObjective& objective,
+                                    const CrossValidationOptions& o) {
+  check_options(objective, o);
+  CrossValidatedFit out;
+  out.keys = o.keys;
+  std::vector<std::size_t> all(objective.log_count());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  for (std::size_t k = 0; k < o.folds; ++k) {
+    FoldResult fold;
+    std::vector<std::size_t> train;
+    for (const std::size_t i : all) (i % o.folds == k ? fold.held_out : train).push_back(i);
+    RandomStream rng = RandomStream::derive(o.seed, "fit", k);
+    fold.fit = fit_parameter_values(objective, o.keys, train, o.schedule, rng);
+    fold.held_out_loss = objective.mean_log_loss(
+        with_values(objective.base(), o.keys, fold.fit.values), fold.held_out);
+    fold.held_out_loss_at_base = objective.mean_log_loss(objective.base(), fold.held_out);
+    out.evaluations += fold.fit.evaluations + 2;
+    out.mean_held_out_loss += fold.held_out_loss / static_cast<double>(o.folds);
+    out.mean_held_out_loss_at_base += fold.held_out_loss_at_base / static_cast<double>(o.folds);
+    out.folds.push_back(std::move(fold));
+  }
+  RandomStream rng = RandomStream::derive(o.seed, "fit", o.folds);
+  out.fit = fit_parameter_values(objective, o.keys, all, o.schedule, rng);
+  out.loss_at_base = objective.mean_log_loss(objective.base(), all);
+  out.evaluations += out.fit.evaluations + 1;
+  for (std::size_t i = 0; i < o.keys.size(); ++i) {
+    out.diagnosis.push_back(diagnose(objective, o.keys, out.fit.values, i, all));
+  }
+  return out;
+}
+
+}  // namespace telos::models

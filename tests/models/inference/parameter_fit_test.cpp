@@ -1,0 +1,183 @@
+#include "telos/models/inference/parameter_fit.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "models/inference/synthetic_log.hpp"
+#include "telos/core/input_error.hpp"
+#include "telos/models/inference/rbii_estimator.hpp"
+#include "telos/models/metrics/estimator_metrics.hpp"
+
+namespace telos::models {
+namespace {
+
+struct FitLog {  // one log as a fit reads it
+  std::vector<StepFeatures> features;
+  std::vector<std::size_t> goals;
+};
+
+// `count` labelled logs of an operator with β_true = 3 at irregular steps; `cycle_steps` > 0
+// makes the goal move on every that many steps.
+std::vector<FitLog> logs(std::size_t count, std::size_t cycle_steps = 0) {
+  const auto g = testing::three_goals();
+  RandomStream rng(77);
+  std::vector<FitLog> out;
+  for (std::size_t k = 0; k < count; ++k) {
+    testing::SyntheticOptions o;
+    o.steps = 40;
+    o.dt = 0.05 + 0.01 * static_cast<double>(k % 4);
+    o.beta_true = 3.0;
+    o.first_goal = k % 3;
+    o.cycle_steps = cycle_steps;
+    FitLog l;
+    for (const auto& r : testing::synthetic_log(g, o, rng)) {
+      StepFeatures f;
+      compute_step_features(testing::input_of(r, g), ActionSubspace::kActiveMode, &f);
+      l.features.push_back(f);
+      l.goals.push_back(r.true_goal);
+    }
+    out.push_back(std::move(l));
+  }
+  return out;
+}
+
+LogLossObjective objective_of(const std::vector<FitLog>& data, const InferenceConfig& base) {
+  LogLossObjective obj(base, 3);
+  for (const auto& l : data) obj.add_log(l.features, l.goals);
+  return obj;
+}
+
+double estimator_loss(const std::vector<FitLog>& data, const InferenceConfig& c) {
+  const RbiiEstimator rbii2 = make_rbii2(c);
+  double total = 0.0;
+  for (const auto& l : data) {
+    EstimatorState s;
+    rbii2.reset(3, &s);
+    std::vector<StepRecord> records;
+    for (std::size_t i = 0; i < l.features.size(); ++i) {
+      rbii2.step(l.features[i], &s);
+      records.push_back(StepRecord::of(s.belief, l.goals[i]));
+    }
+    total += *compute_metrics(records, c.delta1, true).log_loss;
+  }
+  return total / static_cast<double>(data.size());
+}
+
+TEST(LogLossObjective, EqualsTheRbii2EstimatorsMeanLogLoss) {
+  const auto data = logs(4);
+  const LogLossObjective obj = objective_of(data, InferenceConfig{});
+  EXPECT_EQ(obj.log_count(), 4u);
+  EXPECT_EQ(obj.step_count(), 160u);
+  const std::vector<std::size_t> all = {0, 1, 2, 3};
+  InferenceConfig c;
+  EXPECT_EQ(obj.mean_log_loss(c, all), estimator_loss(data, c));
+  c.beta = 4.5;
+  c.kappa = 7.0;
+  c.switch_rate_hz = 0.3;
+  EXPECT_EQ(obj.mean_log_loss(c, all), estimator_loss(data, c));
+  c.window_s = 0.7;  // not the window the logs were added with: recomputed
+  EXPECT_EQ(obj.mean_log_loss(c, all), estimator_loss(data, c));
+  const std::vector<std::size_t> two = {1, 3};
+  EXPECT_EQ(obj.mean_log_loss(c, two), estimator_loss({data[1], data[3]}, c));
+}
+
+TEST(ParameterFit, OneParameterAgreesWithADenseGrid) {
+  const LogLossObjective obj = objective_of(logs(5), InferenceConfig{});
+  const std::vector<std::size_t> all = {0, 1, 2, 3, 4};
+  double grid_best = 1e300;
+  double grid_beta = 0.0;
+  for (int k = 0; k <= 400; ++k) {
+    InferenceConfig c;
+    c.beta = 0.05 * k;
+    const double f = obj.mean_log_loss(c, all);
+    if (f < grid_best) {
+      grid_best = f;
+      grid_beta = c.beta;
+    }
+  }
+  RandomStream rng(3);
+  const std::vector<std::string> keys = {"beta"};
+  const auto fit = fit_parameter_values(obj, keys, all, AnnealingSchedule{}, rng);
+  ASSERT_EQ(fit.values.size(), 1u);
+  EXPECT_NEAR(fit.values[0], grid_beta, 0.05);
+  EXPECT_LE(fit.loss, grid_best + 1e-4);
+  EXPECT_EQ(fit.evaluations, 9 + 161);  // coarse grid, then the start and 160 proposals
+}
+
+TEST(ParameterFit, CrossValidationIsSeededAndDealsLogsToFolds) {
+  const LogLossObjective obj = objective_of(logs(6), InferenceConfig{});
+  CrossValidationOptions o;
+  o.keys = {"beta", "switch_rate_hz"};
+  o.folds = 3;
+  o.schedule.iterations = 40;
+  const auto a = fit_parameters_cv(obj, o);
+  const auto b = fit_parameters_cv(obj, o);
+  ASSERT_EQ(a.folds.size(), 3u);
+  EXPECT_EQ(a.folds[1].held_out, (std::vector<std::size_t>{1, 4}));
+  EXPECT_EQ(a.fit.values, b.fit.values);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(a.folds[k].fit.values, b.folds[k].fit.values);
+    EXPECT_EQ(a.folds[k].held_out_loss, b.folds[k].held_out_loss);
+    // The held-out loss is the fitted configuration's on exactly those logs.
+    InferenceConfig c;
+    c.beta = a.folds[k].fit.values[0];
+    c.switch_rate_hz = a.folds[k].fit.values[1];
+    EXPECT_EQ(a.folds[k].held_out_loss, obj.mean_log_loss(c, a.folds[k].held_out));
+  }
+  // Fitting never does worse than the defaults on the logs it was fitted on.
+  EXPECT_LE(a.fit.loss, a.loss_at_base);
+}
+
+TEST(ParameterFit, FlagsARateAtItsBoundAndAParameterTheLogsCannotIdentify) {
+  // One goal the whole way: no change of intent, so the best switch rate is 0.
+  auto data = logs(4);
+  CrossValidationOptions o;
+  o.keys = {"beta", "switch_rate_hz"};
+  o.folds = 2;
+  o.schedule.iterations = 40;
+  const auto steady = fit_parameters_cv(objective_of(data, InferenceConfig{}), o);
+  EXPECT_TRUE(steady.diagnosis[1].at_lower_bound) << steady.fit.values[1];
+  EXPECT_FALSE(steady.diagnosis[0].flat);
+  EXPECT_FALSE(steady.diagnosis[1].flat);
+  // Goals that change every 10 steps need a switch rate well inside the range.
+  const auto cycling = fit_parameters_cv(objective_of(logs(4, 10), InferenceConfig{}), o);
+  EXPECT_FALSE(cycling.diagnosis[1].at_lower_bound) << cycling.fit.values[1];
+  EXPECT_GT(cycling.fit.values[1], 0.05);
+  // Without a single action sample β changes nothing: flat.
+  for (auto& l : data) {
+    for (auto& f : l.features) f.action_valid = false;
+  }
+  o.keys = {"beta"};
+  const auto blind = fit_parameters_cv(objective_of(data, InferenceConfig{}), o);
+  EXPECT_TRUE(blind.diagnosis[0].flat);
+}
+
+TEST(ParameterFit, BadOptionsAreInputErrors) {
+  const LogLossObjective obj = objective_of(logs(3), InferenceConfig{});
+  const auto message = [&](CrossValidationOptions o) {
+    try {
+      (void)fit_parameters_cv(obj, o);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  CrossValidationOptions o;
+  o.keys = {"beta", "gamma"};
+  o.folds = 3;
+  EXPECT_EQ(message(o),
+            "--params: unknown parameter 'gamma'; expected one or more of: beta, switch_rate_hz, "
+            "kappa, window_s");
+  o.keys = {"beta", "beta"};
+  EXPECT_EQ(message(o), "--params: parameter 'beta' is named twice");
+  o.keys = {"beta"};
+  o.folds = 1;
+  EXPECT_EQ(message(o), "--folds: expected at least 2 folds, got 1");
+  o.folds = 4;
+  EXPECT_EQ(message(o), "--folds: expected at least as many logs as folds (4), got 3 logs");
+}
+
+}  // namespace
+}  // namespace telos::models

@@ -1,0 +1,125 @@
+// `telos fit`: several of RBII-2's parameters personalised to a user's labelled logs by K-fold
+// cross-validation.
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "telos/command_infer.hpp"
+#include "telos/command_registry.hpp"
+#include "telos/models/inference/parameter_fit.hpp"
+#include "telos/models/inference/teleop_log.hpp"
+#include "telos/scenarios/fit_file.hpp"
+#include "telos/scenarios/inference_section.hpp"
+
+namespace telos::cli {
+namespace {
+
+struct FitCommandOptions {
+  std::string goals;
+  std::vector<std::string> logs;
+  std::vector<std::string> params;
+  std::size_t folds = 5;
+  std::uint64_t seed = 1;
+  std::string out;
+  std::vector<std::string> overrides;
+};
+
+std::string flags_text(const models::ParameterDiagnosis& d) {
+  std::string s;
+  if (d.at_lower_bound) s += "at-lower-bound ";
+  if (d.at_upper_bound) s += "at-upper-bound ";
+  if (d.flat) s += "flat ";
+  if (s.empty()) return "-";
+  s.pop_back();
+  return s;
+}
+
+void print_fit(const models::CrossValidatedFit& fit, const models::LogLossObjective& objective,
+               const FitCommandOptions& o) {
+  std::printf("rbii-2 fitted to %zu logs (%zu steps), %zu folds, seed %llu, %d evaluations\n",
+              objective.log_count(), objective.step_count(), o.folds,
+              static_cast<unsigned long long>(o.seed), fit.evaluations);
+  std::printf("%-16s %12s %12s %18s  %s\n", "parameter", "fitted", "default", "range", "flags");
+  for (std::size_t i = 0; i < fit.keys.size(); ++i) {
+    const auto p = *models::find_fit_parameter(fit.keys[i]);
+    const std::string range = "[" + format_number(p.lo) + ", " + format_number(p.hi) + "]";
+    std::printf("%-16s %12.6g %12.6g %18s  %s\n", fit.keys[i].c_str(), fit.fit.values[i],
+                models::fit_parameter_value(objective.base(), fit.keys[i]), range.c_str(),
+                flags_text(fit.diagnosis[i]).c_str());
+  }
+  std::printf("mean log-loss on all logs: fitted %.4f, defaults %.4f\n", fit.fit.loss,
+              fit.loss_at_base);
+  std::printf("%-5s %9s %15s %12s", "fold", "held-out", "held-out loss", "at defaults");
+  for (const auto& k : fit.keys) std::printf(" %14s", k.c_str());
+  std::printf("\n");
+  for (std::size_t k = 0; k < fit.folds.size(); ++k) {
+    const auto& f = fit.folds[k];
+    std::printf("%-5zu %9zu %15.4f %12.4f", k + 1, f.held_out.size(), f.held_out_loss,
+                f.held_out_loss_at_base);
+    for (const double v : f.fit.values) std::printf(" %14.6g", v);
+    std::printf("\n");
+  }
+  std::printf("mean held-out log-loss: fitted %.4f, defaults %.4f\n", fit.mean_held_out_loss,
+              fit.mean_held_out_loss_at_base);
+}
+
+std::vector<std::string> split_keys(const std::vector<std::string>& items) {
+  std::vector<std::string> keys;
+  for (const auto& item : items) {
+    std::size_t start = 0;
+    for (;;) {
+      const std::size_t comma = item.find(',', start);
+      keys.push_back(item.substr(start, comma - start));
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+  }
+  return keys;
+}
+
+void run_fit(const FitCommandOptions& o) {
+  const auto gf = scenarios::load_goal_file(o.goals, o.overrides);
+  models::LogLossObjective objective(gf.config, gf.goals.size());
+  for (const auto& path : o.logs) {
+    auto log = models::read_labelled_log(path, gf.goals, gf.config.subspace, "fitting");
+    objective.add_log(std::move(log.features), std::move(log.true_goals));
+  }
+  models::CrossValidationOptions cv;
+  cv.keys = split_keys(o.params);
+  cv.folds = o.folds;
+  cv.seed = o.seed;
+  const auto fit = models::fit_parameters_cv(objective, cv);
+  if (!o.out.empty()) {
+    const scenarios::FitProvenance provenance{TELOS_VERSION, o.goals, o.logs, o.seed};
+    write_file_atomically(o.out, scenarios::fit_file_json(fit, provenance));
+  }
+  print_fit(fit, objective, o);
+}
+
+void add_fit(CLI::App& app, int* /*exit_code*/) {
+  auto options = std::make_shared<FitCommandOptions>();
+  auto* cmd = app.add_subcommand(
+      "fit", "fit several of RBII-2's parameters to labelled logs by K-fold cross-validation");
+  cmd->add_option("--goals", options->goals, "goal file (YAML): goals and optional inference")
+      ->required();
+  cmd->add_option("logs", options->logs, "labelled teleoperation logs (CSV with a goal column)")
+      ->required();
+  cmd->add_option("--params", options->params,
+                  "parameters to fit, comma-separated: beta, switch_rate_hz, kappa, window_s")
+      ->required()
+      ->allow_extra_args(false);
+  cmd->add_option("--folds", options->folds, "number of cross-validation folds K (default 5)");
+  cmd->add_option("--seed", options->seed, "seed of the annealing (default 1)");
+  cmd->add_option("--out", options->out,
+                  "write the fit here (JSON; telos infer --params reads it)");
+  cmd->add_option("--set", options->overrides, "override a goal-file value: key.path=value")
+      ->allow_extra_args(false);
+  cmd->callback([options] { run_fit(*options); });
+}
+
+const bool fit_registered = register_command({"fit", 22, add_fit});
+
+}  // namespace
+}  // namespace telos::cli
