@@ -1,6 +1,8 @@
-// Hot paths of intent inference. Targets (issue 3): all four estimators in one step, n = 4 in
-// <= 1 µs and n = 1024 in <= 50 µs; RBII-2 within 2× of a minimal hand-written loop doing the
-// same arithmetic; fit-beta on 20 logs × 3000 steps in <= 2 s.
+// Hot paths of intent inference. Targets (issue 3): the bank's estimators in one step, n = 4 in
+// <= 1 µs and n = 1024 in <= 50 µs (set for the four of SPEC §5; rbii-2-adaptive, which joined
+// later, is timed on its own too); RBII-2 within 2× of a minimal hand-written loop doing the
+// same arithmetic; fit-beta on 20 logs × 3000 steps in <= 2 s; telos fit with two parameters
+// and 5 folds on the same logs in <= 10 s.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -10,6 +12,7 @@
 #include "models/inference/synthetic_log.hpp"
 #include "telos/models/inference/beta_fit.hpp"
 #include "telos/models/inference/estimator_bank.hpp"
+#include "telos/models/inference/parameter_fit.hpp"
 
 namespace telos::models {
 namespace {
@@ -55,7 +58,7 @@ void BM_BankStep(benchmark::State& st) {
     benchmark::DoNotOptimize(state.estimators[3].confidence);
     ++i;
   }
-  st.SetLabel("all four estimators, one step");
+  st.SetLabel("all five estimators, one step");
 }
 BENCHMARK(BM_BankStep)->Arg(2)->Arg(4)->Arg(16)->Arg(256)->Arg(1024);
 
@@ -69,21 +72,30 @@ std::vector<StepFeatures> features_of(const Workload& w) {
   return f;
 }
 
-void BM_Rbii2Step(benchmark::State& st) {
+// One estimator stepping over precomputed features for n goals.
+void step_estimator(benchmark::State& st, const Estimator& estimator) {
   const auto n = static_cast<std::size_t>(st.range(0));
   auto f = features_of(workload(n));
-  const RbiiEstimator rbii2 = make_rbii2(InferenceConfig{});
   EstimatorState s;
-  rbii2.reset(n, &s);
+  estimator.reset(n, &s);
   std::size_t i = 0;
   for (auto _ : st) {
     StepFeatures& x = f[i % f.size()];
     x.time_s = 0.1 * static_cast<double>(i);
-    rbii2.step(x, &s);
+    estimator.step(x, &s);
     benchmark::DoNotOptimize(s.belief.probabilities().data());
     ++i;
   }
 }
+
+// rbii-2-adaptive alone on its default grid of 16 β values: O(n K) per step.
+void BM_AdaptiveStep(benchmark::State& st) {
+  step_estimator(st, AdaptiveRbiiEstimator(InferenceConfig{}));
+  st.SetLabel("16 beta values");
+}
+BENCHMARK(BM_AdaptiveStep)->Arg(4)->Arg(1024);
+
+void BM_Rbii2Step(benchmark::State& st) { step_estimator(st, make_rbii2(InferenceConfig{})); }
 BENCHMARK(BM_Rbii2Step)->Arg(4)->Arg(1024);
 
 // The practical limit: the same arithmetic as RBII-2 in one hand-written pass over flat arrays
@@ -131,13 +143,16 @@ void BM_Rbii2HandLoop(benchmark::State& st) {
 }
 BENCHMARK(BM_Rbii2HandLoop)->Arg(4)->Arg(1024);
 
-// fit-beta: 20 labelled logs × 3000 steps (5 min each at 10 Hz, a new goal every 10 s), 3 goals,
-// β_true = 3; the
-// objective's precomputation and the annealing are timed together.
-void BM_FitBeta(benchmark::State& st) {
-  RandomStream rng(9);
-  std::vector<Goal> goals = random_goals(3, rng);
+// 20 labelled logs × 3000 steps (5 min each at 10 Hz, a new goal every 10 s), 3 goals, β_true = 3.
+struct FitWorkload {
+  std::vector<Goal> goals;
   std::vector<std::vector<testing::SyntheticRow>> logs;
+};
+
+FitWorkload fit_workload() {
+  RandomStream rng(9);
+  FitWorkload w;
+  w.goals = random_goals(3, rng);
   for (std::size_t k = 0; k < 20; ++k) {
     testing::SyntheticOptions o;
     o.steps = 3000;
@@ -145,8 +160,45 @@ void BM_FitBeta(benchmark::State& st) {
     o.beta_true = 3.0;
     o.first_goal = k % 3;
     o.cycle_steps = 100;  // a new goal every 10 s
-    logs.push_back(testing::synthetic_log(goals, o, rng));
+    w.logs.push_back(testing::synthetic_log(w.goals, o, rng));
   }
+  return w;
+}
+
+// telos fit's library work: features, then β and the switch rate by 5-fold cross-validation
+// (5 fold fits, the final fit and the diagnosis profiles), timed together.
+void BM_FitTwoParametersFiveFolds(benchmark::State& st) {
+  const FitWorkload w = fit_workload();
+  CrossValidatedFit fit;
+  for (auto _ : st) {
+    const InferenceConfig config;
+    LogLossObjective objective(config, w.goals.size());
+    for (const auto& log : w.logs) {
+      std::vector<StepFeatures> features(log.size());
+      std::vector<std::size_t> labels(log.size());
+      for (std::size_t i = 0; i < log.size(); ++i) {
+        compute_step_features(testing::input_of(log[i], w.goals), config.subspace, &features[i]);
+        labels[i] = log[i].true_goal;
+      }
+      objective.add_log(std::move(features), std::move(labels));
+    }
+    CrossValidationOptions o;
+    o.keys = {"beta", "switch_rate_hz"};
+    o.folds = 5;
+    fit = fit_parameters_cv(objective, o);
+    benchmark::DoNotOptimize(fit.fit.loss);
+  }
+  st.SetLabel("beta = " + std::to_string(fit.fit.values[0]) +
+              ", switch_rate_hz = " + std::to_string(fit.fit.values[1]) + ", " +
+              std::to_string(fit.evaluations) + " evaluations");
+}
+BENCHMARK(BM_FitTwoParametersFiveFolds)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// fit-beta on the same logs; the objective's precomputation and the annealing are timed together.
+void BM_FitBeta(benchmark::State& st) {
+  const FitWorkload fw = fit_workload();
+  const std::vector<Goal>& goals = fw.goals;
+  const auto& logs = fw.logs;
   double beta = 0.0;
   for (auto _ : st) {
     const InferenceConfig config;

@@ -189,6 +189,9 @@ class Estimation final : public Component<SimState> {
       for (const auto& g : p_.goal_names) {
         c->push_back({e + ".p." + g, "", e + ": belief in goal " + g});
       }
+      if (kind == models::EstimatorKind::kRbii2Adaptive) {
+        c->push_back({e + ".beta_mean", "1/rad", e + ": posterior mean of beta"});
+      }
     }
   }
   void record(const Context<SimState>& ctx, TraceRow* row) const override {
@@ -196,13 +199,15 @@ class Estimation final : public Component<SimState> {
     std::size_t col = 0;
     for (std::size_t e = 0; e < models::kEstimatorCount; ++e) {
       const auto& est = s.bank.estimators[e];
+      const bool adaptive = models::kAllEstimators[e] == models::EstimatorKind::kRbii2Adaptive;
       if (!s.inferred) {
-        col += 2 + p_.goals.size();
+        col += 2 + p_.goals.size() + (adaptive ? 1 : 0);
         continue;
       }
       row->set(col++, std::string_view(p_.goal_names[est.map]));
       row->set(col++, est.confidence);
       for (std::size_t g = 0; g < p_.goals.size(); ++g) row->set(col++, est.belief.probability(g));
+      if (adaptive) row->set(col++, est.beta_mean);
     }
   }
 

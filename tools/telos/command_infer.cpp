@@ -1,4 +1,4 @@
-// `telos infer`: runs the four intent estimators over a recorded teleoperation log.
+// `telos infer`: runs the intent estimators over a recorded teleoperation log.
 #include "telos/command_infer.hpp"
 
 #include <unistd.h>
@@ -130,8 +130,8 @@ void run_infer(const InferOptions& o) {
   std::string table;
   if (log.has_goal) {
     char line[160];
-    std::snprintf(line, sizeof line, "%-9s %18s %20s %11s %10s\n", "estimator", "correct-confident",
-                  "incorrect-confident", "uncertain", "log-loss");
+    std::snprintf(line, sizeof line, "%-15s %18s %20s %11s %10s\n", "estimator",
+                  "correct-confident", "incorrect-confident", "uncertain", "log-loss");
     table += line;
     for (const models::EstimatorKind k : models::kAllEstimators) {
       const auto& est = bank.estimator(k);
@@ -141,7 +141,7 @@ void run_infer(const InferOptions& o) {
       for (const auto& f : m.fields()) j[f.name] = f.value;
       summary["estimators"][std::string(est.name())] = j;
       const std::string ll = m.log_loss ? format_number(std::round(*m.log_loss * 1e4) / 1e4) : "-";
-      std::snprintf(line, sizeof line, "%-9s %16.1f %% %18.1f %% %9.1f %% %10s\n",
+      std::snprintf(line, sizeof line, "%-15s %16.1f %% %18.1f %% %9.1f %% %10s\n",
                     std::string(est.name()).c_str(), m.correct_confident_pct,
                     m.incorrect_confident_pct, m.uncertain_pct, ll.c_str());
       table += line;
@@ -155,15 +155,15 @@ void run_infer(const InferOptions& o) {
   // Everything is computed; only now do files appear.
   if (!o.out.empty()) write_file_atomically(o.out, beliefs);
   if (!o.summary.empty()) write_file_atomically(o.summary, summary.dump(2) + "\n");
-  std::printf("%zu steps, %zu goals, 4 estimators%s\n", log.rows.size(), n,
-              log.has_goal ? "" : " (no 'goal' column: no metrics)");
+  std::printf("%zu steps, %zu goals, %zu estimators%s\n", log.rows.size(), n,
+              models::kEstimatorCount, log.has_goal ? "" : " (no 'goal' column: no metrics)");
   std::fputs(table.c_str(), stdout);
 }
 
 void add_infer(CLI::App& app, int* /*exit_code*/) {
   auto options = std::make_shared<InferOptions>();
   auto* cmd = app.add_subcommand(
-      "infer", "run the four intent estimators over a recorded teleoperation log (CSV)");
+      "infer", "run the intent estimators over a recorded teleoperation log (CSV)");
   cmd->add_option("--goals", options->goals, "goal file (YAML): goals and optional inference")
       ->required();
   cmd->add_option("log", options->log, "teleoperation log (CSV), one inference step per row")

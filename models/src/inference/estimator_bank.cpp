@@ -8,7 +8,7 @@ namespace telos::models {
 
 namespace {
 constexpr std::array<std::string_view, kEstimatorCount> kNames = {"amnesic", "memory", "rbii-1",
-                                                                  "rbii-2"};
+                                                                  "rbii-2", "rbii-2-adaptive"};
 }  // namespace
 
 std::string_view estimator_name(EstimatorKind kind) {
@@ -34,7 +34,8 @@ EstimatorBank::EstimatorBank(const InferenceConfig& config)
       amnesic_(config.max_distance),
       memory_(config),
       rbii1_(make_rbii1(config)),
-      rbii2_(make_rbii2(config)) {}
+      rbii2_(make_rbii2(config)),
+      rbii2_adaptive_(config) {}
 
 const Estimator& EstimatorBank::estimator(EstimatorKind kind) const {
   switch (kind) {
@@ -46,6 +47,8 @@ const Estimator& EstimatorBank::estimator(EstimatorKind kind) const {
       return rbii1_;
     case EstimatorKind::kRbii2:
       return rbii2_;
+    case EstimatorKind::kRbii2Adaptive:
+      return rbii2_adaptive_;
   }
   TELOS_CHECK(false, "unknown estimator kind");
   return amnesic_;
@@ -72,6 +75,7 @@ void EstimatorBank::step(const InferenceInput& input, BankState* state) const {
   memory_.step(state->features, &state->estimators[1]);
   rbii1_.step(state->features, &state->estimators[2]);
   rbii2_.step(state->features, &state->estimators[3]);
+  rbii2_adaptive_.step(state->features, &state->estimators[4]);
 }
 
 }  // namespace telos::models

@@ -13,7 +13,7 @@ namespace telos::models {
 
 namespace {
 
-constexpr std::array<InferenceParameter, 10> kParameters = {{
+constexpr std::array<InferenceParameter, 13> kParameters = {{
     {"delta", &InferenceConfig::delta},
     {"beta", &InferenceConfig::beta},
     {"kappa", &InferenceConfig::kappa},
@@ -24,6 +24,9 @@ constexpr std::array<InferenceParameter, 10> kParameters = {{
     {"delta2", &InferenceConfig::delta2},
     {"delta3", &InferenceConfig::delta3},
     {"rate_hz", &InferenceConfig::rate_hz},
+    {"beta_grid_min", &InferenceConfig::beta_grid_min},
+    {"beta_grid_max", &InferenceConfig::beta_grid_max},
+    {"beta_grid_points", &InferenceConfig::beta_grid_points},
 }};
 
 // The shortest decimal text that reads back as `x` ("0.5", "1e-06", "inf", "nan").
@@ -98,6 +101,18 @@ std::optional<InferenceConfig::Problem> InferenceConfig::find_problem(std::size_
   }
   if (!(delta3 >= 0.0 && delta3 <= 1.0)) return problem("delta3", "a value in [0, 1]", delta3);
   if (!finite_positive(rate_hz)) return problem("rate_hz", "a finite rate > 0 (Hz)", rate_hz);
+  if (!finite_positive(beta_grid_min)) {
+    return problem("beta_grid_min", "a finite value > 0 (1/rad)", beta_grid_min);
+  }
+  if (!(std::isfinite(beta_grid_max) && beta_grid_max >= beta_grid_min)) {
+    return problem("beta_grid_max",
+                   "a finite value >= beta_grid_min = " + number_text(beta_grid_min),
+                   beta_grid_max);
+  }
+  if (!(beta_grid_points >= 1.0 && beta_grid_points <= 256.0 &&
+        beta_grid_points == std::floor(beta_grid_points))) {
+    return problem("beta_grid_points", "a whole number in [1, 256]", beta_grid_points);
+  }
   if (n_goals > 0 && !prior.empty()) {
     if (prior.size() != n_goals) {
       return Problem{"inference.prior", "inference.prior: expected " + std::to_string(n_goals) +
@@ -113,6 +128,18 @@ std::optional<InferenceConfig::Problem> InferenceConfig::find_problem(std::size_
     }
   }
   return std::nullopt;
+}
+
+std::vector<double> InferenceConfig::beta_grid() const {
+  const auto k = static_cast<std::size_t>(beta_grid_points);
+  std::vector<double> grid(k, beta_grid_min);
+  const double log_ratio = std::log(beta_grid_max / beta_grid_min);
+  for (std::size_t i = 1; i < k; ++i) {
+    grid[i] =
+        beta_grid_min * std::exp(log_ratio * static_cast<double>(i) / static_cast<double>(k - 1));
+  }
+  if (k > 1) grid[k - 1] = beta_grid_max;
+  return grid;
 }
 
 double InferenceConfig::step_delta(std::size_t n_goals, double dt_s) const {

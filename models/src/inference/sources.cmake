@@ -1,5 +1,6 @@
 target_sources(telos_models PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/action_source.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/adaptive_rbii_estimator.cpp
   ${CMAKE_CURRENT_LIST_DIR}/amnesic_estimator.cpp
   ${CMAKE_CURRENT_LIST_DIR}/annealing.cpp
   ${CMAKE_CURRENT_LIST_DIR}/angle_window.cpp

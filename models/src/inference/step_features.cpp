@@ -62,7 +62,11 @@ void compute_step_features(const InferenceInput& input, ActionSubspace subspace,
   }
   const TwistMask mask = compared_components(input.mode, subspace);
   Twist keep;
-  for (int i = 0; i < 6; ++i) keep[i] = mask[static_cast<std::size_t>(i)] ? 1.0 : 0.0;
+  out->action_dims = 0;
+  for (int i = 0; i < 6; ++i) {
+    keep[i] = mask[static_cast<std::size_t>(i)] ? 1.0 : 0.0;
+    out->action_dims += mask[static_cast<std::size_t>(i)] ? 1 : 0;
+  }
   // u_h restricted to the compared components; its dot product with any u_r then only sees them.
   const Twist user = input.user_twist.cwiseProduct(keep);
   const double nu = user.norm();

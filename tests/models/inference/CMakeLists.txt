@@ -1,5 +1,6 @@
 telos_test(telos_models_inference_tests
   SOURCES
+    adaptive_rbii_estimator_test.cpp
     angle_window_test.cpp
     beta_fit_test.cpp
     estimator_bank_test.cpp

@@ -1,4 +1,4 @@
-// A step of all four estimators allocates no heap memory once the state is sized: this binary
+// A step of all five estimators allocates no heap memory once the state is sized: this binary
 // counts every global operator new.
 #include <gtest/gtest.h>
 

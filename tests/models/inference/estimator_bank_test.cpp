@@ -1,4 +1,4 @@
-// The four estimators as one family: a conformance property every estimator must meet, the
+// The estimators as one family: a conformance property every estimator must meet, the
 // change-of-intent behaviour of SPEC §5, and the bank's configuration checks.
 #include "telos/models/inference/estimator_bank.hpp"
 

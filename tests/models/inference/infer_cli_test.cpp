@@ -97,7 +97,7 @@ TEST_F(InferCli, WritesBeliefsAndSummary) {
   EXPECT_EQ(header, "t,estimator,map,confidence,p_A,p_B,p_C");
   int rows = 0;
   for (std::string line; std::getline(beliefs, line);) ++rows;
-  EXPECT_EQ(rows, 4 * 4);  // 4 steps × 4 estimators
+  EXPECT_EQ(rows, 4 * 5);  // 4 steps × 5 estimators
   std::ifstream summary(path("summary.json"));
   std::stringstream s;
   s << summary.rdbuf();

@@ -7,6 +7,7 @@
 #include <span>
 #include <string_view>
 
+#include "telos/models/inference/adaptive_rbii_estimator.hpp"
 #include "telos/models/inference/amnesic_estimator.hpp"
 #include "telos/models/inference/estimator.hpp"
 #include "telos/models/inference/inference_config.hpp"
@@ -17,13 +18,14 @@
 
 namespace telos::models {
 
-/// The four estimators of SPEC §5, in the order they are reported.
-enum class EstimatorKind : std::uint8_t { kAmnesic, kMemory, kRbii1, kRbii2 };
-inline constexpr std::size_t kEstimatorCount = 4;
+/// The four estimators of SPEC §5 and RBII-2 with an online β, in the order they are reported.
+enum class EstimatorKind : std::uint8_t { kAmnesic, kMemory, kRbii1, kRbii2, kRbii2Adaptive };
+inline constexpr std::size_t kEstimatorCount = 5;
 inline constexpr std::array<EstimatorKind, kEstimatorCount> kAllEstimators = {
-    EstimatorKind::kAmnesic, EstimatorKind::kMemory, EstimatorKind::kRbii1, EstimatorKind::kRbii2};
+    EstimatorKind::kAmnesic, EstimatorKind::kMemory, EstimatorKind::kRbii1, EstimatorKind::kRbii2,
+    EstimatorKind::kRbii2Adaptive};
 
-/// "amnesic", "memory", "rbii-1" or "rbii-2".
+/// "amnesic", "memory", "rbii-1", "rbii-2" or "rbii-2-adaptive".
 [[nodiscard]] std::string_view estimator_name(EstimatorKind kind);
 /// The estimator called `name`, or nothing.
 [[nodiscard]] std::optional<EstimatorKind> parse_estimator(std::string_view name);
@@ -43,7 +45,7 @@ struct BankState {
   friend bool operator==(const BankState&, const BankState&) = default;
 };
 
-/// All four estimators, configured by one `InferenceConfig`, run side by side on one shared
+/// All five estimators, configured by one `InferenceConfig`, run side by side on one shared
 /// per-step input: the features are computed once per step and every estimator reads them.
 /// Const once built; one bank can step many states on many threads.
 class EstimatorBank {
@@ -57,7 +59,7 @@ class EstimatorBank {
   [[nodiscard]] BankState make_state(std::size_t n_goals) const;
   /// Puts `state` back before the first step for `n_goals` goals (reusing its storage).
   void reset(std::size_t n_goals, BankState* state) const;
-  /// One inference step of all four estimators. Does not allocate.
+  /// One inference step of all five estimators. Does not allocate.
   /// @pre `state` made for `input.goals.size()` goals; times strictly increase.
   void step(const InferenceInput& input, BankState* state) const;
 
@@ -70,6 +72,7 @@ class EstimatorBank {
   MemoryEstimator memory_;
   RbiiEstimator rbii1_;
   RbiiEstimator rbii2_;
+  AdaptiveRbiiEstimator rbii2_adaptive_;
 };
 
 }  // namespace telos::models

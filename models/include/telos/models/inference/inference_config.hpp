@@ -39,6 +39,11 @@ struct InferenceConfig {
   double delta3 = 0.7;               ///< δ3: largest blending weight α
   ActionSubspace subspace = ActionSubspace::kActiveMode;
   double rate_hz = 10.0;  ///< inference steps per second in simulation (Hz)
+  /// rbii-2-adaptive's grid of β values: `beta_grid_points` log-spaced in
+  /// [beta_grid_min, beta_grid_max] (1/rad); one point means β = beta_grid_min.
+  double beta_grid_min = 0.05;
+  double beta_grid_max = 20.0;
+  double beta_grid_points = 16;  ///< a whole number in [1, 256]
   /// P(g_0): empty for uniform, else one positive weight per goal (normalised when used).
   std::vector<double> prior;
 
@@ -56,6 +61,10 @@ struct InferenceConfig {
     std::string message;
   };
   [[nodiscard]] std::optional<Problem> find_problem(std::size_t n_goals) const;
+
+  /// rbii-2-adaptive's β grid: β_k = min · (max/min)^(k/(K−1)), k = 0 … K−1.
+  /// @pre the configuration was validated.
+  [[nodiscard]] std::vector<double> beta_grid() const;
 
   /// The probability of a change of goal over a step of `dt_s` seconds for `n_goals` goals:
   /// `delta`, or the switch rate's Δ(Δt) when `switch_rate_hz` is set.

@@ -17,6 +17,7 @@ struct StepFeatures {
   std::vector<double> distance;  ///< θ^d(g) = |p_ee − p_g| (m), SPEC §4.1
   bool action_valid = false;     ///< true when this step has an action sample (SPEC §4.2)
   std::vector<double> angle;     ///< a(g) in [0, π] (rad), meaningful when `action_valid`
+  int action_dims = 0;           ///< how many twist components the sample compares (1–6)
 
   /// Sizes the per-goal vectors. Allocates only when `n_goals` grows.
   void resize(std::size_t n_goals);

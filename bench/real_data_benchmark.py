@@ -1,0 +1,197 @@
+#!/usr/bin/python3
+"""Intent inference on recorded teleoperation: fit on each participant's first rounds, evaluate
+on the rest, for every estimator and parametrisation, next to the recorded system's beliefs.
+
+Usage: bench/real_data_benchmark.py DATA_DIR [--telos BUILD/tools/telos] [--train 1-5]
+       [--test 6-10] [--seed 1]
+
+DATA_DIR holds one folder per round, named <participant>_rNN, each with goals.yaml, log.csv
+(t,x,y,z,vx,vy,vz,goal) and optionally peer.csv (t,estimator,map,confidence,p_<goal>...: the
+beliefs of the system that assisted during the recording, one row per log row). For each
+participant the parameters are fitted on the training rounds only; every number in the table
+is the mean over all test rounds of all participants of that round's metric (SPEC §9 as in
+docs/model.md: % correct-confident and % incorrect-confident with δ1 = 0.3, log-loss
+−mean log max(p_true, 1e-15)). Prints one Markdown table.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+DELTA1 = 0.3
+FIT_SMALL = "beta,switch_rate_hz"
+FIT_LARGE = "beta,switch_rate_hz,kappa,window_s"
+
+
+class InputError(Exception):
+    pass
+
+
+def rounds_of(spec):
+    m = re.fullmatch(r"(\d+)-(\d+)", spec)
+    if not m or int(m.group(1)) > int(m.group(2)):
+        raise InputError(f"expected a round range like 1-5, got '{spec}'")
+    return list(range(int(m.group(1)), int(m.group(2)) + 1))
+
+
+def participants(data_dir):
+    found = {}
+    for name in sorted(os.listdir(data_dir)):
+        m = re.fullmatch(r"(.+)_r(\d+)", name)
+        if m and os.path.isdir(os.path.join(data_dir, name)):
+            found.setdefault(m.group(1), {})[int(m.group(2))] = os.path.join(data_dir, name)
+    if not found:
+        raise InputError(f"{data_dir}: no <participant>_rNN folders")
+    return found
+
+
+def run(cmd):
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        raise InputError(" ".join(cmd) + ": " + r.stderr.strip())
+    return r.stdout
+
+
+def infer(telos, folder, extra, tmp):
+    summary = os.path.join(tmp, "summary.json")
+    run([telos, "infer", "--goals", os.path.join(folder, "goals.yaml"),
+         os.path.join(folder, "log.csv"), "--summary", summary] + extra)
+    with open(summary) as f:
+        return json.load(f)["estimators"]
+
+
+def peer_metrics(folder):
+    """The recorded system's beliefs scored against log.csv's labels, row by row."""
+    path = os.path.join(folder, "peer.csv")
+    if not os.path.exists(path):
+        return None
+    with open(os.path.join(folder, "log.csv")) as f:
+        labels = [row["goal"] for row in csv.DictReader(f)]
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    if len(rows) != len(labels):
+        raise InputError(f"{path}: expected {len(labels)} rows (one per log row), got {len(rows)}")
+    cc = ic = 0
+    loss = 0.0
+    for line, (row, goal) in enumerate(zip(rows, labels), start=2):
+        try:
+            p_true = float(row["p_" + goal])
+            conf = float(row["confidence"])
+        except (KeyError, ValueError) as e:
+            raise InputError(f"{path}:{line}: expected p_{goal} and confidence numbers ({e})")
+        confident = conf > DELTA1
+        cc += confident and row["map"] == goal
+        ic += confident and row["map"] != goal
+        loss -= math.log(max(p_true, 1e-15))
+    n = len(rows)
+    return {"correct_confident_pct": 100.0 * cc / n, "incorrect_confident_pct": 100.0 * ic / n,
+            "log_loss": loss / n}
+
+
+def fit_beta(telos, folders, seed):
+    out = run([telos, "fit-beta", "--goals", os.path.join(folders[0], "goals.yaml"),
+               "--seed", str(seed)] + [os.path.join(f, "log.csv") for f in folders])
+    m = re.match(r"beta\* = (\S+)", out)
+    if not m:
+        raise InputError("unexpected fit-beta output: " + out.splitlines()[0])
+    return float(m.group(1))
+
+
+def fit(telos, folders, params, seed, out):
+    run([telos, "fit", "--goals", os.path.join(folders[0], "goals.yaml"), "--params", params,
+         "--folds", str(min(5, len(folders))), "--seed", str(seed), "--out", out] +
+        [os.path.join(f, "log.csv") for f in folders])
+    with open(out) as f:
+        return json.load(f)
+
+
+def evaluate(args):
+    groups = participants(args.data_dir)
+    train_rounds, test_rounds = rounds_of(args.train), rounds_of(args.test)
+    rows = {}  # label -> list of per-round metric dicts
+
+    def add(label, metrics):
+        rows.setdefault(label, []).append(metrics)
+
+    fitted = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for who, by_round in groups.items():
+            train = [by_round[r] for r in train_rounds if r in by_round]
+            test = [by_round[r] for r in test_rounds if r in by_round]
+            if len(train) < 2 or not test:
+                raise InputError(f"{who}: expected at least 2 training and 1 test round")
+            beta = fit_beta(args.telos, train, args.seed)
+            small_path = os.path.join(tmp, "fit-small.json")
+            large_path = os.path.join(tmp, "fit-large.json")
+            small = fit(args.telos, train, FIT_SMALL, args.seed, small_path)
+            large = fit(args.telos, train, FIT_LARGE, args.seed, large_path)
+            fitted.append((who, beta, small, large))
+            for folder in test:
+                base = infer(args.telos, folder, [], tmp)
+                for e in ["amnesic", "memory", "rbii-1", "rbii-2", "rbii-2-adaptive"]:
+                    add(f"{e}, defaults", base[e])
+                add("rbii-2, fitted β (fit-beta)",
+                    infer(args.telos, folder, ["--set", f"inference.beta={beta!r}"], tmp)["rbii-2"])
+                s = infer(args.telos, folder, ["--params", small_path], tmp)
+                add(f"rbii-2, fit {FIT_SMALL}", s["rbii-2"])
+                add(f"rbii-2-adaptive, fit's switch_rate_hz", s["rbii-2-adaptive"])
+                big = infer(args.telos, folder, ["--params", large_path], tmp)
+                add(f"rbii-2, fit {FIT_LARGE}", big["rbii-2"])
+                add(f"rbii-2-adaptive, fit's switch_rate_hz, kappa, window_s",
+                    big["rbii-2-adaptive"])
+                peer = peer_metrics(folder)
+                if peer:
+                    add("recorded system (peer.csv)", peer)
+    return rows, fitted
+
+
+def mean(values):
+    return sum(values) / len(values)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("data_dir")
+    ap.add_argument("--telos", default=os.path.join(os.path.dirname(__file__), "..", "build",
+                                                    "default", "tools", "telos"))
+    ap.add_argument("--train", default="1-5")
+    ap.add_argument("--test", default="6-10")
+    ap.add_argument("--seed", type=int, default=1)
+    args = ap.parse_args()
+    try:
+        rows, fitted = evaluate(args)
+    except (InputError, OSError) as e:
+        print(f"real_data_benchmark: {e}", file=sys.stderr)
+        return 2
+    print("| estimator (test rounds) | rounds | % correct-confident | % incorrect-confident "
+          "| log-loss |")
+    print("|---|---|---|---|---|")
+    for label, ms in rows.items():
+        ll = [m["log_loss"] for m in ms if m.get("log_loss") is not None]
+        print(f"| {label} | {len(ms)} | {mean([m['correct_confident_pct'] for m in ms]):.1f} "
+              f"| {mean([m['incorrect_confident_pct'] for m in ms]):.1f} "
+              f"| {mean(ll):.3f} |" if ll else
+              f"| {label} | {len(ms)} | {mean([m['correct_confident_pct'] for m in ms]):.1f} "
+              f"| {mean([m['incorrect_confident_pct'] for m in ms]):.1f} | – |")
+    print()
+    print("| participant | β* (fit-beta) | fit β, h (Hz) | fit β, h, κ (1/m), W (s) "
+          "| flags of the larger fit |")
+    print("|---|---|---|---|---|")
+    for who, beta, small, large in fitted:
+        sp = small["parameters"]
+        lp = large["parameters"]
+        flags = ", ".join(f"{k}: {' '.join(n for n, v in f.items() if v)}"
+                          for k, f in large["flags"].items() if any(f.values())) or "–"
+        print(f"| {who} | {beta:.3g} | {sp['beta']:.3g}, {sp['switch_rate_hz']:.3g} "
+              f"| {lp['beta']:.3g}, {lp['switch_rate_hz']:.3g}, {lp['kappa']:.3g}, "
+              f"{lp['window_s']:.3g} | {flags} |")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
