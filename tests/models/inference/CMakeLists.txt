@@ -1,10 +1,13 @@
 telos_test(telos_models_inference_tests
   SOURCES
+    adaptive_rbii_estimator_test.cpp
     angle_window_test.cpp
     beta_fit_test.cpp
     estimator_bank_test.cpp
     inference_config_test.cpp
     rbii_update_property_test.cpp
+    switch_rate_test.cpp
+    parameter_fit_test.cpp
     worked_examples_test.cpp
   DEPS telos::models
 )

@@ -24,7 +24,11 @@ enum class ActionSubspace : std::uint8_t {
 /// Every parameter of intent inference and arbitration (SPEC §2–§7), with SPEC's defaults.
 /// One value of this struct configures all four estimators, the α schedule and β fitting.
 struct InferenceConfig {
-  double delta = 0.1;                ///< Δ: probability of a change of goal per inference step
+  double delta = 0.1;  ///< Δ: probability of a change of goal per inference step
+  /// h: rate of goal changes per second (Hz). When set, each step's Δ is
+  /// `(n−1)/n · (1 − exp(−h·Δt·n/(n−1)))` from that step's own Δt and `delta` is not used
+  /// (SPEC §3); file readers refuse a section that sets both.
+  std::optional<double> switch_rate_hz;
   double beta = 1.0;                 ///< β: rationality index of the action model (1/rad)
   double kappa = 2.0;                ///< κ: proximity scale (1/m); does not follow max_distance
   double max_distance = 1.0;         ///< D: amnesic hinge distance (m)
@@ -35,6 +39,11 @@ struct InferenceConfig {
   double delta3 = 0.7;               ///< δ3: largest blending weight α
   ActionSubspace subspace = ActionSubspace::kActiveMode;
   double rate_hz = 10.0;  ///< inference steps per second in simulation (Hz)
+  /// rbii-2-adaptive's grid of β values: `beta_grid_points` log-spaced in
+  /// [beta_grid_min, beta_grid_max] (1/rad); one point means β = beta_grid_min.
+  double beta_grid_min = 0.05;
+  double beta_grid_max = 20.0;
+  double beta_grid_points = 16;  ///< a whole number in [1, 256]
   /// P(g_0): empty for uniform, else one positive weight per goal (normalised when used).
   std::vector<double> prior;
 
@@ -52,6 +61,15 @@ struct InferenceConfig {
     std::string message;
   };
   [[nodiscard]] std::optional<Problem> find_problem(std::size_t n_goals) const;
+
+  /// rbii-2-adaptive's β grid: β_k = min · (max/min)^(k/(K−1)), k = 0 … K−1.
+  /// @pre the configuration was validated.
+  [[nodiscard]] std::vector<double> beta_grid() const;
+
+  /// The probability of a change of goal over a step of `dt_s` seconds for `n_goals` goals:
+  /// `delta`, or the switch rate's Δ(Δt) when `switch_rate_hz` is set.
+  /// @pre the configuration was validated for `n_goals`; dt_s >= 0.
+  [[nodiscard]] double step_delta(std::size_t n_goals, double dt_s) const;
 
   friend bool operator==(const InferenceConfig&, const InferenceConfig&) = default;
 };
