@@ -1,6 +1,7 @@
 #include "telos/models/inference/adaptive_rbii_estimator.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -15,23 +16,33 @@ namespace telos::models {
 namespace {
 
 constexpr double kNegInf = -std::numeric_limits<double>::infinity();
+// Below this, sums of probabilities lose relative precision (subnormal range).
+constexpr double kSmallestLinear = 1e-290;
+constexpr std::size_t kMaxGridPoints = 256;  // InferenceConfig's bound on beta_grid_points
 
-// log Z_d(β) relative to the uniform angle density of d compared components (a constant that
-// is the same for every β cancels). Simpson's rule on 2048 intervals: β·h <= 0.03 on the grid.
+// log Z_d(β): E[e^(−βa)] under the angle density s_d(a) ∝ sin^(d−2) a of d compared
+// components, in closed form from ∫₀^π e^(−βa) sin(ma) da = m (1 − (−1)^m E) / (β² + m²) and
+// ∫₀^π e^(−βa) cos(ma) da = β (1 − (−1)^m E) / (β² + m²), E = e^(−βπ), with sin² a, sin³ a and
+// sin⁴ a written as sums of sin(ma) and cos(ma). @pre β > 0.
 double log_normaliser_of(double beta, int dims) {
-  if (dims == 1) return std::log(0.5 * (1.0 + std::exp(-beta * std::numbers::pi)));
-  constexpr int kIntervals = 2048;
-  const double h = std::numbers::pi / kIntervals;
-  double weighted = 0.0;
-  double plain = 0.0;
-  for (int i = 0; i <= kIntervals; ++i) {
-    const double a = h * i;
-    const double w = (i == 0 || i == kIntervals) ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0);
-    const double s = std::pow(std::sin(a), dims - 2);
-    weighted += w * std::exp(-beta * a) * s;
-    plain += w * s;
+  const double e = std::exp(-beta * std::numbers::pi);
+  const double b2 = beta * beta;
+  const double pi = std::numbers::pi;
+  switch (dims) {
+    case 1:  // a ∈ {0, π}, each with weight ½
+      return std::log(0.5 * (1.0 + e));
+    case 2:  // uniform on [0, π]
+      return std::log((1.0 - e) / (beta * pi));
+    case 3:  // sin a / 2
+      return std::log((1.0 + e) / (2.0 * (b2 + 1.0)));
+    case 4:  // sin² a / (π/2)
+      return std::log(2.0 * (1.0 - e) / (beta * (b2 + 4.0)) / (pi / 2.0));
+    case 5:  // sin³ a / (4/3)
+      return std::log(6.0 * (1.0 + e) / ((b2 + 1.0) * (b2 + 9.0)) / (4.0 / 3.0));
+    default:  // d = 6: sin⁴ a / (3π/8), sin⁴ = (3 − 4 cos 2a + cos 4a) / 8
+      return std::log((1.0 - e) * (3.0 / beta - 4.0 * beta / (b2 + 4.0) + beta / (b2 + 16.0)) /
+                      8.0 / (3.0 * pi / 8.0));
   }
-  return std::log(weighted / plain);
 }
 
 // log Σ exp over a strided run of `count` values starting at `first`.
@@ -50,6 +61,7 @@ AdaptiveRbiiEstimator::AdaptiveRbiiEstimator(const InferenceConfig& config)
     : config_(config),
       beta_(config.beta_grid()),
       expected_samples_(expected_window_samples(config.window_s, config.rate_hz)) {
+  TELOS_CHECK(!beta_.empty() && beta_.size() <= kMaxGridPoints, "a grid of 1–256 points");
   for (const double b : beta_) {
     std::array<double, 6> z{};
     for (int d = 1; d <= 6; ++d) z[static_cast<std::size_t>(d - 1)] = log_normaliser_of(b, d);
@@ -74,9 +86,12 @@ void AdaptiveRbiiEstimator::reset(std::size_t n_goals, EstimatorState* state) co
   state->source_out.assign(n_goals, 0.0);
   state->joint.resize(n_goals * k);
   state->beta_mass.assign(k, -std::log(static_cast<double>(k)));
+  state->joint_prob.resize(n_goals * k);
   for (std::size_t g = 0; g < n_goals; ++g) {
-    for (std::size_t j = 0; j < k; ++j)
+    for (std::size_t j = 0; j < k; ++j) {
       state->joint[g * k + j] = state->log_prior[g] + state->beta_mass[j];
+      state->joint_prob[g * k + j] = std::exp(state->joint[g * k + j]);
+    }
   }
   double mean = 0.0;
   for (const double b : beta_) mean += b;
@@ -98,11 +113,19 @@ void AdaptiveRbiiEstimator::predict(double delta, EstimatorState* state) const {
   const double nd = static_cast<double>(n);
   const double a = std::max(0.0, 1.0 - delta * nd / (nd - 1.0));
   const double log_a = a > 0.0 ? std::log(a) : kNegInf;
-  const double log_c = std::log(delta / (nd - 1.0));
+  const double c = delta / (nd - 1.0);
+  const double log_c = std::log(c);
+  std::array<double, kMaxGridPoints> c_mass{};  // c P(k)
+  for (std::size_t j = 0; j < k; ++j) c_mass[j] = c * std::exp(state->beta_mass[j]);
   double* l = state->joint.data();
+  const double* p = state->joint_prob.data();
   for (std::size_t g = 0; g < n; ++g) {
     for (std::size_t j = 0; j < k; ++j) {
-      l[g * k + j] = log_add_exp(log_a + l[g * k + j], log_c + state->beta_mass[j]);
+      const std::size_t i = g * k + j;
+      // As in predict_transition: log(a p + c P(k)) is exact while c P(k) is a normal number
+      // (it dominates wherever p underflows); below that, the log-space form.
+      l[i] = c_mass[j] >= kSmallestLinear ? std::log(a * p[i] + c_mass[j])
+                                          : log_add_exp(log_a + l[i], log_c + state->beta_mass[j]);
     }
   }
 }
@@ -139,17 +162,39 @@ void AdaptiveRbiiEstimator::step(const StepFeatures& features, EstimatorState* s
     predict(config_.step_delta(n, features.time_s - state->last_time_s), state);
   }
   add_evidence(features, state);
-  // Normalise the joint, then read the marginals off it.
-  const double total = log_sum_strided(l, n * k, 1);
-  TELOS_CHECK(std::isfinite(total), "the joint posterior keeps finite mass");
-  for (std::size_t i = 0; i < n * k; ++i) l[i] -= total;
+  // Normalise the joint (log and linear), then read the marginals off it.
+  double* p = state->joint_prob.data();
+  double m = kNegInf;
+  for (std::size_t i = 0; i < n * k; ++i) m = std::max(m, l[i]);
+  TELOS_CHECK(std::isfinite(m), "the joint posterior keeps finite mass");
+  double sum = 0.0;
+  for (std::size_t i = 0; i < n * k; ++i) {
+    p[i] = std::exp(l[i] - m);
+    sum += p[i];
+  }
+  const double log_total = m + std::log(sum);
+  const double inv = 1.0 / sum;
+  for (std::size_t i = 0; i < n * k; ++i) {
+    l[i] -= log_total;
+    p[i] *= inv;
+  }
+  // A marginal too small for linear sums is summed in log space instead.
   const auto marginal = state->belief.mutable_log_values();
-  for (std::size_t g = 0; g < n; ++g) marginal[g] = log_sum_strided(l + g * k, k, 1);
+  for (std::size_t g = 0; g < n; ++g) {
+    double s = 0.0;
+    for (std::size_t j = 0; j < k; ++j) s += p[g * k + j];
+    marginal[g] = s >= kSmallestLinear ? std::log(s) : log_sum_strided(l + g * k, k, 1);
+  }
   state->belief.normalise();
+  std::array<double, kMaxGridPoints> mass{};
+  for (std::size_t g = 0; g < n; ++g) {
+    for (std::size_t j = 0; j < k; ++j) mass[j] += p[g * k + j];
+  }
   double mean = 0.0;
   for (std::size_t j = 0; j < k; ++j) {
-    state->beta_mass[j] = log_sum_strided(l + j, n, k);
-    mean += std::exp(state->beta_mass[j]) * beta_[j];
+    state->beta_mass[j] =
+        mass[j] >= kSmallestLinear ? std::log(mass[j]) : log_sum_strided(l + j, n, k);
+    mean += mass[j] * beta_[j];
   }
   state->beta_mean = mean;
   state->started = true;

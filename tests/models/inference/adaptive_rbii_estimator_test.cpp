@@ -124,6 +124,21 @@ RC_GTEST_PROP(EstimatorConformance, ConstantShiftOfTheProximitySourceChangesNoth
   }
 }
 
+// Z_d(β) = ∫ e^(−βa) sin^(d−2) a da / ∫ sin^(d−2) a da, by Simpson's rule on 20000 intervals.
+double simpson_normaliser(double beta, int dims) {
+  constexpr int kIntervals = 20000;
+  const double h = std::numbers::pi / kIntervals;
+  double weighted = 0.0;
+  double plain = 0.0;
+  for (int i = 0; i <= kIntervals; ++i) {
+    const double w = (i == 0 || i == kIntervals) ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0);
+    const double s = std::pow(std::sin(h * i), dims - 2);
+    weighted += w * std::exp(-beta * h * i) * s;
+    plain += w * s;
+  }
+  return weighted / plain;
+}
+
 TEST(AdaptiveRbii, GridAndNormaliserByHand) {
   InferenceConfig c;
   const AdaptiveRbiiEstimator e(c);
@@ -132,16 +147,15 @@ TEST(AdaptiveRbii, GridAndNormaliserByHand) {
   EXPECT_EQ(e.beta_grid().back(), 20.0);
   // Log-spaced: the ratio of neighbours is (20 / 0.05)^(1/15) = 400^(1/15).
   EXPECT_NEAR(e.beta_grid()[1] / e.beta_grid()[0], std::pow(400.0, 1.0 / 15.0), 1e-12);
-  // d = 3: Z(β) = ∫ e^{−βa} sin a da / 2 = (1 + e^{−βπ}) / (2 (1 + β²)).
   for (std::size_t k : {0u, 7u, 15u}) {
     const double b = e.beta_grid()[k];
-    const double z3 = (1.0 + std::exp(-b * std::numbers::pi)) / (2.0 * (1.0 + b * b));
-    EXPECT_NEAR(e.log_normaliser(k, 3), std::log(z3), 1e-7) << "beta " << b;
-    // d = 2: uniform angle, Z = (1 − e^{−βπ}) / (βπ); d = 1: (1 + e^{−βπ}) / 2.
-    const double z2 = (1.0 - std::exp(-b * std::numbers::pi)) / (b * std::numbers::pi);
-    EXPECT_NEAR(e.log_normaliser(k, 2), std::log(z2), 1e-7);
+    // d = 1: the angle is 0 or π, each with weight ½.
     EXPECT_NEAR(e.log_normaliser(k, 1), std::log(0.5 * (1 + std::exp(-b * std::numbers::pi))),
                 1e-15);
+    for (int d = 2; d <= 6; ++d) {
+      EXPECT_NEAR(e.log_normaliser(k, d), std::log(simpson_normaliser(b, d)), 1e-9)
+          << "beta " << b << " d " << d;
+    }
   }
 }
 

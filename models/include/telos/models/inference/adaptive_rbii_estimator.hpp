@@ -19,7 +19,7 @@ namespace telos::models {
 ///   with its normaliser, which does depend on β:
 ///   `log P(ā | g, β) = −β ā(g) − log Z_d(β)`, `Z_d(β) = ∫ e^{−βa} s_d(a) da` where
 ///   `s_d(a) ∝ sin^{d−2}(a)` is the angle density of a uniform direction among the d compared
-///   twist components (d = 1: the angle is 0 or π, each with weight ½).
+///   twist components (d = 1: the angle is 0 or π, each with weight ½), in closed form.
 /// It reports the goal marginal `b(g) = Σ_k P(g, k)` and the posterior mean of β.
 class AdaptiveRbiiEstimator final : public Estimator {
  public:

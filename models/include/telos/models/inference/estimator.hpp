@@ -35,6 +35,7 @@ struct EstimatorState {
   std::vector<double> source_out;    ///< scratch: one source's log-likelihoods
   PathMemory memory;                 ///< memory-based only
   std::vector<double> joint;         ///< rbii-2-adaptive: log P(g, β_k), goal-major (n × K)
+  std::vector<double> joint_prob;    ///< rbii-2-adaptive: P(g, β_k), the same in linear space
   std::vector<double> beta_mass;     ///< rbii-2-adaptive scratch: log P(β_k), one per grid point
   int action_dims = 0;               ///< rbii-2-adaptive: dimension of the last action sample
   double beta_mean = 0.0;            ///< rbii-2-adaptive: posterior mean of β (1/rad)
