@@ -1,5 +1,5 @@
-// `telos infer` and `telos fit-beta` end to end: every bad input gives one line naming the file
-// and line, a non-zero exit, and leaves no output file behind.
+// `telos infer`, `telos fit-beta` and `telos fit` end to end: every bad input gives one line naming
+// the file and line, a non-zero exit, and leaves no output file behind.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -124,6 +124,67 @@ TEST_F(InferCli, FitBetaNeedsLabels) {
   EXPECT_EQ(r.output,
             "telos: bad.csv:1: expected a 'goal' column: fitting β needs the true "
             "goal of every row\n");
+}
+
+// The text of `"key": value` as the JSON writer prints it, from the first occurrence of `key`
+// after `after` in `text` (empty when absent).
+std::string json_entry(const std::string& text, const std::string& after, const std::string& key) {
+  const std::size_t from = text.find(after);
+  if (from == std::string::npos) return "";
+  const std::size_t at = text.find("\"" + key + "\": ", from);
+  if (at == std::string::npos) return "";
+  return text.substr(at, text.find_first_of(",\n", at) - at);
+}
+
+std::string read_text(const std::string& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST_F(InferCli, FitWritesAFitThatInferApplies) {
+  const std::string args =
+      "fit --goals goals.yaml log.csv log.csv log.csv --params beta,switch_rate_hz --folds 3 "
+      "--seed 4 --out fit.json";
+  const Result r = run(args);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("rbii-2 fitted to 3 logs (12 steps), 3 folds, seed 4"));
+  EXPECT_THAT(r.output, HasSubstr("mean held-out log-loss: fitted "));
+  EXPECT_EQ(run(args).output, r.output);  // seeded: the same fit again
+  const std::string fit = read_text(path("fit.json"));
+  const std::string beta = json_entry(fit, "\"parameters\"", "beta");
+  const std::string rate = json_entry(fit, "\"parameters\"", "switch_rate_hz");
+  ASSERT_FALSE(beta.empty()) << fit;
+  ASSERT_FALSE(rate.empty()) << fit;
+  EXPECT_THAT(fit, HasSubstr("\"held_out_loss\": "));
+  EXPECT_THAT(fit, HasSubstr("\"at_lower_bound\": "));
+  // infer --params runs with exactly the fitted values (and reports the switch rate it uses).
+  const Result applied =
+      run("infer --goals goals.yaml log.csv --params fit.json --summary summary.json");
+  ASSERT_EQ(applied.exit_code, 0) << applied.output;
+  const std::string summary = read_text(path("summary.json"));
+  EXPECT_EQ(json_entry(summary, "\"inference\"", "beta"), beta);
+  EXPECT_EQ(json_entry(summary, "\"inference\"", "switch_rate_hz"), rate);
+}
+
+TEST_F(InferCli, FitAndParamsRejectBadInput) {
+  Result r = run("fit --goals goals.yaml log.csv log.csv --params beta,gamma --folds 2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.output,
+            "telos: --params: unknown parameter 'gamma'; expected one or more of: beta, "
+            "switch_rate_hz, kappa, window_s\n");
+  r = run("fit --goals goals.yaml log.csv log.csv --params beta --folds 3");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.output, "telos: --folds: expected at least as many logs as folds (3), got 2 logs\n");
+  write("bad.json", "{\"parameters\": {\"beta\": \"x\"}}");
+  r = run("infer --goals goals.yaml log.csv --params bad.json");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.output, "telos: bad.json: parameters.beta: expected a finite number, got \"x\"\n");
+  write("bad.json", "{\"parameters\": {\"beta\": -1}}");
+  r = run("infer --goals goals.yaml log.csv --params bad.json");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.output, "telos: bad.json: inference.beta: expected a finite value >= 0, got -1\n");
 }
 
 TEST_F(InferCli, MissingColumn) {
