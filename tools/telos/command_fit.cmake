@@ -1,2 +1,2 @@
-# Reads logs and writes files with the helpers of command_infer.cpp (added by command_infer.cmake).
+# Uses the output helpers of command_infer.cpp (added by command_infer.cmake).
 target_sources(telos PRIVATE ${CMAKE_CURRENT_LIST_DIR}/command_fit.cpp)
