@@ -48,6 +48,19 @@ limited=$(sqlite3 "$db" "SELECT s.value FROM trials t JOIN cells s ON s.cell = t
   WHERE t.status = 'time-limit' AND g.value = 'rbii-1' LIMIT 1")
 grep -q "time-limit trial(s) (1 rbii-1: $limited task1 .* (rbii-1)) are left out" "$work/a/report.md" ||
   fail "no censoring explanation naming $limited"
+# Figures: 200 dpi PNG by default (read back from the file), --format and --dpi otherwise.
+/usr/bin/python3 -c "
+import sys; from PIL import Image
+im = Image.open(sys.argv[1]); assert round(im.info['dpi'][0]) == 200, im.info
+assert im.size == (1600, 680), im.size  # Fig. 9: 8.0 x 3.4 inches
+" "$work/a/figures/fig9_own_vs_other_beta.png" || fail "fig9 is not 200 dpi"
+mkdir "$work/svg" && cp "$db" "$work/svg/study.db"
+"$telos" study --report-only --no-robustness --out "$work/svg" --format svg > /dev/null || fail "--format svg"
+head -c 5 "$work/svg/figures/fig8_mean_log_loss.svg" | grep -q '<?xml' || fail "fig8 is not SVG"
+grep -q "figures/fig8_mean_log_loss.svg" "$work/svg/report.md" || fail "the report does not show the SVG"
+grep -q "n = 2" "$work/svg/figures/fig10_task_change.svg" || fail "fig10 does not state n"
+out=$("$telos" study --report-only --out "$work/svg" --format gif 2>&1); [ $? -eq 2 ] || fail "--format gif"
+echo "$out" | grep -q -- "--format: expected png, pdf or svg" || fail "message for --format gif: $out"
 # The explanations are computed from the data: change the data, and they change.
 mkdir "$work/changed"
 cp "$db" "$work/changed/study.db"

@@ -47,6 +47,8 @@ struct StudyArgs {
   bool no_robustness = false;
   std::string report;   // the report's path (default OUT/report.md)
   std::string figures;  // the figures' folder (default OUT/figures)
+  std::string format;   // the figures' file format (default png)
+  long long dpi = 0;    // the figures' resolution (default 200)
 };
 
 /// The command line this process was started with, words separated by spaces (Linux's
@@ -99,6 +101,8 @@ int run_report(const StudyArgs& args, const fs::path& db, const fs::path& out) {
   if (!args.report.empty()) argv_s.insert(argv_s.end(), {"--report", args.report});
   if (!args.figures.empty()) argv_s.insert(argv_s.end(), {"--figures", args.figures});
   if (args.no_robustness) argv_s.emplace_back("--no-robustness");
+  if (!args.format.empty()) argv_s.insert(argv_s.end(), {"--format", args.format});
+  if (args.dpi > 0) argv_s.insert(argv_s.end(), {"--dpi", std::to_string(args.dpi)});
   std::vector<char*> argv;
   for (auto& a : argv_s) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -133,6 +137,13 @@ void report_or_fail(const StudyArgs& args, const fs::path& db, const fs::path& o
 
 void run(const StudyArgs& args, int* exit_code) {
   if (args.out.empty()) throw InputError({"--out"}, "expected an output folder (--out DIR)");
+  if (!args.format.empty() && args.format != "png" && args.format != "pdf" &&
+      args.format != "svg") {
+    throw InputError({"--format"}, "expected png, pdf or svg, got '" + args.format + "'");
+  }
+  if (args.dpi != 0 && (args.dpi < 10 || args.dpi > 2400)) {
+    throw InputError({"--dpi"}, "expected a resolution in [10, 2400] dots per inch");
+  }
   const fs::path out(args.out);
   const fs::path db_path = out / "study.db";
   if (args.report_only) {
@@ -213,6 +224,8 @@ void add_study_command(CLI::App& app, int* exit_code) {
   cmd->add_flag("--no-report", args->no_report, "run the study, skip the report");
   cmd->add_option("--report", args->report, "write the report here (default DIR/report.md)");
   cmd->add_option("--figures", args->figures, "write the figures here (default DIR/figures)");
+  cmd->add_option("--format", args->format, "the figures' format: png (default), pdf or svg");
+  cmd->add_option("--dpi", args->dpi, "the figures' resolution (default 200 dots per inch)");
   cmd->add_option("--python", args->python, "the Python interpreter (default /usr/bin/python3)");
   cmd->add_option("--report-script", args->report_script,
                   "the report script (default: tools/study_report.py of the source tree, or "
