@@ -13,6 +13,7 @@
 #include "telos/core/input_error.hpp"
 #include "telos/scenarios/results_database.hpp"
 #include "telos/scenarios/sweep_mpi.hpp"
+#include "telos/scenarios/sweep_progress.hpp"
 #include "telos/scenarios/sweep_runner.hpp"
 #include "telos/scenarios/sweep_summary.hpp"
 #include "telos/scenarios/trial_runner.hpp"
@@ -64,14 +65,6 @@ void print_summary(const SweepArgs& args) {
     if (!out) throw InputError({args.summary_csv}, "cannot open the file for writing");
     ts::write_summary_csv(out, summary);
   }
-}
-
-ts::ProgressStyle progress_style(const std::string& name) {
-  if (name == "auto") return ts::ProgressStyle::kAutomatic;
-  if (name == "bar") return ts::ProgressStyle::kBar;
-  if (name == "lines") return ts::ProgressStyle::kLines;
-  if (name == "none") return ts::ProgressStyle::kNone;
-  throw InputError({"--progress"}, "expected auto, bar, lines or none, got '" + name + "'");
 }
 
 void sweep(const SweepArgs& args, int* exit_code, const ts::MpiSession* mpi);
@@ -132,7 +125,7 @@ void sweep(const SweepArgs& args, int* exit_code, const ts::MpiSession* mpi) {
   ts::SweepOptions options;
   options.threads = static_cast<std::size_t>(args.threads);
   options.version = TELOS_VERSION;
-  options.progress_style = progress_style(args.progress);
+  options.progress_style = ts::parse_progress_style(args.progress);
   if (!args.shard.empty()) options.shard = ts::parse_shard(args.shard, "--shard");
   const auto overrides = telos::cli::parse_set_options(args.set);
 
