@@ -54,7 +54,8 @@ std::string StudyTrial::stage_name() const {
   return assistance;
 }
 
-std::vector<Override> StudyPlan::cell(std::size_t index, std::optional<double> beta_star) const {
+std::vector<Override> StudyPlan::cell(std::size_t index, std::optional<double> beta_star,
+                                      const FittedValues& fitted) const {
   const StudyTrial& t = trials.at(index);
   const Subject& s = subjects.at(t.subject);
   std::vector<Override> out = {
@@ -73,14 +74,20 @@ std::vector<Override> StudyPlan::cell(std::size_t index, std::optional<double> b
   for (const auto& o : spec.settings) out.push_back(o);
   if (t.stage != StudyStage::kTraining && beta_star) {
     out.push_back({"inference.beta", shortest_double(*beta_star)});
+    for (const auto& key : spec.training.fit) {
+      if (key == "beta") continue;  // β* is the key above
+      const auto it = fitted.find(key);
+      if (it != fitted.end()) out.push_back({"inference." + key, shortest_double(it->second)});
+    }
   }
   return out;
 }
 
 std::vector<Override> StudyPlan::scenario_overrides(std::size_t index,
-                                                    std::optional<double> beta_star) const {
+                                                    std::optional<double> beta_star,
+                                                    const FittedValues& fitted) const {
   std::vector<Override> out;
-  for (auto& o : cell(index, beta_star)) {
+  for (auto& o : cell(index, beta_star, fitted)) {
     // study.* keys describe the trial; interface.type is the scenario file's own.
     if (o.path.rfind("study.", 0) == 0 || o.path == kInterfaceKey) continue;
     out.push_back(std::move(o));

@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <numeric>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -13,6 +14,7 @@
 #include "telos/core/input_error.hpp"
 #include "telos/core/random_stream.hpp"
 #include "telos/models/inference/beta_fit.hpp"
+#include "telos/models/inference/parameter_fit.hpp"
 #include "telos/scenarios/scenario.hpp"
 #include "telos/scenarios/thread_pool.hpp"
 
@@ -29,7 +31,7 @@ struct TrainingResult {
 
 struct TestResult {
   std::vector<TrialRecord> records;
-  std::vector<double> cross;  // stage-one log-loss under each subject's β*
+  std::vector<double> cross;  // stage-one log-loss under each subject's fit
   std::size_t trajectories = 0;
 };
 
@@ -37,9 +39,11 @@ TrialRecord record_of(std::size_t cell, const StudyTrial& t, const TrialResult& 
   return {cell, 0, t.seed, r.status, r.metric_list()};
 }
 
-Scenario scenario_of(const StudyPlan& plan, std::size_t trial, std::optional<double> beta) {
+// The scenario of `trial` with the subject's fitted values applied (none: the file's).
+Scenario scenario_of(const StudyPlan& plan, std::size_t trial, const SubjectFit* fit) {
   return load_scenario(plan.spec.directory / plan.trials[trial].scenario,
-                       plan.scenario_overrides(trial, beta));
+                       fit ? plan.scenario_overrides(trial, fit->beta_star, fit->parameters)
+                           : plan.scenario_overrides(trial, std::nullopt));
 }
 
 /// The reference providers of the study's scenario files, one per file, shared by every trial
@@ -48,10 +52,10 @@ Scenario scenario_of(const StudyPlan& plan, std::size_t trial, std::optional<dou
 /// once per file instead of once per trial (plans depend only on their requests: same trials).
 class SharedReferences {
  public:
-  /// The simulation of `trial` of `plan`, with RBII-2's β set to `beta` (none: the file's).
+  /// The simulation of `trial` of `plan`, with the subject's fitted values (none: the file's).
   std::unique_ptr<const Simulation> simulation(const StudyPlan& plan, std::size_t trial,
-                                               std::optional<double> beta) {
-    Scenario scenario = scenario_of(plan, trial, beta);
+                                               const SubjectFit* fit) {
+    Scenario scenario = scenario_of(plan, trial, fit);
     const std::string& key = plan.trials[trial].scenario;
     std::shared_ptr<const models::ReferenceProvider> references;
     {
@@ -81,20 +85,50 @@ void add_trajectory(const CapturedTrial& c, models::BetaObjective* objective) {
   }
 }
 
+// Every `training.fit` parameter by parameter_fit's search (coarse grid, then annealing from
+// its best point) on all of the subject's training logs.
+SubjectFit fit_several(const models::LogLossObjective& logs, const StudyTraining& training,
+                       RandomStream& rng) {
+  std::vector<std::size_t> all(logs.log_count());
+  std::iota(all.begin(), all.end(), std::size_t{0});
+  const models::AnnealingSchedule schedule{training.annealing.iterations,
+                                           training.annealing.initial_temperature,
+                                           training.annealing.final_temperature};
+  const auto found = models::fit_parameter_values(logs, training.fit, all, schedule, rng);
+  SubjectFit fit;
+  for (std::size_t k = 0; k < training.fit.size(); ++k) {
+    if (training.fit[k] == "beta") {
+      fit.beta_star = found.values[k];
+    } else {
+      fit.parameters.emplace(training.fit[k], found.values[k]);
+    }
+  }
+  fit.fit_log_loss = found.loss;
+  fit.default_log_loss = logs.mean_log_loss(logs.base(), all);
+  fit.evaluations = found.evaluations;
+  fit.trajectories = logs.log_count();
+  return fit;
+}
+
 TrainingResult train(const StudyPlan& plan, std::size_t subject, SharedReferences& shared) {
   TrainingResult out;
+  const StudyTraining& training = plan.spec.training;
   std::optional<models::BetaObjective> objective;
+  std::optional<models::LogLossObjective> logs;  // only when more than β is fitted
   double default_beta = 1.0;
   for (const std::size_t index : plan.training_trials[subject]) {
-    const auto sim_ptr = shared.simulation(plan, index, std::nullopt);
+    const auto sim_ptr = shared.simulation(plan, index, nullptr);
     const Simulation& sim = *sim_ptr;
     if (!objective) {
-      objective.emplace(sim.scenario().inference, sim.scenario().scene.goal_list().size());
+      const std::size_t n_goals = sim.scenario().scene.goal_list().size();
+      objective.emplace(sim.scenario().inference, n_goals);
+      if (!training.fits_beta_only()) logs.emplace(sim.scenario().inference, n_goals);
       default_beta = sim.scenario().inference.beta;
     }
-    const CapturedTrial c = run_captured(sim, plan.trials[index].seed);
+    CapturedTrial c = run_captured(sim, plan.trials[index].seed);
     add_trajectory(c, &*objective);
     out.records.push_back(record_of(index, plan.trials[index], c.result));
+    if (logs && !c.features.empty()) logs->add_log(std::move(c.features), std::move(c.labels));
   }
   const std::string& id = plan.subjects[subject].id;
   if (!objective || objective->trajectory_count() == 0) {
@@ -102,7 +136,11 @@ TrainingResult train(const StudyPlan& plan, std::size_t subject, SharedReference
   }
   // The fit's stream is the subject's own: nothing about another subject reaches it.
   RandomStream rng = RandomStream::derive(plan.spec.seed, "study-beta-fit:" + id, 0);
-  const auto fit = models::fit_beta_annealing(*objective, plan.spec.training.annealing, rng);
+  if (logs) {
+    out.fit = fit_several(*logs, training, rng);
+    return out;
+  }
+  const auto fit = models::fit_beta_annealing(*objective, training.annealing, rng);
   out.fit.beta_star = fit.beta;
   out.fit.fit_log_loss = fit.mean_log_loss;
   out.fit.default_log_loss = objective->mean_log_loss(default_beta);
@@ -111,37 +149,46 @@ TrainingResult train(const StudyPlan& plan, std::size_t subject, SharedReference
   return out;
 }
 
-TestResult test(const StudyPlan& plan, std::size_t subject, const std::vector<double>& betas,
+// RBII-2's configuration `base` with subject fit `fit`'s values.
+models::InferenceConfig with_fit(models::InferenceConfig base, const SubjectFit& fit) {
+  base.beta = fit.beta_star;
+  for (const auto& [key, value] : fit.parameters) models::set_fit_parameter(&base, key, value);
+  return base;
+}
+
+TestResult test(const StudyPlan& plan, std::size_t subject, const std::vector<SubjectFit>& fits,
                 SharedReferences& shared) {
   TestResult out;
-  std::vector<std::optional<models::BetaObjective>> per_task(plan.spec.tasks.size());
+  std::vector<std::optional<models::LogLossObjective>> per_task(plan.spec.tasks.size());
   for (const std::size_t index : plan.test_trials[subject]) {
     const StudyTrial& t = plan.trials[index];
-    const auto sim_ptr = shared.simulation(plan, index, betas[subject]);
+    const auto sim_ptr = shared.simulation(plan, index, &fits[subject]);
     const Simulation& sim = *sim_ptr;
     if (t.stage == StudyStage::kTeleop) {
       auto& objective = per_task[*t.task];
       if (!objective) {
         objective.emplace(sim.scenario().inference, sim.scenario().scene.goal_list().size());
       }
-      const CapturedTrial c = run_captured(sim, t.seed);
-      add_trajectory(c, &*objective);
+      CapturedTrial c = run_captured(sim, t.seed);
       out.records.push_back(record_of(index, t, c.result));
+      if (!c.features.empty()) objective->add_log(std::move(c.features), std::move(c.labels));
     } else {
       out.records.push_back(record_of(index, t, sim.run(t.seed)));
     }
   }
   for (const auto& o : per_task) {
-    if (o) out.trajectories += o->trajectory_count();
+    if (o) out.trajectories += o->log_count();
   }
-  out.cross.resize(betas.size(), std::numeric_limits<double>::quiet_NaN());
+  out.cross.resize(fits.size(), std::numeric_limits<double>::quiet_NaN());
   if (out.trajectories == 0) return out;
-  for (std::size_t j = 0; j < betas.size(); ++j) {
+  for (std::size_t j = 0; j < fits.size(); ++j) {
     double sum = 0.0;
     for (const auto& o : per_task) {
-      if (o && o->trajectory_count() > 0) {
-        sum += static_cast<double>(o->trajectory_count()) * o->mean_log_loss(betas[j]);
-      }
+      if (!o || o->log_count() == 0) continue;
+      std::vector<std::size_t> all(o->log_count());
+      std::iota(all.begin(), all.end(), std::size_t{0});
+      sum +=
+          static_cast<double>(o->log_count()) * o->mean_log_loss(with_fit(o->base(), fits[j]), all);
     }
     out.cross[j] = sum / static_cast<double>(out.trajectories);
   }
@@ -249,13 +296,18 @@ StudyReport run_study(const StudyPlan& plan, ResultsDatabase& db, const StudyOpt
         training[i] = std::move(r);
         progress("trained subject", i + 1, n, training[i].records.size());
       });
+  std::vector<SubjectFit> fits(n);
   std::vector<double> betas(n);
-  for (std::size_t i = 0; i < n; ++i) betas[i] = training[i].fit.beta_star;
+  for (std::size_t i = 0; i < n; ++i) {
+    fits[i] = training[i].fit;
+    betas[i] = fits[i].beta_star;
+  }
 
   std::vector<std::vector<Override>> cells;
   cells.reserve(plan.trials.size());
   for (std::size_t c = 0; c < plan.trials.size(); ++c) {
-    cells.push_back(plan.cell(c, betas[plan.trials[c].subject]));
+    const SubjectFit& fit = fits[plan.trials[c].subject];
+    cells.push_back(plan.cell(c, fit.beta_star, fit.parameters));
   }
   db.begin_sweep(plan.sweep, options.version, cells);
   const StudyTables tables(db);
@@ -274,8 +326,9 @@ StudyReport run_study(const StudyPlan& plan, ResultsDatabase& db, const StudyOpt
       if (!(*fit == training[i].fit)) {
         throw InputError({db.path().string()},
                          "subject " + id +
-                             ": the stored beta* differs from this run's (another telos build "
-                             "made the file); use another --out or remove the file");
+                             ": the stored fit (beta* or another training.fit value) differs "
+                             "from this run's (another telos build made the file); use another "
+                             "--out or remove the file");
       }
     }
     write_new(training[i].records);
@@ -293,7 +346,7 @@ StudyReport run_study(const StudyPlan& plan, ResultsDatabase& db, const StudyOpt
     }
   }
   run_ordered<TestResult>(
-      pool, todo, [&](std::size_t i) { return test(plan, i, betas, shared); },
+      pool, todo, [&](std::size_t i) { return test(plan, i, fits, shared); },
       [&](std::size_t i, TestResult r) {
         finished += r.records.size();
         write_new(r.records);

@@ -6,6 +6,7 @@
 
 #include "telos/core/input_error.hpp"
 #include "telos/models/inference/estimator_bank.hpp"
+#include "telos/models/inference/parameter_fit.hpp"
 #include "telos/models/operator/operator_params.hpp"
 #include "telos/scenarios/hex_id.hpp"
 #include "telos/scenarios/yaml_node.hpp"
@@ -85,6 +86,58 @@ StudyGroup read_group(const YamlNode& node, const std::vector<std::string>& inte
   return g;
 }
 
+// `training.fit`: a non-empty list of distinct fittable parameters that names beta.
+std::vector<std::string> read_fit_keys(const YamlNode& node) {
+  std::string known;
+  for (const auto& p : models::fit_parameters()) {
+    known += (known.empty() ? "" : ", ") + std::string(p.key);
+  }
+  std::vector<std::string> keys;
+  for (const auto& e : node.elements()) {
+    const std::string key = e.as_string();
+    if (!models::find_fit_parameter(key)) {
+      e.fail("unknown parameter '" + key + "'; expected one or more of: " + known);
+    }
+    if (std::find(keys.begin(), keys.end(), key) != keys.end()) e.fail("parameter listed twice");
+    keys.push_back(key);
+  }
+  if (keys.empty()) node.fail("expected a list of parameters to fit, with beta (e.g. [beta])");
+  if (std::find(keys.begin(), keys.end(), "beta") == keys.end()) {
+    node.fail("expected beta among the fitted parameters (beta* is every subject's fit)");
+  }
+  return keys;
+}
+
+void read_training(const YamlNode& t, StudyTraining* training) {
+  t.expect_keys({"scenario", "repetitions", "beta_range", "iterations", "fit"});
+  if (t.has("scenario")) training->scenario = t.at("scenario").as_string();
+  if (t.has("repetitions")) {
+    const std::int64_t r = t.at("repetitions").as_int();
+    if (r < 1 || r > 100) t.at("repetitions").fail("expected a count in [1, 100]");
+    training->repetitions = static_cast<std::size_t>(r);
+  }
+  if (t.has("beta_range")) {
+    const auto v = t.at("beta_range").as_doubles(2);
+    if (!(v[0] >= 0 && v[0] <= 1.0 && v[1] >= 1.0)) {
+      t.at("beta_range").fail("expected [min, max] with 0 <= min <= 1 <= max");
+    }
+    training->annealing.beta_min = v[0];
+    training->annealing.beta_max = v[1];
+  }
+  if (t.has("iterations")) {
+    const std::int64_t n = t.at("iterations").as_int();
+    if (n < 1 || n > 100000) t.at("iterations").fail("expected a count in [1, 100000]");
+    training->annealing.iterations = static_cast<int>(n);
+  }
+  if (t.has("fit")) training->fit = read_fit_keys(t.at("fit"));
+  if (t.has("beta_range") && !training->fits_beta_only()) {
+    t.at("beta_range")
+        .fail(
+            "applies only when beta is fitted alone; with several parameters in training.fit every "
+            "one is searched over its own fixed range (beta [0, 20])");
+  }
+}
+
 }  // namespace
 
 double ParamDistribution::draw(RandomStream& rng) const {
@@ -150,28 +203,7 @@ StudySpec load_study(const std::filesystem::path& path, const StudyOverrides& ov
     }
   }
   if (s.groups.empty()) root.at("groups").fail("expected at least one group");
-  if (auto t = root.find("training")) {
-    t->expect_keys({"scenario", "repetitions", "beta_range", "iterations"});
-    if (t->has("scenario")) s.training.scenario = t->at("scenario").as_string();
-    if (t->has("repetitions")) {
-      const std::int64_t r = t->at("repetitions").as_int();
-      if (r < 1 || r > 100) t->at("repetitions").fail("expected a count in [1, 100]");
-      s.training.repetitions = static_cast<std::size_t>(r);
-    }
-    if (t->has("beta_range")) {
-      const auto v = t->at("beta_range").as_doubles(2);
-      if (!(v[0] >= 0 && v[0] <= 1.0 && v[1] >= 1.0)) {
-        t->at("beta_range").fail("expected [min, max] with 0 <= min <= 1 <= max");
-      }
-      s.training.annealing.beta_min = v[0];
-      s.training.annealing.beta_max = v[1];
-    }
-    if (t->has("iterations")) {
-      const std::int64_t n = t->at("iterations").as_int();
-      if (n < 1 || n > 100000) t->at("iterations").fail("expected a count in [1, 100000]");
-      s.training.annealing.iterations = static_cast<int>(n);
-    }
-  }
+  if (auto t = root.find("training")) read_training(*t, &s.training);
   for (const auto& t : root.at("tasks").elements()) {
     t.expect_keys({"name", "scenario"});
     t.require_keys({"name", "scenario"});
@@ -197,7 +229,13 @@ StudySpec load_study(const std::filesystem::path& path, const StudyOverrides& ov
     }
   }
 
-  if (auto r = root.find("robustness")) s.robustness = read_robustness(*r);
+  if (auto r = root.find("robustness")) {
+    s.robustness = read_robustness(*r);
+    const auto& fit = s.training.fit;
+    if (r->has("kappa") && std::find(fit.begin(), fit.end(), "kappa") != fit.end()) {
+      r->at("kappa").fail("kappa is fitted per subject (training.fit), which would replace it");
+    }
+  }
 
   if (overrides.seed) s.seed = *overrides.seed;
   if (overrides.subjects_per_cell) {

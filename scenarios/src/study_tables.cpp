@@ -30,6 +30,11 @@ CREATE TABLE IF NOT EXISTS subject_params (
   key TEXT NOT NULL,
   value REAL NOT NULL,
   PRIMARY KEY (subject, key)) WITHOUT ROWID;
+CREATE TABLE IF NOT EXISTS subject_fit (
+  subject TEXT NOT NULL,
+  key TEXT NOT NULL,
+  value REAL NOT NULL,
+  PRIMARY KEY (subject, key)) WITHOUT ROWID;
 CREATE TABLE IF NOT EXISTS cross_log_loss (
   subject TEXT NOT NULL,
   beta_subject TEXT NOT NULL,
@@ -69,6 +74,20 @@ void transaction(const ResultsDatabase& db, F&& body) {
   }
 }
 
+/// Inserts one (subject, key, value) row of `sql` per (key, value) of `values`.
+template <class KeyValues>
+void insert_values(const ResultsDatabase& db, const char* sql, const std::string& subject,
+                   const KeyValues& values) {
+  SqliteStatement q = query(db, sql);
+  for (const auto& [key, value] : values) {
+    q.bind(1, subject);
+    q.bind(2, key);
+    q.bind(3, value);
+    q.step();
+    q.reset();
+  }
+}
+
 std::string text(double v) {
   if (std::isnan(v)) return "NULL";
   return shortest_double(v);
@@ -98,15 +117,10 @@ void StudyTables::write_subject(const StudyPlan& plan, std::size_t subject,
     q.bind(9, static_cast<std::int64_t>(fit.evaluations));
     q.bind(10, static_cast<std::int64_t>(fit.trajectories));
     q.step();
-    SqliteStatement p =
-        query(*db_, "INSERT INTO subject_params (subject, key, value) VALUES (?, ?, ?)");
-    for (const auto& [key, value] : s.params) {
-      p.bind(1, s.id);
-      p.bind(2, key);
-      p.bind(3, value);
-      p.step();
-      p.reset();
-    }
+    insert_values(*db_, "INSERT INTO subject_params (subject, key, value) VALUES (?, ?, ?)", s.id,
+                  s.params);
+    insert_values(*db_, "INSERT INTO subject_fit (subject, key, value) VALUES (?, ?, ?)", s.id,
+                  fit.parameters);
   });
 }
 
@@ -123,6 +137,9 @@ std::optional<SubjectFit> StudyTables::read_subject(const std::string& id) const
   f.default_log_loss = q.double_at(2);
   f.evaluations = static_cast<int>(q.int_at(3));
   f.trajectories = static_cast<std::size_t>(q.int_at(4));
+  SqliteStatement p = query(*db_, "SELECT key, value FROM subject_fit WHERE subject = ?");
+  p.bind(1, id);
+  while (p.step()) f.parameters.emplace(p.text_at(0), p.double_at(1));
   return f;
 }
 
@@ -185,6 +202,13 @@ std::string StudyTables::dump() const {
     while (q.step()) {
       out +=
           "subject_params|" + q.text_at(0) + "|" + q.text_at(1) + "|" + text(q.double_at(2)) + "\n";
+    }
+  }
+  {
+    SqliteStatement q =
+        query(*db_, "SELECT subject, key, value FROM subject_fit ORDER BY subject, key");
+    while (q.step()) {
+      out += "subject_fit|" + q.text_at(0) + "|" + q.text_at(1) + "|" + text(q.double_at(2)) + "\n";
     }
   }
   SqliteStatement q =

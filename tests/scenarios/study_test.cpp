@@ -30,6 +30,7 @@
 namespace telos::scenarios {
 namespace {
 
+using ::testing::ContainsRegex;
 using ::testing::HasSubstr;
 
 std::filesystem::path paper_dir() { return telos::test::source_dir() / "scenarios" / "paper"; }
@@ -52,13 +53,14 @@ std::filesystem::path write_study(const std::filesystem::path& dir, const std::s
   return path;
 }
 
+/// `training_extra` is appended inside the `training:` map (e.g. ", fit: [beta, kappa]").
 std::string tiny_study(const std::string& groups, const std::string& interfaces = "[joystick]",
-                       int repetitions = 1) {
+                       int repetitions = 1, const std::string& training_extra = "") {
   const std::string p = paper_dir().string() + "/";
   return "name: tiny\nseed: 7\ninterfaces: " + interfaces + "\ntraining: {scenario: \"" + p +
          "training-{interface}.yaml\", repetitions: " + std::to_string(repetitions) +
-         "}\ntasks:\n  - {name: task1, scenario: \"" + p + "task1-{interface}.yaml\"}\ngroups:\n" +
-         groups;
+         training_extra + "}\ntasks:\n  - {name: task1, scenario: \"" + p +
+         "task1-{interface}.yaml\"}\ngroups:\n" + groups;
 }
 
 const std::string kNovices =
@@ -131,6 +133,38 @@ TEST(StudySpec, BadFilesNameTheKeyAndLine) {
                   "negative.yaml");
   EXPECT_THAT(error_of([&] { (void)plan_study(load_study(negative)); }),
               HasSubstr("subject novice-joystick-01"));
+}
+
+TEST(StudySpec, TrainingFitDefaultsToBetaAndBadListsAreLocatedErrors) {
+  const auto dir = scratch();
+  EXPECT_EQ(load_study(write_study(dir, tiny_study(kNovices))).training.fit,
+            (std::vector<std::string>{"beta"}));
+  const auto fit_of = [&](const std::string& extra) {
+    return load_study(write_study(dir, tiny_study(kNovices, "[joystick]", 1, extra))).training.fit;
+  };
+  EXPECT_EQ(fit_of(", fit: [switch_rate_hz, beta, window_s]"),
+            (std::vector<std::string>{"switch_rate_hz", "beta", "window_s"}));
+  const auto bad = [&](const std::string& extra, const std::string& tail = "") {
+    return error_of([&] {
+      (void)load_study(write_study(dir, tiny_study(kNovices, "[joystick]", 1, extra) + tail));
+    });
+  };
+  // Each names the file, line and column of the offending node, and its key path.
+  const std::string at = "study\\.yaml:[0-9]+:[0-9]+: ";
+  EXPECT_THAT(bad(", fit: [beta, gamma]"), ContainsRegex(at + "training\\.fit\\[1\\]: unknown "
+                                                              "parameter 'gamma'; expected one or "
+                                                              "more of: beta, switch_rate_hz"));
+  EXPECT_THAT(bad(", fit: [beta, kappa, beta]"),
+              ContainsRegex(at + "training\\.fit\\[2\\]: parameter listed twice"));
+  EXPECT_THAT(bad(", fit: []"), ContainsRegex(at + "training\\.fit: expected a list"));
+  EXPECT_THAT(bad(", fit: [kappa]"), ContainsRegex(at + "training\\.fit: expected beta among"));
+  EXPECT_THAT(bad(", fit: beta"), ContainsRegex(at + "training\\.fit: "));
+  EXPECT_THAT(bad(", fit: [beta, kappa], beta_range: [0, 5]"),
+              ContainsRegex(at + "training\\.beta_range: applies only when beta is fitted alone"));
+  EXPECT_THAT(bad(", fit: [beta, kappa]", "robustness: {kappa: [1, 2]}\n"),
+              ContainsRegex(at + "robustness\\.kappa: kappa is fitted per subject"));
+  // β alone with its own range is the one-parameter search, as without the key.
+  EXPECT_EQ(bad(", fit: [beta], beta_range: [0, 5]"), "");
 }
 
 TEST(ParamDistribution, DrawsAreClippedAndFixedValuesDrawNothing) {
@@ -465,6 +499,78 @@ TEST(StudyRunner, OneAndTwoThreadsStoreTheSameStudyAndAResumeRunsNothing) {
   const StudyPlan other = plan_study(load_study(write_study(dir, tiny_study(kNovices), "o.yaml")));
   EXPECT_THAT(error_of([&] { (void)run_study(other, db, quiet(1)); }),
               HasSubstr("not this study's"));
+}
+
+TEST(StudyRunner, TwoFittedParametersAreStoredPerSubjectAppliedInStageTwoAndReplay) {
+  const auto dir = scratch();
+  const StudyPlan plan = plan_study(load_study(
+      write_study(dir, tiny_study(kNovices, "[joystick]", 1, ", fit: [beta, switch_rate_hz]"))));
+  ASSERT_EQ(plan.spec.training.fit, (std::vector<std::string>{"beta", "switch_rate_hz"}));
+  std::string dumps[2];
+  for (int threads = 1; threads <= 2; ++threads) {
+    auto db = ResultsDatabase::open(dir / ("t" + std::to_string(threads) + ".db"));
+    EXPECT_EQ(run_study(plan, db, quiet(static_cast<std::size_t>(threads))).ran, 26u);
+    dumps[threads - 1] = db.dump() + StudyTables(db).dump();
+  }
+  EXPECT_EQ(dumps[0], dumps[1]);
+  auto db = ResultsDatabase::open(dir / "t1.db");
+  const StudyTables tables(db);
+  std::map<std::size_t, TrialRecord> stored;
+  for (auto& r : db.read_trials()) stored.emplace(r.cell, std::move(r));
+  std::set<double> rates;
+  for (std::size_t si = 0; si < plan.subjects.size(); ++si) {
+    const std::string& id = plan.subjects[si].id;
+    // The fit is the subject's alone and repeats; both values are stored for the subject.
+    const SubjectFit fit = fit_subject(plan, si);
+    ASSERT_EQ(fit.parameters.size(), 1u);
+    const double h = fit.parameters.at("switch_rate_hz");
+    rates.insert(h);
+    EXPECT_GE(h, 0.0);
+    EXPECT_LE(h, 2.0);
+    EXPECT_GE(fit.beta_star, 0.0);
+    EXPECT_LE(fit.beta_star, 20.0);
+    EXPECT_LE(fit.fit_log_loss, fit.default_log_loss);
+    EXPECT_EQ(fit.trajectories, 4u);
+    ASSERT_EQ(tables.read_subject(id), fit);
+    EXPECT_THAT(dumps[0],
+                HasSubstr("subject_fit|" + id + "|switch_rate_hz|" + shortest_double(h) + "\n"));
+    // Stages one and two run with both fitted values; training with the file's.
+    for (const std::size_t c : plan.test_trials[si]) {
+      const auto ov = plan.scenario_overrides(c, fit.beta_star, fit.parameters);
+      const Scenario sc = load_scenario(plan.spec.directory / plan.trials[c].scenario, ov);
+      EXPECT_EQ(sc.inference.beta, fit.beta_star);
+      ASSERT_TRUE(sc.inference.switch_rate_hz.has_value());
+      EXPECT_EQ(*sc.inference.switch_rate_hz, h);
+      const auto cell = plan.cell(c, fit.beta_star, fit.parameters);
+      ASSERT_EQ(cell.back().path, "inference.switch_rate_hz");
+      EXPECT_THAT(dumps[0],
+                  HasSubstr("cells|" + std::to_string(c) + "|" + std::to_string(cell.size() - 1) +
+                            "|inference.switch_rate_hz|" + shortest_double(h) + "\n"));
+      if (plan.trials[c].stage != StudyStage::kAssisted) continue;
+      // ... and a stored stage-two trial is exactly that scenario run with its seed.
+      const auto rerun = Simulation(sc).run(plan.trials[c].seed).metric_list();
+      const auto& metrics = stored.at(c).metrics;
+      ASSERT_EQ(rerun.size(), metrics.size());
+      for (std::size_t k = 0; k < rerun.size(); ++k) {
+        EXPECT_EQ(rerun[k].first, metrics[k].first);
+        const bool both_nan = std::isnan(rerun[k].second) && std::isnan(metrics[k].second);
+        EXPECT_TRUE(both_nan || rerun[k].second == metrics[k].second)
+            << "cell " << c << " " << rerun[k].first;
+      }
+    }
+    for (const std::size_t c : plan.training_trials[si]) {
+      for (const auto& o : plan.cell(c, fit.beta_star, fit.parameters)) {
+        EXPECT_NE(o.path.rfind("inference.", 0), 0u) << o.path;
+      }
+    }
+  }
+  EXPECT_EQ(rates.size(), 2u) << "two subjects, two fitted switch rates";
+  // A resume with a stored fitted value that this run does not reproduce is refused.
+  const std::string sql =
+      "UPDATE subject_fit SET value = value + 0.25 WHERE subject = '" + plan.subjects[1].id + "'";
+  ASSERT_EQ(sqlite3_exec(db.connection(), sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK);
+  EXPECT_THAT(error_of([&] { (void)run_study(plan, db, quiet(2)); }),
+              HasSubstr("subject " + plan.subjects[1].id + ": the stored fit"));
 }
 
 }  // namespace

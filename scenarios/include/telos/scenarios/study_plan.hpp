@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,6 +13,9 @@
 #include "telos/scenarios/yaml_node.hpp"
 
 namespace telos::scenarios {
+
+/// The values fitted to a subject besides β* (`training.fit`), by key below `inference.`.
+using FittedValues = std::map<std::string, double>;
 
 /// The stage of a study trial.
 enum class StudyStage : std::uint8_t {
@@ -59,13 +63,15 @@ struct StudyPlan {
   SweepSpec sweep;
 
   /// The overrides cell `trial` records and runs with: the design keys, then the subject's
-  /// operator keys, then (except for training) `inference.beta` = the subject's β*. Keys whose
-  /// scenario meaning is nil are left out (`operator.goal` of a change-of-intent trial).
-  [[nodiscard]] std::vector<Override> cell(std::size_t trial,
-                                           std::optional<double> beta_star) const;
+  /// operator keys, then (except for training) `inference.beta` = the subject's β* and
+  /// `inference.<key>` = each other fitted value of `fitted`, in `training.fit` order. Keys
+  /// whose scenario meaning is nil are left out (`operator.goal` of a change-of-intent trial).
+  [[nodiscard]] std::vector<Override> cell(std::size_t trial, std::optional<double> beta_star,
+                                           const FittedValues& fitted = {}) const;
   /// The scenario overrides of cell `trial` (the cell's keys that are scenario keys).
   [[nodiscard]] std::vector<Override> scenario_overrides(std::size_t trial,
-                                                         std::optional<double> beta_star) const;
+                                                         std::optional<double> beta_star,
+                                                         const FittedValues& fitted = {}) const;
 };
 
 /// Draws the population and lists every trial of `spec`, reading each scenario file it names

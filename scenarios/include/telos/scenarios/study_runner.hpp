@@ -26,9 +26,11 @@ struct CapturedTrial {
 /// inference step's features and label.
 [[nodiscard]] CapturedTrial run_captured(const Simulation& sim, std::uint64_t seed);
 
-/// Runs subject `subject`'s training trials of `plan` and fits its β* on their logs alone
-/// (simulated annealing over `spec.training.annealing`, drawing from a stream derived from (study
-/// seed, subject id)): nothing of another subject enters it. @pre subject < plan.subjects.size().
+/// Runs subject `subject`'s training trials of `plan` and fits its β* (and every other parameter
+/// of `spec.training.fit`) on their logs alone, drawing from a stream derived from (study seed,
+/// subject id): nothing of another subject enters it. β alone: `fit_beta_annealing` over
+/// `spec.training.annealing`; several parameters: `models::fit_parameter_values` (a coarse grid,
+/// then annealing) over all of the subject's training logs. @pre subject < plan.subjects.size().
 [[nodiscard]] SubjectFit fit_subject(const StudyPlan& plan, std::size_t subject);
 
 /// How to run a study.
@@ -52,9 +54,9 @@ struct StudyReport {
 };
 
 /// Runs `plan` into `db` (docs/study.md): first every subject's training trials, on the thread
-/// pool, and its β* fitted on its own training logs only (`fit_beta_annealing`, a stream derived
-/// from (study seed, subject id)); then each subject's stages one and two with RBII-2 at its
-/// β*, and its row of the cross matrix (its stage-one log-loss under every subject's β*).
+/// pool, and its fit on its own training logs only (`fit_subject`); then each subject's stages
+/// one and two with RBII-2 at its fitted values, and its row of the cross matrix (its stage-one
+/// log-loss under every subject's fitted values).
 /// Results are keyed, and written by the calling thread subject by subject in plan order, so
 /// the database does not depend on the thread count. A database that already holds this study
 /// is resumed: training is rerun (its fits must equal the stored ones) and subjects whose

@@ -49,11 +49,19 @@ struct StudyTask {
   std::string scenario;  ///< file name relative to the study file; `{interface}` is replaced
 };
 
-/// The training task whose logs fit each subject's β* (paper §5.4).
+/// The training task whose logs fit each subject's β* and any other parameter named in
+/// `fit` (paper §5.4).
 struct StudyTraining {
   std::string scenario = "training-{interface}.yaml";  ///< as `StudyTask::scenario`
   std::size_t repetitions = 2;                         ///< trials per goal, >= 1
   models::AnnealingOptions annealing;                  ///< the β search (range [0, 20])
+  /// The RBII-2 parameters fitted per subject (`training.fit`, keys below `inference.` that
+  /// `models::fit_parameters()` lists), in file order; "beta" is always among them. Exactly
+  /// {"beta"}: the one-parameter search of `annealing`; more: `models::fit_parameter_values`.
+  std::vector<std::string> fit = {"beta"};
+
+  /// True when only β is fitted (the default).
+  [[nodiscard]] bool fits_beta_only() const { return fit.size() == 1; }
 };
 
 /// A study file (docs/study.md): the population, the training task and the tasks of the
