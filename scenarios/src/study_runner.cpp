@@ -96,6 +96,7 @@ SubjectFit fit_several(const models::LogLossObjective& logs, const StudyTraining
                                            training.annealing.final_temperature};
   const auto found = models::fit_parameter_values(logs, training.fit, all, schedule, rng);
   SubjectFit fit;
+  fit.beta_star = logs.base().beta;  // the loader requires beta in the list; kept if it is not
   for (std::size_t k = 0; k < training.fit.size(); ++k) {
     if (training.fit[k] == "beta") {
       fit.beta_star = found.values[k];

@@ -61,7 +61,7 @@ struct StudyTraining {
   std::vector<std::string> fit = {"beta"};
 
   /// True when only β is fitted (the default).
-  [[nodiscard]] bool fits_beta_only() const { return fit.size() == 1; }
+  [[nodiscard]] bool fits_beta_only() const { return fit.size() == 1 && fit.front() == "beta"; }
 };
 
 /// A study file (docs/study.md): the population, the training task and the tasks of the
