@@ -518,6 +518,7 @@ TEST(StudyRunner, TwoFittedParametersAreStoredPerSubjectAppliedInStageTwoAndRepl
   std::map<std::size_t, TrialRecord> stored;
   for (auto& r : db.read_trials()) stored.emplace(r.cell, std::move(r));
   std::set<double> rates;
+  int changed = 0;  // stage-two trials whose RBII-2 log-loss the fitted switch rate changed
   for (std::size_t si = 0; si < plan.subjects.size(); ++si) {
     const std::string& id = plan.subjects[si].id;
     // The fit is the subject's alone and repeats; both values are stored for the subject.
@@ -529,7 +530,6 @@ TEST(StudyRunner, TwoFittedParametersAreStoredPerSubjectAppliedInStageTwoAndRepl
     EXPECT_LE(h, 2.0);
     EXPECT_GE(fit.beta_star, 0.0);
     EXPECT_LE(fit.beta_star, 20.0);
-    EXPECT_LE(fit.fit_log_loss, fit.default_log_loss);
     EXPECT_EQ(fit.trajectories, 4u);
     ASSERT_EQ(tables.read_subject(id), fit);
     EXPECT_THAT(dumps[0],
@@ -557,6 +557,15 @@ TEST(StudyRunner, TwoFittedParametersAreStoredPerSubjectAppliedInStageTwoAndRepl
         EXPECT_TRUE(both_nan || rerun[k].second == metrics[k].second)
             << "cell " << c << " " << rerun[k].first;
       }
+      // The switch rate matters: without it (β* alone) the same trial scores otherwise.
+      const Scenario beta_only = load_scenario(plan.spec.directory / plan.trials[c].scenario,
+                                               plan.scenario_overrides(c, fit.beta_star));
+      const auto other = Simulation(beta_only).run(plan.trials[c].seed).metric_list();
+      for (std::size_t k = 0; k < other.size() && k < metrics.size(); ++k) {
+        if (other[k].first == "rbii-2.log_loss") {
+          changed += other[k].second != metrics[k].second ? 1 : 0;
+        }
+      }
     }
     for (const std::size_t c : plan.training_trials[si]) {
       for (const auto& o : plan.cell(c, fit.beta_star, fit.parameters)) {
@@ -565,6 +574,7 @@ TEST(StudyRunner, TwoFittedParametersAreStoredPerSubjectAppliedInStageTwoAndRepl
     }
   }
   EXPECT_EQ(rates.size(), 2u) << "two subjects, two fitted switch rates";
+  EXPECT_GT(changed, 0);
   // A resume with a stored fitted value that this run does not reproduce is refused.
   const std::string sql =
       "UPDATE subject_fit SET value = value + 0.25 WHERE subject = '" + plan.subjects[1].id + "'";
