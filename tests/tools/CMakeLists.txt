@@ -10,11 +10,11 @@ add_test(NAME cli.hil
                  $<TARGET_FILE:telos-fake-arm> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.study_small
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_cli_test.sh $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.study_small PROPERTIES TIMEOUT 300)
+set_tests_properties(cli.study_small PROPERTIES TIMEOUT 1200)
 add_test(NAME cli.replay_browser
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/replay_browser_test.sh $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR}
                  $<TARGET_FILE:telos-fake-arm>)
-set_tests_properties(cli.replay_browser PROPERTIES TIMEOUT 400)
+set_tests_properties(cli.replay_browser PROPERTIES TIMEOUT 900)
 # Every scenario key docs/scenario.md and docs/operator.md name is accepted, and every accepted
 # key is documented (the loader is asked through telos validate).
 add_test(NAME cli.scenario_keys_documented

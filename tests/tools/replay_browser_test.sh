@@ -127,30 +127,35 @@ print("page: %d link, %s object, %s goal meshes; %d arm pixels (%d hidden)"
 EOF
 [ -n "$keep" ] && cp "$work/shot.png" "$keep"
 
-# Estimators come from the trace's columns: a fifth one (rbii-2's columns copied under another
+# Estimators come from the trace's columns: one more (rbii-2's columns copied under another
 # name) gets its own option, column and numbers.
-mkdir -p "$work/five"
-"$py" - "$work/run/trace.csv" "$work/five/trace.csv" <<'EOF' || fail "five: trace"
+mkdir -p "$work/extra"
+"$py" - "$work/run/trace.csv" "$work/extra/trace.csv" <<'EOF' || fail "extra: trace"
 import csv, sys
 rows = list(csv.reader(open(sys.argv[1], newline="")))
 extra = [i for i, c in enumerate(rows[0]) if c.startswith("rbii-2.")]
 with open(sys.argv[2], "w", newline="") as f:
     w = csv.writer(f, lineterminator="\n")
-    w.writerow(rows[0] + [rows[0][i].replace("rbii-2.", "rbii-2-adaptive.", 1) for i in extra])
+    w.writerow(rows[0] + [rows[0][i].replace("rbii-2.", "rbii-2-copy.", 1) for i in extra])
     for r in rows[1:]:
         w.writerow(r + [r[i] for i in extra])
 EOF
-"$telos" replay "$work/five/trace.csv" --scenario "$scenario" --set "$limit" --no-references \
-  --out "$work/five.html" --quiet || fail "replay of five estimators"
-page="$work/five.html"
-browse --dump-dom "tick=$K&estimator=rbii-2-adaptive" > "$work/five.dom" || fail "five: dump-dom"
-grep -q 'data-ready="1" data-errors="0"' "$work/five.dom" || fail "five: the page did not load cleanly"
-[ "$(grep -o '<option value="[a-z0-9-]*"' "$work/five.dom" | grep -c 'rbii\|amnesic\|memory')" -eq 5 ] \
-  || fail "five: expected five estimator options"
-[ "$(grep -o '<th data-estimator="[a-z0-9-]*"' "$work/five.dom" | wc -l)" -eq 5 ] \
-  || fail "five: expected five estimator columns"
-grep -q 'data-estimator="rbii-2-adaptive" data-goal="cup_right"' "$work/five.dom" \
-  || fail "five: no belief cell of the fifth estimator"
+# The run's own estimators (one ".confidence" column each), plus the copy.
+n_est=$(( $(head -1 "$work/run/trace.csv" | tr ',' '\n' | grep -c '\.confidence$') + 1 ))
+[ "$n_est" -ge 5 ] || fail "extra: expected at least four estimators in the run's trace"
+"$telos" replay "$work/extra/trace.csv" --scenario "$scenario" --set "$limit" --no-references \
+  --out "$work/extra.html" --quiet || fail "replay with an extra estimator"
+page="$work/extra.html"
+browse --dump-dom "tick=$K&estimator=rbii-2-copy" > "$work/extra.dom" || fail "extra: dump-dom"
+grep -q 'data-ready="1" data-errors="0"' "$work/extra.dom" || fail "extra: the page did not load cleanly"
+[ "$(grep -o '<option value="[a-z0-9-]*"' "$work/extra.dom" | grep -c 'rbii\|amnesic\|memory')" -eq "$n_est" ] \
+  || fail "extra: expected $n_est estimator options"
+[ "$(grep -o '<th data-estimator="[a-z0-9-]*"' "$work/extra.dom" | wc -l)" -eq "$n_est" ] \
+  || fail "extra: expected $n_est estimator columns"
+grep -q 'data-estimator="rbii-2-copy" data-goal="cup_right"' "$work/extra.dom" \
+  || fail "extra: no belief cell of the copied estimator"
+grep -q 'data-estimator="rbii-2-adaptive" data-goal="cup_right"' "$work/extra.dom" \
+  || fail "extra: no belief cell of rbii-2-adaptive"
 page="$work/replay.html"
 
 # Key frames: one 300 dpi PNG per time.
