@@ -8,6 +8,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(TELOS_BUILD_TESTS "Build the test suite" ON)
 option(TELOS_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+# The Python module `telos` (python/, docs/library.md). Off in the asan and fuzz presets: a
+# sanitized extension module would need libasan preloaded into the Python interpreter.
+option(TELOS_BUILD_PYTHON "Build the Python module (pybind11)" ON)
 
 # Unity builds: each target's sources compile in batches of up to 8 files per translation unit,
 # so the heavy headers (Eigen, FCL, GoogleTest, RapidCheck) are parsed and their templates
@@ -23,6 +26,7 @@ if(TELOS_CCACHE)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(TelosDependencies)
 include(TelosHelpers)
 
@@ -32,6 +36,10 @@ add_subdirectory(planners)
 add_subdirectory(hardware)
 add_subdirectory(scenarios)
 add_subdirectory(tools)
+if(TELOS_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+include(TelosPackage)
 
 if(TELOS_BUILD_TESTS)
   enable_testing()

@@ -18,6 +18,9 @@ if(NOT TARGET telos_ompl)
   target_link_libraries(telos_ompl INTERFACE ${OMPL_LIBRARIES} Boost::serialization
                                              Boost::filesystem Boost::system)
   add_library(telos::ompl ALIAS telos_ompl)
+  # Installed with the libraries (telos::ompl), with OMPL's and Boost's paths as found here.
+  set_target_properties(telos_ompl PROPERTIES EXPORT_NAME ompl)
+  install(TARGETS telos_ompl EXPORT telosTargets)
 endif()
 
 if(TELOS_BUILD_TESTS)

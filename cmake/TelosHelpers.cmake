@@ -8,16 +8,37 @@ function(telos_warnings target)
   endif()
 endfunction()
 
-# telos_library(name): one static library per top-level folder, aliased telos::<name>,
-# with its public headers under <folder>/include.
+# telos_library(name [EXPORT set] [NO_INSTALL] SOURCES ... DEPS ...): one static library per
+# top-level folder, aliased telos::<name>, with its public headers under <folder>/include. The
+# libraries are static and position-independent, so the Python module (a shared object) can link
+# them. Unless NO_INSTALL, `cmake --install` puts the archive under lib/ and the headers under
+# include/, and the target joins the export set `EXPORT` (default telosTargets), which an
+# installed telosConfig.cmake imports as telos::<name>.
 function(telos_library name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "NO_INSTALL" "EXPORT" "SOURCES;DEPS" ${ARGN})
   add_library(telos_${name} STATIC ${ARG_SOURCES})
   add_library(telos::${name} ALIAS telos_${name})
-  target_include_directories(telos_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_include_directories(telos_${name} PUBLIC
+                             $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(telos_${name} PUBLIC ${ARG_DEPS})
-  set_target_properties(telos_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  set_target_properties(telos_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME ${name})
   telos_warnings(telos_${name})
+  if(ARG_NO_INSTALL)
+    return()
+  endif()
+  if(NOT ARG_EXPORT)
+    set(ARG_EXPORT telosTargets)
+  endif()
+  install(TARGETS telos_${name} EXPORT ${ARG_EXPORT}
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
+  # Each folder's headers once, even when a folder holds more than one library.
+  get_property(installed GLOBAL PROPERTY TELOS_INSTALLED_HEADER_DIRS)
+  set(headers ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  if(EXISTS ${headers} AND NOT headers IN_LIST installed)
+    install(DIRECTORY ${headers}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT development)
+    set_property(GLOBAL APPEND PROPERTY TELOS_INSTALLED_HEADER_DIRS ${headers})
+  endif()
 endfunction()
 
 # telos_test(name SOURCES ... DEPS ...): one GoogleTest binary, discovered by ctest.

@@ -3,7 +3,7 @@ include(GoogleTest)
 # One test binary per area; each area's list lives beside its tests.
 add_subdirectory(core)
 foreach(area models/robot models/world models/operator models/inference models/assist
-             models/metrics planners hardware hardware/ros scenarios tools)
+             models/metrics planners hardware hardware/ros scenarios tools install python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

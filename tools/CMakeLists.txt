@@ -10,7 +10,7 @@ foreach(command version infer fit_beta fit run validate sweep plot hil study mer
   include(telos/command_${command}.cmake OPTIONAL)
 endforeach()
 target_include_directories(telos PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(telos PRIVATE telos::scenarios telos::hardware telos::planners telos::models
+target_link_libraries(telos PRIVATE telos::sweep_mpi telos::scenarios telos::hardware telos::planners telos::models
                                     telos::core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(telos PRIVATE TELOS_VERSION="${PROJECT_VERSION}")
 telos_warnings(telos)

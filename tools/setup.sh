@@ -12,6 +12,7 @@ PACKAGES="
   python3-matplotlib python3-numpy python3-scipy python3-pandas python3-statsmodels
   libjs-three chromium
   python3-yaml python3-pil
+  pybind11-dev python3-pybind11 python3-pytest
   clang libclang-rt-14-dev
   openmpi-bin libopenmpi-dev
   libroscpp-dev libgeometry-msgs-dev libsensor-msgs-dev libstd-msgs-dev catkin

@@ -27,7 +27,9 @@ target_include_directories(telos_kinova_msgs SYSTEM INTERFACE ${telos_gen_dir})
 target_link_libraries(telos_kinova_msgs INTERFACE telos_ros_deps)
 add_library(telos::kinova_msgs ALIAS telos_kinova_msgs)
 
-telos_library(hardware_ros
+# Not installed: its message headers are generated into the build tree, and programs outside
+# the build reach the ROS bridge through the installed `telos hil` tool.
+telos_library(hardware_ros NO_INSTALL
   SOURCES
     src/joy_mapping.cpp
     src/kinova_units.cpp

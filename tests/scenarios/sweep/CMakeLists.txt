@@ -43,7 +43,7 @@ add_executable(telos_sweep_cli
 )
 target_include_directories(telos_sweep_cli PRIVATE ${PROJECT_SOURCE_DIR}/tools
                                                    ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(telos_sweep_cli PRIVATE telos::scenarios CLI11::CLI11)
+target_link_libraries(telos_sweep_cli PRIVATE telos::sweep_mpi telos::scenarios CLI11::CLI11)
 target_compile_definitions(telos_sweep_cli PRIVATE TELOS_VERSION="${PROJECT_VERSION}")
 telos_warnings(telos_sweep_cli)
 set(_telos_sweep_cli $<TARGET_FILE:telos_sweep_cli>)

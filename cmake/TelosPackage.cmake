@@ -1,0 +1,38 @@
+# The installable package (docs/library.md): `cmake --install` puts the static libraries and
+# their headers, the `telos` tools, the paper's scenario files and the docs under the prefix, with
+# a telosConfig.cmake that `find_package(telos)` reads. Imported targets: telos::core,
+# telos::models, telos::planners, telos::scenarios, telos::hardware, the umbrella telos::telos
+# (all five), and telos::sweep_mpi when MPI is found.
+include(CMakePackageConfigHelpers)
+
+# telos::telos: every library a program outside the build may link, in one name.
+add_library(telos_telos INTERFACE)
+add_library(telos::telos ALIAS telos_telos)
+target_link_libraries(telos_telos INTERFACE telos::scenarios telos::hardware telos::planners
+                                            telos::models telos::core)
+set_target_properties(telos_telos PROPERTIES EXPORT_NAME telos)
+install(TARGETS telos_telos EXPORT telosTargets)
+
+set(TELOS_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/telos)
+install(EXPORT telosTargets NAMESPACE telos:: DESTINATION ${TELOS_CMAKE_INSTALL_DIR}
+        COMPONENT development)
+install(EXPORT telosMpiTargets NAMESPACE telos:: DESTINATION ${TELOS_CMAKE_INSTALL_DIR}
+        COMPONENT development)
+get_property(TELOS_PACKAGE_HAVE_MPI GLOBAL PROPERTY TELOS_HAVE_MPI)
+configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/telosConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/telosConfig.cmake
+                              INSTALL_DESTINATION ${TELOS_CMAKE_INSTALL_DIR}
+                              PATH_VARS CMAKE_INSTALL_DATADIR)
+# 0.x: a new minor version may change the API, so only the same major.minor is compatible.
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/telosConfigVersion.cmake
+                                 VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/telosConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/telosConfigVersion.cmake
+        DESTINATION ${TELOS_CMAKE_INSTALL_DIR} COMPONENT development)
+
+install(TARGETS telos telos-fake-arm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/paper/
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/telos/scenarios/paper FILES_MATCHING PATTERN "*.yaml")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/LICENSE
+        DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -1,0 +1,58 @@
+#!/bin/sh
+# install_test.sh BUILD_DIR SOURCE_DIR WORK_DIR: installs the build tree into a fresh prefix
+# (the libraries already built, nothing is compiled again), then configures and builds
+# tests/install/consumer against it with find_package(telos) and runs it: one trial of an
+# installed scenario file and five inference steps. Checks the installed layout, that the
+# consumer does not link Open MPI, what the consumer prints, and the installed Python module.
+set -eu
+build=$1
+source=$2
+work=$3
+rm -rf "$work"
+mkdir -p "$work"
+prefix=$work/prefix
+
+fail() { echo "install test: $*" >&2; exit 1; }
+
+cmake --install "$build" --prefix "$prefix" > "$work/install.log"
+for f in bin/telos bin/telos-fake-arm lib/libtelos_core.a lib/libtelos_scenarios.a \
+         lib/cmake/telos/telosConfig.cmake lib/cmake/telos/telosConfigVersion.cmake \
+         include/telos/scenarios/trial_runner.hpp share/telos/scenarios/paper/task1-joystick.yaml \
+         share/doc/telos/library.md; do
+  [ -e "$prefix/$f" ] || fail "missing $f under the prefix"
+done
+
+# The consumer's own build: Ninja when there is one, ccache when there is one.
+generator=""
+if command -v ninja > /dev/null; then generator="-G Ninja"; fi
+launcher=""
+if command -v ccache > /dev/null; then launcher="-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"; fi
+# shellcheck disable=SC2086
+cmake -S "$source/tests/install/consumer" -B "$work/consumer" $generator $launcher \
+      -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" > "$work/configure.log" \
+  || { cat "$work/configure.log"; fail "configuring the consumer failed"; }
+cmake --build "$work/consumer" > "$work/build.log" \
+  || { cat "$work/build.log"; fail "building the consumer failed"; }
+
+if ldd "$work/consumer/consumer" | grep -q libmpi; then
+  fail "the consumer links Open MPI, though it runs no MPI sweep"
+fi
+
+out=$("$work/consumer/consumer" "$prefix/share/telos/scenarios/paper/task1-joystick.yaml")
+echo "$out"
+echo "$out" | grep -Eq '^status (goal-reached|time-limit)$' || fail "unexpected trial status"
+metrics=$(echo "$out" | sed -n 's/^metrics //p')
+[ "$metrics" -gt 0 ] || fail "the trial reported no metrics"
+# Pushing toward the left goal makes it the more probable of the two.
+echo "$out" | awk '/^p_left / { exit !($2 > 0.5 && $2 < 1) }' || fail "p_left not in (0.5, 1)"
+# The installed Python module (when the build has one) imports from the prefix and runs.
+pydir=$prefix/lib/python3/dist-packages
+if [ -d "$pydir/telos" ]; then
+  PYTHONPATH=$pydir /usr/bin/python3 -c "
+import telos, sys
+assert telos.__file__.startswith(sys.argv[1]), telos.__file__
+s = telos.load_scenario(sys.argv[2], ['trial.time_limit_s=1'])
+print('python', telos.run(s, seed=7).status)" "$pydir" \
+    "$prefix/share/telos/scenarios/paper/task1-joystick.yaml" || fail "the installed Python module"
+fi
+echo "install test: ok"
