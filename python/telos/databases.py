@@ -11,16 +11,19 @@ from telos import _telos
 
 def _typed(key, texts):
     """The values of one axis, typed: the numeric inference parameters as float, other axes as
-    YAML reads them (int, float or bool when every value is one), else the text."""
+    YAML reads them (int, float or bool when every value is one), else the text. A cell without
+    this axis (a study's cells differ in their keys) has None (NaN in a float column)."""
+    present = [t for t in texts if isinstance(t, str)]
     if key.startswith("inference.") and key[len("inference."):] in _telos.INFERENCE_PARAMETERS:
-        return [float(t) for t in texts]
-    values = [yaml.safe_load(t) for t in texts]
+        return [float(t) if isinstance(t, str) else float("nan") for t in texts]
+    values = {t: yaml.safe_load(t) for t in present}
     for kind in (bool, int):
-        if all(type(v) is kind for v in values):
-            return values
-    if all(type(v) in (int, float) for v in values):
-        return [float(v) for v in values]
-    return list(texts)
+        if present and len(present) == len(texts) and all(type(v) is kind
+                                                          for v in values.values()):
+            return [values[t] for t in texts]
+    if present and all(type(v) in (int, float) for v in values.values()):
+        return [float(values[t]) if isinstance(t, str) else float("nan") for t in texts]
+    return [t if isinstance(t, str) else None for t in texts]
 
 
 def _connect(path):

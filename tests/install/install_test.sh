@@ -1,5 +1,5 @@
 #!/bin/sh
-# install_test.sh BUILD_DIR SOURCE_DIR WORK_DIR: installs the build tree into a fresh prefix
+# install_test.sh BUILD_DIR SOURCE_DIR WORK_DIR [CXX CXX_FLAGS LINKER_FLAGS]: installs the build tree into a fresh prefix
 # (the libraries already built, nothing is compiled again), then configures and builds
 # tests/install/consumer against it with find_package(telos) and runs it: one trial of an
 # installed scenario file and five inference steps. Checks the installed layout, that the
@@ -8,6 +8,9 @@ set -eu
 build=$1
 source=$2
 work=$3
+cxx=${4:-c++}
+cxx_flags=${5:-}
+linker_flags=${6:-}
 rm -rf "$work"
 mkdir -p "$work"
 prefix=$work/prefix
@@ -29,7 +32,9 @@ launcher=""
 if command -v ccache > /dev/null; then launcher="-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"; fi
 # shellcheck disable=SC2086
 cmake -S "$source/tests/install/consumer" -B "$work/consumer" $generator $launcher \
-      -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" > "$work/configure.log" \
+      -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_CXX_COMPILER="$cxx" \
+      -DCMAKE_CXX_FLAGS="$cxx_flags" -DCMAKE_EXE_LINKER_FLAGS="$linker_flags" \
+      > "$work/configure.log" \
   || { cat "$work/configure.log"; fail "configuring the consumer failed"; }
 cmake --build "$work/consumer" > "$work/build.log" \
   || { cat "$work/build.log"; fail "building the consumer failed"; }

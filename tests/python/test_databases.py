@@ -68,3 +68,29 @@ def test_a_stored_trial_is_the_trial_telos_run_gives_for_its_cell_and_seed(sweep
 def test_a_missing_database_is_an_error_not_an_empty_frame(tmp_path):
     with pytest.raises(Exception, match="unable to open"):
         telos.read_sweep(tmp_path / "nothing.db")
+
+
+@pytest.fixture(scope="module")
+def study_db(tmp_path_factory):
+    work = tmp_path_factory.mktemp("study")
+    run_cli("study", SOURCE / "scenarios" / "paper" / "study.yaml", "--subjects", 1, "--tasks", 1,
+            "--threads", 2, "--progress", "none", "--no-robustness", "--no-report",
+            "--out", work / "s")
+    return work / "s" / "study.db"
+
+
+def test_a_study_reads_as_its_trials_and_subject_tables(study_db):
+    study = telos.read_study(study_db)
+    trials, subjects = study["trials"], study["subjects"]
+    with sqlite3.connect(study_db) as db:
+        stored = db.execute("SELECT COUNT(*) FROM trials").fetchone()[0]
+        betas = dict(db.execute("SELECT subject, beta_star FROM subjects").fetchall())
+    assert len(trials.drop_duplicates(["cell", "trial"])) == stored
+    # Every subject of the subjects table ran trials, and only they did.
+    assert set(trials["study.subject"]) == set(subjects["subject"])
+    assert dict(zip(subjects["subject"], subjects["beta_star"])) == betas
+    # Cells differ in their keys: the β of assisted cells is a float, NaN where not swept.
+    assert trials["inference.beta"].dtype == float
+    assert trials["study.repetition"].dtype.kind == "i"
+    assert study["subject_params"]["value"].dtype == float
+    assert set(study["cross_log_loss"]["subject"]) <= set(subjects["subject"])
