@@ -1,9 +1,10 @@
 #!/bin/sh
-# install_test.sh BUILD_DIR SOURCE_DIR WORK_DIR [CXX CXX_FLAGS LINKER_FLAGS]: installs the build tree into a fresh prefix
-# (the libraries already built, nothing is compiled again), then configures and builds
-# tests/install/consumer against it with find_package(telos) and runs it: one trial of an
-# installed scenario file and five inference steps. Checks the installed layout, that the
-# consumer does not link Open MPI, what the consumer prints, and the installed Python module.
+# install_test.sh BUILD_DIR SOURCE_DIR WORK_DIR [CXX CXX_FLAGS LINKER_FLAGS]: installs the build
+# tree into a fresh prefix (the libraries already built, nothing is compiled again), then
+# configures and builds tests/install/consumer against it with find_package(telos), using the
+# build's compiler and flags, and runs it: one trial of an installed scenario file and five
+# inference steps. Checks the installed layout, that the consumer does not link Open MPI, what
+# the consumer prints, and the installed Python module.
 set -eu
 build=$1
 source=$2

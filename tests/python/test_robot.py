@@ -27,8 +27,8 @@ def test_joint_one_turns_the_hand_about_the_base_z_axis():
     p0 = telos.forward_kinematics(q)[:3, 3]
     q[0] += np.pi / 2
     p1 = telos.forward_kinematics(q)[:3, 3]
-    # Rotating joint 1 by ±90° maps (x, y) to (∓y, ±x) (the sign is the actuator's direction) and
-    # keeps the height.
+    # Rotating joint 1 by ±90° (the sign is the actuator's direction) turns (x, y) by a right
+    # angle and keeps the height.
     assert p1[2] == pytest.approx(p0[2], abs=1e-12)
     assert np.hypot(p1[0], p1[1]) == pytest.approx(np.hypot(p0[0], p0[1]), abs=1e-12)
     assert abs(p0[0] * p1[0] + p0[1] * p1[1]) < 1e-12
