@@ -4,7 +4,12 @@
 # puts the package under <prefix>/lib/python3/dist-packages.
 set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built for")
 set(PYBIND11_FINDPYTHON ON)
-find_package(pybind11 2.10 CONFIG REQUIRED)
+find_package(pybind11 2.10 CONFIG QUIET)
+if(NOT pybind11_FOUND)
+  message(STATUS "telos: Python module: not built (install pybind11-dev python3-pybind11)")
+  return()
+endif()
+message(STATUS "telos: Python module: built for ${Python_EXECUTABLE}")
 
 set(TELOS_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/telos)
 pybind11_add_module(telos_python MODULE NO_EXTRAS
