@@ -16,6 +16,7 @@ PACKAGES="
   openmpi-bin libopenmpi-dev
   libroscpp-dev libgeometry-msgs-dev libsensor-msgs-dev libstd-msgs-dev catkin
   ros-message-generation python3-rosmaster python3-roslaunch python3-rostopic rosout
+  python3-rosbag python3-sensor-msgs python3-std-msgs
 "
 
 missing=""

@@ -453,6 +453,7 @@ TrialResult Simulation::result(const Context<SimState>& ctx, const KernelStatus&
   // Changes scheduled after the trial ended never happened.
   for (const auto& segment : s.op.schedule.segments()) {
     if (segment.start_tick > 0 && segment.start_tick < ctx.tick()) ++r.task.intent_changes;
+    if (segment.start_tick == 0 || segment.start_tick < ctx.tick()) r.intent.push_back(segment);
   }
   return r;
 }

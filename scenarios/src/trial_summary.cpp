@@ -10,9 +10,40 @@
 
 namespace telos::scenarios {
 
+std::vector<IntentSpan> trial_intent(const Scenario& scenario, const TrialResult& result) {
+  std::vector<IntentSpan> out;
+  for (const models::IntentSegment& s : result.intent) {
+    out.push_back({scenario.scene.goals()[s.goal].goal.name,
+                   static_cast<double>(s.start_tick) * scenario.trial.dt_s});
+  }
+  return out;
+}
+
+nlohmann::ordered_json provenance_json(const SummaryProvenance& provenance) {
+  nlohmann::ordered_json j;
+  j["command"] = provenance.command;
+  nlohmann::ordered_json set = nlohmann::ordered_json::object();
+  for (const Override& o : provenance.overrides) set[o.path] = o.value;
+  j["set"] = set;
+  nlohmann::ordered_json intent;
+  intent["goal"] = provenance.intent.empty() ? nlohmann::ordered_json(nullptr)
+                                             : nlohmann::ordered_json(provenance.intent[0].goal);
+  intent["changed"] = provenance.intent.size() > 1;
+  nlohmann::ordered_json changes = nlohmann::ordered_json::array();
+  for (std::size_t i = 1; i < provenance.intent.size(); ++i) {
+    nlohmann::ordered_json c;
+    c["time_s"] = provenance.intent[i].time_s;
+    c["goal"] = provenance.intent[i].goal;
+    changes.push_back(c);
+  }
+  intent["changes"] = changes;
+  j["intent"] = intent;
+  return j;
+}
+
 std::string summary_json(const Scenario& scenario, const TrialResult& result,
-                         const std::string& version) {
-  nlohmann::json j;  // std::map underneath: keys come out sorted
+                         const std::string& version, const SummaryProvenance& provenance) {
+  nlohmann::ordered_json j;  // keys in the documented order, not sorted
   j["scenario"] = scenario.name;
   j["source"] = scenario.source;
   j["scenario_hash"] = scenario.content_hash;
@@ -23,9 +54,12 @@ std::string summary_json(const Scenario& scenario, const TrialResult& result,
   j["assistance"] = scenario.assistance.estimator
                         ? std::string(models::estimator_name(*scenario.assistance.estimator))
                         : std::string("none");
-  nlohmann::json metrics = nlohmann::json::object();
+  nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
   for (const auto& [name, value] : result.metric_list()) metrics[name] = value;
   j["metrics"] = metrics;
+  SummaryProvenance p = provenance;
+  p.intent = trial_intent(scenario, result);
+  j["provenance"] = provenance_json(p);
   return j.dump(2) + "\n";
 }
 

@@ -27,3 +27,9 @@ add_test(NAME python.study_report
                  -p "test_*.py")
 set_tests_properties(python.study_report PROPERTIES
                      ENVIRONMENT "MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120)
+# telos run, then telos infer on its trace: the same beliefs and metrics; both summaries plot.
+add_test(NAME cli.infer_trace
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/infer_trace_test.py
+                 $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.infer_trace PROPERTIES
+                     ENVIRONMENT "MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120)

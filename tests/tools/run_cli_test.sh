@@ -11,10 +11,31 @@ trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
 scenario="$src/scenarios/paper/task2-joystick.yaml"
-"$telos" run "$scenario" --seed 7 --out "$work/a" --set trial.time_limit_s=5 --quiet || fail "run a"
-"$telos" run "$scenario" --seed 7 --out "$work/b" --set trial.time_limit_s=5 --quiet || fail "run b"
+# The same command in two folders (summary.json records the command line, --out included).
+mkdir -p "$work/one" "$work/two"
+(cd "$work/one" && "$telos" run "$scenario" --seed 7 --out out --set trial.time_limit_s=5 --quiet) ||
+  fail "run a"
+(cd "$work/two" && "$telos" run "$scenario" --seed 7 --out out --set trial.time_limit_s=5 --quiet) ||
+  fail "run b"
+mv "$work/one/out" "$work/a"
+mv "$work/two/out" "$work/b"
 cmp -s "$work/a/trace.csv" "$work/b/trace.csv" || fail "trace.csv differs between identical runs"
 cmp -s "$work/a/summary.json" "$work/b/summary.json" || fail "summary.json differs"
+# Provenance: the command line, the --set values, the operator's goal; keys in documented order.
+[ "$(jq -c .provenance.command "$work/a/summary.json")" = \
+  "[\"telos\",\"run\",\"$scenario\",\"--seed\",\"7\",\"--out\",\"out\",\"--set\",\"trial.time_limit_s=5\",\"--quiet\"]" ] ||
+  fail "provenance.command: $(jq -c .provenance.command "$work/a/summary.json")"
+[ "$(jq -c .provenance.set "$work/a/summary.json")" = '{"trial.time_limit_s":"5"}' ] ||
+  fail "provenance.set: $(jq -c .provenance.set "$work/a/summary.json")"
+[ "$(jq -c .provenance.intent "$work/a/summary.json")" = \
+  '{"goal":"cup_middle","changed":false,"changes":[]}' ] ||
+  fail "provenance.intent: $(jq -c .provenance.intent "$work/a/summary.json")"
+[ "$(jq -c 'keys_unsorted' "$work/a/summary.json")" = \
+  '["scenario","source","scenario_hash","seed","version","status","interface","assistance","metrics","provenance"]' ] ||
+  fail "summary key order: $(jq -c 'keys_unsorted' "$work/a/summary.json")"
+[ "$(jq -r '.metrics | keys_unsorted | map(select(startswith("rbii-2.log_loss_at_"))) | join(" ")' \
+  "$work/a/summary.json")" = "$(printf 'rbii-2.log_loss_at_%s ' 10 20 30 40 50 60 70 80 90 100 |
+  sed 's/ $//')" ] || fail "progress curve keys out of order"
 [ "$(wc -l < "$work/a/trace.csv")" -eq 501 ] || fail "expected a header and 500 rows"
 head -1 "$work/a/trace.csv" | grep -q '^t,q1,q2,q3,q4,q5,q6,gripper,ee_x' || fail "trace header"
 grep -q '"seed": 7' "$work/a/summary.json" || fail "summary seed"

@@ -309,8 +309,11 @@ void hil(const HilArgs& args, int* exit_code) {
   const bool hardware_fault = hil_result.stop != hw::HilStop::kCompleted &&
                               hil_result.stop != hw::HilStop::kControllerFailed;
   if (hardware_fault) result.status = "failed: hil: " + hil_result.status_text();
+  sc::SummaryProvenance provenance;
+  provenance.command = telos::cli::command_line();
+  provenance.overrides = telos::cli::parse_set_options(args.sets);
   sc::write_file_atomically(out / "summary.json",
-                            sc::summary_json(scenario, result, TELOS_VERSION));
+                            sc::summary_json(scenario, result, TELOS_VERSION, provenance));
   std::string timing = hil_result.to_json();
 #if TELOS_HAVE_ROS
   if (ros_link != nullptr) {

@@ -9,7 +9,20 @@ std::vector<CommandEntry>& registry() {
   static std::vector<CommandEntry> entries;
   return entries;
 }
+std::vector<std::string>& recorded_command_line() {
+  static std::vector<std::string> args;
+  return args;
+}
 }  // namespace
+
+void set_command_line(int argc, const char* const* argv) {
+  // The program's own path says where it was built, not what it did.
+  auto& args = recorded_command_line();
+  args.assign({"telos"});
+  for (int i = 1; i < argc; ++i) args.emplace_back(argv[i]);
+}
+
+const std::vector<std::string>& command_line() { return recorded_command_line(); }
 
 bool register_command(CommandEntry entry) {
   registry().push_back(std::move(entry));

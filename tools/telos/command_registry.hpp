@@ -25,4 +25,10 @@ bool register_command(CommandEntry entry);
 /// Every registered subcommand, sorted by rank then name.
 std::vector<CommandEntry> registered_commands();
 
+/// Records the command line `main` received (the program as `telos`, then `argv[1..]`), for the
+/// provenance of the summaries commands write.
+void set_command_line(int argc, const char* const* argv);
+/// The command line recorded by `set_command_line`, one argument per entry.
+const std::vector<std::string>& command_line();
+
 }  // namespace telos::cli

@@ -45,8 +45,12 @@ void run(const RunArgs& args, int* exit_code) {
   std::filesystem::rename(trace_tmp, trace_path, ec);
   if (ec)
     throw telos::InputError({trace_path.string()}, "cannot rename into place: " + ec.message());
+  telos::scenarios::SummaryProvenance provenance;
+  provenance.command = telos::cli::command_line();
+  provenance.overrides = telos::cli::parse_set_options(args.sets);
   telos::scenarios::write_file_atomically(
-      out / "summary.json", telos::scenarios::summary_json(scenario, result, TELOS_VERSION));
+      out / "summary.json",
+      telos::scenarios::summary_json(scenario, result, TELOS_VERSION, provenance));
   if (!args.quiet) {
     std::fputs(telos::scenarios::summary_table(scenario, result).c_str(), stdout);
     std::printf("wrote %s and %s\n", trace_path.c_str(), (out / "summary.json").c_str());

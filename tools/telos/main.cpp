@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", TELOS_VERSION);
   int exit_code = 0;
+  telos::cli::set_command_line(argc, argv);
   for (const auto& command : telos::cli::registered_commands()) command.add(app, &exit_code);
 
   try {

@@ -23,6 +23,13 @@ telos_test(telos_hardware_ros_unit_tests
   DEPS telos::hardware_ros telos::kinova_msgs
 )
 
+# telos import rosbag (no master needed): a bag written with the real rosbag API, imported and
+# checked against forward kinematics computed in the test (needs python3-rosbag).
+add_test(NAME ros.import_rosbag
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/rosbag_import_test.py
+                 $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
+set_tests_properties(ros.import_rosbag PROPERTIES TIMEOUT 120 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+
 # With the master: the link and the /joy input against real nodes (each test a few seconds).
 telos_test(telos_hardware_ros_graph_tests
   SOURCES ros_link_test.cpp

@@ -15,6 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 constexpr const char* kGoals =
     "goals:\n"
@@ -101,8 +102,8 @@ TEST_F(InferCli, WritesBeliefsAndSummary) {
   std::ifstream summary(path("summary.json"));
   std::stringstream s;
   s << summary.rdbuf();
-  EXPECT_THAT(s.str(), HasSubstr("\"rbii-2\""));
-  EXPECT_THAT(s.str(), HasSubstr("\"log_loss_at_100\""));
+  EXPECT_THAT(s.str(), HasSubstr("\"rbii-2.log_loss\""));
+  EXPECT_THAT(s.str(), HasSubstr("\"rbii-2.log_loss_at_100\""));
   for (const auto& entry : fs::directory_iterator(dir_)) {
     EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos);
   }
@@ -135,7 +136,7 @@ TEST_F(InferCli, UnknownOrDuplicateColumnOrHalfAQuaternion) {
   write("bad.csv", "t,x,y,z,vx,vy,vz,speed\n0,0,0,0,1,0,0,3\n");
   expect_failure("infer --goals goals.yaml bad.csv",
                  "bad.csv:1: column 8 'speed': unknown column; expected t, x, y, z, qw, qx, qy, "
-                 "qz, vx, vy, vz, wx, wy, wz, mode or goal");
+                 "qz, vx, vy, vz, wx, wy, wz, mode or goal (or map it with --columns name=column)");
   write("bad.csv", "t,x,y,z,vx,vy,vz,x\n0,0,0,0,1,0,0,3\n");
   expect_failure("infer --goals goals.yaml bad.csv", "bad.csv:1: column 8 'x': duplicate column");
   write("bad.csv", "t,x,y,z,qw,qx,vx,vy,vz\n0,0,0,0,1,0,1,0,0\n");
@@ -249,6 +250,107 @@ TEST_F(InferCli, OutOfRangeOverride) {
   EXPECT_FALSE(fs::exists(dir_ / "b.csv"));
   // A valid override is applied.
   EXPECT_EQ(run("infer --goals goals.yaml log.csv --set inference.beta=3").exit_code, 0);
+}
+
+// The log's rows under other column names, with columns of their own, in another order.
+constexpr const char* kRenamedLog =
+    "time,pos_x,pos_y,pos_z,cmd_x,cmd_y,cmd_z,note,mode,intent\n"
+    "0.0,0,0,0,0.1,0.05,0,a,translation,A\n"
+    "0.1,0.01,0.005,0,0.1,0.05,0,b,translation,A\n"
+    "0.2,0.02,0.01,0,0.1,0.05,0,c,translation,A\n"
+    "0.3,0.03,0.015,0,0,-0.1,0,d,translation,B\n";
+constexpr const char* kColumns =
+    "--columns t=time,x=pos_x,y=pos_y,z=pos_z,vx=cmd_x,vy=cmd_y,vz=cmd_z,goal=intent";
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST_F(InferCli, ColumnsMapAnotherCsvToTheSameBeliefs) {
+  write("mine.csv", kRenamedLog);
+  ASSERT_EQ(run("infer --goals goals.yaml log.csv --out a.csv").exit_code, 0);
+  const Result r = run(std::string("infer --goals goals.yaml mine.csv --out b.csv ") + kColumns);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read_text(dir_ / "a.csv"), read_text(dir_ / "b.csv"));
+  // Without the map the file's own names are unknown.
+  EXPECT_THAT(run("infer --goals goals.yaml mine.csv").output,
+              HasSubstr("mine.csv:1: column 1 'time': unknown column"));
+}
+
+TEST_F(InferCli, BadColumnsName) {
+  expect_failure("infer --goals goals.yaml log.csv --columns speed=cmd_x",
+                 "--columns: 'speed=cmd_x': unknown log column 'speed'; expected t, x, y, z, qw, "
+                 "qx, qy, qz, vx, vy, vz, wx, wy, wz, mode or goal");
+  expect_failure("infer --goals goals.yaml log.csv --columns x",
+                 "--columns: 'x': expected name=column, e.g. x=ee_x");
+  expect_failure("infer --goals goals.yaml log.csv --columns x=a,x=b",
+                 "--columns: 'x=b': log column 'x' is mapped twice");
+  expect_failure("infer --goals goals.yaml log.csv --columns x=pos_x",
+                 "--columns: 'x=pos_x': the header of log.csv has no column 'pos_x'");
+  // A malformed row of a mapped file still names its line and the log column.
+  write("bad.csv", "time,pos_x,pos_y,pos_z,cmd_x,cmd_y,cmd_z\n0,0,0,0,1,0,0\n0.1,0,zero,0,1,0,0\n");
+  expect_failure(
+      "infer --goals goals.yaml bad.csv --columns t=time,x=pos_x,y=pos_y,z=pos_z,vx=cmd_x,vy=cmd_y,"
+      "vz=cmd_z",
+      "bad.csv:3: column 3 'pos_y': expected a number, got 'zero'");
+}
+
+// A trace (recognised by t, q1, ee_x, uh_vx): its other columns are ignored, every
+// inference-rate tick becomes a step, and a bad row names its line.
+TEST_F(InferCli, ReadsATraceAndNamesTheLineOfABadRow) {
+  std::string trace = "t,q1,gripper,ee_x,ee_y,ee_z,mode,uh_vx,uh_vy,uh_vz,true_goal,operator\n";
+  for (int i = 0; i < 25; ++i) {
+    trace += std::to_string(i) + "e-2,0.5,0," + std::to_string(0.001 * i) +
+             ",0,0,translation,0.1,0,0," + (i < 15 ? "A" : "B") + ",moving\n";
+  }
+  write("trace.csv", trace);
+  const Result r = run("infer --goals goals.yaml trace.csv --out b.csv --summary s.json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("3 steps (a trace's inference ticks)"));  // ticks 0, 10, 20
+  const std::string beliefs = read_text(dir_ / "b.csv");
+  EXPECT_THAT(beliefs, HasSubstr("\n0.1,rbii-1,"));
+  EXPECT_THAT(beliefs, HasSubstr("\n0.2,rbii-1,"));
+  EXPECT_THAT(beliefs, Not(HasSubstr("\n0.05,")));
+  const std::string summary = read_text(dir_ / "s.json");
+  EXPECT_THAT(summary, HasSubstr("\"log_format\": \"trace\""));
+  EXPECT_THAT(summary, HasSubstr("\"inference_period\": 10"));
+  // The change of intent at tick 15 is first seen by the step at tick 20.
+  EXPECT_THAT(summary, HasSubstr("\"changes\": [\n        {\n          \"time_s\": 0.2,\n"
+                                 "          \"goal\": \"B\""));
+  for (const char* f : {"trace.csv", "b.csv", "s.json"}) fs::remove(dir_ / f);
+  trace.replace(trace.find("\n2e-2,0.5,0,"), 12, "\n2e-2,0.5,0,x");
+  write("bad.csv", trace);
+  expect_failure("infer --goals goals.yaml bad.csv",
+                 "bad.csv:4: column 4 'ee_x': expected a number, got 'x0.002000'");
+}
+
+// infer's summary has run's layout: version, status, metrics with "<e>.<metric>" keys whose
+// progress curves run from _at_10 to _at_100 in order, provenance, then infer's own keys.
+TEST_F(InferCli, SummaryHasTheLayoutOfARunsSummary) {
+  ASSERT_EQ(
+      run("infer --goals goals.yaml log.csv --summary s.json --set inference.beta=2").exit_code, 0);
+  const std::string s = read_text(dir_ / "s.json");
+  const auto at = [&](const std::string& key) {
+    const auto p = s.find("\"" + key + "\"");
+    EXPECT_NE(p, std::string::npos) << key;
+    return p;
+  };
+  EXPECT_LT(at("version"), at("status"));
+  EXPECT_LT(at("status"), at("metrics"));
+  EXPECT_LT(at("metrics"), at("provenance"));
+  EXPECT_LT(at("provenance"), at("infer"));
+  EXPECT_LT(at("rbii-2.log_loss_at_10"), at("rbii-2.log_loss_at_20"));
+  EXPECT_LT(at("rbii-2.log_loss_at_90"), at("rbii-2.log_loss_at_100"));
+  EXPECT_LT(at("amnesic.steps"), at("rbii-2.steps"));
+  EXPECT_THAT(s, HasSubstr("\"status\": \"labelled\""));
+  EXPECT_THAT(s, HasSubstr("\"task.intent_changes\": 1"));
+  EXPECT_THAT(s, HasSubstr("\"set\": {\n      \"inference.beta\": \"2\"\n    }"));
+  EXPECT_THAT(s, HasSubstr("\"command\": [\n      \"telos\",\n      \"infer\","));
+  EXPECT_THAT(s, HasSubstr("\"goal\": \"A\",\n      \"changed\": true"));
+  EXPECT_THAT(s, HasSubstr("\"time_s\": 0.3,\n          \"goal\": \"B\""));
 }
 
 }  // namespace

@@ -30,6 +30,7 @@
 #include "telos/models/metrics/estimator_metrics.hpp"
 #include "telos/models/operator/control_interface.hpp"
 #include "telos/models/operator/device_signal.hpp"
+#include "telos/models/operator/intent_schedule.hpp"
 #include "telos/models/operator/operator.hpp"
 #include "telos/models/robot/resolved_rate_controller.hpp"
 #include "telos/models/world/collision_world.hpp"
@@ -93,6 +94,9 @@ struct TrialResult {
   std::string status;  ///< "goal-reached", "time-limit" or "failed: <why>"
   std::array<models::EstimatorMetrics, models::kEstimatorCount> estimators;
   TaskMetrics task;
+  /// The operator's intent as it happened: the first goal from tick 0, then each change of
+  /// intent before the trial ended.
+  std::vector<models::IntentSegment> intent;
   /// Every metric as (name, value) in a fixed order: "<estimator>.<metric>", then "task.*".
   [[nodiscard]] std::vector<std::pair<std::string, double>> metric_list() const;
 };
