@@ -110,7 +110,9 @@ std::string infer_summary_json(const LogInferenceRequest& request, const LogInfe
   nlohmann::ordered_json j;
   j["version"] = version;
   j["status"] = log.has_goal ? "labelled" : "unlabelled";
-  j["interface"] = nullptr;
+  j["interface"] = request.interface ? nlohmann::ordered_json(std::string(
+                                           models::interface_kind_name(*request.interface)))
+                                     : nlohmann::ordered_json(nullptr);
   j["assistance"] = nullptr;
   nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
   if (log.has_goal) {

@@ -33,3 +33,10 @@ add_test(NAME cli.infer_trace
                  $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.infer_trace PROPERTIES
                      ENVIRONMENT "MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120)
+# docs/your-data.md's worked example runs as written (a synthetic rosbag, needs python3-rosbag).
+if(TARGET telos_hardware_ros)
+  add_test(NAME cli.your_data_doc
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/your_data_doc_test.sh $<TARGET_FILE:telos>
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.your_data_doc PROPERTIES TIMEOUT 120)
+endif()

@@ -30,7 +30,7 @@ class InferOnATrace(unittest.TestCase):
                         "--set", "trial.time_limit_s=6", "--quiet"], check=True)
         r = subprocess.run([TELOS, "infer", "--goals", SCENARIO, os.path.join(d, "run/trace.csv"),
                             "--out", os.path.join(d, "beliefs.csv"),
-                            "--summary", os.path.join(d, "infer.json")],
+                            "--summary", os.path.join(d, "infer.json"), "--interface", "joystick"],
                            capture_output=True, text=True)
         assert r.returncode == 0, r.stdout + r.stderr
         cls.infer_output = r.stdout
@@ -92,6 +92,7 @@ class InferOnATrace(unittest.TestCase):
         self.assertEqual(list(self.infer_summary)[:5],
                          ["version", "status", "interface", "assistance", "metrics"])
         self.assertEqual(self.infer_summary["version"], self.run_summary["version"])
+        self.assertEqual(self.infer_summary["interface"], self.run_summary["interface"])
         self.assertEqual(self.infer_summary["infer"]["log_format"], "trace")
         out = os.path.join(self.dir, "plots")
         r = subprocess.run(["/usr/bin/python3", os.path.join(SRC, "tools/plot_results.py"),

@@ -52,10 +52,18 @@ struct InferOptions {
   std::string out;
   std::string summary;
   std::string columns;
+  std::string interface;
 };
 
 void run_infer(InferOptions o) {
   if (!o.columns.empty()) o.request.columns = models::parse_column_mappings(o.columns);
+  if (!o.interface.empty()) {
+    o.request.interface = models::parse_interface_kind(o.interface);
+    if (!o.request.interface) {
+      throw InputError(InputLocation("--interface"),
+                       "expected joystick or sip-n-puff, got '" + o.interface + "'");
+    }
+  }
   const scenarios::LogInference inference = scenarios::infer_log(o.request, !o.out.empty());
   scenarios::SummaryProvenance provenance;
   provenance.command = command_line();
@@ -91,6 +99,8 @@ void add_infer(CLI::App& app, int* /*exit_code*/) {
                   "apply the fitted parameters of this fit file (JSON from telos fit)");
   cmd->add_option("--columns", options->columns,
                   "read log columns from other CSV columns: name=column,... (e.g. x=pos_x)");
+  cmd->add_option("--interface", options->interface,
+                  "the interface of the recording, for the summary: joystick or sip-n-puff");
   cmd->add_option("--set", options->request.overrides, "override a goal-file value: key.path=value")
       ->allow_extra_args(false);
   cmd->callback([options] { run_infer(*options); });

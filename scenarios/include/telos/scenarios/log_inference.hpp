@@ -10,6 +10,7 @@
 #include "telos/models/inference/estimator_bank.hpp"
 #include "telos/models/inference/teleop_log.hpp"
 #include "telos/models/metrics/estimator_metrics.hpp"
+#include "telos/models/operator/control_interface.hpp"
 #include "telos/scenarios/inference_section.hpp"
 #include "telos/scenarios/trial_summary.hpp"
 
@@ -22,6 +23,9 @@ struct LogInferenceRequest {
   std::vector<std::string> overrides;          ///< "key.path=value", as `--set` gives them
   std::filesystem::path params;                ///< a fit file (`telos fit --out`); empty: none
   std::vector<models::ColumnMapping> columns;  ///< `--columns`: log column ← file column
+  /// `--interface`: the interface the session was recorded with, for the summary (a log does
+  /// not say); nothing: `null`.
+  std::optional<models::InterfaceKind> interface;
 };
 
 /// The estimator bank run over a log: one inference step per log row.
@@ -42,7 +46,8 @@ struct LogInference {
 [[nodiscard]] LogInference infer_log(const LogInferenceRequest& request, bool write_beliefs);
 
 /// The summary of an inference, in the layout of `summary_json`: keys `version`, `status`
-/// ("labelled" or "unlabelled"), `interface` and `assistance` (null: a log does not say),
+/// ("labelled" or "unlabelled"), `interface` (the request's, else null) and `assistance` (null:
+/// a log does not say),
 /// `metrics` (per estimator as in a trial's summary, then `task.intent_changes`; empty without
 /// labels), `provenance` (`provenance_json` with the log's intent), and `infer` (what only an
 /// inference knows: goals_file, log_file, log_format, inference_period, params, steps,
