@@ -62,7 +62,14 @@ def infer(telos, folder, extra, tmp):
     run([telos, "infer", "--goals", os.path.join(folder, "goals.yaml"),
          os.path.join(folder, "log.csv"), "--summary", summary] + extra)
     with open(summary) as f:
-        return json.load(f)["estimators"]
+        metrics = json.load(f)["metrics"]
+    # "<estimator>.<metric>" keys, as in summary.json, back into one dict per estimator.
+    by_estimator = {}
+    for key, value in metrics.items():
+        name, _, field = key.partition(".")
+        if name != "task":
+            by_estimator.setdefault(name, {})[field] = value
+    return by_estimator
 
 
 def peer_metrics(folder):
