@@ -7,6 +7,7 @@ telos_test(telos_models_inference_tests
     inference_config_test.cpp
     rbii_update_property_test.cpp
     switch_rate_test.cpp
+    teleop_log_test.cpp
     parameter_fit_test.cpp
     worked_examples_test.cpp
   DEPS telos::models
