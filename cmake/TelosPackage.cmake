@@ -36,3 +36,11 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/paper/
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/LICENSE
         DESTINATION ${CMAKE_INSTALL_DOCDIR})
+# Scripts the commands run (the study report, the replay page and its key frames, the bag
+# reader), installed where telos::data_file looks first: <prefix>/share/telos/.
+install(FILES ${PROJECT_SOURCE_DIR}/tools/study_report.py ${PROJECT_SOURCE_DIR}/tools/telos_plot_style.py
+              ${PROJECT_SOURCE_DIR}/tools/plot_results.py ${PROJECT_SOURCE_DIR}/tools/rosbag_messages.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/telos/tools)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/tools/studyreport/
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/telos/tools/studyreport FILES_MATCHING PATTERN "*.py")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/tools/replay/ DESTINATION ${CMAKE_INSTALL_DATADIR}/telos/replay)

@@ -5,6 +5,7 @@ telos_library(core
     src/clock.cpp
     src/component.cpp
     src/csv_trace_writer.cpp
+    src/data_file.cpp
     src/input_error.cpp
     src/memory_trace_sink.cpp
     src/random_stream.cpp

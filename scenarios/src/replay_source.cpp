@@ -70,6 +70,26 @@ void check_outcome(const TrialRecord& stored, const TrialResult& result,
   }
 }
 
+/// The `--set` values a run recorded in its summary's provenance (`provenance.set`, path →
+/// YAML text, in the order given), so a replay needs no `--set` of its own.
+std::vector<Override> recorded_overrides(const nlohmann::json& summary, const fs::path& path) {
+  std::vector<Override> out;
+  const auto provenance = summary.find("provenance");
+  if (provenance == summary.end() || !provenance->is_object()) return out;
+  const auto set = provenance->find("set");
+  if (set == provenance->end()) return out;
+  if (!set->is_object()) {
+    throw InputError({path.string()}, "provenance.set: expected an object of key paths");
+  }
+  for (const auto& [key, value] : set->items()) {
+    if (!value.is_string()) {
+      throw InputError({path.string()}, "provenance.set." + key + ": expected the value's text");
+    }
+    out.push_back({key, value.get<std::string>()});
+  }
+  return out;
+}
+
 }  // namespace
 
 ReplaySource locate_replay(const fs::path& trace, const std::optional<fs::path>& scenario_path,
@@ -86,14 +106,17 @@ ReplaySource locate_replay(const fs::path& trace, const std::optional<fs::path>&
       scenario_path ? *scenario_path : fs::path(string_key(*summary, "source", summary_path));
   ReplaySource out;
   out.trace = trace;
-  out.scenario = load_scenario(file, overrides);
+  // Explicit --set values replace the recorded ones as a whole; none given: the run's own.
+  out.scenario = load_scenario(file, overrides.empty() && summary
+                                         ? recorded_overrides(*summary, summary_path)
+                                         : overrides);
   if (summary) {
     const std::string hash = string_key(*summary, "scenario_hash", summary_path);
     if (hash != out.scenario.content_hash) {
       throw InputError({summary_path.string()},
                        "scenario_hash " + hash + " is not that of " + file.string() + " (" +
                            out.scenario.content_hash +
-                           "): the file changed, or the run had other --set values");
+                           "): the file changed, or the run had other --set values than those used here");
     }
     const auto& seed = (*summary)["seed"];
     const auto& status = (*summary)["status"];

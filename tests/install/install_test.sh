@@ -22,7 +22,8 @@ cmake --install "$build" --prefix "$prefix" > "$work/install.log"
 for f in bin/telos bin/telos-fake-arm lib/libtelos_core.a lib/libtelos_scenarios.a \
          lib/cmake/telos/telosConfig.cmake lib/cmake/telos/telosConfigVersion.cmake \
          include/telos/scenarios/trial_runner.hpp share/telos/scenarios/paper/task1-joystick.yaml \
-         share/doc/telos/library.md; do
+         share/doc/telos/library.md share/telos/tools/study_report.py \
+         share/telos/tools/studyreport/claims.py share/telos/replay/replay.html; do
   [ -e "$prefix/$f" ] || fail "missing $f under the prefix"
 done
 
@@ -60,5 +61,17 @@ assert telos.__file__.startswith(sys.argv[1]), telos.__file__
 s = telos.load_scenario(sys.argv[2], ['trial.time_limit_s=1'])
 print('python', telos.run(s, seed=7).status)" "$pydir" \
     "$prefix/share/telos/scenarios/paper/task1-joystick.yaml" || fail "the installed Python module"
+fi
+# The installed telos finds its scripts under the prefix: with the installed replay page moved
+# aside, replay must fail (it would succeed if it still read the source tree's copy).
+"$prefix/bin/telos" run "$prefix/share/telos/scenarios/paper/task1-joystick.yaml" \
+    --set trial.time_limit_s=1 --out "$work/run" > /dev/null || fail "the installed telos run"
+# (no --set: replay takes the run's own from its summary's provenance)
+"$prefix/bin/telos" replay "$work/run/trace.csv" --no-references --quiet --out "$work/r.html" \
+  || fail "the installed telos replay"
+mv "$prefix/share/telos/replay/replay.html" "$prefix/share/telos/replay/moved.html"
+if "$prefix/bin/telos" replay "$work/run/trace.csv" --set trial.time_limit_s=1 --no-references --quiet --out "$work/r2.html" \
+    2> /dev/null; then
+  fail "the installed telos replay read a page template outside its prefix"
 fi
 echo "install test: ok"

@@ -181,7 +181,13 @@ sed -i 's/"scenario_hash": "[0-9a-f]*"/"scenario_hash": "0123456789abcdef"/' "$w
 expect_error "scenario_hash 0123456789abcdef is not that of" "$work/edited/trace.csv"
 expect_error "the run had other --set values" "$work/run/trace.csv" --set "$limit" \
   --set inference.beta=3
-expect_error "the run had other --set values" "$work/run/trace.csv"
+# Without --set, the run's own --set values come from its summary's provenance; a summary
+# without them (an older one) needs them given.
+"$telos" replay "$work/run/trace.csv" --out "$work/noset.html" --quiet \
+  || fail "replay with the --set values recorded in the summary"
+cp -r "$work/run" "$work/old"
+jq 'del(.provenance)' "$work/run/summary.json" > "$work/old/summary.json"
+expect_error "the run had other --set values" "$work/old/trace.csv"
 expect_error "expected times in seconds" "$work/run/trace.csv" --set "$limit" --frames 1,x \
   --png "$work/f2"
 mkdir -p "$work/bad"

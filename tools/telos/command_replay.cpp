@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "telos/command_registry.hpp"
+#include "telos/core/data_file.hpp"
 #include "telos/core/input_error.hpp"
 #include "telos/scenarios/replay_data.hpp"
 #include "telos/scenarios/replay_page.hpp"
@@ -41,7 +42,7 @@ struct ReplayArgs {
   std::string png;
   bool svg = false;
   bool no_references = false;
-  std::string assets = TELOS_REPLAY_ASSETS;
+  std::string assets = telos::data_file("replay", TELOS_REPLAY_ASSETS).string();
   std::string three_js = TELOS_THREE_JS;
   std::string python = "/usr/bin/python3";
   bool quiet = false;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "telos/command_registry.hpp"
+#include "telos/core/data_file.hpp"
 #include "telos/core/input_error.hpp"
 #include "telos/scenarios/results_database.hpp"
 #include "telos/scenarios/study_plan.hpp"
@@ -94,7 +95,9 @@ int run_report(const StudyArgs& args, const fs::path& db, const fs::path& out) {
   std::string script = args.report_script;
   if (script.empty()) {
     const char* env = std::getenv("TELOS_STUDY_REPORT");
-    script = env != nullptr && *env != '\0' ? env : TELOS_STUDY_REPORT_SCRIPT;
+    script = env != nullptr && *env != '\0'
+                 ? env
+                 : telos::data_file("tools/study_report.py", TELOS_STUDY_REPORT_SCRIPT).string();
   }
   std::vector<std::string> argv_s = {args.python, script,  "--db",
                                      db.string(), "--out", out.string()};

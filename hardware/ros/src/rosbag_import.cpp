@@ -13,6 +13,7 @@
 #include <memory>
 #include <string_view>
 
+#include "telos/core/data_file.hpp"
 #include "telos/core/input_error.hpp"
 #include "telos/core/trace_sink.hpp"
 #include "telos/hardware/ros/joy_mapping.hpp"
@@ -130,11 +131,16 @@ int run_child(const std::vector<std::string>& argv, std::string* out) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+/// The bag-reading script: the installed copy, or the source tree's.
+std::string messages_script() {
+  return data_file("tools/rosbag_messages.py", TELOS_ROSBAG_MESSAGES).string();
+}
+
 void open_bag(const std::filesystem::path& path, OpenBag* out) {
   out->name = path.string();
   if (!std::filesystem::is_regular_file(path)) out->fail("cannot read the bag: no such file");
   std::string text;
-  const int status = run_child({TELOS_ROSBAG_PYTHON, TELOS_ROSBAG_MESSAGES, out->name}, &text);
+  const int status = run_child({TELOS_ROSBAG_PYTHON, messages_script(), out->name}, &text);
   for (const std::string_view line : split(text, '\n')) {
     if (line.empty()) continue;
     const auto f = split(line, ',');
@@ -153,7 +159,7 @@ void open_bag(const std::filesystem::path& path, OpenBag* out) {
     out->messages.push_back(std::move(m));
   }
   if (status != 0) {
-    out->fail("cannot read the bag: " + std::string(TELOS_ROSBAG_MESSAGES) + " exited with " +
+    out->fail("cannot read the bag: " + messages_script() + " exited with " +
               std::to_string(status) + " (needs python3-rosbag)");
   }
 }
