@@ -69,14 +69,14 @@ std::string summary_table(const Scenario& scenario, const TrialResult& result) {
   std::snprintf(line, sizeof line, "%s  seed %llu  %s\n", scenario.name.c_str(),
                 static_cast<unsigned long long>(result.seed), result.status.c_str());
   out += line;
-  std::snprintf(line, sizeof line, "%-9s %8s %8s %8s %9s\n", "estimator", "correct%", "wrong%",
+  std::snprintf(line, sizeof line, "%-15s %8s %8s %8s %9s\n", "estimator", "correct%", "wrong%",
                 "unsure%", "log-loss");
   out += line;
   for (std::size_t e = 0; e < models::kEstimatorCount; ++e) {
     const auto& m = result.estimators[e];
     char loss[32] = "-";
     if (m.log_loss) std::snprintf(loss, sizeof loss, "%.3f", *m.log_loss);
-    std::snprintf(line, sizeof line, "%-9s %8.1f %8.1f %8.1f %9s\n",
+    std::snprintf(line, sizeof line, "%-15s %8.1f %8.1f %8.1f %9s\n",
                   std::string(models::estimator_name(models::kAllEstimators[e])).c_str(),
                   m.correct_confident_pct, m.incorrect_confident_pct, m.uncertain_pct, loss);
     out += line;
