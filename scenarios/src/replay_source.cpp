@@ -94,6 +94,7 @@ std::vector<Override> recorded_overrides(const nlohmann::json& summary, const fs
 
 ReplaySource locate_replay(const fs::path& trace, const std::optional<fs::path>& scenario_path,
                            const std::vector<Override>& overrides) {
+  if (!fs::is_regular_file(trace)) throw InputError({trace.string()}, "no such trace file");
   const fs::path summary_path = trace.parent_path() / "summary.json";
   const bool has_summary = fs::exists(summary_path);
   if (!has_summary && !scenario_path) {

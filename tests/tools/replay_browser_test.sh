@@ -178,6 +178,7 @@ expect_error() {  # expect_error PATTERN ARGS...
 }
 cp -r "$work/run" "$work/edited"
 sed -i 's/"scenario_hash": "[0-9a-f]*"/"scenario_hash": "0123456789abcdef"/' "$work/edited/summary.json"
+expect_error "no such trace file" "$work/absent/trace.csv"
 expect_error "scenario_hash 0123456789abcdef is not that of" "$work/edited/trace.csv"
 expect_error "the run had other --set values" "$work/run/trace.csv" --set "$limit" \
   --set inference.beta=3
