@@ -2,9 +2,7 @@
 // `telos replay --db FILE --cell C --trial T --scenario FILE`: a trial as one self-contained
 // 3-D replay page, and with `--frames t1,t2,... --png DIR` still images of chosen times
 // (tools/replay/replay_frames.py). See docs/replay.md.
-#include <spawn.h>
 #include <stdlib.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "telos/child_process.hpp"
 #include "telos/command_registry.hpp"
 #include "telos/core/data_file.hpp"
 #include "telos/core/input_error.hpp"
@@ -21,7 +20,6 @@
 #include "telos/scenarios/replay_source.hpp"
 #include "telos/scenarios/trial_summary.hpp"
 
-extern char** environ;
 
 namespace {
 
@@ -71,20 +69,6 @@ std::vector<double> parse_frames(const std::string& text) {
   return out;
 }
 
-// Runs argv[0] with argv and waits; its exit status, or -1 when it could not start.
-int run_child(std::vector<std::string> argv_s) {
-  std::vector<char*> argv;
-  for (auto& a : argv_s) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  std::fflush(stdout);
-  pid_t pid = 0;
-  if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return -1;
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-}
-
 ts::ReplaySource source_of(const ReplayArgs& a, const std::vector<ts::Override>& overrides,
                            const fs::path& scratch) {
   if (a.db.empty()) {
@@ -126,7 +110,7 @@ void write_frames(const ReplayArgs& a, const nlohmann::json& data, int* exit_cod
                                    "--times"};
   for (const double t : times) argv.push_back(std::to_string(t));
   if (a.quiet) argv.emplace_back("--quiet");
-  const int rc = run_child(argv);
+  const int rc = telos::cli::run_and_wait(argv);
   fs::remove(data_path);
   if (rc != 0) {
     std::fprintf(stderr,

@@ -2,8 +2,6 @@
 // β* fit per subject, stage one (teleoperation, four estimators online) and stage two (the same
 // trials assisted by rbii-1 and by rbii-2) — into a sweep-format database, then the report
 // (tools/study_report.py: report.md, figures, the claims table). See docs/study.md.
-#include <spawn.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -12,8 +10,10 @@
 #include <iterator>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "telos/child_process.hpp"
 #include "telos/command_registry.hpp"
 #include "telos/core/data_file.hpp"
 #include "telos/core/input_error.hpp"
@@ -25,7 +25,6 @@
 #include "telos/scenarios/study_tables.hpp"
 #include "telos/scenarios/sweep_progress.hpp"
 
-extern char** environ;
 
 namespace {
 
@@ -106,20 +105,7 @@ int run_report(const StudyArgs& args, const fs::path& db, const fs::path& out) {
   if (args.no_robustness) argv_s.emplace_back("--no-robustness");
   if (!args.format.empty()) argv_s.insert(argv_s.end(), {"--format", args.format});
   if (args.dpi > 0) argv_s.insert(argv_s.end(), {"--dpi", std::to_string(args.dpi)});
-  std::vector<char*> argv;
-  for (auto& a : argv_s) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  std::fflush(stdout);
-  std::fflush(stderr);
-  pid_t pid = 0;
-  if (posix_spawn(&pid, args.python.c_str(), nullptr, nullptr, argv.data(), environ) != 0) {
-    return -1;
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-  }
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  return telos::cli::run_and_wait(std::move(argv_s));
 }
 
 void report_or_fail(const StudyArgs& args, const fs::path& db, const fs::path& out,
