@@ -49,6 +49,7 @@ MpiSession::MpiSession() {
   throw std::runtime_error("telos was built without MPI (no MPI::MPI_CXX at configure time)");
 }
 MpiSession::~MpiSession() = default;
+bool MpiSession::meet(std::chrono::milliseconds) const { return false; }
 
 std::optional<SweepReport> run_sweep_mpi(const MpiSession&, const TrialRunner&, const SweepSpec&,
                                          const std::filesystem::path&, const SweepOptions&) {
@@ -383,6 +384,19 @@ MpiSession::MpiSession() {
 }
 
 MpiSession::~MpiSession() { MPI_Finalize(); }
+
+bool MpiSession::meet(std::chrono::milliseconds timeout) const {
+  MPI_Request request = MPI_REQUEST_NULL;
+  MPI_Ibarrier(MPI_COMM_WORLD, &request);
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    int done = 0;
+    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+    if (done != 0) return true;
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+}
 
 std::optional<SweepReport> run_sweep_mpi(const MpiSession& session, const TrialRunner& runner,
                                          const SweepSpec& spec,

@@ -2,6 +2,7 @@
 // cell, on a thread pool, into a resumable SQLite database; `--summary` prints per-cell means
 // with 95 % intervals. See docs/sweep.md. `--shard K/N` runs one slice (joined by `telos
 // merge`), and under `mpirun -np N` the trials are spread over the ranks (docs/distributed.md).
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -84,8 +85,17 @@ void run(const SweepArgs& args, int* exit_code) {
   const ts::MpiSession mpi;
   try {
     sweep(args, exit_code, &mpi);
-  } catch (const InputError&) {
-    if (mpi.rank() == 0) throw;
+  } catch (const InputError& e) {
+    // Every rank fails alike on the same command line. Rank 0 writes its line before the ranks
+    // meet: a worker exiting first would have mpirun kill rank 0 before it is written. A rank
+    // that fails alone (a file missing on its node) meets no one and speaks for itself.
+    if (mpi.rank() == 0) {
+      std::fprintf(stderr, "telos: %s\n", e.what());
+      std::fflush(stderr);
+    }
+    if (!mpi.meet(std::chrono::seconds(10)) && mpi.rank() != 0) {
+      std::fprintf(stderr, "telos: MPI rank %d: %s\n", mpi.rank(), e.what());
+    }
     *exit_code = 2;
   }
 }

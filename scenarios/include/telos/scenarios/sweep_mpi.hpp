@@ -1,5 +1,6 @@
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <filesystem>
 #include <optional>
@@ -31,6 +32,13 @@ class MpiSession {
   [[nodiscard]] int rank() const { return rank_; }
   /// The number of ranks in MPI_COMM_WORLD.
   [[nodiscard]] int size() const { return size_; }
+
+  /// Waits until every rank has called `meet` (a non-blocking barrier polled every
+  /// millisecond) or `timeout` has passed; returns whether all ranks met. Used when every rank
+  /// fails on the same command line: rank 0 reports and then meets the workers, so no worker
+  /// exits (which makes mpirun kill the job) before rank 0's line is written. A rank that fails
+  /// alone sees the timeout and reports for itself.
+  [[nodiscard]] bool meet(std::chrono::milliseconds timeout) const;
 
  private:
   int rank_ = 0;
