@@ -31,6 +31,10 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/telosConfig.cmake
         DESTINATION ${TELOS_CMAKE_INSTALL_DIR} COMPONENT development)
 
 install(TARGETS telos telos-fake-arm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Beside telos: `telos sweep` under mpirun continues in the program next to its own executable.
+if(TARGET telos-mpi-sweep)
+  install(TARGETS telos-mpi-sweep RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/paper/
         DESTINATION ${CMAKE_INSTALL_DATADIR}/telos/scenarios/paper FILES_MATCHING PATTERN "*.yaml")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})

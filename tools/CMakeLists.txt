@@ -5,14 +5,42 @@ add_executable(telos
   telos/command_registry.cpp
   telos/main.cpp
   telos/child_process.cpp
+  telos/phase_timeline.cpp
   telos/set_option.cpp
 )
 foreach(command version infer fit_beta fit run validate sweep plot hil study merge replay import)
   include(telos/command_${command}.cmake OPTIONAL)
 endforeach()
 target_include_directories(telos PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(telos PRIVATE telos::sweep_mpi telos::scenarios telos::hardware telos::planners telos::models
+target_link_libraries(telos PRIVATE telos::scenarios telos::hardware telos::planners telos::models
                                     telos::core CLI11::CLI11 nlohmann_json::nlohmann_json)
+# Only the shared libraries a symbol of the program is taken from are recorded as needed, so that
+# the dynamic loader maps and relocates nothing a run does not use (docs/performance.md).
+target_link_options(telos PRIVATE LINKER:--as-needed)
 target_compile_definitions(telos PRIVATE TELOS_VERSION="${PROJECT_VERSION}")
 telos_warnings(telos)
+
+# telos-mpi-sweep: `telos sweep` with the MPI backend (telos::sweep_mpi, Open MPI) linked in.
+# `telos` links no MPI, so that no other command loads it; under mpirun its sweep command
+# replaces itself by this program, found beside it (docs/distributed.md).
+get_property(_telos_have_mpi GLOBAL PROPERTY TELOS_HAVE_MPI)
+if(_telos_have_mpi)
+  add_executable(telos-mpi-sweep
+    telos/child_process.cpp
+    telos/command_registry.cpp
+    telos/command_sweep.cpp
+    telos/main.cpp
+    telos/phase_timeline.cpp
+    telos/set_option.cpp
+  )
+  target_include_directories(telos-mpi-sweep PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(telos-mpi-sweep PRIVATE telos::sweep_mpi telos::scenarios CLI11::CLI11
+                                                nlohmann_json::nlohmann_json)
+  target_link_options(telos-mpi-sweep PRIVATE LINKER:--as-needed)
+  target_compile_definitions(telos-mpi-sweep PRIVATE TELOS_VERSION="${PROJECT_VERSION}"
+                                                     TELOS_SWEEP_MPI_IN_PROCESS=1)
+  telos_warnings(telos-mpi-sweep)
+  # Building the tool builds the program its MPI sweeps run in.
+  add_dependencies(telos telos-mpi-sweep)
+endif()
 add_subdirectory(fake_arm)

@@ -1,5 +1,6 @@
 # The Monte Carlo sweep engine: grid, trial seeds, SQLite results, thread pool, summary.
 target_sources(telos_scenarios PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/mpi_launch.cpp
   ${CMAKE_CURRENT_LIST_DIR}/results_database.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sweep_grid.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sweep_merge.cpp
@@ -14,8 +15,9 @@ target_link_libraries(telos_scenarios PUBLIC SQLite::SQLite3 Threads::Threads)
 target_link_libraries(telos_scenarios PRIVATE nlohmann_json::nlohmann_json)
 
 # The MPI backend (docs/distributed.md) is a library of its own, telos::sweep_mpi, so that only
-# programs that run sweeps under mpirun (the `telos` tool) link Open MPI; a program that runs
-# trials or sweeps on threads links telos::scenarios alone. It is optional: without MPI,
+# programs that run sweeps under mpirun (`telos-mpi-sweep`, to which `telos sweep` hands over
+# under mpirun) link Open MPI; a program that runs trials or sweeps on threads, the `telos` tool
+# included, links telos::scenarios alone. It is optional: without MPI,
 # `telos sweep` under mpirun refuses to run, and everything else is unchanged. Its export set is
 # separate (telosMpiTargets), imported by telosConfig.cmake only when MPI is found there too.
 telos_library(sweep_mpi SOURCES ${CMAKE_CURRENT_LIST_DIR}/sweep_mpi.cpp DEPS telos::scenarios

@@ -36,11 +36,6 @@
 
 namespace telos::scenarios {
 
-bool launched_by_mpirun() {
-  return std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr || std::getenv("PMIX_RANK") != nullptr ||
-         std::getenv("PMI_RANK") != nullptr;
-}
-
 #if !TELOS_HAVE_MPI
 
 bool mpi_built() { return false; }

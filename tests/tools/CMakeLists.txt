@@ -5,6 +5,28 @@ set_tests_properties(cli.run_and_validate PROPERTIES TIMEOUT 300)
 add_test(NAME cli.sweep_real_scenario
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli_test.sh $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.sweep_real_scenario PROPERTIES TIMEOUT 300)
+# The tool loads no Open MPI (ldd); MPI sweeps run in telos-mpi-sweep, to which `telos sweep`
+# hands over under mpirun (docs/distributed.md).
+if(TARGET telos-mpi-sweep)
+  add_test(NAME cli.no_mpi_in_main_binary
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_mpi_in_main_binary_test.sh $<TARGET_FILE:telos>
+                   $<TARGET_FILE:telos-mpi-sweep>)
+  find_package(MPI COMPONENTS CXX QUIET)
+  set(_telos_sanitized 0)
+  if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
+    set(_telos_sanitized 1)
+  endif()
+  add_test(NAME cli.sweep_under_mpirun
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_mpirun_test.py
+                   $<TARGET_FILE:telos> ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/sweep_under_mpirun)
+  set_tests_properties(cli.sweep_under_mpirun PROPERTIES
+    TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL ON
+    ENVIRONMENT "TELOS_SANITIZED=${_telos_sanitized};ASAN_OPTIONS=detect_leaks=0;OMPI_MCA_btl=self,vader;OMPI_MCA_oob_tcp_if_include=lo;OMPI_MCA_btl_tcp_if_include=lo")
+else()
+  add_test(NAME cli.no_mpi_in_main_binary
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_mpi_in_main_binary_test.sh $<TARGET_FILE:telos>)
+endif()
 add_test(NAME cli.hil
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_cli_test.sh $<TARGET_FILE:telos>
                  $<TARGET_FILE:telos-fake-arm> ${PROJECT_SOURCE_DIR})

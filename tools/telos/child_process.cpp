@@ -2,21 +2,31 @@
 
 #include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
+#include <cstring>
 
 extern char** environ;
 
 namespace telos::cli {
 
-int run_and_wait(std::vector<std::string> argv) {
-  if (argv.empty()) return -1;
+namespace {
+// argv as execv and posix_spawn take it, after flushing our output so that the child's follows.
+std::vector<char*> c_argv(std::vector<std::string>& argv) {
   std::vector<char*> args;
   for (auto& a : argv) args.push_back(a.data());
   args.push_back(nullptr);
   std::fflush(stdout);
   std::fflush(stderr);
+  return args;
+}
+}  // namespace
+
+int run_and_wait(std::vector<std::string> argv) {
+  if (argv.empty()) return -1;
+  auto args = c_argv(argv);
   pid_t pid = 0;
   if (posix_spawn(&pid, args[0], nullptr, nullptr, args.data(), environ) != 0) return -1;
   int status = 0;
@@ -25,6 +35,19 @@ int run_and_wait(std::vector<std::string> argv) {
   }
   if (WIFEXITED(status)) return WEXITSTATUS(status);
   return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+}
+
+std::filesystem::path sibling_program(std::string_view name) {
+  std::error_code ec;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return (ec ? std::filesystem::path(".") : self.parent_path()) / name;
+}
+
+std::string exec_program(std::vector<std::string> argv) {
+  if (argv.empty()) return "no program given";
+  auto args = c_argv(argv);
+  execv(args[0], args.data());
+  return std::strerror(errno);
 }
 
 }  // namespace telos::cli

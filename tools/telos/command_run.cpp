@@ -1,4 +1,5 @@
-// `telos run SCENARIO [--seed N] [--out DIR] [--set key=value ...]`: one deterministic trial.
+// `telos run SCENARIO [--seed N] [--out DIR] [--set key=value ...] [--timing]`: one deterministic
+// trial.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -8,6 +9,7 @@
 #include "telos/command_registry.hpp"
 #include "telos/core/csv_trace_writer.hpp"
 #include "telos/core/input_error.hpp"
+#include "telos/phase_timeline.hpp"
 #include "telos/scenarios/scenario.hpp"
 #include "telos/scenarios/simulation.hpp"
 #include "telos/scenarios/trial_summary.hpp"
@@ -21,11 +23,14 @@ struct RunArgs {
   std::string out;
   std::vector<std::string> sets;
   bool quiet = false;
+  bool timing = false;
 };
 
 void run(const RunArgs& args, int* exit_code) {
+  telos::cli::PhaseTimeline timeline;
   auto scenario =
       telos::scenarios::load_scenario(args.scenario, telos::cli::parse_set_options(args.sets));
+  timeline.mark("scenario-loaded");
   if (args.seed) scenario.trial.seed = *args.seed;
   const std::filesystem::path out = args.out.empty() ? std::filesystem::path("out") / scenario.name
                                                      : std::filesystem::path(args.out);
@@ -35,12 +40,14 @@ void run(const RunArgs& args, int* exit_code) {
     throw telos::InputError({out.string()}, "cannot create the output folder: " + ec.message());
 
   const telos::scenarios::Simulation sim(scenario);
+  timeline.mark("plans-ready");
   const auto trace_path = out / "trace.csv";
   const auto trace_tmp = out / "trace.csv.tmp";
   telos::scenarios::TrialResult result;
   {
     telos::CsvTraceWriter trace(trace_tmp);
-    result = sim.run(scenario.trial.seed, &trace);
+    telos::cli::TimedTraceSink timed(&trace, &timeline);
+    result = sim.run(scenario.trial.seed, &timed);
   }
   std::filesystem::rename(trace_tmp, trace_path, ec);
   if (ec)
@@ -51,6 +58,8 @@ void run(const RunArgs& args, int* exit_code) {
   telos::scenarios::write_file_atomically(
       out / "summary.json",
       telos::scenarios::summary_json(scenario, result, TELOS_VERSION, provenance));
+  timeline.mark("outputs-written");
+  if (args.timing) timeline.print(stderr);
   if (!args.quiet) {
     std::fputs(telos::scenarios::summary_table(scenario, result).c_str(), stdout);
     std::printf("wrote %s and %s\n", trace_path.c_str(), (out / "summary.json").c_str());
@@ -67,6 +76,9 @@ const bool run_registered = telos::cli::register_command(
        cmd->add_option("--out", args->out, "output folder (default: out/<scenario name>)");
        telos::cli::add_set_option(cmd, &args->sets);
        cmd->add_flag("--quiet", args->quiet, "print nothing on success");
+       cmd->add_flag("--timing", args->timing,
+                     "print on stderr the monotonic timestamps of exec, main, scenario loaded, "
+                     "plans ready, first and last tick and outputs written");
        cmd->callback([args, exit_code] { run(*args, exit_code); });
      }});
 

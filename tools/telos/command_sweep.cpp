@@ -2,6 +2,11 @@
 // cell, on a thread pool, into a resumable SQLite database; `--summary` prints per-cell means
 // with 95 % intervals. See docs/sweep.md. `--shard K/N` runs one slice (joined by `telos
 // merge`), and under `mpirun -np N` the trials are spread over the ranks (docs/distributed.md).
+//
+// This file builds twice: into `telos`, which links no MPI, so that a plain run, validate or
+// sweep never loads Open MPI (TELOS_SWEEP_MPI_IN_PROCESS=0: under mpirun, the command continues
+// in `telos-mpi-sweep`, which sits beside it), and into `telos-mpi-sweep`, the same command
+// with the MPI backend linked in (TELOS_SWEEP_MPI_IN_PROCESS=1).
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -10,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "telos/child_process.hpp"
 #include "telos/command_registry.hpp"
 #include "telos/core/input_error.hpp"
 #include "telos/scenarios/results_database.hpp"
@@ -20,10 +26,21 @@
 #include "telos/scenarios/trial_runner.hpp"
 #include "telos/set_option.hpp"
 
+#ifndef TELOS_SWEEP_MPI_IN_PROCESS
+#define TELOS_SWEEP_MPI_IN_PROCESS 0
+#endif
+
 namespace {
 
 using telos::InputError;
 namespace ts = telos::scenarios;
+
+// Whether this program runs MPI sweeps itself. When not, nothing below names an MPI function
+// outside a discarded `if constexpr` branch, so the program links without telos::sweep_mpi.
+constexpr bool kMpiInProcess = TELOS_SWEEP_MPI_IN_PROCESS != 0;
+constexpr const char* kNoMpi =
+    "started by mpirun, but this telos was built without MPI (install libopenmpi-dev and "
+    "reconfigure), or run it without mpirun";
 
 struct SweepArgs {
   std::string scenario;
@@ -69,35 +86,47 @@ void print_summary(const SweepArgs& args) {
 }
 
 void sweep(const SweepArgs& args, int* exit_code, const ts::MpiSession* mpi);
+void hand_over_to_mpi_program();
 
 void run(const SweepArgs& args, int* exit_code) {
   if (!ts::launched_by_mpirun()) {
     sweep(args, exit_code, nullptr);
     return;
   }
-  // Under mpirun every rank parses the same command; rank 0 reports errors, the others stay
-  // quiet so that a bad argument prints one line, not one per rank.
-  if (!ts::mpi_built()) {
-    throw InputError({"telos sweep"},
-                     "started by mpirun, but this telos was built without MPI (install "
-                     "libopenmpi-dev and reconfigure), or run it without mpirun");
-  }
-  const ts::MpiSession mpi;
-  try {
-    sweep(args, exit_code, &mpi);
-  } catch (const InputError& e) {
-    // Every rank fails alike on the same command line. Rank 0 writes its line before the ranks
-    // meet: a worker exiting first would have mpirun kill rank 0 before it is written. A rank
-    // that fails alone (a file missing on its node) meets no one and speaks for itself.
-    if (mpi.rank() == 0) {
-      std::fprintf(stderr, "telos: %s\n", e.what());
-      std::fflush(stderr);
+  if constexpr (!kMpiInProcess) {
+    hand_over_to_mpi_program();
+  } else {
+    // Under mpirun every rank parses the same command; rank 0 reports errors, the others stay
+    // quiet so that a bad argument prints one line, not one per rank.
+    if (!ts::mpi_built()) throw InputError({"telos sweep"}, kNoMpi);
+    const ts::MpiSession mpi;
+    try {
+      sweep(args, exit_code, &mpi);
+    } catch (const InputError& e) {
+      // Every rank fails alike on the same command line. Rank 0 writes its line before the ranks
+      // meet: a worker exiting first would have mpirun kill rank 0 before it is written. A rank
+      // that fails alone (a file missing on its node) meets no one and speaks for itself.
+      if (mpi.rank() == 0) {
+        std::fprintf(stderr, "telos: %s\n", e.what());
+        std::fflush(stderr);
+      }
+      if (!mpi.meet(std::chrono::seconds(10)) && mpi.rank() != 0) {
+        std::fprintf(stderr, "telos: MPI rank %d: %s\n", mpi.rank(), e.what());
+      }
+      *exit_code = 2;
     }
-    if (!mpi.meet(std::chrono::seconds(10)) && mpi.rank() != 0) {
-      std::fprintf(stderr, "telos: MPI rank %d: %s\n", mpi.rank(), e.what());
-    }
-    *exit_code = 2;
   }
+}
+
+// Every rank hands the same command line over before MPI is initialised; the program it becomes
+// keeps this process (mpirun's child) and its environment. Returns only by throwing.
+void hand_over_to_mpi_program() {
+  const auto program = telos::cli::sibling_program("telos-mpi-sweep");
+  if (!std::filesystem::exists(program)) throw InputError({"telos sweep"}, kNoMpi);
+  auto argv = telos::cli::command_line();
+  argv.front() = program.string();
+  const auto why = telos::cli::exec_program(std::move(argv));
+  throw InputError({program.string()}, "cannot start the MPI sweep program: " + why);
 }
 
 void sweep(const SweepArgs& args, int* exit_code, const ts::MpiSession* mpi) {
@@ -150,11 +179,13 @@ void sweep(const SweepArgs& args, int* exit_code, const ts::MpiSession* mpi) {
   std::size_t stored = 0;
   std::string ranks;
   if (mpi != nullptr && mpi->size() > 1) {
-    const auto result = ts::run_sweep_mpi(*mpi, *runner, spec, db_path, options);
-    if (!result) return;  // a worker: rank 0 reports
-    report = *result;
-    stored = report.already_done + report.ran;
-    ranks = " (" + std::to_string(mpi->size()) + " MPI ranks)";
+    if constexpr (kMpiInProcess) {
+      const auto result = ts::run_sweep_mpi(*mpi, *runner, spec, db_path, options);
+      if (!result) return;  // a worker: rank 0 reports
+      report = *result;
+      stored = report.already_done + report.ran;
+      ranks = " (" + std::to_string(mpi->size()) + " MPI ranks)";
+    }
   } else {
     auto db = ts::ResultsDatabase::open(db_path);
     report = ts::run_sweep(*runner, spec, db, options);

@@ -5,8 +5,10 @@
 
 #include "telos/command_registry.hpp"
 #include "telos/core/input_error.hpp"
+#include "telos/phase_timeline.hpp"
 
 int main(int argc, char** argv) {
+  telos::cli::mark_main_entered();  // first: `telos run --timing` measures from here
   CLI::App app{"telos: shared-autonomy intent inference for a Kinova MICO arm"};
   app.require_subcommand(1);
   app.set_version_flag("--version", TELOS_VERSION);

@@ -35,7 +35,9 @@ set_tests_properties(sweep_plots PROPERTIES ENVIRONMENT "MPLBACKEND=Agg" TIMEOUT
 # tested in tests/tools.
 add_executable(telos_sweep_cli
   ${PROJECT_SOURCE_DIR}/tools/telos/main.cpp
+  ${PROJECT_SOURCE_DIR}/tools/telos/child_process.cpp
   ${PROJECT_SOURCE_DIR}/tools/telos/command_registry.cpp
+  ${PROJECT_SOURCE_DIR}/tools/telos/phase_timeline.cpp
   ${PROJECT_SOURCE_DIR}/tools/telos/command_merge.cpp
   ${PROJECT_SOURCE_DIR}/tools/telos/command_sweep.cpp
   ${PROJECT_SOURCE_DIR}/tools/telos/set_option.cpp
@@ -44,7 +46,8 @@ add_executable(telos_sweep_cli
 target_include_directories(telos_sweep_cli PRIVATE ${PROJECT_SOURCE_DIR}/tools
                                                    ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(telos_sweep_cli PRIVATE telos::sweep_mpi telos::scenarios CLI11::CLI11)
-target_compile_definitions(telos_sweep_cli PRIVATE TELOS_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(telos_sweep_cli PRIVATE TELOS_VERSION="${PROJECT_VERSION}"
+                                                   TELOS_SWEEP_MPI_IN_PROCESS=1)
 telos_warnings(telos_sweep_cli)
 set(_telos_sweep_cli $<TARGET_FILE:telos_sweep_cli>)
 set(_telos_sweep_cli_is_toy 1)

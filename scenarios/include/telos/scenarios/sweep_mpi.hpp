@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "telos/scenarios/mpi_launch.hpp"
 #include "telos/scenarios/sweep_runner.hpp"
 
 namespace telos::scenarios {
@@ -12,11 +13,6 @@ namespace telos::scenarios {
 /// True when telos was built with MPI (CMake found `MPI::MPI_CXX`); otherwise `MpiSession`
 /// and `run_sweep_mpi` throw.
 [[nodiscard]] bool mpi_built();
-
-/// True when this process was started by `mpirun` / `mpiexec` / `srun --mpi=…` (Open MPI's
-/// `OMPI_COMM_WORLD_SIZE`, PMIx's `PMIX_RANK` or PMI's `PMI_RANK` is set). A plain run never
-/// initialises MPI.
-[[nodiscard]] bool launched_by_mpirun();
 
 /// MPI for one process: `MPI_Init_thread` (funnelled: only the constructing thread calls MPI) on
 /// construction, `MPI_Finalize` on destruction. One per process.

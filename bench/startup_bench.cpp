@@ -1,0 +1,137 @@
+// How soon a trial process starts: the real `telos` binary spawned as a user would run it,
+// `telos run SCENARIO --timing --quiet`, timed from just before `posix_spawn` (CLOCK_MONOTONIC in
+// this process) to the stamps the child prints on the same clock. The benchmark's time is exec →
+// first tick; the counters split it into exec → main (dynamic loader, relocations, static
+// initialisers), main → scenario loaded, loaded → plans ready (collision geometry, OMPL
+// reference plans) and plans ready → first tick, and give the best iteration and the whole
+// process's wall time (to its exit, after the last tick and the outputs).
+#include <benchmark/benchmark.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+extern char** environ;
+
+namespace {
+
+std::int64_t monotonic_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+struct Spawned {
+  std::int64_t spawned_ns = 0;  ///< just before posix_spawn
+  std::int64_t exited_ns = 0;   ///< after waitpid
+  int status = -1;
+  std::string stderr_text;
+};
+
+// Runs argv with stdout to /dev/null and stderr captured, and waits for it.
+Spawned spawn_and_wait(std::vector<std::string> argv) {
+  std::vector<char*> args;
+  for (auto& a : argv) args.push_back(a.data());
+  args.push_back(nullptr);
+  int pipe_fds[2];
+  Spawned out;
+  if (pipe(pipe_fds) != 0) return out;
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], 2);
+  posix_spawn_file_actions_addclose(&actions, pipe_fds[0]);
+  posix_spawn_file_actions_addclose(&actions, pipe_fds[1]);
+  pid_t pid = 0;
+  out.spawned_ns = monotonic_ns();
+  const int rc = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  close(pipe_fds[1]);
+  if (rc == 0) {
+    char buffer[4096];
+    ssize_t n = 0;
+    while ((n = read(pipe_fds[0], buffer, sizeof buffer)) > 0 || (n < 0 && errno == EINTR)) {
+      if (n > 0) out.stderr_text.append(buffer, static_cast<std::size_t>(n));
+    }
+    while (waitpid(pid, &out.status, 0) < 0 && errno == EINTR) {
+    }
+    out.exited_ns = monotonic_ns();
+  }
+  close(pipe_fds[0]);
+  return out;
+}
+
+// "telos timing: <event> <seconds>.<nanoseconds> s (…)" → event → nanoseconds.
+std::map<std::string, std::int64_t> parse_timing(const std::string& text) {
+  std::map<std::string, std::int64_t> stamps;
+  std::istringstream lines(text);
+  std::string line;
+  const std::string prefix = "telos timing: ";
+  while (std::getline(lines, line)) {
+    if (!line.starts_with(prefix)) continue;
+    std::istringstream fields(line.substr(prefix.size()));
+    std::string event;
+    std::string value;
+    fields >> event >> value;
+    const auto dot = value.find('.');
+    if (dot == std::string::npos) continue;
+    stamps[event] =
+        std::stoll(value.substr(0, dot)) * 1'000'000'000 + std::stoll(value.substr(dot + 1, 9));
+  }
+  return stamps;
+}
+
+double ms(std::int64_t ns) { return static_cast<double>(ns) / 1e6; }
+
+void BM_StartupToFirstTick(benchmark::State& state, const char* scenario) {
+  const auto out_dir =
+      std::filesystem::temp_directory_path() / ("telos_startup_bench_" + std::to_string(getpid()));
+  const std::vector<std::string> argv = {
+      TELOS_BINARY,    "run",     std::string(TELOS_SOURCE_DIR) + "/" + scenario,
+      "--timing",      "--quiet", "--out",
+      out_dir.string()};
+  std::map<std::string, double> sums;
+  double best = 1e300;
+  for (auto _ : state) {
+    const auto run = spawn_and_wait(argv);
+    const auto stamps = parse_timing(run.stderr_text);
+    if (run.status != 0 || !stamps.contains("first-tick") || !stamps.contains("main")) {
+      state.SkipWithError(("telos run failed: " + run.stderr_text).c_str());
+      break;
+    }
+    const double first = ms(stamps.at("first-tick") - run.spawned_ns);
+    state.SetIterationTime(first / 1e3);
+    best = std::min(best, first);
+    sums["exec_to_main_ms"] += ms(stamps.at("main") - run.spawned_ns);
+    sums["main_to_loaded_ms"] += ms(stamps.at("scenario-loaded") - stamps.at("main"));
+    sums["loaded_to_plans_ms"] += ms(stamps.at("plans-ready") - stamps.at("scenario-loaded"));
+    sums["plans_to_first_tick_ms"] += ms(stamps.at("first-tick") - stamps.at("plans-ready"));
+    sums["process_wall_ms"] += ms(run.exited_ns - run.spawned_ns);
+  }
+  std::filesystem::remove_all(out_dir);
+  const auto n = static_cast<double>(state.iterations());
+  for (const auto& [name, sum] : sums) state.counters[name] = sum / n;
+  state.counters["best_exec_to_first_tick_ms"] = best;
+}
+// The default scenario (tools/run-default.sh) and the first paper scene.
+BENCHMARK_CAPTURE(BM_StartupToFirstTick, task2_joystick, "scenarios/paper/task2-joystick.yaml")
+    ->UseManualTime()
+    ->Iterations(20)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_StartupToFirstTick, scene1_joystick, "scenarios/paper/scene1-joystick.yaml")
+    ->UseManualTime()
+    ->Iterations(20)
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
