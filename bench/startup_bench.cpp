@@ -4,7 +4,8 @@
 // first tick; the counters split it into exec → main (dynamic loader, relocations, static
 // initialisers), main → scenario loaded, loaded → plans ready (collision geometry, OMPL
 // reference plans) and plans ready → first tick, and give the best iteration and the whole
-// process's wall time (to its exit, after the last tick and the outputs).
+// process's wall time (to its exit, after the last tick and the outputs). The same split in the
+// child's CPU time (`cpu_*`, from its --timing lines) is what to compare on a loaded machine.
 #include <benchmark/benchmark.h>
 #include <fcntl.h>
 #include <spawn.h>
@@ -72,22 +73,30 @@ Spawned spawn_and_wait(std::vector<std::string> argv) {
   return out;
 }
 
-// "telos timing: <event> <seconds>.<nanoseconds> s (…)" → event → nanoseconds.
-std::map<std::string, std::int64_t> parse_timing(const std::string& text) {
-  std::map<std::string, std::int64_t> stamps;
+std::int64_t parse_ns(const std::string& value) {
+  const auto dot = value.find('.');
+  if (dot == std::string::npos) return -1;
+  return std::stoll(value.substr(0, dot)) * 1'000'000'000 + std::stoll(value.substr(dot + 1, 9));
+}
+
+struct Stamp {
+  std::int64_t ns = 0;      ///< CLOCK_MONOTONIC
+  std::int64_t cpu_ns = 0;  ///< the child's CPU time so far
+};
+
+// "telos timing: <event> <s>.<ns> s cpu <s>.<ns> s (…)" → event → stamp.
+std::map<std::string, Stamp> parse_timing(const std::string& text) {
+  std::map<std::string, Stamp> stamps;
   std::istringstream lines(text);
   std::string line;
   const std::string prefix = "telos timing: ";
   while (std::getline(lines, line)) {
     if (!line.starts_with(prefix)) continue;
     std::istringstream fields(line.substr(prefix.size()));
-    std::string event;
-    std::string value;
-    fields >> event >> value;
-    const auto dot = value.find('.');
-    if (dot == std::string::npos) continue;
-    stamps[event] =
-        std::stoll(value.substr(0, dot)) * 1'000'000'000 + std::stoll(value.substr(dot + 1, 9));
+    std::string event, value, unit, cpu, cpu_value;
+    fields >> event >> value >> unit >> cpu >> cpu_value;
+    if (cpu != "cpu") continue;
+    stamps[event] = {parse_ns(value), parse_ns(cpu_value)};
   }
   return stamps;
 }
@@ -103,26 +112,41 @@ void BM_StartupToFirstTick(benchmark::State& state, const char* scenario) {
       out_dir.string()};
   std::map<std::string, double> sums;
   double best = 1e300;
+  double best_cpu = 1e300;
   for (auto _ : state) {
     const auto run = spawn_and_wait(argv);
     const auto stamps = parse_timing(run.stderr_text);
-    if (run.status != 0 || !stamps.contains("first-tick") || !stamps.contains("main")) {
+    if (run.status != 0 || !stamps.contains("first-tick") || !stamps.contains("main") ||
+        !stamps.contains("scenario-loaded") || !stamps.contains("plans-ready")) {
       state.SkipWithError(("telos run failed: " + run.stderr_text).c_str());
       break;
     }
-    const double first = ms(stamps.at("first-tick") - run.spawned_ns);
+    const auto& main = stamps.at("main");
+    const auto& loaded = stamps.at("scenario-loaded");
+    const auto& plans = stamps.at("plans-ready");
+    const auto& tick = stamps.at("first-tick");
+    const double first = ms(tick.ns - run.spawned_ns);
     state.SetIterationTime(first / 1e3);
     best = std::min(best, first);
-    sums["exec_to_main_ms"] += ms(stamps.at("main") - run.spawned_ns);
-    sums["main_to_loaded_ms"] += ms(stamps.at("scenario-loaded") - stamps.at("main"));
-    sums["loaded_to_plans_ms"] += ms(stamps.at("plans-ready") - stamps.at("scenario-loaded"));
-    sums["plans_to_first_tick_ms"] += ms(stamps.at("first-tick") - stamps.at("plans-ready"));
+    best_cpu = std::min(best_cpu, ms(tick.cpu_ns));
+    sums["exec_to_main_ms"] += ms(main.ns - run.spawned_ns);
+    sums["main_to_loaded_ms"] += ms(loaded.ns - main.ns);
+    sums["loaded_to_plans_ms"] += ms(plans.ns - loaded.ns);
+    sums["plans_to_first_tick_ms"] += ms(tick.ns - plans.ns);
     sums["process_wall_ms"] += ms(run.exited_ns - run.spawned_ns);
+    // CPU time does not grow while other processes hold the cores: the measure to trust on a
+    // loaded machine.
+    sums["cpu_exec_to_main_ms"] += ms(main.cpu_ns);
+    sums["cpu_main_to_loaded_ms"] += ms(loaded.cpu_ns - main.cpu_ns);
+    sums["cpu_loaded_to_plans_ms"] += ms(plans.cpu_ns - loaded.cpu_ns);
+    sums["cpu_plans_to_first_tick_ms"] += ms(tick.cpu_ns - plans.cpu_ns);
+    sums["cpu_exec_to_first_tick_ms"] += ms(tick.cpu_ns);
   }
   std::filesystem::remove_all(out_dir);
   const auto n = static_cast<double>(state.iterations());
   for (const auto& [name, sum] : sums) state.counters[name] = sum / n;
   state.counters["best_exec_to_first_tick_ms"] = best;
+  state.counters["best_cpu_exec_to_first_tick_ms"] = best_cpu;
 }
 // The default scenario (tools/run-default.sh) and the first paper scene.
 BENCHMARK_CAPTURE(BM_StartupToFirstTick, task2_joystick, "scenarios/paper/task2-joystick.yaml")

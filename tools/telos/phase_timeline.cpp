@@ -14,6 +14,7 @@ namespace telos::cli {
 namespace {
 
 std::int64_t main_entered_ns = 0;
+std::int64_t main_entered_cpu_ns = 0;
 
 std::int64_t clock_ns(clockid_t clock) {
   timespec ts{};
@@ -41,20 +42,28 @@ std::optional<std::int64_t> process_start_ns() {
   return since_boot - boot_offset;
 }
 
-void print_line(std::FILE* out, std::string_view event, std::int64_t ns, const char* note) {
-  std::fprintf(out, "telos timing: %.*s %lld.%09lld s (%s)\n", static_cast<int>(event.size()),
-               event.data(), static_cast<long long>(ns / 1'000'000'000),
-               static_cast<long long>(ns % 1'000'000'000), note);
+void print_line(std::FILE* out, std::string_view event, std::int64_t ns, std::int64_t cpu_ns,
+                const char* note) {
+  std::fprintf(
+      out, "telos timing: %.*s %lld.%09lld s cpu %lld.%09lld s (%s)\n",
+      static_cast<int>(event.size()), event.data(), static_cast<long long>(ns / 1'000'000'000),
+      static_cast<long long>(ns % 1'000'000'000), static_cast<long long>(cpu_ns / 1'000'000'000),
+      static_cast<long long>(cpu_ns % 1'000'000'000), note);
 }
 
 }  // namespace
 
 std::int64_t monotonic_ns() { return clock_ns(CLOCK_MONOTONIC); }
 
-void mark_main_entered() { main_entered_ns = monotonic_ns(); }
+std::int64_t process_cpu_ns() { return clock_ns(CLOCK_PROCESS_CPUTIME_ID); }
 
-void PhaseTimeline::mark_at(std::string_view event, std::int64_t ns) {
-  marks_.emplace_back(event, ns);
+void mark_main_entered() {
+  main_entered_ns = monotonic_ns();
+  main_entered_cpu_ns = process_cpu_ns();
+}
+
+void PhaseTimeline::mark_at(std::string_view event, std::int64_t ns, std::int64_t cpu_ns) {
+  marks_.push_back({event, ns, cpu_ns});
 }
 
 void PhaseTimeline::print(std::FILE* out) const {
@@ -62,13 +71,13 @@ void PhaseTimeline::print(std::FILE* out) const {
     const long hz = sysconf(_SC_CLK_TCK);
     const std::string note =
         "from /proc/self/stat, in steps of " + std::to_string(1000 / hz) + " ms";
-    print_line(out, "exec", *start, note.c_str());
+    print_line(out, "exec", *start, 0, note.c_str());
   }
-  print_line(out, "main", main_entered_ns, "entry of main");
-  for (const auto& [event, ns] : marks_) {
+  print_line(out, "main", main_entered_ns, main_entered_cpu_ns, "entry of main");
+  for (const auto& m : marks_) {
     const std::string note =
-        "+" + std::to_string(static_cast<double>(ns - main_entered_ns) / 1e6) + " ms after main";
-    print_line(out, event, ns, note.c_str());
+        "+" + std::to_string(static_cast<double>(m.ns - main_entered_ns) / 1e6) + " ms after main";
+    print_line(out, m.event, m.ns, m.cpu_ns, note.c_str());
   }
   std::fflush(out);
 }
@@ -78,16 +87,16 @@ void TimedTraceSink::begin(std::span<const TraceColumn> columns) {
 }
 
 void TimedTraceSink::write_row(std::span<const TraceValue> row) {
-  last_row_ns_ = monotonic_ns();
   if (first_) {
-    timeline_->mark_at("first-tick", last_row_ns_);
+    timeline_->mark("first-tick");
     first_ = false;
   }
   if (inner_ != nullptr) inner_->write_row(row);
 }
 
 void TimedTraceSink::end() {
-  if (!first_) timeline_->mark_at("last-tick", last_row_ns_);
+  // The kernel ends the trace right after the last tick's row.
+  if (!first_) timeline_->mark("last-tick");
   if (inner_ != nullptr) inner_->end();
 }
 

@@ -18,6 +18,11 @@ namespace telos::cli {
 /// parent's stamp before it spawns telos and telos's own stamps compare directly.
 [[nodiscard]] std::int64_t monotonic_ns();
 
+/// The CPU time this process has used so far (every thread, user and system, from its `exec`:
+/// CLOCK_PROCESS_CPUTIME_ID), in nanoseconds. Unlike wall time it does not grow when other
+/// processes hold the cores.
+[[nodiscard]] std::int64_t process_cpu_ns();
+
 /// Records the moment `main` was entered; `main` calls it before anything else. Everything
 /// before it (the dynamic loader, relocations, static initialisers) is the time from `exec`.
 void mark_main_entered();
@@ -26,24 +31,32 @@ void mark_main_entered();
 class PhaseTimeline {
  public:
   /// Stamps `event` (a short name without spaces that outlives the timeline, e.g. a literal).
-  void mark(std::string_view event) { mark_at(event, monotonic_ns()); }
-  /// Records `event` at `ns` (a `monotonic_ns()` value taken earlier).
-  void mark_at(std::string_view event, std::int64_t ns);
+  void mark(std::string_view event) { mark_at(event, monotonic_ns(), process_cpu_ns()); }
+  /// Records `event` at `ns` and `cpu_ns` (`monotonic_ns()`, `process_cpu_ns()` taken earlier).
+  void mark_at(std::string_view event, std::int64_t ns, std::int64_t cpu_ns);
 
   /// Writes one line per stamp to `out`, first the process's start as the kernel recorded it
-  /// (`/proc/self/stat` field 22, in steps of 1/CLK_TCK s, usually 10 ms) and the entry of
-  /// `main`, then every `mark` in order:
+  /// (`/proc/self/stat` field 22, in steps of 1/CLK_TCK s, usually 10 ms; CPU time 0) and the
+  /// entry of `main`, then every `mark` in order:
   ///
-  ///     telos timing: <event> <CLOCK_MONOTONIC in s, 9 decimals> s (+<ms after main> ms)
+  ///     telos timing: <event> <CLOCK_MONOTONIC, s> s cpu <process CPU time, s> s (<note>)
+  ///
+  /// with 9 decimals; the note says how far after `main` the stamp is.
   void print(std::FILE* out) const;
 
  private:
-  std::vector<std::pair<std::string_view, std::int64_t>> marks_;
+  struct Mark {
+    std::string_view event;
+    std::int64_t ns;
+    std::int64_t cpu_ns;
+  };
+  std::vector<Mark> marks_;
 };
 
 /// A trace sink that passes every call on to `inner` (if any) and stamps `first-tick` when the
-/// first row arrives (the end of the first tick: the recorder is the tick's last phase) and, when
-/// the trace ends, `last-tick` at the moment the last row arrived.
+/// first row arrives (the end of the first tick: the recorder is the tick's last phase) and
+/// `last-tick` when the trace ends (right after the last tick's row). Nothing is stamped per row
+/// after the first, so the ticks cost what they cost without it.
 class TimedTraceSink final : public TraceSink {
  public:
   /// @pre `timeline` outlives this sink; `inner` may be null (no trace is written).
@@ -56,7 +69,6 @@ class TimedTraceSink final : public TraceSink {
   TraceSink* inner_;
   PhaseTimeline* timeline_;
   bool first_ = true;
-  std::int64_t last_row_ns_ = 0;
 };
 
 }  // namespace telos::cli
