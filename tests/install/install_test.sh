@@ -26,6 +26,10 @@ for f in bin/telos bin/telos-fake-arm lib/libtelos_core.a lib/libtelos_scenarios
          share/telos/tools/studyreport/claims.py share/telos/replay/replay.html; do
   [ -e "$prefix/$f" ] || fail "missing $f under the prefix"
 done
+# With MPI, the program `telos sweep` hands over to under mpirun sits beside telos.
+if [ -x "$build/tools/telos-mpi-sweep" ] && [ ! -x "$prefix/bin/telos-mpi-sweep" ]; then
+  fail "missing bin/telos-mpi-sweep under the prefix"
+fi
 
 # The consumer's own build: Ninja when there is one, ccache when there is one.
 generator=""
