@@ -378,6 +378,7 @@ def throughput_section(sweep, rows, note, out_dir, fmt_args):
                 if pts:
                     ax.plot(*zip(*pts), marker="o", linestyle=line, label=f"{kind}, {what}",
                             color=style.EXTRA_COLORS[i])
+        ax.set_xticks(sorted({r["workers"] for r in rows}))
         ax.set_xlabel("workers (threads, or MPI ranks besides rank 0)")
         ax.set_ylabel("trials per second")
         ax.set_title("Sweep throughput, default scenario")

@@ -1,0 +1,72 @@
+"""Unit tests of tools/performance_report.py's reading of benchmark output: families of
+BM_…/goals:N, the preset from a CMakeCache.txt, the sweep-cost prediction worked by hand, and a
+benchmark target that is not built (named as missing, not an error).
+Run: /usr/bin/python3 -m unittest discover -s tests/tools/python (ctest: python.study_report)."""
+import os
+import sys
+import tempfile
+import unittest
+
+TOOLS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "tools")
+sys.path.insert(0, os.path.abspath(TOOLS))
+
+import performance_report as pr  # noqa: E402
+
+
+def bench(name, cpu, unit="us"):
+    return {"name": name, "real_time": cpu, "cpu_time": cpu, "time_unit": unit}
+
+
+class Families(unittest.TestCase):
+    def test_groups_by_family_sorted_by_n_and_ignores_others(self):
+        benches = [bench("BM_Tick/goals:64", 9.0), bench("BM_Tick/goals:4", 3.0),
+                   bench("BM_Tick/obstacles:8", 4.0), bench("BM_Trial30s", 30.0, "ms"),
+                   bench("BM_TrialGoals/goals:1000/iterations:3", 5.0, "ms")]
+        fams = pr.families(benches, "goals")
+        self.assertEqual(sorted(fams), ["BM_Tick", "BM_TrialGoals"])
+        self.assertEqual([n for n, _ in fams["BM_Tick"]], [4, 64])
+        self.assertEqual([n for n, _ in fams["BM_TrialGoals"]], [1000])
+        self.assertEqual(pr.families(None, "goals"), {})
+
+    def test_seconds_follows_the_time_unit(self):
+        self.assertAlmostEqual(pr.seconds(bench("x", 2.5, "ms")), 2.5e-3)
+        self.assertAlmostEqual(pr.seconds(bench("x", 7.0, "ns"), "cpu_time"), 7e-9)
+
+
+class Preset(unittest.TestCase):
+    def test_reads_type_and_flags_of_the_cache(self):
+        with tempfile.TemporaryDirectory() as d:
+            build = os.path.join(d, "release")
+            os.makedirs(build)
+            with open(os.path.join(build, "CMakeCache.txt"), "w", encoding="utf-8") as f:
+                f.write("CMAKE_BUILD_TYPE:STRING=Release\n"
+                        "CMAKE_CXX_FLAGS_RELEASE:STRING=-O3 -DNDEBUG\n")
+            self.assertEqual(pr.preset(build),
+                             {"name": "release", "type": "Release", "flags": "-O3 -DNDEBUG"})
+
+    def test_a_missing_benchmark_target_gives_none(self):
+        with tempfile.TemporaryDirectory() as d:
+            self.assertIsNone(pr.run_benchmark(d, "trial_bench", "."))
+
+
+class Prediction(unittest.TestCase):
+    def test_worked_by_hand(self):
+        # t_trial 20 ms, start-up 0.5 s: 12,100 trials take 0.5 + 242 = 242.5 s on one thread
+        # (printed to three digits: 242); 25 ms CPU per trial on two threads gives e = 20 / 25
+        # = 0.8, so 0.5 + 242 / (2 * 0.8) = 151.75 s (printed: 152).
+        rows = [{"kind": "thread pool", "workers": 1, "cpu_ms_per_trial": 20.0,
+                 "cpu_startup_s": 0.5},
+                {"kind": "thread pool", "workers": 2, "cpu_ms_per_trial": 25.0,
+                 "cpu_startup_s": 0.5}]
+        text = "\n".join(pr.prediction_section(rows, None))
+        self.assertIn("242 s on one thread", text)
+        self.assertIn("152 s on two idle cores (e = 0.80", text)
+
+    def test_without_measurements_only_the_formula(self):
+        text = "\n".join(pr.prediction_section([], None))
+        self.assertIn("T ≈ T_start + C · K · t_trial / (W · e)", text)
+        self.assertNotIn("Measured here", text)
+
+
+if __name__ == "__main__":
+    unittest.main()
