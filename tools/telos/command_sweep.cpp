@@ -86,7 +86,7 @@ void print_summary(const SweepArgs& args) {
 }
 
 void sweep(const SweepArgs& args, int* exit_code, const ts::MpiSession* mpi);
-void hand_over_to_mpi_program();
+[[maybe_unused]] void hand_over_to_mpi_program();
 
 void run(const SweepArgs& args, int* exit_code) {
   if (!ts::launched_by_mpirun()) {
@@ -119,8 +119,9 @@ void run(const SweepArgs& args, int* exit_code) {
 }
 
 // Every rank hands the same command line over before MPI is initialised; the program it becomes
-// keeps this process (mpirun's child) and its environment. Returns only by throwing.
-void hand_over_to_mpi_program() {
+// keeps this process (mpirun's child) and its environment. Returns only by throwing. (Unused in
+// telos-mpi-sweep, where the call sits in a discarded branch.)
+[[maybe_unused]] void hand_over_to_mpi_program() {
   const auto program = telos::cli::sibling_program("telos-mpi-sweep");
   if (!std::filesystem::exists(program)) throw InputError({"telos sweep"}, kNoMpi);
   auto argv = telos::cli::command_line();
