@@ -6,11 +6,13 @@ telos_library(core
     src/component.cpp
     src/csv_trace_writer.cpp
     src/data_file.cpp
+    src/format_double.cpp
     src/input_error.cpp
+    src/input_file.cpp
     src/memory_trace_sink.cpp
+    src/output_set.cpp
     src/random_stream.cpp
     src/rate.cpp
-    src/trace_sink.cpp
   DEPS
     Eigen3::Eigen
 )

@@ -12,8 +12,10 @@ PlantStep KinematicPlant::step(const JointArray& q, double gripper, const JointA
   out.qd = qd;
   for (std::size_t j = 0; j < 6; ++j) {
     const double next = q[j] + qd[j] * dt_s;
-    if (next < limits_.joint_min[j] || next > limits_.joint_max[j]) {
-      out.q[j] = std::clamp(next, limits_.joint_min[j], limits_.joint_max[j]);
+    const double lo = limits_.lower(static_cast<int>(j));
+    const double hi = limits_.upper(static_cast<int>(j));
+    if (next < lo || next > hi) {
+      out.q[j] = std::clamp(next, lo, hi);
       out.qd[j] = 0.0;
       out.at_joint_limit = true;
     } else {

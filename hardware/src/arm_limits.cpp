@@ -32,14 +32,15 @@ SafeCommand make_safe(CommandMode mode, const std::array<double, 6>& velocity, d
   if (mode == CommandMode::kJoint) {
     double worst = 1.0;
     for (std::size_t i = 0; i < 6; ++i) {
-      worst = std::max(worst, std::abs(velocity[i]) / limits.joint_speed[i]);
+      worst =
+          std::max(worst, std::abs(velocity[i]) / limits.max_speed[static_cast<Eigen::Index>(i)]);
     }
     if (worst > 1.0) {
       for (double& v : out.velocity) v /= worst;
       // Division can leave a value a rounding error above its limit; pin it.
       for (std::size_t i = 0; i < 6; ++i) {
-        out.velocity[i] =
-            std::clamp(out.velocity[i], -limits.joint_speed[i], limits.joint_speed[i]);
+        const double limit = limits.max_speed[static_cast<Eigen::Index>(i)];
+        out.velocity[i] = std::clamp(out.velocity[i], -limit, limit);
       }
       clamped = true;
     }
@@ -47,7 +48,7 @@ SafeCommand make_safe(CommandMode mode, const std::array<double, 6>& velocity, d
     clamped = scale_norm(&out.velocity, 0, limits.linear_speed);
     clamped = scale_norm(&out.velocity, 3, limits.angular_speed) || clamped;
   }
-  out.gripper_rate = std::clamp(gripper_rate, -limits.gripper_rate, limits.gripper_rate);
+  out.gripper_rate = std::clamp(gripper_rate, -limits.gripper_max_rate, limits.gripper_max_rate);
   if (out.gripper_rate != gripper_rate) clamped = true;
   if (clamped) out.flags |= command_flags::kClamped;
   return out;

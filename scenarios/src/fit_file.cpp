@@ -1,11 +1,11 @@
 #include "telos/scenarios/fit_file.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "telos/core/input_error.hpp"
+#include "telos/core/input_file.hpp"
 
 namespace telos::scenarios {
 
@@ -54,13 +54,10 @@ std::string fit_file_json(const models::CrossValidatedFit& fit, const FitProvena
 
 void apply_fit_file(const std::filesystem::path& path, models::InferenceConfig* config) {
   const InputLocation where(path.string());
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(where, "cannot open the fit file");
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = read_input_file(path, kMaxConfigFileBytes);
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(text.str());
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(where, std::string("not valid JSON (") + e.what() + ")");
   }

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <string>
 
+#include "telos/core/format_double.hpp"
+
 namespace telos::scenarios {
 
 Quat read_orientation(const YamlNode& node) {
@@ -44,7 +46,14 @@ models::Goal read_goal(const YamlNode& node, std::initializer_list<std::string_v
   models::Goal g;
   g.name = node.at("name").as_string();
   if (g.name.empty()) node.at("name").fail("expected a non-empty goal name");
-  g.pose.position = node.at("position").as_vec3();
+  const YamlNode position = node.at("position");
+  g.pose.position = position.as_vec3();
+  if (g.pose.position.cwiseAbs().maxCoeff() > models::kMaxPositionM) {
+    position.fail("expected coordinates within +-" + format_double(models::kMaxPositionM) +
+                  " m, got [" + format_double(g.pose.position.x()) + ", " +
+                  format_double(g.pose.position.y()) + ", " + format_double(g.pose.position.z()) +
+                  "]");
+  }
   g.pose.orientation = read_orientation(node);
   return g;
 }
@@ -140,6 +149,9 @@ GoalFile load_goal_file(const std::filesystem::path& path,
   for (const auto& o : overrides) parsed.push_back(parse_override(o));
   const auto root = YamlNode::load_file(path, parsed);
   if (!root.is_map()) root.fail("expected a map with a 'goals' list");
+  // A scenario file is a goal file too: its other sections are the scenario loader's to check.
+  root.expect_keys({"goals", "inference", "name", "description", "trial", "world", "robot",
+                    "interface", "operator", "assistance", "planner"});
   GoalFile out;
   // A full scenario's goals may name the object they grasp.
   out.goals = read_goals(root.at("goals"), {"object"});

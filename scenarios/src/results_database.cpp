@@ -72,7 +72,8 @@ std::string describe(const SweepSpec& spec, const std::string& id) {
          std::to_string(spec.seed) + ")";
 }
 
-std::string format_double(double v) {
+// A REAL as SQL text for a dump: 17 significant digits, NULL for NaN.
+std::string sql_real(double v) {
   if (std::isnan(v)) return "NULL";
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.17g", v);
@@ -109,14 +110,53 @@ void ResultsDatabase::exec(const char* sql) const {
 
 namespace {
 
-// Opens `path` with `flags` and checks that it is empty or a telos sweep database.
-sqlite3* open_checked(const std::filesystem::path& path, int flags) {
+// `path` as an SQLite URI that reads the file as immutable (no -wal or -shm file is needed).
+std::string immutable_uri(const std::filesystem::path& path) {
+  std::string uri = "file:";
+  for (const char c : std::filesystem::absolute(path).string()) {
+    if (c == '%' || c == '?' || c == '#') {
+      char hex[4];
+      std::snprintf(hex, sizeof hex, "%%%02X", static_cast<unsigned char>(c));
+      uri += hex;
+    } else {
+      uri += c;
+    }
+  }
+  return uri + "?immutable=1";
+}
+
+sqlite3* open_or_throw(const std::string& name, int flags, const std::filesystem::path& path) {
   sqlite3* db = nullptr;
-  if (sqlite3_open_v2(path.c_str(), &db, flags, nullptr) != SQLITE_OK) {
+  if (sqlite3_open_v2(name.c_str(), &db, flags, nullptr) != SQLITE_OK) {
     const std::string what = db ? sqlite3_errmsg(db) : "out of memory";
     sqlite3_close(db);
     throw InputError({path.string()}, "cannot open the sweep database: " + what);
   }
+  return db;
+}
+
+// Opens `path` for reading. Without a `-wal` file no connection is writing (a writer keeps it
+// while open) and the main file holds every commit, so it is read as immutable: nothing is
+// created beside it (a read-only WAL connection would leave `-wal` and `-shm` files behind).
+// With a `-wal` file a writer may be at work and it is read live; when that cannot read (a
+// folder where SQLite may not create the `-shm` file) it falls back to immutable.
+sqlite3* open_read_only(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::exists(path.string() + "-wal", ec)) {
+    sqlite3* db = open_or_throw(path.string(), SQLITE_OPEN_READONLY, path);
+    if (sqlite3_exec(db, "SELECT count(*) FROM sqlite_master", nullptr, nullptr, nullptr) ==
+        SQLITE_OK) {
+      return db;
+    }
+    sqlite3_close(db);
+  }
+  return open_or_throw(immutable_uri(path), SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, path);
+}
+
+// Opens `path` with `flags` and checks that it is empty or a telos sweep database.
+sqlite3* open_checked(const std::filesystem::path& path, int flags) {
+  sqlite3* db = (flags & SQLITE_OPEN_READONLY) != 0 ? open_read_only(path)
+                                                    : open_or_throw(path.string(), flags, path);
   sqlite3_busy_timeout(db, 10000);
   int application_id = -1;
   int table_count = -1;
@@ -161,11 +201,14 @@ ResultsDatabase ResultsDatabase::open(const std::filesystem::path& path) {
   return db;
 }
 
-ResultsDatabase ResultsDatabase::open_existing(const std::filesystem::path& path) {
+ResultsDatabase ResultsDatabase::open_existing(const std::filesystem::path& path,
+                                               DatabaseAccess access) {
   if (!std::filesystem::exists(path)) {
     throw InputError({path.string()}, "no such sweep database");
   }
-  ResultsDatabase db(open_checked(path, SQLITE_OPEN_READWRITE), path);
+  const int flags =
+      access == DatabaseAccess::kReadOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE;
+  ResultsDatabase db(open_checked(path, flags), path);
   int application_id = 0;
   {
     SqliteStatement s(db.db_, "PRAGMA application_id", path);
@@ -416,8 +459,7 @@ std::string ResultsDatabase::dump() const {
       path_);
   while (s.step()) {
     out += "metrics|" + std::to_string(s.int_at(0)) + "|" + std::to_string(s.int_at(1)) + "|" +
-           std::to_string(s.int_at(2)) + "|" + s.text_at(3) + "|" + format_double(s.double_at(4)) +
-           "\n";
+           std::to_string(s.int_at(2)) + "|" + s.text_at(3) + "|" + sql_real(s.double_at(4)) + "\n";
   }
   return out;
 }

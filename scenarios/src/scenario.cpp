@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "telos/core/random_stream.hpp"
+#include "telos/models/robot/home_pose.hpp"
 #include "telos/models/robot/joint_limits.hpp"
 #include "telos/models/robot/mico_kinematics.hpp"
 #include "telos/models/world/collision_world.hpp"
@@ -254,11 +255,7 @@ void read_planner(const YamlNode& node, Scenario* s) {
 
 }  // namespace
 
-Joints kinova_home() {
-  Joints q;
-  q << 4.80469, 2.92482, 1.002, 4.20319, 1.4458, 1.3233;
-  return q;
-}
+Joints kinova_home() { return models::home_joints(); }
 
 Scenario read_scenario(const YamlNode& root) {
   if (root.is_map() && root.has("groups") && root.has("tasks")) {

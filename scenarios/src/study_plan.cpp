@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "telos/core/format_double.hpp"
 #include "telos/core/input_error.hpp"
 #include "telos/core/random_stream.hpp"
 #include "telos/models/operator/operator_params.hpp"
@@ -73,11 +74,11 @@ std::vector<Override> StudyPlan::cell(std::size_t index, std::optional<double> b
   for (auto& o : s.overrides(spec)) out.push_back(std::move(o));
   for (const auto& o : spec.settings) out.push_back(o);
   if (t.stage != StudyStage::kTraining && beta_star) {
-    out.push_back({"inference.beta", shortest_double(*beta_star)});
+    out.push_back({"inference.beta", format_double(*beta_star)});
     for (const auto& key : spec.training.fit) {
       if (key == "beta") continue;  // β* is the key above
       const auto it = fitted.find(key);
-      if (it != fitted.end()) out.push_back({"inference." + key, shortest_double(it->second)});
+      if (it != fitted.end()) out.push_back({"inference." + key, format_double(it->second)});
     }
   }
   return out;

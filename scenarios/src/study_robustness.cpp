@@ -4,6 +4,7 @@
 #include <chrono>
 #include <system_error>
 
+#include "telos/core/format_double.hpp"
 #include "telos/core/input_error.hpp"
 #include "telos/core/random_stream.hpp"
 #include "telos/scenarios/hex_id.hpp"
@@ -117,7 +118,7 @@ std::vector<StudyVariant> robustness_variants(const StudyPlan& plan) {
                             const char* axis, const char* prefix, VariantScope scope) {
     for (const double v : values) {
       if (own && *own == v) continue;
-      const std::string text = shortest_double(v);
+      const std::string text = format_double(v);
       out.push_back({std::string(prefix) + text, axis, text, scope});
     }
   };
@@ -185,7 +186,7 @@ RobustnessReport run_robustness(const StudyPlan& plan, const std::filesystem::pa
     // The study's own λ and κ, which the table's first column is at.
     const auto own = [&](auto read) {
       const auto v = common_value(plan, read);
-      return v ? shortest_double(*v) : std::string("per-scenario");
+      return v ? format_double(*v) : std::string("per-scenario");
     };
     tables.set_info("memory_cost_scale",
                     own([](const Scenario& s) { return s.inference.memory_cost_scale; }));

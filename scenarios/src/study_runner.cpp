@@ -13,6 +13,7 @@
 
 #include "telos/core/input_error.hpp"
 #include "telos/core/random_stream.hpp"
+#include "telos/core/shared_cache.hpp"
 #include "telos/models/inference/beta_fit.hpp"
 #include "telos/models/inference/parameter_fit.hpp"
 #include "telos/scenarios/scenario.hpp"
@@ -57,25 +58,18 @@ class SharedReferences {
                                                const SubjectFit* fit) {
     Scenario scenario = scenario_of(plan, trial, fit);
     const std::string& key = plan.trials[trial].scenario;
-    std::shared_ptr<const models::ReferenceProvider> references;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (const auto it = providers_.find(key); it != providers_.end()) references = it->second;
-    }
-    if (references) {
+    if (auto references = providers_.find(key)) {
       return std::make_unique<const Simulation>(std::move(scenario), SimulationOptions{},
                                                 std::move(references));
     }
     // Planned outside the lock; two threads may plan the same file, with identical results.
     auto sim = std::make_unique<const Simulation>(std::move(scenario));
-    std::lock_guard<std::mutex> lock(mutex_);
-    providers_.emplace(key, sim->references());
+    providers_.insert(key, sim->references());
     return sim;
   }
 
  private:
-  std::mutex mutex_;
-  std::map<std::string, std::shared_ptr<const models::ReferenceProvider>> providers_;
+  SharedCache<models::ReferenceProvider> providers_;
 };
 
 void add_trajectory(const CapturedTrial& c, models::BetaObjective* objective) {

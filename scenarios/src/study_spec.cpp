@@ -172,13 +172,20 @@ std::filesystem::path StudySpec::scenario_path(const std::string& pattern,
   return (directory / scenario_name(pattern, interface)).lexically_normal();
 }
 
-bool is_study_file(const std::filesystem::path& path) {
-  const YamlNode root = YamlNode::load_file(path);
+bool is_study(const YamlNode& root) {
   return root.is_map() && root.has("groups") && root.has("tasks");
 }
 
+bool is_study_file(const std::filesystem::path& path) {
+  return is_study(YamlNode::load_file(path));
+}
+
 StudySpec load_study(const std::filesystem::path& path, const StudyOverrides& overrides) {
-  const YamlNode root = YamlNode::load_file(path);
+  return read_study(YamlNode::load_file(path), path, overrides);
+}
+
+StudySpec read_study(const YamlNode& root, const std::filesystem::path& path,
+                     const StudyOverrides& overrides) {
   if (!root.is_map()) root.fail("expected a map (a study file, docs/study.md)");
   root.expect_keys({"name", "description", "seed", "interfaces", "groups", "training", "tasks",
                     "assistance", "robustness"});

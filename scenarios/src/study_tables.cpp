@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "sqlite_statement.hpp"
+#include "telos/core/format_double.hpp"
 
 namespace telos::scenarios {
 
@@ -90,7 +91,7 @@ void insert_values(const ResultsDatabase& db, const char* sql, const std::string
 
 std::string text(double v) {
   if (std::isnan(v)) return "NULL";
-  return shortest_double(v);
+  return format_double(v);
 }
 
 }  // namespace

@@ -4,22 +4,16 @@
 #include <cstdio>
 
 #include "telos/core/check.hpp"
+#include "telos/core/format_double.hpp"
 #include "telos/core/random_stream.hpp"
 
 namespace telos::scenarios {
-
-std::string shortest_double(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  TELOS_CHECK(r.ec == std::errc(), "to_chars failed");
-  return std::string(buf, r.ptr);
-}
 
 std::vector<Override> Subject::overrides(const StudySpec& spec) const {
   std::vector<Override> out;
   out.push_back({"operator.profile", spec.groups[group].profile});
   for (const auto& [key, value] : params) {
-    out.push_back({"operator.params." + key, shortest_double(value)});
+    out.push_back({"operator.params." + key, format_double(value)});
   }
   return out;
 }

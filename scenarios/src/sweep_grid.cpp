@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "telos/core/check.hpp"
+#include "telos/core/format_double.hpp"
 #include "telos/core/input_error.hpp"
 
 namespace telos::scenarios {
@@ -39,14 +40,6 @@ std::optional<std::size_t> parse_count(std::string_view text) {
   const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), n);
   if (ec != std::errc() || ptr != s.data() + s.size() || s.empty()) return std::nullopt;
   return n;
-}
-
-std::string shortest(double v) {
-  if (v == 0.0) v = 0.0;  // no "-0"
-  char buf[64];
-  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  TELOS_CHECK(ec == std::errc(), "to_chars of a double cannot fail with 64 chars");
-  return std::string(buf, ptr);
 }
 
 }  // namespace
@@ -124,7 +117,7 @@ std::vector<std::string> linspace_values(double a, double b, std::size_t n) {
   std::vector<std::string> values;
   values.reserve(n);
   if (n == 1) {
-    values.push_back(shortest(a));
+    values.push_back(format_double(a));
     return values;
   }
   const auto last = static_cast<double>(n - 1);
@@ -133,7 +126,7 @@ std::vector<std::string> linspace_values(double a, double b, std::size_t n) {
     // 0.15000000000000002; the ends are taken as given (3a/3 need not round back to a).
     const auto w = static_cast<double>(i);
     const double v = i == 0 ? a : i + 1 == n ? b : (a * (last - w) + b * w) / last;
-    values.push_back(shortest(v));
+    values.push_back(format_double(v));
   }
   return values;
 }

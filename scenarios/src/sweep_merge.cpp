@@ -84,7 +84,7 @@ MergeReport merge_databases(const std::filesystem::path& output,
 
   std::optional<ResultsDatabase> out;
   if (std::filesystem::exists(output)) {
-    out.emplace(ResultsDatabase::open_existing(output));
+    out.emplace(ResultsDatabase::open_existing(output, DatabaseAccess::kReadWrite));
     const auto stored = out->sweep();
     if (!(stored->spec == *spec)) {
       throw InputError({output.string()}, "holds " + describe_sweep(stored->spec) + ", not " +

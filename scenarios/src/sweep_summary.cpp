@@ -58,7 +58,9 @@ double incomplete_beta(double a, double b, double x) {
   return 1.0 - std::exp(log_front) * beta_continued_fraction(b, a, 1.0 - x) / b;
 }
 
-std::string format_number(double v) {
+// A number for the terminal table: six significant digits ("0.666667"), "" for none. Not the
+// exact round-trip text (`format_double`): a table is read by a person.
+std::string six_digits(double v) {
   if (std::isnan(v)) return "";
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.6g", v);
@@ -281,9 +283,9 @@ void print_summary_table(std::ostream& out, const SweepSummary& summary) {
       row.resize(key_columns);
       row.push_back(m.name);
       row.push_back(std::to_string(m.count));
-      row.push_back(m.count == 0 ? "-" : format_number(m.mean));
-      row.push_back(m.count < 2 ? "-" : format_number(m.mean - m.half_width));
-      row.push_back(m.count < 2 ? "-" : format_number(m.mean + m.half_width));
+      row.push_back(m.count == 0 ? "-" : six_digits(m.mean));
+      row.push_back(m.count < 2 ? "-" : six_digits(m.mean - m.half_width));
+      row.push_back(m.count < 2 ? "-" : six_digits(m.mean + m.half_width));
       rows.push_back(std::move(row));
     }
   }

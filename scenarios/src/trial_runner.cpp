@@ -1,8 +1,6 @@
 #include "telos/scenarios/trial_runner.hpp"
 
-#include <map>
-#include <mutex>
-
+#include "telos/core/shared_cache.hpp"
 #include "telos/scenarios/scenario.hpp"
 #include "telos/scenarios/simulation.hpp"
 
@@ -33,23 +31,17 @@ class ScenarioTrialRunner final : public TrialRunner {
     if (cell.empty()) return base_;
     std::string key;
     for (const auto& o : cell) key += o.path + "=" + o.value + "\n";
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (auto it = cells_.find(key); it != cells_.end()) return it->second;
-    }
+    if (auto hit = cells_.find(key)) return hit;
     std::vector<Override> all = base_overrides_;
     all.insert(all.end(), cell.begin(), cell.end());
     // Built outside the lock; two threads may build the same cell, with identical results.
-    auto sim = std::make_shared<const Simulation>(load_scenario(path_, all));
-    std::lock_guard<std::mutex> lock(mutex_);
-    return cells_.emplace(key, std::move(sim)).first->second;
+    return cells_.insert(key, std::make_shared<const Simulation>(load_scenario(path_, all)));
   }
 
   std::filesystem::path path_;
   std::vector<Override> base_overrides_;
   std::shared_ptr<const Simulation> base_;
-  mutable std::mutex mutex_;
-  mutable std::map<std::string, std::shared_ptr<const Simulation>> cells_;
+  mutable SharedCache<Simulation> cells_;
 };
 
 }  // namespace

@@ -91,18 +91,4 @@ std::string summary_table(const Scenario& scenario, const TrialResult& result) {
   return out;
 }
 
-void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError({path.string()}, "cannot open for writing");
-    out << text;
-    out.flush();
-    if (!out) throw InputError({path.string()}, "writing failed (disk full?)");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw InputError({path.string()}, "cannot rename into place: " + ec.message());
-}
-
 }  // namespace telos::scenarios

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
+#include "telos/core/input_file.hpp"
 #include "telos/core/random_stream.hpp"
 
 namespace telos::scenarios {
@@ -111,11 +111,7 @@ YamlNode::YamlNode(std::shared_ptr<const Document> doc, YAML::Node node, std::st
 
 YamlNode YamlNode::load_file(const std::filesystem::path& path,
                              const std::vector<Override>& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path.string()}, "cannot open the file for reading");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return load_string(ss.str(), path.string(), overrides);
+  return load_string(read_input_file(path, kMaxConfigFileBytes), path.string(), overrides);
 }
 
 YamlNode YamlNode::load_string(const std::string& text, const std::string& source_name,

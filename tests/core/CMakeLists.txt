@@ -3,8 +3,11 @@ telos_test(telos_core_tests
     boltzmann_direction_test.cpp
     clock_test.cpp
     csv_trace_writer_test.cpp
+    format_double_test.cpp
     input_error_test.cpp
+    input_file_test.cpp
     kernel_test.cpp
+    output_set_test.cpp
     random_stream_test.cpp
     rate_test.cpp
   DEPS telos::core

@@ -20,17 +20,6 @@ std::string slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
-TEST(FormatDouble, ShortestRoundTripAndNamedSpecials) {
-  EXPECT_EQ(format_double(0.1), "0.1");
-  EXPECT_EQ(format_double(1.0 / 3.0), "0.3333333333333333");
-  EXPECT_EQ(format_double(-0.0), "0");
-  EXPECT_EQ(format_double(1e-20), "1e-20");
-  EXPECT_EQ(format_double(std::numeric_limits<double>::quiet_NaN()), "nan");
-  EXPECT_EQ(format_double(-std::numeric_limits<double>::infinity()), "-inf");
-  const double x = 0.1 + 0.2;
-  EXPECT_EQ(std::stod(format_double(x)), x);
-}
-
 TEST(CsvTraceWriter, WritesHeaderAndRows) {
   const auto path = std::filesystem::temp_directory_path() / "telos_csv_writer_test.csv";
   {

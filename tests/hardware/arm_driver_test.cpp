@@ -134,7 +134,7 @@ RC_GTEST_PROP(ArmDriverProperty, NeverMovesOnACommandOlderThanTheWatchdog, ()) {
     since = arrives ? 0 : since + 1;
     const bool moving = d.applied_velocity()[0] != 0.0;
     if (since >= w) RC_ASSERT(!moving);
-    RC_ASSERT(std::abs(d.applied_velocity()[0]) <= o.limits.joint_speed[0]);
+    RC_ASSERT(std::abs(d.applied_velocity()[0]) <= o.limits.max_speed[0]);
   }
   RC_ASSERT(d.counters().max_stale_motion_ticks <= w - 1);
 }

@@ -12,12 +12,15 @@ namespace {
 TEST(ArmLimits, DefaultsAreSpecSection0) {
   const ArmLimits l;
   // 36°/s = 0.6283185 rad/s, 48°/s = 0.8377580 rad/s.
-  EXPECT_NEAR(l.joint_speed[0], 0.6283185, 1e-7);
-  EXPECT_NEAR(l.joint_speed[2], 0.6283185, 1e-7);
-  EXPECT_NEAR(l.joint_speed[3], 0.8377580, 1e-7);
+  EXPECT_NEAR(l.max_speed[0], 0.6283185, 1e-7);
+  EXPECT_NEAR(l.max_speed[2], 0.6283185, 1e-7);
+  EXPECT_NEAR(l.max_speed[3], 0.8377580, 1e-7);
   EXPECT_DOUBLE_EQ(l.linear_speed, 0.2);
-  EXPECT_NEAR(l.joint_min[1], 0.8726646, 1e-7);  // 50°
-  EXPECT_NEAR(l.joint_max[2], 5.6723201, 1e-7);  // 325°
+  EXPECT_NEAR(l.lower(1), 0.8726646, 1e-7);  // 50°
+  EXPECT_NEAR(l.upper(2), 5.6723201, 1e-7);  // 325°
+  // The continuous joints have no position limit at all (not a large finite sentinel).
+  EXPECT_EQ(l.lower(0), -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(l.upper(5), std::numeric_limits<double>::infinity());
 }
 
 TEST(ArmLimits, JointCommandWithinLimitsPassesUnflagged) {
@@ -81,7 +84,8 @@ RC_GTEST_PROP(ArmLimitsProperty, OutputIsAlwaysFiniteAndWithinLimits, ()) {
   for (const double x : s.velocity) RC_ASSERT(std::isfinite(x));
   RC_ASSERT(std::abs(s.gripper_rate) <= l.gripper_rate);
   if (mode == CommandMode::kJoint) {
-    for (std::size_t i = 0; i < 6; ++i) RC_ASSERT(std::abs(s.velocity[i]) <= l.joint_speed[i]);
+    for (std::size_t i = 0; i < 6; ++i)
+      RC_ASSERT(std::abs(s.velocity[i]) <= l.max_speed[static_cast<Eigen::Index>(i)]);
   } else {
     RC_ASSERT(std::hypot(s.velocity[0], s.velocity[1], s.velocity[2]) <=
               l.linear_speed * (1 + 1e-12));

@@ -15,6 +15,7 @@
 
 #include "support/input_error_text.hpp"
 #include "support/source_tree.hpp"
+#include "telos/core/format_double.hpp"
 #include "telos/core/input_error.hpp"
 #include "telos/models/inference/beta_fit.hpp"
 #include "telos/scenarios/results_database.hpp"
@@ -533,7 +534,7 @@ TEST(StudyRunner, TwoFittedParametersAreStoredPerSubjectAppliedInStageTwoAndRepl
     EXPECT_EQ(fit.trajectories, 4u);
     ASSERT_EQ(tables.read_subject(id), fit);
     EXPECT_THAT(dumps[0],
-                HasSubstr("subject_fit|" + id + "|switch_rate_hz|" + shortest_double(h) + "\n"));
+                HasSubstr("subject_fit|" + id + "|switch_rate_hz|" + format_double(h) + "\n"));
     // Stages one and two run with both fitted values; training with the file's.
     for (const std::size_t c : plan.test_trials[si]) {
       const auto ov = plan.scenario_overrides(c, fit.beta_star, fit.parameters);
@@ -545,7 +546,7 @@ TEST(StudyRunner, TwoFittedParametersAreStoredPerSubjectAppliedInStageTwoAndRepl
       ASSERT_EQ(cell.back().path, "inference.switch_rate_hz");
       EXPECT_THAT(dumps[0],
                   HasSubstr("cells|" + std::to_string(c) + "|" + std::to_string(cell.size() - 1) +
-                            "|inference.switch_rate_hz|" + shortest_double(h) + "\n"));
+                            "|inference.switch_rate_hz|" + format_double(h) + "\n"));
       if (plan.trials[c].stage != StudyStage::kAssisted) continue;
       // ... and a stored stage-two trial is exactly that scenario run with its seed.
       const auto rerun = Simulation(sc).run(plan.trials[c].seed).metric_list();

@@ -5,6 +5,9 @@ set_tests_properties(cli.run_and_validate PROPERTIES TIMEOUT 300)
 add_test(NAME cli.sweep_real_scenario
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli_test.sh $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.sweep_real_scenario PROPERTIES TIMEOUT 300)
+add_test(NAME cli.input_and_output_files
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/files_cli_test.sh $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.input_and_output_files PROPERTIES TIMEOUT 300)
 add_test(NAME cli.hil
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_cli_test.sh $<TARGET_FILE:telos>
                  $<TARGET_FILE:telos-fake-arm> ${PROJECT_SOURCE_DIR})

@@ -6,8 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "telos/command_infer.hpp"
 #include "telos/command_registry.hpp"
+#include "telos/core/format_double.hpp"
+#include "telos/core/output_set.hpp"
 #include "telos/models/inference/parameter_fit.hpp"
 #include "telos/models/inference/teleop_log.hpp"
 #include "telos/scenarios/fit_file.hpp"
@@ -44,7 +45,7 @@ void print_fit(const models::CrossValidatedFit& fit, const models::LogLossObject
   std::printf("%-16s %12s %12s %18s  %s\n", "parameter", "fitted", "default", "range", "flags");
   for (std::size_t i = 0; i < fit.keys.size(); ++i) {
     const auto p = *models::find_fit_parameter(fit.keys[i]);
-    const std::string range = "[" + format_number(p.lo) + ", " + format_number(p.hi) + "]";
+    const std::string range = "[" + format_double(p.lo) + ", " + format_double(p.hi) + "]";
     std::printf("%-16s %12.6g %12.6g %18s  %s\n", fit.keys[i].c_str(), fit.fit.values[i],
                 models::fit_parameter_value(objective.base(), fit.keys[i]), range.c_str(),
                 flags_text(fit.diagnosis[i]).c_str());

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "telos/command_infer.hpp"
 #include "telos/command_registry.hpp"
+#include "telos/core/format_double.hpp"
 #include "telos/core/input_error.hpp"
 #include "telos/core/random_stream.hpp"
 #include "telos/models/inference/beta_fit.hpp"
@@ -41,12 +41,12 @@ void run_fit_beta(const FitOptions& o) {
   std::printf(
       "beta* = %s  mean log-loss %s  (simulated annealing over [%s, %s], seed %llu, "
       "%d evaluations, %zu logs, %zu steps)\n",
-      format_number(fit.beta).c_str(), format_number(fit.mean_log_loss).c_str(),
-      format_number(annealing.beta_min).c_str(), format_number(annealing.beta_max).c_str(),
+      format_double(fit.beta).c_str(), format_double(fit.mean_log_loss).c_str(),
+      format_double(annealing.beta_min).c_str(), format_double(annealing.beta_max).c_str(),
       static_cast<unsigned long long>(o.seed), fit.evaluations, objective.trajectory_count(),
       objective.step_count());
   std::printf("beta  = %s  mean log-loss %s  (the configured beta, for comparison)\n",
-              format_number(gf.config.beta).c_str(), format_number(at_default).c_str());
+              format_double(gf.config.beta).c_str(), format_double(at_default).c_str());
 }
 
 void add_fit_beta(CLI::App& app, int* /*exit_code*/) {

@@ -6,9 +6,9 @@
 #include <optional>
 #include <string>
 
-#include "telos/command_infer.hpp"
 #include "telos/command_registry.hpp"
 #include "telos/core/input_error.hpp"
+#include "telos/core/output_set.hpp"
 #include "telos/scenarios/inference_section.hpp"
 #if TELOS_HAVE_ROS
 #include "telos/hardware/ros/rosbag_import.hpp"
@@ -49,7 +49,7 @@ void import_rosbag(const ImportArgs& a) {
   r.goal_topic = a.goal_topic;
   r.rate_hz = a.rate_hz;
   const auto log = telos::hardware::ros::import_rosbag(r);
-  telos::cli::write_file_atomically(a.out, log.csv);
+  telos::write_file_atomically(a.out, log.csv);
   std::printf("%zu rows from %zu joint states, %zu joy and %zu goal messages; wrote %s\n", log.rows,
               log.joint_messages, log.joy_messages, log.goal_messages, a.out.c_str());
 #else

@@ -1,49 +1,16 @@
 // `telos infer`: runs the intent estimators over a recorded teleoperation log.
-#include "telos/command_infer.hpp"
-
-#include <unistd.h>
-
-#include <array>
-#include <charconv>
 #include <cstdio>
-#include <fstream>
 #include <memory>
-#include <system_error>
+#include <string>
 
 #include "telos/command_registry.hpp"
 #include "telos/core/input_error.hpp"
+#include "telos/core/output_set.hpp"
 #include "telos/models/inference/teleop_log.hpp"
 #include "telos/scenarios/log_inference.hpp"
 #include "telos/scenarios/yaml_node.hpp"
 
 namespace telos::cli {
-
-std::string format_number(double x) {
-  std::array<char, 32> buf{};
-  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), x);
-  return std::string(buf.data(), r.ptr);
-}
-
-void write_file_atomically(const std::filesystem::path& path, const std::string& content) {
-  const std::filesystem::path tmp =
-      path.string() + ".tmp-" + std::to_string(static_cast<long>(::getpid()));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << content;
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw InputError(InputLocation(path.string()), "cannot write the output file");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw InputError(InputLocation(path.string()), "cannot write the output file: " + ec.message());
-  }
-}
 
 namespace {
 
@@ -71,9 +38,11 @@ void run_infer(InferOptions o) {
     provenance.overrides.push_back(scenarios::parse_override(s));
   const std::string summary =
       scenarios::infer_summary_json(o.request, inference, provenance, TELOS_VERSION);
-  // Everything is computed; only now do files appear.
-  if (!o.out.empty()) write_file_atomically(o.out, inference.beliefs_csv);
-  if (!o.summary.empty()) write_file_atomically(o.summary, summary);
+  // Everything is computed; only now do files appear, both or neither.
+  OutputSet outputs;
+  if (!o.out.empty()) outputs.write(o.out, inference.beliefs_csv);
+  if (!o.summary.empty()) outputs.write(o.summary, summary);
+  outputs.commit();
   const models::TeleopLog& log = inference.log;
   std::printf("%zu steps%s, %zu goals, %zu estimators%s\n", log.rows.size(),
               log.format == models::LogFormat::kTrace ? " (a trace's inference ticks)" : "",

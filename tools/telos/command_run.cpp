@@ -7,7 +7,7 @@
 
 #include "telos/command_registry.hpp"
 #include "telos/core/csv_trace_writer.hpp"
-#include "telos/core/input_error.hpp"
+#include "telos/core/output_set.hpp"
 #include "telos/scenarios/scenario.hpp"
 #include "telos/scenarios/simulation.hpp"
 #include "telos/scenarios/trial_summary.hpp"
@@ -29,28 +29,22 @@ void run(const RunArgs& args, int* exit_code) {
   if (args.seed) scenario.trial.seed = *args.seed;
   const std::filesystem::path out = args.out.empty() ? std::filesystem::path("out") / scenario.name
                                                      : std::filesystem::path(args.out);
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec)
-    throw telos::InputError({out.string()}, "cannot create the output folder: " + ec.message());
-
+  // Both files appear together at the end; a failure removes what this run started.
+  telos::OutputSet outputs;
+  outputs.create_directories(out);
   const telos::scenarios::Simulation sim(scenario);
   const auto trace_path = out / "trace.csv";
-  const auto trace_tmp = out / "trace.csv.tmp";
   telos::scenarios::TrialResult result;
   {
-    telos::CsvTraceWriter trace(trace_tmp);
+    telos::CsvTraceWriter trace(outputs.stage(trace_path));
     result = sim.run(scenario.trial.seed, &trace);
   }
-  std::filesystem::rename(trace_tmp, trace_path, ec);
-  if (ec)
-    throw telos::InputError({trace_path.string()}, "cannot rename into place: " + ec.message());
   telos::scenarios::SummaryProvenance provenance;
   provenance.command = telos::cli::command_line();
   provenance.overrides = telos::cli::parse_set_options(args.sets);
-  telos::scenarios::write_file_atomically(
-      out / "summary.json",
-      telos::scenarios::summary_json(scenario, result, TELOS_VERSION, provenance));
+  outputs.write(out / "summary.json",
+                telos::scenarios::summary_json(scenario, result, TELOS_VERSION, provenance));
+  outputs.commit();
   if (!args.quiet) {
     std::fputs(telos::scenarios::summary_table(scenario, result).c_str(), stdout);
     std::printf("wrote %s and %s\n", trace_path.c_str(), (out / "summary.json").c_str());

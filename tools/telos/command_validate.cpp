@@ -7,6 +7,7 @@
 
 #include "telos/command_registry.hpp"
 #include "telos/core/input_error.hpp"
+#include "telos/core/input_file.hpp"
 #include "telos/scenarios/scenario.hpp"
 #include "telos/scenarios/simulation.hpp"
 #include "telos/scenarios/study_plan.hpp"
@@ -26,14 +27,18 @@ void validate(const ValidateArgs& args, int* exit_code) {
   int bad = 0;
   for (const auto& file : args.files) {
     try {
-      if (telos::scenarios::is_study_file(file)) {
+      // Read once, so a pipe (/dev/stdin) works like a file.
+      const std::string text = telos::read_input_file(file, telos::kMaxConfigFileBytes);
+      const auto plain = telos::scenarios::YamlNode::load_string(text, file);
+      if (telos::scenarios::is_study(plain)) {
         // A study file (docs/study.md): the study and every scenario it names.
-        const auto plan = telos::scenarios::plan_study(telos::scenarios::load_study(file));
+        const auto plan = telos::scenarios::plan_study(telos::scenarios::read_study(plain, file));
         std::printf("ok %s (study: %zu subjects, %zu trials)\n", file.c_str(), plan.subjects.size(),
                     plan.trials.size());
         continue;
       }
-      auto scenario = telos::scenarios::load_scenario(file, overrides);
+      auto scenario = telos::scenarios::read_scenario(
+          telos::scenarios::YamlNode::load_string(text, file, overrides));
       if (args.plan) {
         const telos::scenarios::Simulation sim(std::move(scenario));
       }

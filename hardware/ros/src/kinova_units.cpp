@@ -98,7 +98,9 @@ std::array<double, 6> predict_joints(const std::array<double, 6>& q,
   std::array<double, 6> next{};
   for (std::size_t i = 0; i < 6; ++i) {
     const double v = q[i] + qdot[i] * dt_s;
-    next[i] = kContinuous[i] ? wrap(v) : std::clamp(v, limits.joint_min[i], limits.joint_max[i]);
+    next[i] = kContinuous[i] ? wrap(v)
+                             : std::clamp(v, limits.lower(static_cast<int>(i)),
+                                          limits.upper(static_cast<int>(i)));
   }
   return next;
 }

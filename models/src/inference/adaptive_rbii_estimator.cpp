@@ -99,9 +99,7 @@ void AdaptiveRbiiEstimator::reset(std::size_t n_goals, EstimatorState* state) co
   state->action_dims = 0;
   state->started = false;
   state->last_time_s = 0.0;
-  const auto decision = state->belief.decide();
-  state->map = decision.map;
-  state->confidence = decision.confidence;
+  state->record_decision();
 }
 
 void AdaptiveRbiiEstimator::predict(double delta, EstimatorState* state) const {
@@ -199,9 +197,7 @@ void AdaptiveRbiiEstimator::step(const StepFeatures& features, EstimatorState* s
   state->beta_mean = mean;
   state->started = true;
   state->last_time_s = features.time_s;
-  const auto decision = state->belief.decide();
-  state->map = decision.map;
-  state->confidence = decision.confidence;
+  state->record_decision();
 }
 
 }  // namespace telos::models

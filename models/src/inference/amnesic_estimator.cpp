@@ -14,9 +14,7 @@ AmnesicEstimator::AmnesicEstimator(double max_distance) : max_distance_(max_dist
 void AmnesicEstimator::reset(std::size_t n_goals, EstimatorState* state) const {
   state->belief.resize(n_goals);
   state->fused.assign(n_goals, 0.0);
-  const auto decision = state->belief.decide();
-  state->map = decision.map;
-  state->confidence = decision.confidence;
+  state->record_decision();
   state->started = false;
 }
 
@@ -27,9 +25,7 @@ void AmnesicEstimator::step(const StepFeatures& features, EstimatorState* state)
     state->fused[g] = std::max(0.0, 1.0 - features.distance[g] / max_distance_);
   }
   state->belief.assign_weights(state->fused);
-  const auto decision = state->belief.decide();
-  state->map = decision.map;
-  state->confidence = decision.confidence;
+  state->record_decision();
   state->started = true;
 }
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "telos/core/check.hpp"
+#include "telos/core/format_double.hpp"
 #include "telos/core/input_error.hpp"
 #include "telos/models/inference/transition.hpp"
 
@@ -29,15 +30,6 @@ constexpr std::array<InferenceParameter, 13> kParameters = {{
     {"beta_grid_points", &InferenceConfig::beta_grid_points},
 }};
 
-// The shortest decimal text that reads back as `x` ("0.5", "1e-06", "inf", "nan").
-std::string number_text(double x) {
-  if (std::isnan(x)) return "nan";
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  std::array<char, 32> buf{};
-  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), x);
-  return std::string(buf.data(), r.ptr);
-}
-
 // A bound in a message: six significant digits ("0.666667").
 std::string bound_text(double x) {
   std::array<char, 32> buf{};
@@ -47,7 +39,7 @@ std::string bound_text(double x) {
 
 InferenceConfig::Problem problem(std::string_view key, const std::string& expected, double got) {
   const std::string full = "inference." + std::string(key);
-  return {full, full + ": expected " + expected + ", got " + number_text(got)};
+  return {full, full + ": expected " + expected + ", got " + format_double(got)};
 }
 
 }  // namespace
@@ -97,7 +89,7 @@ std::optional<InferenceConfig::Problem> InferenceConfig::find_problem(std::size_
   }
   if (!(delta1 >= 0.0 && delta1 < 1.0)) return problem("delta1", "a value in [0, 1)", delta1);
   if (!(delta2 > delta1 && delta2 <= 1.0)) {
-    return problem("delta2", "a value in (delta1, 1] = (" + number_text(delta1) + ", 1]", delta2);
+    return problem("delta2", "a value in (delta1, 1] = (" + format_double(delta1) + ", 1]", delta2);
   }
   if (!(delta3 >= 0.0 && delta3 <= 1.0)) return problem("delta3", "a value in [0, 1]", delta3);
   if (!finite_positive(rate_hz)) return problem("rate_hz", "a finite rate > 0 (Hz)", rate_hz);
@@ -106,7 +98,7 @@ std::optional<InferenceConfig::Problem> InferenceConfig::find_problem(std::size_
   }
   if (!(std::isfinite(beta_grid_max) && beta_grid_max >= beta_grid_min)) {
     return problem("beta_grid_max",
-                   "a finite value >= beta_grid_min = " + number_text(beta_grid_min),
+                   "a finite value >= beta_grid_min = " + format_double(beta_grid_min),
                    beta_grid_max);
   }
   if (!(beta_grid_points >= 1.0 && beta_grid_points <= 256.0 &&
@@ -123,7 +115,7 @@ std::optional<InferenceConfig::Problem> InferenceConfig::find_problem(std::size_
       if (!finite_positive(prior[i])) {
         return Problem{"inference.prior", "inference.prior[" + std::to_string(i) +
                                               "]: expected a finite weight > 0, got " +
-                                              number_text(prior[i])};
+                                              format_double(prior[i])};
       }
     }
   }

@@ -14,9 +14,7 @@ void MemoryEstimator::reset(std::size_t n_goals, EstimatorState* state) const {
   state->belief.assign_log(state->log_prior);
   state->memory = PathMemory{};
   state->memory.start_distance.assign(n_goals, 0.0);
-  const auto decision = state->belief.decide();
-  state->map = decision.map;
-  state->confidence = decision.confidence;
+  state->record_decision();
   state->started = false;
 }
 
@@ -41,9 +39,7 @@ void MemoryEstimator::step(const StepFeatures& features, EstimatorState* state) 
     l[g] = cost_scale_ * (m.start_distance[g] - features.distance[g]) + state->log_prior[g];
   }
   state->belief.normalise();
-  const auto decision = state->belief.decide();
-  state->map = decision.map;
-  state->confidence = decision.confidence;
+  state->record_decision();
 }
 
 }  // namespace telos::models

@@ -25,9 +25,7 @@ void RbiiEstimator::reset(std::size_t n_goals, EstimatorState* state) const {
   for (std::size_t i = 0; i < sources_.size(); ++i) sources_[i]->reset(n_goals, &state->sources[i]);
   state->fused.assign(n_goals, 0.0);
   state->source_out.assign(n_goals, 0.0);
-  const auto decision = state->belief.decide();
-  state->map = decision.map;
-  state->confidence = decision.confidence;
+  state->record_decision();
   state->started = false;
   state->last_time_s = 0.0;
 }
@@ -56,9 +54,7 @@ void RbiiEstimator::step(const StepFeatures& features, EstimatorState* state) co
   rbii_update(state->fused, delta, state->log_prior, !state->started, &state->belief);
   state->started = true;
   state->last_time_s = features.time_s;
-  const auto decision = state->belief.decide();
-  state->map = decision.map;
-  state->confidence = decision.confidence;
+  state->record_decision();
 }
 
 RbiiEstimator make_rbii1(const InferenceConfig& config) {

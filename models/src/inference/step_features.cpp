@@ -20,33 +20,29 @@ TwistMask compared_components(ControlMode mode, ActionSubspace subspace) {
 
 namespace {
 
-// Dot product and squared norms of u_h and u_r on the compared components.
-struct Products {
-  double dot = 0.0;
-  double user_sq = 0.0;
-  double autonomy_sq = 0.0;
-};
+// 1 on the compared components, 0 elsewhere: u ⊙ keep restricts a twist to them.
+Twist keep_vector(const TwistMask& mask) {
+  Twist keep;
+  for (int i = 0; i < 6; ++i) keep[i] = mask[static_cast<std::size_t>(i)] ? 1.0 : 0.0;
+  return keep;
+}
 
-Products masked_products(const Twist& u, const Twist& r, const TwistMask& mask) {
-  Products p;
-  for (int i = 0; i < 6; ++i) {
-    if (!mask[static_cast<std::size_t>(i)]) continue;
-    p.dot += u[i] * r[i];
-    p.user_sq += u[i] * u[i];
-    p.autonomy_sq += r[i] * r[i];
-  }
-  return p;
+// The action angle (SPEC §4.2) of `user` (already restricted, norm `nu` > kTwistEpsilon) and
+// `autonomy` (already restricted): π/2 when the autonomy command vanishes.
+double restricted_angle(const Twist& user, double nu, const Twist& autonomy) {
+  const double nr = autonomy.norm();
+  return nr > kTwistEpsilon ? std::acos(std::clamp(user.dot(autonomy) / (nu * nr), -1.0, 1.0))
+                            : std::numbers::pi / 2.0;
 }
 
 }  // namespace
 
 double action_angle(const Twist& user, const Twist& autonomy, const TwistMask& mask) {
-  const Products p = masked_products(user, autonomy, mask);
-  const double nu = std::sqrt(p.user_sq);
-  const double nr = std::sqrt(p.autonomy_sq);
+  const Twist keep = keep_vector(mask);
+  const Twist u = user.cwiseProduct(keep);
+  const double nu = u.norm();
   TELOS_CHECK(nu > kTwistEpsilon, "action_angle needs a non-zero user command");
-  if (!(nr > kTwistEpsilon)) return std::numbers::pi / 2.0;
-  return std::acos(std::clamp(p.dot / (nu * nr), -1.0, 1.0));
+  return restricted_angle(u, nu, autonomy.cwiseProduct(keep));
 }
 
 void compute_step_features(const InferenceInput& input, ActionSubspace subspace,
@@ -61,22 +57,15 @@ void compute_step_features(const InferenceInput& input, ActionSubspace subspace,
     out->distance[g] = (p - input.goals[g].pose.position).norm();
   }
   const TwistMask mask = compared_components(input.mode, subspace);
-  Twist keep;
-  out->action_dims = 0;
-  for (int i = 0; i < 6; ++i) {
-    keep[i] = mask[static_cast<std::size_t>(i)] ? 1.0 : 0.0;
-    out->action_dims += mask[static_cast<std::size_t>(i)] ? 1 : 0;
-  }
+  const Twist keep = keep_vector(mask);
+  out->action_dims = static_cast<int>(std::count(mask.begin(), mask.end(), true));
   // u_h restricted to the compared components; its dot product with any u_r then only sees them.
   const Twist user = input.user_twist.cwiseProduct(keep);
   const double nu = user.norm();
   out->action_valid = input.user_twist_valid && input.user_twist.allFinite() && nu > kTwistEpsilon;
   if (!out->action_valid) return;
   for (std::size_t g = 0; g < n; ++g) {
-    const Twist r = input.autonomy_twists[g].cwiseProduct(keep);
-    const double nr = r.norm();
-    out->angle[g] = nr > kTwistEpsilon ? std::acos(std::clamp(user.dot(r) / (nu * nr), -1.0, 1.0))
-                                       : std::numbers::pi / 2.0;
+    out->angle[g] = restricted_angle(user, nu, input.autonomy_twists[g].cwiseProduct(keep));
   }
 }
 

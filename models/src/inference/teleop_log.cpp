@@ -5,12 +5,13 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 #include <string_view>
 #include <system_error>
 
+#include "telos/core/format_double.hpp"
 #include "telos/core/input_error.hpp"
+#include "telos/core/input_file.hpp"
 #include "telos/models/assist/potential_field.hpp"
 #include "telos/models/inference/inference_input.hpp"
 
@@ -73,12 +74,6 @@ std::string mode_names() {
     s += (i == 0 ? "" : ", ") + std::string(control_mode_name(static_cast<ControlMode>(i)));
   }
   return s;
-}
-
-std::string number_text(double x) {
-  std::array<char, 32> buf{};
-  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), x);
-  return std::string(buf.data(), r.ptr);
 }
 
 // A trace's columns that a log reads, as (log column, trace column).
@@ -237,19 +232,35 @@ LogRow read_row(const std::vector<std::string_view>& header,
   row.line = line;
   row.t = number(kT);
   if (!log.rows.empty() && !(row.t > log.rows.back().t)) {
-    fail(col(kT) + ": expected a time after the previous row's " + number_text(log.rows.back().t) +
-         " s, got " + number_text(row.t));
+    fail(col(kT) + ": expected a time after the previous row's " +
+         format_double(log.rows.back().t) + " s, got " + format_double(row.t));
   }
-  row.pose.position = Vec3(number(kX), number(kY), number(kZ));
+  const auto bounded = [&](Column c, double bound, const char* unit) {
+    const double v = number(c);
+    if (std::abs(v) > bound) {
+      fail(col(c) + ": expected a value within +-" + format_double(bound) + " " + unit + ", got " +
+           format_double(v));
+    }
+    return v;
+  };
+  row.pose.position = Vec3(bounded(kX, kMaxPositionM, "m"), bounded(kY, kMaxPositionM, "m"),
+                           bounded(kZ, kMaxPositionM, "m"));
   if (log.has_orientation) {
     const Quat q(number(kQw), number(kQx), number(kQy), number(kQz));
     if (std::abs(q.norm() - 1.0) > 1e-3) {
-      fail("columns qw, qx, qy, qz: expected a unit quaternion, got norm " + number_text(q.norm()));
+      fail("columns qw, qx, qy, qz: expected a unit quaternion, got norm " +
+           format_double(q.norm()));
     }
     row.pose.orientation = q.normalized();
   }
-  row.user_twist.head<3>() = Vec3(number(kVx), number(kVy), number(kVz));
-  if (log.has_angular) row.user_twist.tail<3>() = Vec3(number(kWx), number(kWy), number(kWz));
+  row.user_twist.head<3>() =
+      Vec3(bounded(kVx, kMaxLogSpeed, "m/s"), bounded(kVy, kMaxLogSpeed, "m/s"),
+           bounded(kVz, kMaxLogSpeed, "m/s"));
+  if (log.has_angular) {
+    row.user_twist.tail<3>() =
+        Vec3(bounded(kWx, kMaxLogSpeed, "rad/s"), bounded(kWy, kMaxLogSpeed, "rad/s"),
+             bounded(kWz, kMaxLogSpeed, "rad/s"));
+  }
   if (log.has_mode) {
     const std::string_view m = fields[*index[kMode]];
     const auto mode = parse_control_mode(m);
@@ -280,14 +291,7 @@ TeleopLog read_teleop_log(const std::filesystem::path& path, const std::vector<G
   const auto fail = [&](int line, const std::string& what) -> void {
     throw InputError(InputLocation(log.file, line), what);
   };
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(InputLocation(log.file),
-                     std::string("cannot open the log: ") + std::strerror(errno));
-  }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  const std::string text = read_input_file(path, kMaxLogFileBytes);
   const std::vector<std::string_view> lines = split_lines(text);
   if (lines.empty() || trim(lines[0]).empty()) {
     fail(1,

@@ -17,7 +17,7 @@ void check_speed(double value, std::string_view key, std::string_view source) {
   if (!std::isfinite(value) || value <= 0.0) {
     throw InputError(InputLocation(std::string(source)),
                      std::string(key) + ": expected a finite positive speed, got " +
-                         detail::format_number(value));
+                         detail::format_double(value));
   }
 }
 }  // namespace

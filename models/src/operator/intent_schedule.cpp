@@ -19,7 +19,7 @@ namespace {
 void check_fraction(double value, std::string_view key, std::string_view source) {
   if (!std::isfinite(value) || value < 0.0 || value > 1.0) {
     fail(source,
-         std::string(key) + ": expected a value in [0, 1], got " + detail::format_number(value));
+         std::string(key) + ": expected a value in [0, 1], got " + detail::format_double(value));
   }
 }
 
@@ -39,7 +39,7 @@ void IntentDrawOptions::validate(std::size_t goal_count, std::string_view source
   }
   if (!std::isfinite(nominal_duration_s) || nominal_duration_s <= 0.0) {
     fail(source, "intent.nominal_duration_s: expected a finite positive duration, got " +
-                     detail::format_number(nominal_duration_s));
+                     detail::format_double(nominal_duration_s));
   }
 }
 
@@ -67,7 +67,7 @@ IntentSchedule IntentSchedule::scripted(std::span<const ScriptedIntent> entries,
     }
     if (!std::isfinite(e.time_s) || e.time_s < 0.0) {
       fail(source,
-           where + ".time_s: expected a finite time >= 0, got " + detail::format_number(e.time_s));
+           where + ".time_s: expected a finite time >= 0, got " + detail::format_double(e.time_s));
     }
     const std::int64_t tick = clock.ticks(e.time_s);
     if (i == 0 && tick != 0) fail(source, where + ".time_s: the first intent must start at 0");

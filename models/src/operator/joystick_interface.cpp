@@ -18,7 +18,7 @@ void JoystickOptions::validate(std::string_view source) const {
   if (!std::isfinite(dead_zone) || dead_zone < 0.0 || dead_zone >= 1.0) {
     throw InputError(
         InputLocation(std::string(source)),
-        "interface.dead_zone: expected a value in [0, 1), got " + detail::format_number(dead_zone));
+        "interface.dead_zone: expected a value in [0, 1), got " + detail::format_double(dead_zone));
   }
 }
 

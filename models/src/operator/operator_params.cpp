@@ -51,10 +51,10 @@ void check(double value, std::string_view key, Bound bound, std::string_view sou
   if (std::isfinite(value) && lower_ok && upper_ok) return;
   std::string expected = bound == Bound::kPositive ? "> 0" : ">= 0";
   if (std::isfinite(upper))
-    expected += std::string(upper_open ? " and < " : " and <= ") + detail::format_number(upper);
+    expected += std::string(upper_open ? " and < " : " and <= ") + detail::format_double(upper);
   throw InputError(InputLocation(std::string(source)), std::string(key) +
                                                            ": expected a finite value " + expected +
-                                                           ", got " + detail::format_number(value));
+                                                           ", got " + detail::format_double(value));
 }
 
 }  // namespace

@@ -8,16 +8,13 @@
 #include <string>
 #include <string_view>
 
+#include "telos/core/format_double.hpp"
 #include "telos/core/input_error.hpp"
 
 namespace telos::models::detail {
 
-/// A number for an error message: shortest round-trip form ("0.7", "nan", "-inf").
-inline std::string format_number(double value) {
-  std::array<char, 32> buf{};
-  const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), value);
-  return ec == std::errc() ? std::string(buf.data(), end) : std::to_string(value);
-}
+/// Numbers in the area's messages: the shortest round-trip form ("0.7", "nan", "-inf").
+using telos::format_double;
 
 /// Throws `InputError` at (`device`, `tick`) unless `value` is finite and in [−1, 1].
 inline void check_raw_channel(double value, std::string_view device, std::string_view channel,
@@ -27,7 +24,7 @@ inline void check_raw_channel(double value, std::string_view device, std::string
   }
   throw InputError(
       InputLocation(std::string(device), std::nullopt, std::nullopt, tick),
-      std::string(channel) + " = " + format_number(value) + ": expected a finite value in [-1, 1]");
+      std::string(channel) + " = " + format_double(value) + ": expected a finite value in [-1, 1]");
 }
 
 }  // namespace telos::models::detail

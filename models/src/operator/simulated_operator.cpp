@@ -19,7 +19,7 @@ namespace {
 Clock make_clock(double dt_s, const std::string& source) {
   if (!std::isfinite(dt_s) || dt_s <= 0.0) {
     throw InputError(InputLocation(source), "dt_s: expected a finite positive tick length, got " +
-                                                detail::format_number(dt_s));
+                                                detail::format_double(dt_s));
   }
   return Clock(dt_s);
 }
@@ -71,8 +71,8 @@ SimulatedOperator::SimulatedOperator(SimulatedOperatorConfig config)
     throw InputError(InputLocation(source),
                      "operator.reaction_delay_s: at most " +
                          std::to_string(OperatorState::kDelayCapacity - 1) + " ticks (" +
-                         detail::format_number(clock_.time(OperatorState::kDelayCapacity - 1)) +
-                         " s), got " + detail::format_number(config_.params.reaction_delay_s));
+                         detail::format_double(clock_.time(OperatorState::kDelayCapacity - 1)) +
+                         " s), got " + detail::format_double(config_.params.reaction_delay_s));
   }
   delay_ticks_ = static_cast<std::size_t>(delay);
   // Validate the intent spec now, so that a bad script fails at load time, not at trial start.

@@ -18,9 +18,9 @@ void SipNPuffOptions::validate(std::string_view source) const {
     throw InputError(InputLocation(std::string(source)),
                      "interface.soft_threshold, interface.dead_band_threshold, "
                      "interface.hard_threshold: expected 0 < soft < dead band < hard < 1, got " +
-                         detail::format_number(soft_threshold) + ", " +
-                         detail::format_number(dead_band_threshold) + ", " +
-                         detail::format_number(hard_threshold));
+                         detail::format_double(soft_threshold) + ", " +
+                         detail::format_double(dead_band_threshold) + ", " +
+                         detail::format_double(hard_threshold));
   }
 }
 

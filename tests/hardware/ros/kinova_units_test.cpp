@@ -110,8 +110,8 @@ RC_GTEST_PROP(KinovaUnits, PredictedAnglesStayInRange, (double a, double b, doub
   const auto q = predict_joints({q1, q2, 1.0, 0, 0, 0}, {qd1, qd2, 0, 0, 0, 0}, 0.01, limits);
   RC_ASSERT(q[0] >= 0.0);
   RC_ASSERT(q[0] < 2 * kPi);
-  RC_ASSERT(q[1] >= limits.joint_min[1]);
-  RC_ASSERT(q[1] <= limits.joint_max[1]);
+  RC_ASSERT(q[1] >= limits.lower(1));
+  RC_ASSERT(q[1] <= limits.upper(1));
 }
 
 }  // namespace

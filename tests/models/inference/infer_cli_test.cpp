@@ -223,6 +223,51 @@ TEST_F(InferCli, NanAndInf) {
                  "bad.csv:3: column 6 'vy': expected a finite number, got '-inf'");
 }
 
+// Positions beyond 1 km and commands beyond 1000 m/s or rad/s are a located error, never an
+// overflow in the likelihoods.
+TEST_F(InferCli, PositionsAndCommandsBeyondTheirBound) {
+  write("bad.csv", "t,x,y,z,vx,vy,vz\n0,0,0,0,1,0,0\n0.1,1e200,0,0,1,0,0\n");
+  expect_failure("infer --goals goals.yaml bad.csv",
+                 "bad.csv:3: column 2 'x': expected a value within +-1000 m, got 1e+200");
+  write("bad.csv", "t,x,y,z,vx,vy,vz\n0,0,0,-1000.5,1,0,0\n");
+  expect_failure("infer --goals goals.yaml bad.csv",
+                 "bad.csv:2: column 4 'z': expected a value within +-1000 m, got -1000.5");
+  write("bad.csv", "t,x,y,z,vx,vy,vz\n0,0,0,0,1,0,1e300\n");
+  expect_failure("infer --goals goals.yaml bad.csv",
+                 "bad.csv:2: column 7 'vz': expected a value within +-1000 m/s, got 1e+300");
+  // 1000 m itself is accepted.
+  write("edge.csv", "t,x,y,z,vx,vy,vz\n0,1000,0,0,1,0,0\n");
+  EXPECT_EQ(run("infer --goals goals.yaml edge.csv").exit_code, 0);
+  // A goal beyond the bound, in the file or by --set.
+  write("bad.yaml", "goals:\n  - {name: A, position: [1e200, 0, 0]}\n");
+  expect_failure("infer --goals bad.yaml log.csv",
+                 "bad.yaml:2:25: goals[0].position: expected coordinates within +-1000 m, got "
+                 "[1e+200, 0, 0]");
+  const Result r = run("infer --goals goals.yaml log.csv --set 'goals[1].position=[0,0,-2e3]'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.output,
+            "telos: --set goals[1].position: goals[1].position: expected coordinates within "
+            "+-1000 m, got [0, 0, -2000]\n");
+}
+
+// A goal file is as strict as a scenario file: an unknown key (a typo) is named with the keys
+// it could have been, in the file or given by --set.
+TEST_F(InferCli, GoalFileRejectsUnknownKeys) {
+  write("bad.yaml", std::string(kGoals) + "inferance: {delta: 0.5}\n");
+  const Result r = run("infer --goals bad.yaml log.csv");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("telos: bad.yaml:7:1: inferance: unknown key; expected one "
+                                  "of: goals, inference, "));
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1);
+  const Result set = run("infer --goals goals.yaml log.csv --set foo=1 --out b.csv");
+  EXPECT_EQ(set.exit_code, 2);
+  EXPECT_THAT(set.output, HasSubstr("telos: --set foo: foo: unknown key; expected one of: goals"));
+  EXPECT_FALSE(fs::exists(dir_ / "b.csv"));
+  const Result fit = run("fit-beta --goals goals.yaml log.csv --set foo=1");
+  EXPECT_EQ(fit.exit_code, 2);
+  EXPECT_THAT(fit.output, HasSubstr("--set foo"));
+}
+
 TEST_F(InferCli, TimeGoingBackwards) {
   write("bad.csv", "t,x,y,z,vx,vy,vz\n0,0,0,0,1,0,0\n0.2,0,0,0,1,0,0\n0.1,0,0,0,1,0,0\n");
   expect_failure("infer --goals goals.yaml bad.csv",

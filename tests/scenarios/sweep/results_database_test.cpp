@@ -134,5 +134,33 @@ TEST(ResultsDatabase, RefusesFilesThatAreNotSweepDatabases) {
               HasSubstr("no sweep recorded"));
 }
 
+// Reading commands (a summary, merge's inputs, replay) open a database read-only: they never
+// write it, so a read-only file or folder works for them.
+TEST(ResultsDatabase, OpenExistingReadsWithoutWriteAccess) {
+  const auto path = scratch_dir() / "s.db";
+  {
+    auto db = ResultsDatabase::open(path);
+    db.begin_sweep(spec_with_seed(5), "v");
+    const std::vector<TrialRecord> first{record(0, 0, 0.5)};
+    db.write_trials(first);
+  }
+  auto reader = ResultsDatabase::open_existing(path);
+  EXPECT_EQ(reader.trial_count(), 1u);
+  // Nothing is created beside a database that is only read.
+  EXPECT_FALSE(std::filesystem::exists(path.string() + "-wal"));
+  EXPECT_FALSE(std::filesystem::exists(path.string() + "-shm"));
+  const std::vector<TrialRecord> more{record(1, 0, 0.5)};
+  std::string message;
+  try {
+    reader.write_trials(more);
+  } catch (const std::exception& e) {
+    message = e.what();
+  }
+  EXPECT_THAT(message, HasSubstr("readonly database"));
+  auto writer = ResultsDatabase::open_existing(path, DatabaseAccess::kReadWrite);
+  writer.write_trials(more);
+  EXPECT_EQ(writer.trial_count(), 2u);
+}
+
 }  // namespace
 }  // namespace telos::scenarios

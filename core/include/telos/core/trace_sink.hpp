@@ -6,6 +6,8 @@
 #include <string_view>
 #include <variant>
 
+#include "telos/core/format_double.hpp"  // trace cells are written with it
+
 namespace telos {
 
 /// One column of a trace, declared by the component that fills it.
@@ -29,11 +31,5 @@ class TraceSink {
   /// Flushes; after `end` no more rows arrive.
   virtual void end() {}
 };
-
-/// Formats a double as the shortest text that reads back to the same bits ("nan", "inf",
-/// "-inf" for the non-finite values). Locale-independent, so traces compare byte for byte.
-[[nodiscard]] std::string format_double(double value);
-/// Appends `format_double(value)` to `out` without a temporary string.
-void append_double(std::string& out, double value);
 
 }  // namespace telos

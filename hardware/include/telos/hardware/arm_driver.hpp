@@ -8,6 +8,7 @@
 #include "telos/hardware/arm_limits.hpp"
 #include "telos/hardware/packet_receiver.hpp"
 #include "telos/hardware/protocol.hpp"
+#include "telos/models/robot/home_pose.hpp"
 
 namespace telos::hardware {
 
@@ -57,7 +58,7 @@ struct ArmDriverOptions {
   double dt_s = 0.01;      ///< driver tick, s
   int watchdog_ticks = 2;  ///< zero velocity when no valid command arrived for this many ticks
   /// Start pose, rad: Kinova's home pose (SPEC §0).
-  JointArray initial_joints = {4.80469, 2.92482, 1.002, 4.20319, 1.4458, 1.3233};
+  JointArray initial_joints = models::kHomePose;
   double initial_gripper = 0.0;  ///< 0 open .. 1 closed
   /// The arm model; must outlive the driver. Null: a `KinematicPlant` with `limits` (which
   /// refuses Cartesian commands, status `kUnsupported`).

@@ -5,26 +5,22 @@
 #include <numbers>
 
 #include "telos/hardware/protocol.hpp"
+#include "telos/models/robot/joint_limits.hpp"
 
 namespace telos::hardware {
 
 inline constexpr double kDegree = std::numbers::pi / 180.0;
 
-/// The MICO's limits (SPEC §0) as both sides of the link enforce them.
-struct ArmLimits {
-  /// Joint speed limits, rad/s: 36°/s on j1–j3, 48°/s on j4–j6.
-  std::array<double, 6> joint_speed = {36 * kDegree, 36 * kDegree, 36 * kDegree,
-                                       48 * kDegree, 48 * kDegree, 48 * kDegree};
+/// The MICO's limits as both sides of the link enforce them: the model's joint, speed and gripper
+/// limits (`models::JointLimits`: 36°/s on j1–j3, 48°/s on j4–j6, j2 ∈ [50°, 310°],
+/// j3 ∈ [35°, 325°], the others continuous, gripper 1 travel/s) plus the end effector's.
+struct ArmLimits : models::JointLimits {
   /// End-effector linear speed limit, m/s.
   double linear_speed = 0.2;
-  /// End-effector angular speed limit, rad/s. SPEC §0 gives none; telos uses the largest angular
-  /// speed it ever commands (SPEC §6 w_max, §10 max_angular).
+  /// End-effector angular speed limit, rad/s. The arm's data sheet gives none; telos uses the
+  /// largest angular speed it ever commands (the potential field's w_max, the interfaces'
+  /// max_angular).
   double angular_speed = 0.5;
-  /// Gripper rate limit, fraction of full travel per second.
-  double gripper_rate = 1.0;
-  /// Joint position limits, rad (j2 ∈ [50°, 310°], j3 ∈ [35°, 325°]; the others continuous).
-  std::array<double, 6> joint_min = {-1e9, 50 * kDegree, 35 * kDegree, -1e9, -1e9, -1e9};
-  std::array<double, 6> joint_max = {1e9, 310 * kDegree, 325 * kDegree, 1e9, 1e9, 1e9};
 };
 
 /// A command made safe to send: finite and within the limits.

@@ -37,6 +37,10 @@ struct StoredSweep {
   std::string created;  ///< UTC creation time, ISO 8601 (metadata only)
 };
 
+/// How `ResultsDatabase::open_existing` opens a file: commands that only read it (a summary,
+/// merge's inputs, replay) open it read-only, so a read-only file or folder works.
+enum class DatabaseAccess : std::uint8_t { kReadOnly, kReadWrite };
+
 /// A sweep's SQLite results file (schema in docs/sweep.md): tables `sweep`, `cells`, `trials`
 /// and `metrics`, in WAL mode. Every `write_trials` call is one transaction, so a process
 /// killed at any moment leaves exactly the trials of the committed calls. One object is used
@@ -46,9 +50,11 @@ class ResultsDatabase {
   /// Opens `path`, creating the file and the schema when absent. Throws `telos::InputError`
   /// naming the file when it cannot be opened or is not a telos sweep database.
   [[nodiscard]] static ResultsDatabase open(const std::filesystem::path& path);
-  /// Opens an existing database for reading. Throws `telos::InputError` when it does not exist,
-  /// cannot be read, or holds no sweep.
-  [[nodiscard]] static ResultsDatabase open_existing(const std::filesystem::path& path);
+  /// Opens an existing database, read-only unless `access` says otherwise (a read-only database
+  /// in a folder where SQLite cannot create its `-shm` file is read as immutable). Throws
+  /// `telos::InputError` when it does not exist, cannot be read, or holds no sweep.
+  [[nodiscard]] static ResultsDatabase open_existing(
+      const std::filesystem::path& path, DatabaseAccess access = DatabaseAccess::kReadOnly);
 
   ResultsDatabase(ResultsDatabase&& other) noexcept;
   ResultsDatabase& operator=(ResultsDatabase&& other) noexcept;

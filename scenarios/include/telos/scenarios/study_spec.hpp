@@ -111,4 +111,13 @@ struct StudyOverrides {
 [[nodiscard]] StudySpec load_study(const std::filesystem::path& path,
                                    const StudyOverrides& overrides = {});
 
+/// True when a parsed document is a study rather than a scenario (a map with `groups` and
+/// `tasks`).
+[[nodiscard]] bool is_study(const YamlNode& root);
+
+/// As `load_study`, from the parsed document of the study file at `path` (read once by the
+/// caller).
+[[nodiscard]] StudySpec read_study(const YamlNode& root, const std::filesystem::path& path,
+                                   const StudyOverrides& overrides = {});
+
 }  // namespace telos::scenarios

@@ -36,7 +36,4 @@ struct Subject {
 /// Every subject of the study, by group, then interface, then number (the study's order).
 [[nodiscard]] std::vector<Subject> draw_population(const StudySpec& spec);
 
-/// The shortest decimal text that reads back as exactly `v`.
-[[nodiscard]] std::string shortest_double(double v);
-
 }  // namespace telos::scenarios

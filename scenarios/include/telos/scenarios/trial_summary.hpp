@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "telos/core/output_set.hpp"
 #include "telos/scenarios/simulation.hpp"
 #include "telos/scenarios/yaml_node.hpp"
 
@@ -45,8 +46,7 @@ struct SummaryProvenance {
 /// A short table of the trial for a terminal: one row per estimator, then the task metrics.
 [[nodiscard]] std::string summary_table(const Scenario& scenario, const TrialResult& result);
 
-/// Writes `text` to `path` through a temporary file renamed into place, so a reader never sees a
-/// half-written file. Throws `telos::InputError` when it cannot.
-void write_file_atomically(const std::filesystem::path& path, const std::string& text);
+/// The one atomic file writer (`telos/core/output_set.hpp`), for the callers in this namespace.
+using telos::write_file_atomically;
 
 }  // namespace telos::scenarios

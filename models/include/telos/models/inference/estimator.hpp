@@ -41,6 +41,14 @@ struct EstimatorState {
   double beta_mean = 0.0;            ///< rbii-2-adaptive: posterior mean of β (1/rad)
 
   friend bool operator==(const EstimatorState&, const EstimatorState&) = default;
+
+  /// Caches the belief's decision (SPEC §3: MAP, ties to the lowest index, and confidence)
+  /// in `map` and `confidence`; every estimator calls it after changing `belief`.
+  void record_decision() {
+    const Belief::Decision d = belief.decide();
+    map = d.map;
+    confidence = d.confidence;
+  }
 };
 
 /// An intent estimator: a const object that turns each step's features into a belief over goals.

@@ -62,6 +62,10 @@ struct LogReadOptions {
 /// is ignored.
 [[nodiscard]] bool is_trace_header(std::string_view header_line);
 
+/// The largest |component| of a log row's user command: 1000 (m/s for vx, vy, vz; rad/s for wx,
+/// wy, wz), far beyond any arm's speed. Bounding it keeps every action angle finite.
+inline constexpr double kMaxLogSpeed = 1e3;
+
 /// A recorded teleoperation log: header `t,x,y,z[,qw,qx,qy,qz],vx,vy,vz[,wx,wy,wz][,mode][,goal]`
 /// in any order, one row per inference step, times strictly increasing. Offline inference
 /// (`telos infer`, `telos fit-beta`, `telos fit`) takes one inference step per row.
@@ -78,9 +82,10 @@ struct TeleopLog {
 
 /// Reads and checks the log at `path` against `goals`; a trace (`is_trace_header`) is read
 /// through its column map and thinned to the inference ticks. Throws `telos::InputError`
-/// "file:line: what was expected" for a missing or unknown column, a non-number, NaN or Inf, time
-/// not increasing, an unknown mode or goal name, a wrong field count, or an empty file; and
-/// naming `--columns` for a mapped column the header does not have.
+/// "file:line: what was expected" for a missing or unknown column, a non-number, NaN or Inf, a
+/// position beyond `kMaxPositionM` or a command beyond `kMaxLogSpeed`, time not increasing, an
+/// unknown mode or goal name, a wrong field count, or an empty file; and naming `--columns` for a
+/// mapped column the header does not have.
 [[nodiscard]] TeleopLog read_teleop_log(const std::filesystem::path& path,
                                         const std::vector<Goal>& goals,
                                         const LogReadOptions& options = {});

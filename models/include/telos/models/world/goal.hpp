@@ -9,6 +9,10 @@
 
 namespace telos::models {
 
+/// The largest |coordinate| (m) of a position telos reads from a goal or a log row: 1 km, far
+/// beyond the arm's 0.7 m reach. Bounding it keeps every distance and likelihood term finite.
+inline constexpr double kMaxPositionM = 1e3;
+
 /// A goal the operator may be reaching for: a named 6-D approach/grasp pose in the base frame.
 struct Goal {
   std::string name;  ///< unique within a scenario

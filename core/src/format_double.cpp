@@ -1,4 +1,4 @@
-#include "telos/core/trace_sink.hpp"
+#include "telos/core/format_double.hpp"
 
 #include <charconv>
 #include <cmath>
