@@ -27,6 +27,9 @@ else()
   add_test(NAME cli.no_mpi_in_main_binary
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_mpi_in_main_binary_test.sh $<TARGET_FILE:telos>)
 endif()
+add_test(NAME cli.input_and_output_files
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/files_cli_test.sh $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.input_and_output_files PROPERTIES TIMEOUT 300)
 add_test(NAME cli.hil
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_cli_test.sh $<TARGET_FILE:telos>
                  $<TARGET_FILE:telos-fake-arm> ${PROJECT_SOURCE_DIR})
