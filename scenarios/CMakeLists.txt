@@ -4,7 +4,7 @@ telos_library(scenarios
   SOURCES
     src/yaml_node.cpp
   DEPS
-    telos::planners telos::models telos::core yaml-cpp
+    telos::hardware telos::planners telos::models telos::core yaml-cpp
 )
 foreach(area inference_section scenario simulation sweep study replay)
   include(src/${area}.cmake OPTIONAL)

@@ -25,6 +25,10 @@ std::string_view hil_stop_name(HilStop stop) {
       return "stale-state";
     case HilStop::kFellBehind:
       return "fell-behind";
+    case HilStop::kBadState:
+      return "bad-state";
+    case HilStop::kInterrupted:
+      return "interrupted";
   }
   return "unknown";
 }
@@ -57,6 +61,10 @@ std::string_view hil_fault_name(HilFault fault) {
       return "fell-behind";
     case HilFault::kInputDevice:
       return "input-device";
+    case HilFault::kBadState:
+      return "bad-state";
+    case HilFault::kCollision:
+      return "collision";
   }
   return "unknown";
 }
@@ -65,6 +73,18 @@ Bridge::Bridge(RobotLink& link, BridgeOptions options) : link_(&link), options_(
   TELOS_CHECK(options_.missing_state_ticks >= 1, "missing_state_ticks must be >= 1");
   TELOS_CHECK(options_.first_state_timeout_ticks >= 1, "first_state_timeout_ticks must be >= 1");
   TELOS_CHECK(options_.stop_repeats >= 1, "stop_repeats must be >= 1");
+}
+
+Bridge::~Bridge() {
+  // An exception unwound past the loop after the arm was commanded: stop it all the same.
+  if (!finished_ && report_.commands > 0) finish(last_tick_, HilStop::kControllerFailed);
+}
+
+void Bridge::reject_state(const StateVerdict& verdict) {
+  if (!bad_state_.ok()) return;
+  bad_state_ = verdict;
+  note_fault(HilFault::kBadState);
+  stop_ = HilStop::kBadState;
 }
 
 std::optional<StatePacket> Bridge::begin_tick(std::int64_t tick) {
@@ -76,7 +96,18 @@ std::optional<StatePacket> Bridge::begin_tick(std::int64_t tick) {
   if (c.out_of_order > 0) note_fault(HilFault::kOutOfOrderState);
   if (c.malformed_total > 0) note_fault(HilFault::kCorruptState);
   if (link_->peer_unreachable()) note_fault(HilFault::kDriverUnreachable);
-
+  // Past the checksum, a NaN or an undefined status bit is the driver's doing, not transit's.
+  if (c.malformed[static_cast<std::size_t>(PacketError::kNonFinite)] > 0) {
+    reject_state({StateProblem::kNonFinite, -1, 0.0});
+  } else if (c.malformed[static_cast<std::size_t>(PacketError::kUnknownFlags)] > 0) {
+    reject_state({StateProblem::kUnknownStatus, -1, 0.0});
+  }
+  if (fresh) {
+    const StateVerdict verdict = check_state(*fresh, options_.state_ranges);
+    // An impossible state never becomes the controller's view of the arm.
+    if (!verdict.ok()) reject_state(verdict);
+    if (!bad_state_.ok()) return std::nullopt;
+  }
   if (fresh) {
     latest_ = fresh;
     ticks_since_state_ = 0;
@@ -129,6 +160,7 @@ void Bridge::transmit(std::int64_t tick, const SafeCommand& safe, std::uint16_t 
 
 void Bridge::send(std::int64_t tick, const std::array<double, 6>& velocity, double gripper_rate) {
   if (finished_ || stop_ != HilStop::kRunning) return;
+  last_tick_ = tick;
   const SafeCommand safe = make_safe(options_.mode, velocity, gripper_rate, options_.limits);
   if ((safe.flags & command_flags::kClamped) != 0) {
     ++report_.clamped;

@@ -2,13 +2,18 @@
 
 #include <array>
 #include <cstdio>
+#include <exception>
 #include <nlohmann/json.hpp>
 
 namespace telos::hardware {
 
-HilResult run_hil(Pacer& pacer, Bridge& bridge, const HilRunOptions& options, const HilStep& step) {
-  HilResult result;
-  std::int64_t kernel_tick = 0;
+namespace {
+
+/// The paced ticks until the run ends; `kernel_tick` counts the ticks the controller ran.
+void paced_ticks(Pacer& pacer, Bridge& bridge, const HilRunOptions& options, const HilStep& step,
+                 HilResult* result_out, std::int64_t* kernel_tick_out) {
+  HilResult& result = *result_out;
+  std::int64_t& kernel_tick = *kernel_tick_out;
   const std::array<double, 6> zero{};
   while (true) {
     const TickSlot slot = pacer.next();
@@ -18,6 +23,15 @@ HilResult run_hil(Pacer& pacer, Bridge& bridge, const HilRunOptions& options, co
       result.message = "lost " + std::to_string(slot.slip) + " ticks (limit " +
                        std::to_string(pacer.options().max_ticks_behind) + ")";
       break;
+    }
+    if (options.stop_signal != nullptr) {
+      const int signal = options.stop_signal->load(std::memory_order_relaxed);
+      if (signal != 0) {
+        result.signal = signal;
+        result.message = "signal " + std::to_string(signal);
+        bridge.finish(kernel_tick, HilStop::kInterrupted);
+        break;
+      }
     }
     const bool handshake = !bridge.latest_state().has_value();
     const std::optional<StatePacket> fresh = bridge.begin_tick(handshake ? -1 : kernel_tick);
@@ -54,6 +68,21 @@ HilResult run_hil(Pacer& pacer, Bridge& bridge, const HilRunOptions& options, co
       break;
     }
   }
+}
+
+}  // namespace
+
+HilResult run_hil(Pacer& pacer, Bridge& bridge, const HilRunOptions& options, const HilStep& step) {
+  HilResult result;
+  std::int64_t kernel_tick = 0;
+  try {
+    paced_ticks(pacer, bridge, options, step, &result, &kernel_tick);
+  } catch (const std::exception& e) {
+    // Whatever failed inside a tick, the arm is stopped before anything else happens.
+    bridge.finish(kernel_tick, HilStop::kControllerFailed);
+    result.message = e.what();
+    ++kernel_tick;  // the tick that threw ran, in part
+  }
   result.stop = bridge.stop();
   result.kernel_ticks = kernel_tick;
   result.timing = pacer.report();
@@ -70,11 +99,31 @@ HilResult run_hil(Pacer& pacer, Bridge& bridge, const HilRunOptions& options, co
       result.faults.emplace_back(hil_fault_name(static_cast<HilFault>(i)));
     }
   }
+  if (result.stop == HilStop::kBadState) {
+    result.message = bridge.bad_state().describe(bridge.options().state_ranges);
+  }
   if (result.message.empty() && result.stop != HilStop::kCompleted) {
     result.message =
         "after " + std::to_string(result.bridge.max_ticks_without_state) + " ticks without state";
   }
   return result;
+}
+
+std::optional<StatePacket> await_first_state(Pacer& pacer, Bridge& bridge,
+                                             const HilRunOptions& options,
+                                             std::int64_t* handshake_ticks) {
+  const std::array<double, 6> zero{};
+  std::int64_t ticks = 0;
+  while (!bridge.latest_state() && bridge.stop() == HilStop::kRunning) {
+    if (pacer.next().stop) break;
+    if (options.stop_signal != nullptr && options.stop_signal->load() != 0) break;
+    (void)bridge.begin_tick(-1);
+    if (bridge.latest_state() || bridge.stop() != HilStop::kRunning) break;
+    ++ticks;
+    bridge.send(-1, zero, 0.0);
+  }
+  if (handshake_ticks != nullptr) *handshake_ticks = ticks;
+  return bridge.latest_state();
 }
 
 std::string HilResult::status_text() const {
@@ -103,6 +152,7 @@ std::string HilResult::to_json() const {
   j["message"] = message;
   j["faults"] = faults;
   j["kernel_ticks"] = kernel_ticks;
+  j["move_ticks"] = move_ticks;
   j["handshake_ticks"] = handshake_ticks;
   j["timing"] = {{"dt_s", timing.dt_s},
                  {"ticks", timing.ticks},

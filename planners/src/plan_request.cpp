@@ -40,6 +40,8 @@ std::uint64_t request_digest(const PlanRequest& r) {
   d.add_all(r.goal.orientation.coeffs());
   d.add(static_cast<std::uint64_t>(r.goal_object.has_value()));
   d.add(static_cast<std::uint64_t>(r.goal_object.value_or(0)));
+  // Mixed in only when set, so that every pose request keeps the digest it always had.
+  if (r.goal_configuration) d.add_all(*r.goal_configuration);
   d.add(r.approach_distance_m);
   d.add(r.approach_step_m);
   d.add(hash_name(r.planner));

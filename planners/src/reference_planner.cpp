@@ -233,6 +233,10 @@ void validate(const PlanRequest& r, const models::CollisionModel& model) {
       std::abs(r.goal.orientation.norm() - 1.0) > 1e-6) {
     throw InputError(where, "goal: expected a finite position and a unit quaternion");
   }
+  if (r.goal_configuration &&
+      (!r.goal_configuration->allFinite() || !limits.within(*r.goal_configuration))) {
+    throw InputError(where, "goal_configuration: expected finite joints within the j2/j3 limits");
+  }
   if (r.goal_object && *r.goal_object >= model.scene().objects().size()) {
     throw InputError(where, "goal_object: index " + std::to_string(*r.goal_object) +
                                 " is not an object of the scene");
@@ -333,13 +337,25 @@ PlanResult ReferencePlanner::plan(const PlanRequest& request) const {
   models::MotionCheckOptions approach_motion = pw.motion;
   approach_motion.request = touching;
 
+  PlanResult result;
+  std::optional<Joints> target;
+  std::vector<Joints> approach_path;
+  if (request.goal_configuration) {
+    target = models::wrap_joints(*request.goal_configuration);
+    if (const auto hit = pw.world.collide(ArmState{*target, pw.gripper}, pw.request);
+        hit.in_collision) {
+      return make_result(PlanStatus::kNoPath,
+                         "the goal configuration collides: " + std::string(hit.pair.name_a) +
+                             " with " + std::string(hit.pair.name_b));
+    }
+  }
   const InverseKinematics ik(request.ik);
   RandomStream ik_stream = root.split("ik");
-  const IkResult solutions = ik.solve(approach, start, ik_stream, &pw.world,
-                                      has_approach ? pw.request : touching, pw.gripper);
-  PlanResult result;
+  const IkResult solutions = target ? IkResult{}
+                                    : ik.solve(approach, start, ik_stream, &pw.world,
+                                               has_approach ? pw.request : touching, pw.gripper);
   result.ik_solutions = static_cast<int>(solutions.solutions.size());
-  if (!solutions.found()) {
+  if (!target && !solutions.found()) {
     result.status = PlanStatus::kNoIkSolution;
     result.message = "no collision-free configuration reaches the approach pose (" +
                      std::to_string(solutions.converged) + " of " +
@@ -349,9 +365,8 @@ PlanResult ReferencePlanner::plan(const PlanRequest& request) const {
   }
 
   // The nearest approach configuration whose straight approach is free.
-  std::optional<Joints> target;
-  std::vector<Joints> approach_path;
   for (const IkSolution& s : solutions.solutions) {
+    if (target) break;
     if (!has_approach) {
       target = s.q;
       break;

@@ -263,9 +263,12 @@ class Controller final : public Component<SimState> {
   const Parts& p_;
 };
 
+/// q ← q + q̇ dt unless the motion collides. With `move_arm` false (hardware in the loop: the
+/// robot moves, the arm state is measured) only the check: a colliding command becomes zero.
 class Integrate final : public Component<SimState> {
  public:
-  explicit Integrate(const Parts& parts) : Component("integrate", Phase::kIntegrate), p_(parts) {}
+  Integrate(const Parts& parts, bool move_arm)
+      : Component("integrate", Phase::kIntegrate), p_(parts), move_arm_(move_arm) {}
   UpdateStatus update(const Context<SimState>& ctx, SimState* next, RandomStream*) const override {
     const SimState& s = ctx.state();
     const models::ArmState to = p_.controller.integrate(s.arm, s.joint_command, ctx.clock().dt());
@@ -287,8 +290,11 @@ class Integrate final : public Component<SimState> {
       next->collision_a = check.pair.name_a;
       next->collision_b = check.pair.name_b;
       next->world.set_state(s.arm);
-    } else {
+      if (!move_arm_) next->joint_command.qdot.setZero();
+    } else if (move_arm_) {
       next->arm = to;
+    } else {
+      next->world.set_state(s.arm);
     }
     return UpdateStatus::ok();
   }
@@ -309,6 +315,7 @@ class Integrate final : public Component<SimState> {
 
  private:
   const Parts& p_;
+  bool move_arm_;
 };
 
 class TaskMonitor final : public Component<SimState> {
@@ -386,7 +393,7 @@ Simulation::Simulation(Scenario scenario, SimulationOptions options,
   kernel_->add(std::make_unique<Estimation>(p));
   kernel_->add(std::make_unique<Arbitration>(p, s.assistance.estimator));
   kernel_->add(std::make_unique<Controller>(p));
-  if (options_.integrate) kernel_->add(std::make_unique<Integrate>(p));
+  kernel_->add(std::make_unique<Integrate>(p, options_.integrate));
   kernel_->add(std::make_unique<TaskMonitor>(p));
 }
 

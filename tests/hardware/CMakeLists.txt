@@ -6,6 +6,7 @@ telos_test(telos_hardware_tests
     fault_injector_test.cpp
     fuzz/packet_mutation_test.cpp
     hil_loop_test.cpp
+    hil_safety_test.cpp
     hil_status_line_test.cpp
     lateness_histogram_test.cpp
     mico_plant_test.cpp

@@ -1,5 +1,6 @@
 telos_test(telos_scenarios_tests
   SOURCES
+    hil_trial_test.cpp
     inference_section_test.cpp
     scenario_test.cpp
     simulation_test.cpp

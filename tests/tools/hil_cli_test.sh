@@ -15,29 +15,7 @@ set -u
 telos=$1
 fake=$2
 src=$3
-work=$(mktemp -d)
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill "$p" 2> /dev/null; wait "$p" 2> /dev/null; done
-  rm -rf "$work"
-}
-trap cleanup EXIT
-fail() { echo "FAIL: $*"; exit 1; }
-
-# Starts a fake arm on a free port with the given flags; sets $port once it listens.
-start_fake_arm() {
-  local log=$1
-  shift
-  "$fake" --port 0 "$@" > "$log" 2>&1 &
-  pids+=($!)
-  port=""
-  for _ in $(seq 1 50); do
-    port=$(head -1 "$log" | sed -n 's/.*"event":"listening","port":\([0-9]*\).*/\1/p')
-    [ -n "$port" ] && return 0
-    sleep 0.1
-  done
-  fail "the fake arm did not start: $(cat "$log")"
-}
+. "$(dirname "$0")/fake_arm_harness.sh"
 
 scenario="$src/scenarios/paper/task1-joystick.yaml"
 sets=(--set operator.goal=bottle_left --set operator.params.beta_true=20
@@ -77,8 +55,8 @@ jq -n --argjson run "$(cat "$work/run/summary.json")" --argjson hil "$(cat "$wor
     "$(metric "$work/hil" task.time_s) s, cc $(metric "$work/hil" rbii-2.correct_confident_pct) %"
 [ "$(jq -r .status "$work/hil/timing.json")" = completed ] || fail "timing.json status"
 grep -q "^hil: completed" "$work/hil.out" || fail "no HIL status line: $(cat "$work/hil.out")"
-# The trace has the columns of telos run but the collision ones (no integrate phase).
-[ "$(head -1 "$work/hil/trace.csv")" = "$(head -1 "$work/run/trace.csv" | sed 's/,collision,collision_a,collision_b//')" ] ||
+# The trace has the columns of telos run, the collision guard's included.
+[ "$(head -1 "$work/hil/trace.csv")" = "$(head -1 "$work/run/trace.csv")" ] ||
   fail "trace header differs from telos run's"
 
 # The run printed a status line per second of the trial (not a terminal: whole lines), with the

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cerrno>
@@ -19,6 +20,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "telos/core/input_error.hpp"
 #include "telos/core/random_stream.hpp"
@@ -52,6 +54,7 @@ struct Options {
   int watchdog_ticks = 2;
   double dt_ms = 10;
   bool realtime = false;
+  std::vector<double> start_joints;  ///< empty: Kinova's home pose
 };
 
 nlohmann::json fault_json(const FaultCounters& c) {
@@ -146,6 +149,7 @@ class FakeArm {
     d.plant = &plant;
     d.dt_s = o.dt_ms * 1e-3;
     d.watchdog_ticks = o.watchdog_ticks;
+    if (!o.start_joints.empty()) std::copy_n(o.start_joints.begin(), 6, d.initial_joints.begin());
     return d;
   }
   static FaultOptions faults(const Options& o, const std::string& direction) {
@@ -305,6 +309,8 @@ int main(int argc, char** argv) {
   app.add_option("--watchdog-ticks", o.watchdog_ticks, "stop when no valid command for N ticks")
       ->check(CLI::Range(1, 1000));
   app.add_option("--dt-ms", o.dt_ms, "driver tick, ms")->check(CLI::Range(1.0, 1000.0));
+  app.add_option("--start-joints", o.start_joints, "the arm's joints at start, 6 values in rad")
+      ->expected(6);
   app.add_flag("--realtime", o.realtime, "ask for SCHED_FIFO and locked memory (best effort)");
   try {
     app.parse(argc, argv);

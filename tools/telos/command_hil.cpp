@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "telos/command_registry.hpp"
+#include "telos/core/clock.hpp"
 #include "telos/core/csv_trace_writer.hpp"
 #include "telos/core/input_error.hpp"
 #include "telos/hardware/bridge.hpp"
@@ -24,6 +25,7 @@
 #include "telos/hardware/hil_status_line.hpp"
 #include "telos/hardware/pacer.hpp"
 #include "telos/hardware/realtime.hpp"
+#include "telos/hardware/stop_signals.hpp"
 #include "telos/hardware/udp_robot_link.hpp"
 #include "telos/set_option.hpp"
 #if TELOS_HAVE_ROS
@@ -31,6 +33,7 @@
 #include "telos/hardware/ros/ros_joy_input.hpp"
 #include "telos/hardware/ros/ros_robot_link.hpp"
 #endif
+#include "telos/scenarios/hil_trial.hpp"
 #include "telos/scenarios/scenario.hpp"
 #include "telos/scenarios/simulation.hpp"
 #include "telos/scenarios/trial_summary.hpp"
@@ -52,6 +55,7 @@ struct HilArgs {
   std::string status = "auto";
   bool realtime = false;
   bool quiet = false;
+  bool no_move_to_start = false;
 };
 
 constexpr int kExitControllerFailed = 3;  // like `telos run`: the kernel failed
@@ -168,6 +172,23 @@ void print_outcome(const HilArgs& args, const sc::Scenario& scenario, const sc::
   }
 }
 
+/// The handshake, then the trial's decision on moving to `robot.start` from the arm's first
+/// measured state (planned here, before the paced trial loop). Returns the handshake's ticks.
+std::int64_t prepare_trial(const HilArgs& args, const hw::PacerOptions& pacer_options,
+                           const hw::HilRunOptions& run_options, hw::Bridge* bridge,
+                           sc::HilTrial* trial) {
+  hw::Pacer handshake(pacer_options);
+  std::int64_t ticks = 0;
+  const auto first = hw::await_first_state(handshake, *bridge, run_options, &ticks);
+  if (!first) return ticks;  // no driver, a bad state or a signal: run_hil ends at once
+  trial->prepare(*first);
+  if (trial->moved() && !args.quiet) {
+    std::printf("hil: moving the arm to robot.start first (%.1f s planned)\n",
+                trial->move_duration_s());
+  }
+  return ticks;
+}
+
 void hil(const HilArgs& args, int* exit_code) {
   // Every input is checked before anything moves.
   auto scenario = sc::load_scenario(args.scenario, telos::cli::parse_set_options(args.sets));
@@ -214,11 +235,13 @@ void hil(const HilArgs& args, int* exit_code) {
   if (ec)
     throw telos::InputError({out.string()}, "cannot create the output folder: " + ec.message());
 
-  const sc::Simulation sim(scenario, sc::SimulationOptions{.integrate = false});
-  const std::uint64_t seed = scenario.trial.seed;
-  auto ctx = sim.make_context(seed);
-  const auto& kernel = sim.kernel();
+  sc::HilTrialOptions trial_options;
+  trial_options.trial_ticks = telos::Clock(scenario.trial.dt_s).ticks(duration_s);
+  trial_options.move_to_start = !args.no_move_to_start;
+  sc::HilTrial trial(scenario, trial_options, scenario.trial.seed);
 
+  // From here on a stop signal ends the run with the arm stopped, not the process.
+  const hw::StopSignals stop_signals;
   if (args.realtime) {
     const hw::RealtimeResult rt = hw::request_realtime();
     if (!args.quiet && !rt.message.empty()) std::printf("realtime: %s\n", rt.message.c_str());
@@ -248,67 +271,66 @@ void hil(const HilArgs& args, int* exit_code) {
   hw::Bridge bridge(link, hw::BridgeOptions{});
   hw::PacerOptions pacer_options;
   pacer_options.dt_s = scenario.trial.dt_s;
-  hw::Pacer pacer(pacer_options);
   hw::HilRunOptions run_options;
-  run_options.max_ticks = ctx.clock().ticks(duration_s);
+  run_options.stop_signal = &hw::StopSignals::flag();
+  // The handshake first: the move to the start is planned from where the arm is. A refusal
+  // throws; the bridge's destructor then stops the arm.
+  const std::int64_t handshake_ticks =
+      prepare_trial(args, pacer_options, run_options, &bridge, &trial);
+  run_options.max_ticks = trial.max_loop_ticks();
+  hw::Pacer pacer(pacer_options);
 
   const auto trace_path = out / "trace.csv";
   const auto trace_tmp = out / "trace.csv.tmp";
-  telos::KernelStatus status{telos::KernelStatus::Kind::kRunning, "", 0};
   hw::HilResult hil_result;
   hw::HilStatusLine status_line(style, stdout, scenario.trial.dt_s);
   {
     telos::CsvTraceWriter trace(trace_tmp);
-    kernel.begin_trace(trace);
+    trial.simulation().kernel().begin_trace(trace);
     bool input_fault_noted = false;
     hil_result = hw::run_hil(pacer, bridge, run_options, [&](const hw::HilTickInput& in) {
-      auto& state = ctx.mutable_state();
-      for (int j = 0; j < 6; ++j)
-        state.arm.q[j] = in.state->joint_angle[static_cast<std::size_t>(j)];
-      state.arm.gripper = in.state->gripper;
-      state.world.set_state(state.arm);
       const hw::InputSample* sample_ptr = nullptr;
       if (input) sample_ptr = &input->poll();
 #if TELOS_HAVE_ROS
       if (joy) sample_ptr = &joy->poll();
 #endif
+      telos::models::DeviceSignal signal;
       if (sample_ptr != nullptr) {
-        const hw::InputSample& sample = *sample_ptr;
-        state.external_signal = to_signal(sample);
-        if (!sample.connected && !input_fault_noted) {
+        signal = to_signal(*sample_ptr);
+        if (!sample_ptr->connected && !input_fault_noted) {
           bridge.note_fault(hw::HilFault::kInputDevice);
           input_fault_noted = true;
         }
       }
-      status = kernel.step(ctx, &trace);
-      status_line.update(in.tick,
-                         tick_status(scenario, ctx.state(), bridge, in, ctx.clock().time(in.tick)));
-      hw::HilCommand cmd;
-      if (status.kind == telos::KernelStatus::Kind::kFailed) {
-        cmd.verdict = hw::HilCommand::Verdict::kFail;
-        cmd.message = status.message;
-        return cmd;
-      }
-      const auto& jc = ctx.state().joint_command;
-      for (int j = 0; j < 6; ++j) cmd.velocity[static_cast<std::size_t>(j)] = jc.qdot[j];
-      cmd.gripper_rate = jc.gripper_rate;
-      if (status.kind == telos::KernelStatus::Kind::kReachedTermination) {
-        cmd.verdict = hw::HilCommand::Verdict::kFinish;
-        cmd.message = status.message;
+      const std::int64_t tick = trial.trial_ticks_run();
+      hw::HilCommand cmd = trial.step(in, sample_ptr != nullptr ? &signal : nullptr, &trace);
+      if (trial.trial_ticks_run() > tick) {
+        status_line.update(tick, tick_status(scenario, trial.context().state(), bridge, in,
+                                             trial.context().clock().time(tick)));
       }
       return cmd;
     });
     trace.end();
   }
   status_line.finish();
+  hil_result.handshake_ticks += handshake_ticks;
+  hil_result.move_ticks = trial.move_ticks();
+  hil_result.kernel_ticks = trial.trial_ticks_run();
   std::filesystem::rename(trace_tmp, trace_path, ec);
   if (ec)
     throw telos::InputError({trace_path.string()}, "cannot rename into place: " + ec.message());
 
-  sc::TrialResult result = sim.result(ctx, status, seed);
+  sc::TrialResult result = trial.result();
+  const bool interrupted = hil_result.stop == hw::HilStop::kInterrupted;
   const bool hardware_fault = hil_result.stop != hw::HilStop::kCompleted &&
-                              hil_result.stop != hw::HilStop::kControllerFailed;
+                              hil_result.stop != hw::HilStop::kControllerFailed && !interrupted;
   if (hardware_fault) result.status = "failed: hil: " + hil_result.status_text();
+  if (interrupted) result.status = "interrupted";
+  if (hil_result.stop == hw::HilStop::kControllerFailed && !result.status.starts_with("failed")) {
+    // An exception inside a tick, or a move to the start that never arrived: the kernel never
+    // got to say so.
+    result.status = "failed: " + hil_result.message;
+  }
   sc::SummaryProvenance provenance;
   provenance.command = telos::cli::command_line();
   provenance.overrides = telos::cli::parse_set_options(args.sets);
@@ -337,7 +359,9 @@ void hil(const HilArgs& args, int* exit_code) {
   }
 #endif
   print_outcome(args, scenario, result, hil_result, link, out, hardware_fault);
-  if (hardware_fault) {
+  if (interrupted) {
+    *exit_code = hw::exit_code_for_signal(hil_result.signal);
+  } else if (hardware_fault) {
     *exit_code = kExitHardwareFault;
   } else if (result.status.starts_with("failed")) {
     *exit_code = kExitControllerFailed;
@@ -371,6 +395,9 @@ const bool hil_registered = telos::cli::register_command(
                        "lines or none");
        cmd->add_flag("--realtime", args->realtime,
                      "ask for SCHED_FIFO and locked memory (best effort)");
+       cmd->add_flag("--no-move-to-start", args->no_move_to_start,
+                     "refuse to run when the arm is away from robot.start instead of moving it "
+                     "there first (docs/hardware.md)");
        cmd->add_flag("--quiet", args->quiet, "print nothing unless the run ended by a fault");
        cmd->callback([args, exit_code] { hil(*args, exit_code); });
      }});

@@ -7,6 +7,7 @@
 
 #include "telos/hardware/arm_limits.hpp"
 #include "telos/hardware/robot_link.hpp"
+#include "telos/hardware/state_check.hpp"
 
 namespace telos::hardware {
 
@@ -20,6 +21,8 @@ enum class HilStop : std::uint8_t {
   kDriverUnreachable,  ///< the transport says nothing listens (driver killed) and state stopped
   kStaleState,         ///< the newest state echoes a command more than `stale_state_ticks` old
   kFellBehind,         ///< the pacer lost more than its `max_ticks_behind` ticks
+  kBadState,           ///< the driver reported an impossible state (see state_check.hpp)
+  kInterrupted,        ///< a stop signal (SIGINT, SIGTERM, SIGHUP) ended the run
 };
 
 /// "completed", "missing-state", … as written in reports.
@@ -40,8 +43,10 @@ enum class HilFault : std::uint8_t {
   kOverrun,            ///< a tick started later than the pacer's threshold
   kFellBehind,         ///< the pacer stopped the run
   kInputDevice,        ///< the input device failed (set by the caller)
+  kBadState,           ///< a state with impossible values (out of range, non-finite, unknown bits)
+  kCollision,          ///< a commanded motion would have collided and was replaced by zero
 };
-inline constexpr int kHilFaultCount = 13;
+inline constexpr int kHilFaultCount = 15;
 
 /// "state-loss", "driver-watchdog", … as written in reports.
 [[nodiscard]] std::string_view hil_fault_name(HilFault fault);
@@ -59,6 +64,8 @@ struct BridgeOptions {
   std::int64_t latency_warning_ticks = 5;
   /// Zero-velocity stop commands sent when the run ends (UDP may lose one).
   int stop_repeats = 3;
+  /// A state outside these ranges ends the run as `kBadState` (the arm's joint limits).
+  StateRanges state_ranges;
 };
 
 /// What the bridge saw over a run.
@@ -77,12 +84,17 @@ struct BridgeReport {
 /// every command is finite and within the limits, missing or stale state is a fault that ends
 /// the run, and the run always ends with zero-velocity stop commands.
 ///
-/// Per tick: `begin_tick` (plant phase: take the newest state, check the link), then `send`
-/// (integrate phase). Allocates nothing per tick.
+/// Per tick: `begin_tick` (plant phase: take the newest state, check the link and the state's
+/// values), then `send` (integrate phase). Allocates nothing per tick. A bridge that sent any
+/// command and is destroyed without `finish` (an exception unwinding past the loop) sends the
+/// stop commands from its destructor.
 class Bridge {
  public:
   /// `link` must outlive the bridge.
   Bridge(RobotLink& link, BridgeOptions options);
+  ~Bridge();
+  Bridge(const Bridge&) = delete;
+  Bridge& operator=(const Bridge&) = delete;
 
   /// Polls the link for tick `tick` (kernel ticks, consecutive from 0). Returns the fresh state if
   /// one arrived; `stop()` tells whether the run must end now.
@@ -107,12 +119,15 @@ class Bridge {
   /// Records a fault observed outside the bridge (input device, pacer).
   void note_fault(HilFault f) { faults_ |= 1U << static_cast<unsigned>(f); }
   [[nodiscard]] const BridgeReport& report() const { return report_; }
+  /// What was wrong with the state that ended the run as `kBadState` (`kNone` otherwise).
+  [[nodiscard]] const StateVerdict& bad_state() const { return bad_state_; }
   [[nodiscard]] const BridgeOptions& options() const { return options_; }
   [[nodiscard]] RobotLink& link() { return *link_; }
   [[nodiscard]] const RobotLink& link() const { return *link_; }
 
  private:
   void transmit(std::int64_t tick, const SafeCommand& safe, std::uint16_t extra_flags);
+  void reject_state(const StateVerdict& verdict);
 
   RobotLink* link_;
   BridgeOptions options_;
@@ -121,7 +136,9 @@ class Bridge {
   CommandPacket last_command_;
   std::uint32_t next_sequence_ = 1;
   std::int64_t ticks_since_state_ = 0;
+  std::int64_t last_tick_ = 0;
   bool finished_ = false;
+  StateVerdict bad_state_;
   std::uint32_t faults_ = 0;
   BridgeReport report_;
 };

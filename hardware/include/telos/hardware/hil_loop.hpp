@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -39,6 +40,9 @@ struct HilRunOptions {
   /// the `overrun` fault only when they exceed this fraction of its ticks. A few late ticks are
   /// normal on a desktop kernel and not a fault.
   double overrun_fault_fraction = 0.05;
+  /// Read at the start of every paced tick: nonzero (a signal number, see `StopSignals`) ends
+  /// the run as `kInterrupted` with the stop commands. Null: never.
+  const std::atomic<int>* stop_signal = nullptr;
 };
 
 /// The outcome of `run_hil`.
@@ -51,6 +55,10 @@ struct HilResult {
   BridgeReport bridge;
   LinkCounters link;
   std::vector<std::string> faults;  ///< names of every `HilFault` observed, in enum order
+  int signal = 0;                   ///< the stop signal that ended the run (kInterrupted), else 0
+  /// Paced ticks the controller spent before its trial began (moving the arm to the start); set
+  /// by the caller, who also leaves them out of `kernel_ticks`.
+  std::int64_t move_ticks = 0;
 
   /// Whether the overruns exceeded `HilRunOptions::overrun_fault_fraction` of the ticks.
   bool overrun_fault = false;
@@ -69,7 +77,8 @@ struct HilResult {
 ///
 ///     repeat:
 ///       slot = pacer.next()                     // sleeps; stop if fell behind
-///       state = bridge.begin_tick(...)          // poll; missing/stale state → stop
+///       if a stop signal came: stop (interrupted)
+///       state = bridge.begin_tick(...)          // poll; missing/stale/bad state → stop
 ///       if no state ever yet: send zero (handshake; the driver learns our address), continue
 ///       cmd = step({kernel_tick, state, ...})   // the kernel
 ///       bridge.send(kernel_tick, cmd)           // made safe, then sent
@@ -77,7 +86,17 @@ struct HilResult {
 ///     bridge.finish(...)                        // zero-velocity stop commands, always
 ///
 /// `step` runs on the calling thread. Never throws for link faults; they end the run with a
-/// status.
+/// status. An exception from `step` (or the pacer, or the link) ends the run as
+/// `kControllerFailed` with the exception's text as the message, after the stop commands: it
+/// does not propagate, so the caller still writes its outputs.
 HilResult run_hil(Pacer& pacer, Bridge& bridge, const HilRunOptions& options, const HilStep& step);
+
+/// The handshake alone, before `run_hil` (to plan from the arm's measured pose): paced ticks of
+/// zero commands until the first state arrives. Returns it, or nothing when the bridge stopped
+/// (no driver, a bad state) or a stop signal came; `run_hil` then ends at once with that
+/// status. `handshake_ticks`, if given, receives the ticks it took.
+std::optional<StatePacket> await_first_state(Pacer& pacer, Bridge& bridge,
+                                             const HilRunOptions& options,
+                                             std::int64_t* handshake_ticks = nullptr);
 
 }  // namespace telos::hardware

@@ -35,6 +35,10 @@ struct PlanRequest {
   /// The scene object the goal grasps (index into `Scene::objects()`): the straight approach
   /// and the goal configuration may touch it. Nothing for a free goal.
   std::optional<std::size_t> goal_object;
+  /// When set, plan to this configuration (rad) instead of to `goal`: no IK and no approach
+  /// (`goal` is then only checked to be a valid pose). Used to bring a real arm to a
+  /// scenario's start before a hardware-in-the-loop trial.
+  std::optional<Joints> goal_configuration;
   /// Back-off of the approach (pre-grasp) pose along −z of the goal frame (m); 0: none.
   double approach_distance_m = 0.10;
   /// Spacing of the straight approach's waypoints (m).

@@ -13,9 +13,11 @@
 ///     integrate    q ← q + q̇ dt unless the motion collides (then a collision event, no motion)
 ///     record       task completion (gripper closed at the intended goal) ends the trial
 ///
-/// For hardware in the loop (`telos hil`), `SimulationOptions::integrate = false` leaves the
-/// integrate phase out: the caller writes the measured arm into the state before each tick and
-/// sends the controller's `joint_command` to the robot. `SimState::external_signal`, when set,
+/// For hardware in the loop (`telos hil`), `SimulationOptions::integrate = false` makes the
+/// integrate phase a collision guard: the caller writes the measured arm into the state before
+/// each tick and sends the controller's `joint_command` to the robot; a command whose motion
+/// over the tick would collide becomes zero (joint velocities; the gripper rate stays) and is
+/// recorded as a collision event, as in simulation. `SimState::external_signal`, when set,
 /// replaces the simulated operator by a real input device.
 
 #include <array>
@@ -103,10 +105,11 @@ struct TrialResult {
 
 /// How a `Simulation` is put together.
 struct SimulationOptions {
-  /// Include the integrate phase (q ← q + q̇ dt with collision checks). False for hardware in
-  /// the loop, where the robot moves and the caller writes its measured state into `SimState::arm`
-  /// (and the collision world) before each tick; the trace then has no collision columns and
-  /// `task.collisions` stays 0.
+  /// Integrate the arm (q ← q + q̇ dt with collision checks). False for hardware in the loop,
+  /// where the robot moves and the caller writes its measured state into `SimState::arm` (and
+  /// the collision world) before each tick; the integrate phase then only guards: a command
+  /// whose motion would collide becomes zero and counts in `task.collisions`, with the same
+  /// trace columns.
   bool integrate = true;
 };
 
