@@ -8,6 +8,9 @@ set_tests_properties(cli.sweep_real_scenario PROPERTIES TIMEOUT 300)
 add_test(NAME cli.hil
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_cli_test.sh $<TARGET_FILE:telos>
                  $<TARGET_FILE:telos-fake-arm> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.hil_move_and_guard
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_start_test.sh $<TARGET_FILE:telos>
+                 $<TARGET_FILE:telos-fake-arm> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.hil_signals
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_signal_test.sh $<TARGET_FILE:telos>
                  $<TARGET_FILE:telos-fake-arm> ${PROJECT_SOURCE_DIR})
