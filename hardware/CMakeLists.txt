@@ -17,6 +17,7 @@ telos_library(hardware
     src/pacer.cpp
     src/protocol.cpp
     src/realtime.cpp
+    src/recorded_input.cpp
     src/state_check.cpp
     src/stop_signals.cpp
     src/udp_robot_link.cpp

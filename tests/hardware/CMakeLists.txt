@@ -8,6 +8,7 @@ telos_test(telos_hardware_tests
     hil_loop_test.cpp
     hil_safety_test.cpp
     hil_status_line_test.cpp
+    input_device_conformance_test.cpp
     lateness_histogram_test.cpp
     mico_plant_test.cpp
     packet_receiver_test.cpp

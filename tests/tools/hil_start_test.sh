@@ -5,9 +5,9 @@
 #     one line naming robot.start and the distance, exit code 2, no trace, and the arm never moved;
 #  2. the same arm without the flag: it is moved at no more than 20 % of each joint's speed limit,
 #     timing.json counts the move's ticks, and the trial's first trace row is at the start;
-#  3. a wall 10 cm in front of the hand and a joystick (evdev through a FIFO) held forward: the
-#     trace records collision events against the wall, the commanded joint motion of those ticks
-#     is zero, and the summary counts them.
+#  3. a wall 10 cm in front of the hand and a joystick held forward (a recorded device log,
+#     --input log:FILE): the trace records collision events against the wall, the summary counts
+#     them, and the arm is held still on zero commands.
 # Every process is bounded (--max-s, --duration, timeout) and killed by its PID on every way out.
 set -u
 telos=$1
@@ -64,24 +64,14 @@ awk -F, -v n="$move_ticks" 'NR == 1 { next }
 # 3. A wall in front of the hand, the joystick held forward (+x).
 sed 's|^  objects:|  objects:\n    - {name: wall, shape: box, size: [0.02, 0.8, 0.8], position: [0.32, -0.2, 0.4]}|' \
   "$scenario" > "$work/wall.yaml"
-cat > "$work/joy.map" << 'MAP'
-device joystick
-axis x     ABS_X  -32768 32767
-axis y     ABS_Y  -32768 32767
-axis twist ABS_RZ -32768 32767
-button mode BTN_TRIGGER
-MAP
-mkfifo "$work/joy"
-exec 3<> "$work/joy"  # this shell holds the only writer; children do not inherit it (3>&-)
-python3 -c 'import struct, sys
-sys.stdout.buffer.write(struct.pack("<qqHHi", 0, 0, 3, 0, 32767) + struct.pack("<qqHHi", 0, 0, 0, 0, 0))' >&3
-start_fake_arm "$work/fake3.out" --max-s 20 --log "$work/fake3.csv" 3>&-
+# The joystick held forward for the whole trial, as a recorded device log (--input log:FILE).
+printf 't_s,x,y,twist,mode_button,pressure\n0,1,0,0,0,0\n3,1,0,0,0,0\n' > "$work/forward.csv"
+start_fake_arm "$work/fake3.out" --max-s 20 --log "$work/fake3.csv"
 timeout 20 "$telos" hil "$work/wall.yaml" --robot "udp://127.0.0.1:$port" \
-  --input "evdev:$work/joy" --map "$work/joy.map" --set planner.name=straight-line \
+  --input "log:$work/forward.csv" --set planner.name=straight-line \
   --set operator.goal=bottle_left --duration 3 --status none --realtime --out "$work/wall" \
-  > "$work/wall.out" 2>&1 3>&-
+  > "$work/wall.out" 2>&1
 code=$?
-exec 3>&-
 [ $code -eq 0 ] || fail "wall run: exit code $code: $(cat "$work/wall.out")"
 collisions=$(jq -r '.metrics["task.collisions"]' "$work/wall/summary.json")
 [ "$collisions" -gt 20 ] || fail "task.collisions $collisions"

@@ -1,5 +1,6 @@
 // `telos hil SCENARIO --robot udp://HOST:PORT | ros:PREFIX
-//     [--input sim | --input evdev:DEV --map FILE | --input ros:TOPIC --map FILE] ...`:
+//     [--input sim | --input evdev:DEV --map FILE | --input ros:TOPIC --map FILE
+//      | --input log:FILE] ...`:
 // one trial of a scenario against a robot driver, paced by the wall clock (docs/hardware.md,
 // docs/ros.md for the kinova-ros driver and /joy).
 //
@@ -25,6 +26,7 @@
 #include "telos/hardware/hil_status_line.hpp"
 #include "telos/hardware/pacer.hpp"
 #include "telos/hardware/realtime.hpp"
+#include "telos/hardware/recorded_input.hpp"
 #include "telos/hardware/stop_signals.hpp"
 #include "telos/hardware/udp_robot_link.hpp"
 #include "telos/set_option.hpp"
@@ -64,12 +66,18 @@ constexpr int kExitHardwareFault = 4;     // the link, the driver or the pacer e
 
 /// Which operator input `--input` names.
 struct InputChoice {
-  enum class Kind : std::uint8_t { kSim, kEvdev, kRos };
+  enum class Kind : std::uint8_t { kSim, kEvdev, kRos, kLog };
   Kind kind = Kind::kSim;
   std::string where;  ///< the evdev device path or the ROS topic
 };
 
 InputChoice input_choice(const HilArgs& args) {
+  if (args.input.starts_with("log:") && args.input.size() > 4) {
+    if (!args.map.empty()) {
+      throw telos::InputError({"--map"}, "a recorded device log (--input log:FILE) needs no --map");
+    }
+    return {InputChoice::Kind::kLog, args.input.substr(4)};
+  }
   if (args.input == "sim") {
     if (!args.map.empty()) {
       throw telos::InputError({"--map"},
@@ -89,8 +97,8 @@ InputChoice input_choice(const HilArgs& args) {
     }
   }
   throw telos::InputError(
-      {"--input"},
-      "expected 'sim', 'evdev:/dev/input/eventN' or 'ros:TOPIC', got '" + args.input + "'");
+      {"--input"}, "expected 'sim', 'evdev:/dev/input/eventN', 'ros:TOPIC' or 'log:FILE', got '" +
+                       args.input + "'");
 }
 
 void check_device_kind(bool joystick, const std::string& map,
@@ -205,15 +213,20 @@ void hil(const HilArgs& args, int* exit_code) {
   if (!ros_robot) link_options.driver = hw::parse_udp_url(args.robot);
   const InputChoice choice = input_choice(args);
   const hw::StatusStyle style = status_style(args);
-  std::optional<hw::EvdevInput> input;
+  // The operator's device, when a real (or recorded) one replaces the simulated operator.
+  std::unique_ptr<hw::InputDevice> input;
 #if TELOS_HAVE_ROS
   std::optional<hw::ros::JoyMapping> joy_mapping;
-  std::unique_ptr<hw::ros::RosJoyInput> joy;
+  hw::ros::RosJoyInput* joy = nullptr;
 #endif
   if (choice.kind == InputChoice::Kind::kEvdev) {
     hw::EvdevMapping mapping = hw::EvdevMapping::load(args.map);
     check_device_kind(mapping.kind == hw::InputDeviceKind::kJoystick, args.map, scenario);
-    input.emplace(hw::EvdevInput::open(choice.where, std::move(mapping)));
+    input =
+        std::make_unique<hw::EvdevInput>(hw::EvdevInput::open(choice.where, std::move(mapping)));
+  } else if (choice.kind == InputChoice::Kind::kLog) {
+    input = std::make_unique<hw::RecordedInput>(
+        hw::RecordedInput::load(choice.where, scenario.trial.dt_s));
   } else if (choice.kind == InputChoice::Kind::kRos) {
 #if TELOS_HAVE_ROS
     joy_mapping = hw::ros::JoyMapping::load(args.map);
@@ -256,7 +269,9 @@ void hil(const HilArgs& args, int* exit_code) {
     link_holder = std::move(l);
   }
   if (joy_mapping) {
-    joy = std::make_unique<hw::ros::RosJoyInput>(choice.where, *joy_mapping);
+    auto device = std::make_unique<hw::ros::RosJoyInput>(choice.where, *joy_mapping);
+    joy = device.get();
+    input = std::move(device);
   }
   if (ros_link != nullptr && !ros_link->wait_for_driver(kRosConnectTimeoutS) && !args.quiet) {
     std::printf("ros: the driver at %s did not connect within %.0f s\n", ros_options.prefix.c_str(),
@@ -291,9 +306,6 @@ void hil(const HilArgs& args, int* exit_code) {
     hil_result = hw::run_hil(pacer, bridge, run_options, [&](const hw::HilTickInput& in) {
       const hw::InputSample* sample_ptr = nullptr;
       if (input) sample_ptr = &input->poll();
-#if TELOS_HAVE_ROS
-      if (joy) sample_ptr = &joy->poll();
-#endif
       telos::models::DeviceSignal signal;
       if (sample_ptr != nullptr) {
         signal = to_signal(*sample_ptr);
@@ -349,9 +361,6 @@ void hil(const HilArgs& args, int* exit_code) {
     std::printf("input: %s\n", input->fault_message().c_str());
   }
 #if TELOS_HAVE_ROS
-  if (joy && joy->fault() != hw::InputFault::kNone && !args.quiet) {
-    std::printf("input: %s\n", joy->fault_message().c_str());
-  }
   if (ros_link != nullptr) {
     const hw::ros::RosLinkReport r = ros_link->report();
     if (r.master_lost) std::printf("ros: the master stopped answering\n");
@@ -380,8 +389,9 @@ const bool hil_registered = telos::cli::register_command(
                        "driver (e.g. ros:m1n6s200_driver)")
            ->required();
        cmd->add_option("--input", args->input,
-                       "operator: 'sim' (simulated), 'evdev:/dev/input/eventN' (a real device) or "
-                       "'ros:TOPIC' (sensor_msgs/Joy, e.g. ros:/joy)");
+                       "operator: 'sim' (simulated), 'evdev:/dev/input/eventN' (a real device), "
+                       "'ros:TOPIC' (sensor_msgs/Joy, e.g. ros:/joy) or 'log:FILE' (a recorded "
+                       "device log)");
        cmd->add_option("--map", args->map,
                        "mapping file (evdev with --input evdev:..., joy with --input ros:...)");
        cmd->add_option("--duration", args->duration_s,

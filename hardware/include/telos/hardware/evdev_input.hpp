@@ -5,30 +5,10 @@
 #include <vector>
 
 #include "telos/hardware/evdev_mapping.hpp"
+#include "telos/hardware/input_device.hpp"
+#include "telos/hardware/input_sample.hpp"
 
 namespace telos::hardware {
-
-/// SPEC §10's raw device signals at one instant. Neutral (all zero, released) means no motion.
-struct InputSample {
-  double x = 0.0;            ///< joystick forward/back axis, [−1, 1]
-  double y = 0.0;            ///< joystick left/right axis, [−1, 1]
-  double twist = 0.0;        ///< joystick twist, [−1, 1]
-  bool mode_button = false;  ///< held now
-  int mode_presses = 0;      ///< presses (release → press) since the previous `poll`
-  double pressure = 0.0;     ///< Sip-N-Puff, [−1, 1], puff > 0
-  bool connected = true;     ///< false once the device failed: the sample is neutral
-};
-
-/// Why the device stopped delivering.
-enum class InputFault : std::uint8_t {
-  kNone,
-  kEndOfFile,   ///< the stream ended (writer closed)
-  kDeviceGone,  ///< ENODEV: the device was unplugged
-  kReadError,   ///< any other read error
-};
-
-/// "none", "end-of-file", "device-gone", "read-error".
-[[nodiscard]] std::string_view input_fault_name(InputFault fault);
 
 /// Reads Linux evdev `struct input_event` records from a file descriptor (a /dev/input/eventN
 /// device, or a pipe in tests) without blocking, and keeps the latest complete frame (events up
@@ -36,23 +16,23 @@ enum class InputFault : std::uint8_t {
 /// SYN_REPORT and re-reads the device's state (EVIOCGABS / EVIOCGKEY, where the fd supports it).
 /// When the device fails it records the fault and reads as neutral from then on; it never throws
 /// after construction.
-class EvdevInput {
+class EvdevInput final : public InputDevice {
  public:
   /// Takes ownership of `fd` (made non-blocking). `name` appears in messages.
   EvdevInput(int fd, EvdevMapping mapping, std::string name);
   /// Opens `path` read-only. Throws `telos::InputError` naming the path if it cannot.
   [[nodiscard]] static EvdevInput open(const std::string& path, EvdevMapping mapping);
-  ~EvdevInput();
+  ~EvdevInput() override;
   EvdevInput(EvdevInput&& other) noexcept;
   EvdevInput& operator=(EvdevInput&&) = delete;
   EvdevInput(const EvdevInput&) = delete;
   EvdevInput& operator=(const EvdevInput&) = delete;
 
   /// Reads everything available and returns the current sample (neutral after a fault).
-  const InputSample& poll();
-  [[nodiscard]] InputFault fault() const { return fault_; }
+  const InputSample& poll() override;
+  [[nodiscard]] InputFault fault() const override { return fault_; }
   /// e.g. "/dev/input/event3: device-gone (No such device)"; empty without a fault.
-  [[nodiscard]] const std::string& fault_message() const { return fault_message_; }
+  [[nodiscard]] std::string fault_message() const override { return fault_message_; }
   [[nodiscard]] std::uint64_t events() const { return events_; }
   [[nodiscard]] std::uint64_t frames() const { return frames_; }
   [[nodiscard]] std::uint64_t dropped_frames() const { return dropped_; }

@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "telos/hardware/evdev_input.hpp"
+#include "telos/hardware/input_sample.hpp"
 #include "telos/hardware/evdev_mapping.hpp"
 
 namespace telos::hardware::ros {
