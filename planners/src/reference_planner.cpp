@@ -316,6 +316,8 @@ PlanResult ReferencePlanner::plan(const PlanRequest& request) const {
   PlanWorld pw{models::CollisionWorld(model_), request.start.gripper, {}, {}, limits};
   pw.motion.resolution_m = request.motion_resolution_m;
   pw.motion.request = pw.request;
+  // A planner's motions are unrelated to each other: no distance bound carries over.
+  pw.motion.method = models::MotionCheckMethod::kExhaustive;
 
   if (const auto hit = pw.world.collide(ArmState{start, pw.gripper}, pw.request);
       hit.in_collision) {

@@ -1,5 +1,6 @@
 #include "telos/models/assist/potential_field.hpp"
 
+#include <array>
 #include <cmath>
 
 #include "telos/core/check.hpp"
@@ -55,12 +56,78 @@ Twist potential_field_twist(const Pose& end_effector, std::span<const Goal> goal
   return u;
 }
 
+namespace {
+
+// Whether a repeller at `o` pushes at `p`: exactly when `repulsion` is not zero.
+bool repels(const Vec3& p, const Vec3& o, const PotentialFieldConfig& c) {
+  const double rho = (p - o).norm();
+  return rho < c.rho0 && rho > 0.0;
+}
+
+// Repellers that push, in goal-then-obstacle order, a chunk at a time (on the stack, so the
+// batch never allocates however many there are).
+constexpr std::size_t kRepellerChunk = 32;
+constexpr std::size_t kNotAGoal = static_cast<std::size_t>(-1);
+
+struct RepellerChunk {
+  std::array<std::size_t, kRepellerChunk> goal{};  // its goal index, kNotAGoal for an obstacle
+  std::array<Vec3, kRepellerChunk> push;
+  std::size_t size = 0;
+};
+
+// Adds the chunk's pushes to every goal's sum but its own, in order.
+void add_chunk(const RepellerChunk& chunk, std::span<Twist> out) {
+  if (chunk.size == 0) return;
+  for (std::size_t g = 0; g < out.size(); ++g) {
+    Vec3 v = out[g].head<3>();
+    for (std::size_t t = 0; t < chunk.size; ++t) {
+      if (chunk.goal[t] != g) v += chunk.push[t];
+    }
+    out[g].head<3>() = v;
+  }
+}
+
+}  // namespace
+
 void potential_field_twists(const Pose& end_effector, std::span<const Goal> goals,
                             std::span<const Vec3> obstacles, const PotentialFieldConfig& config,
                             std::span<Twist> out) {
   TELOS_CHECK(out.size() == goals.size(), "one twist per goal");
-  for (std::size_t g = 0; g < goals.size(); ++g) {
-    out[g] = potential_field_twist(end_effector, goals, g, obstacles, config);
+  const std::size_t n = goals.size();
+  const Vec3& p = end_effector.position;
+  // The same sums as potential_field_twist for each goal, bit for bit, in O(n + n·r) for r
+  // repellers within ρ0 instead of O(n²): the repellers that push are found once (they do not
+  // depend on the goal) and added in the same order. The ones left out would each add +0, which
+  // changes a sum only when it is −0 (to +0, as the first addend of any kind does); one +0 added
+  // up front does the same.
+  const bool any_repeller = n > 1 || !obstacles.empty();
+  for (std::size_t g = 0; g < n; ++g) {
+    Vec3 v = config.k_attract * (goals[g].pose.position - p);
+    if (any_repeller) v += Vec3::Zero();
+    out[g].head<3>() = v;
+  }
+  RepellerChunk chunk;
+  const auto push = [&](std::size_t goal, const Vec3& o) {
+    if (!repels(p, o, config)) return;
+    chunk.goal[chunk.size] = goal;
+    chunk.push[chunk.size] = repulsion(p, o, config);
+    if (++chunk.size == kRepellerChunk) {
+      add_chunk(chunk, out);
+      chunk.size = 0;
+    }
+  };
+  for (std::size_t j = 0; j < n; ++j) push(j, goals[j].pose.position);
+  for (const Vec3& o : obstacles) push(kNotAGoal, o);
+  add_chunk(chunk, out);
+  for (std::size_t g = 0; g < n; ++g) {
+    out[g].head<3>() = capped(out[g].head<3>(), config.v_max);
+    if (config.rotation) {
+      const Vec3 w =
+          config.k_rotate * rotation_error(end_effector.orientation, goals[g].pose.orientation);
+      out[g].tail<3>() = capped(w, config.w_max);
+    } else {
+      out[g].tail<3>().setZero();
+    }
   }
 }
 

@@ -8,12 +8,11 @@ namespace telos::models {
 namespace {
 constexpr double kPi = std::numbers::pi;
 
-// Rz(θ) Tz(d) Tx(a) Rx(α), written out: the classic DH link transform.
-Eigen::Isometry3d dh_transform(const DhRow& row, double theta) {
+// Rz(θ) Tz(d) Tx(a) Rx(α), written out: the classic DH link transform, with cos α and sin α
+// given (they are constant per row).
+Eigen::Isometry3d dh_transform(const DhRow& row, double ca, double sa, double theta) {
   const double ct = std::cos(theta);
   const double st = std::sin(theta);
-  const double ca = std::cos(row.alpha);
-  const double sa = std::sin(row.alpha);
   Eigen::Isometry3d t;
   Eigen::Matrix4d& m = t.matrix();
   m << ct, -st * ca, st * sa, row.a * ct,  //
@@ -34,6 +33,10 @@ MicoKinematics::MicoKinematics() {
       {0.0, kPi / 3.0, -(k * kD4 + k * kD5), 1.0, -kPi},
       {0.0, kPi, -(k * kD5 + kD6), 1.0, kPi / 2.0},
   }};
+  for (std::size_t i = 0; i < dh_.size(); ++i) {
+    cos_alpha_[i] = std::cos(dh_[i].alpha);
+    sin_alpha_[i] = std::sin(dh_[i].alpha);
+  }
 }
 
 void MicoKinematics::link_frames(const Joints& q, LinkFrames* frames) const {
@@ -42,7 +45,8 @@ void MicoKinematics::link_frames(const Joints& q, LinkFrames* frames) const {
   for (int i = 0; i < 6; ++i) {
     const DhRow& row = dh_[static_cast<std::size_t>(i)];
     const auto ui = static_cast<std::size_t>(i);
-    f[ui + 1] = f[ui] * dh_transform(row, row.sign * q[i] + row.offset);
+    f[ui + 1] =
+        f[ui] * dh_transform(row, cos_alpha_[ui], sin_alpha_[ui], row.sign * q[i] + row.offset);
   }
 }
 
@@ -56,7 +60,8 @@ Eigen::Isometry3d MicoKinematics::end_effector(const Joints& q) const {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   for (int i = 0; i < 6; ++i) {
     const DhRow& row = dh_[static_cast<std::size_t>(i)];
-    t = t * dh_transform(row, row.sign * q[i] + row.offset);
+    const auto ui = static_cast<std::size_t>(i);
+    t = t * dh_transform(row, cos_alpha_[ui], sin_alpha_[ui], row.sign * q[i] + row.offset);
   }
   return t;
 }

@@ -173,4 +173,59 @@ Joints MicoLinkShapes::sweep_radius() {
   return (Joints() << 0.85, 0.85, 0.65, 0.45, 0.35, 0.12).finished();
 }
 
+namespace {
+
+// The farthest point of a body's shape from the origin of the frame that carries it, with the
+// shape at `local` in that frame: a capsule or cylinder's axis end plus its radius, a box's
+// farthest corner.
+double reach_in_frame(const LinkShape& s, const Eigen::Isometry3d& local) {
+  if (s.kind == ShapeKind::kBox) {
+    double far = 0.0;
+    for (int corner = 0; corner < 8; ++corner) {
+      const Vec3 c(((corner & 1) ? 0.5 : -0.5) * s.box_size.x(),
+                   ((corner & 2) ? 0.5 : -0.5) * s.box_size.y(),
+                   ((corner & 4) ? 0.5 : -0.5) * s.box_size.z());
+      far = std::max(far, (local * c).norm());
+    }
+    return far;
+  }
+  const Vec3 half = 0.5 * s.length * local.linear().col(2);
+  return std::max((local.translation() + half).norm(), (local.translation() - half).norm()) +
+         s.radius;
+}
+
+}  // namespace
+
+BodyMotionRadii MicoLinkShapes::motion_radii() const {
+  const MicoKinematics kinematics;
+  const auto& dh = kinematics.dh();
+  // Joint j turns about z_{j-1} through the origin o_{j-1} of frame j-1. A point p carried by
+  // frame f >= j lies |a_j| off that axis at o_j plus at most |o_k − o_{k−1}| = sqrt(a_k² + d_k²)
+  // per further link and its own distance from o_f: dist(p, axis_j) <= |a_j| + Σ_{k=j+1..f}
+  // |o_k − o_{k−1}| + |p − o_f|, whatever the configuration (triangle inequality).
+  std::array<double, 7> link{};  // |o_k − o_{k−1}|, k = 1..6
+  for (std::size_t k = 1; k <= 6; ++k) link[k] = std::hypot(dh[k - 1].a, dh[k - 1].d);
+  // Fingers: every point lies within knuckle + both phalanges + the thicker radius of the hand
+  // frame's origin, and turns about its knuckle's x axis by at most the tilt range over the
+  // closure range, at most that same length from the knuckle.
+  const double finger_length = kProximalLength + kDistalLength + kProximalRadius;
+  const double knuckle = Vec3(0.0, kFingerBaseY, -K::kD6 + kHandLength).norm();
+  BodyMotionRadii out;
+  for (int i = 0; i < kArmBodyCount; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    const bool finger = i >= kFinger1Proximal;
+    const double reach = finger ? knuckle + finger_length : reach_in_frame(shapes_[ui], local_[ui]);
+    const int f = frame_[ui];
+    out.frame[ui] = f;
+    out.gripper[ui] = finger ? finger_length * (kFingerClosed - kFingerOpen) : 0.0;
+    out.joint[ui].setZero();
+    for (int j = 1; j <= f; ++j) {
+      double r = std::abs(dh[static_cast<std::size_t>(j - 1)].a) + reach;
+      for (int k = j + 1; k <= f; ++k) r += link[static_cast<std::size_t>(k)];
+      out.joint[ui][j - 1] = r;
+    }
+  }
+  return out;
+}
+
 }  // namespace telos::models

@@ -1,10 +1,14 @@
 #include "telos/models/assist/potential_field.hpp"
 
 #include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <vector>
+
+#include "telos/core/random_stream.hpp"
 
 namespace telos::models {
 namespace {
@@ -69,6 +73,44 @@ TEST(PotentialField, RotationErrorTakesTheShortWay) {
   // The same rotation written with the opposite quaternion sign.
   const Quat minus_b(-b.w(), -b.x(), -b.y(), -b.z());
   EXPECT_NEAR(rotation_error(a, minus_b).y(), -0.5, 1e-12);
+}
+
+// The batch finds the repellers within ρ0 once instead of looking at all n − 1 per goal; it
+// must give every goal's twist bit for bit as the one-goal function does, whatever the goals'
+// crowding around the end effector (more repellers than one stack chunk included), obstacles,
+// repellers exactly at the end effector, and a zero attraction gain (whose −0 components the
+// one-goal sum turns into +0).
+RC_GTEST_PROP(PotentialField, BatchEqualsOneGoalAtATimeBitForBit, (std::uint64_t seed)) {
+  RandomStream rng(seed);
+  const auto n = static_cast<std::size_t>(1 + rng.below(80));
+  const double spread = rng.uniform() < 0.5 ? 0.1 : 0.6;  // crowded or sparse
+  Pose ee;
+  ee.position = Vec3(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), rng.uniform(0.0, 0.3));
+  ee.orientation =
+      Quat(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1))
+          .normalized();
+  std::vector<Goal> g(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    g[i].name = "g" + std::to_string(i);
+    g[i].pose.position =
+        rng.uniform() < 0.05
+            ? ee.position
+            : Vec3(ee.position +
+                   spread * Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)));
+  }
+  std::vector<Vec3> obstacles(static_cast<std::size_t>(rng.below(6)));
+  for (auto& o : obstacles) {
+    o = ee.position + 0.2 * Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+  }
+  PotentialFieldConfig c;
+  if (rng.uniform() < 0.2) c.k_attract = 0.0;
+  c.rotation = rng.uniform() < 0.8;
+  std::vector<Twist> batch(n);
+  potential_field_twists(ee, g, obstacles, c, batch);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Twist one = potential_field_twist(ee, g, i, obstacles, c);
+    RC_ASSERT(std::memcmp(one.data(), batch[i].data(), sizeof(double) * 6) == 0);
+  }
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 telos_test(telos_models_world_tests
   SOURCES
+    collision_bounds_test.cpp
     collision_world_test.cpp
     scene_test.cpp
     scene_shapes_test.cpp

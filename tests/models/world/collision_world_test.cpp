@@ -72,7 +72,9 @@ TEST(CollisionWorld, HandOnShoulderIsASelfCollision) {
   CollisionWorld w(table_only());
   const CollisionResult c = w.collide(ArmState{kHandOnShoulder, 0.0});
   ASSERT_TRUE(c.in_collision);
-  EXPECT_EQ(pair_text(c.pair), "shoulder-hand");
+  // Curled up, the hand and a finger touch the shoulder and the upper arm; the pair reported is
+  // the one farthest out the chain (CollisionResult): the outer finger's tip on the upper arm.
+  EXPECT_EQ(pair_text(c.pair), "upper_arm-finger_2_distal");
   CollisionRequest scene_only;
   scene_only.self = false;
   EXPECT_FALSE(w.collide(scene_only).in_collision);

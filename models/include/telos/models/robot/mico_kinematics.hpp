@@ -61,6 +61,8 @@ class MicoKinematics {
 
  private:
   std::array<DhRow, 6> dh_;
+  std::array<double, 6> cos_alpha_{};  // cos α and sin α per row, computed once
+  std::array<double, 6> sin_alpha_{};
 };
 
 }  // namespace telos::models

@@ -29,6 +29,20 @@ inline constexpr int kArmBodyCount = 11;
 /// Poses of every arm body (the shape's local frame) in the base frame.
 using ArmBodyPoses = std::array<Eigen::Isometry3d, kArmBodyCount>;
 
+/// How fast each arm body can move, as lever arms: a point of body `i` moves at most
+/// `Σ_j |q̇_j| joint[i][j] + |ċ| gripper[i]` (m/s) for joint rates q̇ (rad/s) and a gripper
+/// closure rate ċ (1/s), in every configuration. So along any joint-space path a point of body
+/// `i` travels at most `Σ_j |Δq_j| joint[i][j] + |Δc| gripper[i]`.
+struct BodyMotionRadii {
+  /// Per body, per joint: an upper bound (m) on the distance of any point of the body from the
+  /// joint's axis; 0 for the joints the body does not follow.
+  std::array<Joints, kArmBodyCount> joint;
+  /// Per body: the most any of its points moves per unit of closure (m); 0 but for the fingers.
+  std::array<double, kArmBodyCount> gripper{};
+  /// Per body: the DH frame that carries it (0 base … 6 hand): joints 1 … frame move it.
+  std::array<int, kArmBodyCount> frame{};
+};
+
 /// The MICO's collision shapes fitted to Kinova's meshes (see docs/robot.md) and where they sit
 /// for a configuration. Immutable.
 class MicoLinkShapes {
@@ -63,6 +77,10 @@ class MicoLinkShapes {
   /// An upper bound (m) on how far any point of the arm moves per radian of each joint: the
   /// motion resolution of collision checks along a joint-space segment uses it.
   [[nodiscard]] static Joints sweep_radius();
+
+  /// Lever arms of every body about every joint axis, derived from the DH table and the shapes
+  /// (docs/robot.md, "How far a body can move"). Conservative by construction.
+  [[nodiscard]] BodyMotionRadii motion_radii() const;
 
  private:
   std::array<LinkShape, kArmBodyCount> shapes_;

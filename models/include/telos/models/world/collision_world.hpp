@@ -10,6 +10,7 @@
 #include "telos/models/robot/mico_kinematics.hpp"
 #include "telos/models/robot/mico_link_shapes.hpp"
 #include "telos/models/robot/resolved_rate_controller.hpp"
+#include "telos/models/world/collision_bounds.hpp"
 #include "telos/models/world/scene.hpp"
 
 namespace telos::models {
@@ -43,7 +44,11 @@ struct CollisionRequest {
 /// The answer of `CollisionWorld::collide`.
 struct CollisionResult {
   bool in_collision = false;
-  BodyPair pair;  ///< the first colliding pair found, when in collision
+  /// When in collision, the colliding pair reported: a pair with the scene when there is one
+  /// (else a self pair); among those, the arm body farthest out the chain (a self pair by its
+  /// outer body, then its inner one), then the table before the objects, objects by index. A
+  /// function of the configuration alone.
+  BodyPair pair;
 };
 
 /// The answer of `CollisionWorld::distance`. `distance >= 0` exactly when there is no collision.
@@ -57,12 +62,26 @@ struct DistanceResult {
   Vec3 point_b = Vec3::Zero();  ///< nearest point on `pair.b`
 };
 
+/// How `CollisionWorld::check_motion` decides its samples. Both give the same answer for every
+/// motion (a property test runs them side by side); they differ only in cost.
+enum class MotionCheckMethod : std::uint8_t {
+  /// Conservative advancement: the world keeps, per pair of bodies, a lower bound on their
+  /// distance from its last exact query, lowered by the most the pair can close over each motion
+  /// (`BodyMotionRadii`); FCL is asked only about pairs whose bound can reach zero. Cheap for a
+  /// sequence of short motions, as the ticks of a trial.
+  kBounded,
+  /// Every sample through FCL's broadphase. Cheaper for unrelated queries (motion planning),
+  /// where no bound from the last query helps.
+  kExhaustive,
+};
+
 /// Options of `CollisionWorld::check_motion`.
 struct MotionCheckOptions {
   /// Largest displacement (m) of any arm point between two checked samples, bounded with
   /// `MicoLinkShapes::sweep_radius`. 5 mm cannot step a link through a 2 cm object.
   double resolution_m = 0.005;
   CollisionRequest request;
+  MotionCheckMethod method = MotionCheckMethod::kBounded;
 };
 
 /// The answer of `CollisionWorld::check_motion`.
@@ -99,6 +118,10 @@ class CollisionModel {
   /// The name of a body ("" for kNone).
   [[nodiscard]] std::string_view name(BodyRef body) const;
 
+  /// Every pair of bodies a query can look at (arm–scene and non-adjacent arm–arm, the base–
+  /// table pair excepted), in a fixed order, with how fast each can close.
+  [[nodiscard]] const CollisionPairs& pairs() const { return pairs_; }
+
   struct Geometry;  ///< FCL shapes; defined in the implementation
   [[nodiscard]] const Geometry& geometry() const { return *geometry_; }
 
@@ -106,12 +129,16 @@ class CollisionModel {
   Scene scene_;
   MicoLinkShapes arm_;
   MicoKinematics kinematics_;
+  CollisionPairs pairs_;
   std::unique_ptr<Geometry> geometry_;
 };
 
 /// The arm in its scene, for collision and distance queries at a configuration. It holds one
 /// FCL collision object per body (sharing the model's immutable geometry) and two broadphase
-/// managers (arm, scene); a new configuration updates poses, never rebuilds.
+/// managers (arm, scene); a new configuration updates poses, never rebuilds. It also keeps the
+/// `CollisionBounds` of its bounded motion checks: per-world data, like the poses. A bounded
+/// check that needs no exact query moves the world's state without touching FCL; the bodies'
+/// poses follow on the next query that reads them.
 ///
 /// Threads: a world is mutable (its arm poses) and must be used by one thread at a time; make
 /// one per trial or thread. Copying is cheap (a few dozen small allocations, no geometry is
@@ -137,9 +164,14 @@ class CollisionWorld {
   /// The arm state the bodies are at.
   [[nodiscard]] const ArmState& state() const { return state_; }
   /// The arm bodies' poses for the current state.
-  [[nodiscard]] const ArmBodyPoses& body_poses() const { return poses_; }
+  [[nodiscard]] const ArmBodyPoses& body_poses() const {
+    sync();
+    return poses_;
+  }
+  /// The distance bounds of bounded motion checks (for tests and diagnostics).
+  [[nodiscard]] const CollisionBounds& bounds() const { return bounds_; }
 
-  /// Whether the arm, at its current state, collides (stops at the first colliding pair).
+  /// Whether the arm, at its current state, collides, and the pair reported (`CollisionResult`).
   [[nodiscard]] CollisionResult collide(const CollisionRequest& request = {}) const;
   /// `set_state(state)`, then `collide(request)`.
   [[nodiscard]] CollisionResult collide(const ArmState& state,
@@ -153,7 +185,9 @@ class CollisionWorld {
 
   /// Checks the straight joint-space motion `from` → `to` (continuous joints the short way, the
   /// gripper linearly) at samples no more than `options.resolution_m` apart for any arm point,
-  /// excluding `from` itself. Leaves the world at the last sample checked.
+  /// excluding `from` itself: the first sample in collision and its pair are those of a
+  /// broadphase query at each sample, whichever `options.method` decides them. Leaves the world
+  /// at the last sample checked. Allocation-free for a collision-free motion.
   [[nodiscard]] MotionCheckResult check_motion(const ArmState& from, const ArmState& to,
                                                const MotionCheckOptions& options = {});
 
@@ -166,12 +200,25 @@ class CollisionWorld {
  private:
   struct Objects;  // FCL collision objects and managers
   BodyPair make_pair(BodyRef a, BodyRef b) const;
+  // Brings the FCL objects and poses to `state_` when a bounded check moved it without them.
+  void sync() const;
+  [[nodiscard]] MotionCheckResult exhaustive_motion(const ArmState& from, const Joints& dq,
+                                                    const ArmState& to, int steps,
+                                                    const CollisionRequest& request);
+  [[nodiscard]] MotionCheckResult bounded_motion(const ArmState& from, const Joints& dq,
+                                                 const ArmState& to, int steps,
+                                                 const CollisionRequest& request);
+  // A lower bound on the distance of pair `p` of the model's pairs at the synced state (m).
+  [[nodiscard]] double pair_lower_bound(std::size_t p) const;
 
   std::shared_ptr<const CollisionModel> model_;
   std::unique_ptr<Objects> objects_;
   ArmState state_;
-  LinkFrames frames_;
-  ArmBodyPoses poses_;
+  // Poses of `state_`, brought up to date lazily (one thread at a time, as the whole world).
+  mutable LinkFrames frames_;
+  mutable ArmBodyPoses poses_;
+  mutable bool synced_ = false;
+  CollisionBounds bounds_;
 };
 
 }  // namespace telos::models

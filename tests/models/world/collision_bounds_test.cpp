@@ -1,0 +1,240 @@
+#include "telos/models/world/collision_bounds.hpp"
+
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "models/robot/arm_test_support.hpp"
+#include "models/world/scene_test_support.hpp"
+#include "telos/models/robot/joint_limits.hpp"
+#include "telos/models/world/collision_world.hpp"
+
+namespace telos::models {
+namespace {
+
+// The hand's levers worked out from the DH table and its box (docs/robot.md): links 2…6 are
+// 0.29, e2 = 0.007, D3 + k D4 = 0.166082, 2 k D4 = 0.085563 and k D5 + D6 = 0.202782 m long
+// (0.751427 m in all), and the box's corner farthest from frame 6's origin is at
+// (0.0315, 0.0545, −0.16) m, 0.171938 m away. Joint 1 (a1 = 0) and joint 2 (a2 = 0.29, then
+// links 3…6) both give 0.923365 m; joint 6 only the corner.
+TEST(BodyMotionRadii, HandLeversFromTheDhTableAndTheBox) {
+  const BodyMotionRadii r = MicoLinkShapes().motion_radii();
+  const Joints& hand = r.joint[MicoLinkShapes::kHand];
+  EXPECT_NEAR(hand[0], 0.923365, 2e-6);
+  EXPECT_NEAR(hand[1], 0.923365, 2e-6);
+  EXPECT_NEAR(hand[5], 0.171938, 2e-6);
+  EXPECT_EQ(r.gripper[MicoLinkShapes::kHand], 0.0);
+  // The base and the shoulder never move; the upper arm follows joints 1 and 2 only.
+  EXPECT_EQ(r.joint[MicoLinkShapes::kBase], Joints::Zero());
+  EXPECT_EQ(r.joint[MicoLinkShapes::kShoulder], Joints::Zero());
+  EXPECT_GT(r.joint[MicoLinkShapes::kUpperArm][1], 0.29);
+  EXPECT_EQ(r.joint[MicoLinkShapes::kUpperArm].tail<4>(), Eigen::Vector4d::Zero());
+  EXPECT_GT(r.gripper[MicoLinkShapes::kFinger1Distal], 0.0);
+}
+
+// Self pairs see only the joints between the two bodies: upper arm (frame 2) against the hand
+// (frame 6) does not close when joints 1 or 2 move.
+TEST(CollisionPairs, SelfPairsIgnoreTheJointsThatMoveBothBodies) {
+  const MicoLinkShapes arm;
+  const CollisionPairs pairs(arm, true, 2);
+  const BodyMotionRadii r = arm.motion_radii();
+  bool found = false;
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    const TrackedPair& t = pairs.pairs()[p];
+    EXPECT_FALSE(t.self && arm.adjacent(t.arm, t.other));
+    EXPECT_FALSE(!t.self && t.other == 0 && t.arm == MicoLinkShapes::kBase);  // base on table
+    if (t.self && t.arm == MicoLinkShapes::kUpperArm && t.other == MicoLinkShapes::kHand) {
+      found = true;
+      const auto l = pairs.levers().row(static_cast<Eigen::Index>(p));
+      EXPECT_EQ(l[0], 0.0);
+      EXPECT_EQ(l[1], 0.0);
+      for (int j = 2; j < 6; ++j) EXPECT_EQ(l[j], r.joint[MicoLinkShapes::kHand][j]);
+    }
+  }
+  EXPECT_TRUE(found);
+  // 10 arm bodies against the table, 11 against each object, and the non-adjacent self pairs.
+  std::size_t self = 0;
+  for (int a = 0; a < kArmBodyCount; ++a) {
+    for (int b = a + 1; b < kArmBodyCount; ++b) self += arm.adjacent(a, b) ? 0 : 1;
+  }
+  EXPECT_EQ(pairs.size(), 10 + 2 * 11 + self);
+}
+
+// A random point inside body `body`'s shape, in the shape's local frame.
+Vec3 point_in(const LinkShape& s, RandomStream& rng) {
+  if (s.kind == ShapeKind::kBox) {
+    return Vec3(rng.uniform(-0.5, 0.5) * s.box_size.x(), rng.uniform(-0.5, 0.5) * s.box_size.y(),
+                rng.uniform(-0.5, 0.5) * s.box_size.z());
+  }
+  const Vec3 dir = Vec3(rng.normal(), rng.normal(), rng.normal()).normalized();
+  return Vec3(0.0, 0.0, rng.uniform(-0.5, 0.5) * s.length) + rng.uniform() * s.radius * dir;
+}
+
+// The levers bound how far any point of any body moves, for small and large changes alike.
+RC_GTEST_PROP(BodyMotionRadii, NoPointMovesFartherThanItsLeversAllow, (std::uint64_t seed)) {
+  const MicoLinkShapes arm;
+  const MicoKinematics k;
+  const BodyMotionRadii r = arm.motion_radii();
+  RandomStream rng(seed);
+  const ArmState a{telos::testing::random_configuration(rng), rng.uniform()};
+  ArmState b = a;
+  const double scale = rng.uniform() < 0.5 ? 0.02 : 3.0;
+  for (int j = 0; j < 6; ++j) b.q[j] += scale * rng.uniform(-1.0, 1.0);
+  b.q = wrap_joints(b.q);
+  b.gripper = rng.uniform();
+  ArmBodyPoses pa;
+  ArmBodyPoses pb;
+  arm.poses(k.link_frames(a.q), a.gripper, &pa);
+  arm.poses(k.link_frames(b.q), b.gripper, &pb);
+  const Joints dq = joint_difference(b.q, a.q).cwiseAbs();
+  for (int i = 0; i < kArmBodyCount; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    const double bound = r.joint[ui].dot(dq) + r.gripper[ui] * std::abs(b.gripper - a.gripper);
+    for (int s = 0; s < 8; ++s) {
+      const Vec3 p = point_in(arm.shapes()[ui], rng);
+      // The fingers' local frames change with closure: compare the same material point, which
+      // sits at the same local coordinates of the (moving) phalanx.
+      RC_ASSERT((pb[ui] * p - pa[ui] * p).norm() <= bound + 1e-12);
+    }
+  }
+}
+
+// A random scene: the table and up to eight boxes and cylinders, turned at random, in reach.
+Scene random_scene(RandomStream& rng) {
+  std::vector<SceneObject> objects;
+  const auto count = static_cast<int>(rng.below(9));
+  for (int i = 0; i < count; ++i) {
+    const Vec3 centre(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), rng.uniform(0.0, 0.6));
+    SceneObject o =
+        rng.uniform() < 0.5
+            ? telos::testing::make_box(
+                  "o" + std::to_string(i),
+                  Vec3(rng.uniform(0.02, 0.2), rng.uniform(0.02, 0.2), rng.uniform(0.02, 0.2)),
+                  centre)
+            : telos::testing::make_cylinder("o" + std::to_string(i), rng.uniform(0.01, 0.08),
+                                            rng.uniform(0.02, 0.25), centre);
+    o.pose.orientation = Quat(rng.normal(), rng.normal(), rng.normal(), rng.normal()).normalized();
+    // Keep the arm's base clear, so that a start pose can be found.
+    if (o.pose.position.head<2>().norm() < 0.15) o.pose.position.x() += 0.3;
+    objects.push_back(std::move(o));
+  }
+  return Scene(Scene::default_table(), std::move(objects), {}, "random test scene");
+}
+
+struct SideBySide {
+  int ticks = 0;
+  int collisions = 0;
+};
+
+// One random trial stepped through two worlds over the same scene, one checking each tick
+// exhaustively and one with bounds: every tick's answer (verdict, pair, fraction, samples) must
+// be the same. Commands are joint velocities up to the speed limits that change now and then;
+// a colliding tick keeps the arm where it was, as the simulation does; now and then the arm
+// jumps elsewhere or the request changes.
+SideBySide run_side_by_side(std::uint64_t seed) {
+  RandomStream rng(seed);
+  const auto model = CollisionModel::make(random_scene(rng));
+  CollisionWorld exhaustive(model);
+  CollisionWorld bounded(model);
+  const JointLimits limits;
+  const std::size_t objects = model->scene().objects().size();
+  const auto free_start = [&] {
+    for (int attempt = 0; attempt < 1000; ++attempt) {
+      const ArmState s{telos::testing::random_configuration(rng), rng.uniform()};
+      if (!exhaustive.collide(s).in_collision) return s;
+    }
+    return ArmState{telos::testing::random_configuration(rng), 0.0};
+  };
+  ArmState arm = free_start();
+  Joints rate = Joints::Zero();
+  double gripper_rate = 0.0;
+  MotionCheckOptions ex;
+  ex.method = MotionCheckMethod::kExhaustive;
+  MotionCheckOptions bo;
+  SideBySide out;
+  for (int tick = 0; tick < 400; ++tick) {
+    if (tick % 40 == 0) {
+      for (int j = 0; j < 6; ++j) rate[j] = rng.uniform(-1.0, 1.0) * limits.max_speed[j];
+      gripper_rate = rng.uniform(-1.0, 1.0);
+    }
+    if (tick % 60 == 0) {
+      CollisionRequest request;
+      request.scene = rng.uniform() < 0.9;
+      request.self = rng.uniform() < 0.9;
+      if (objects > 0 && rng.uniform() < 0.5) request.ignore_object = rng.below(objects);
+      ex.request = request;
+      bo.request = request;
+    }
+    if (rng.uniform() < 0.01) arm = free_start();
+    ArmState to{wrap_joints(arm.q + 0.01 * rate),
+                std::clamp(arm.gripper + 0.01 * gripper_rate, 0.0, 1.0)};
+    const MotionCheckResult e = exhaustive.check_motion(arm, to, ex);
+    const MotionCheckResult b = bounded.check_motion(arm, to, bo);
+    RC_ASSERT(e.in_collision == b.in_collision);
+    RC_ASSERT(e.fraction == b.fraction);
+    RC_ASSERT(e.samples == b.samples);
+    RC_ASSERT(e.pair.a == b.pair.a);
+    RC_ASSERT(e.pair.b == b.pair.b);
+    RC_ASSERT(exhaustive.state().q == bounded.state().q);
+    ++out.ticks;
+    if (e.in_collision) {
+      ++out.collisions;
+      // Back off now and then, as an operator would; else keep pushing.
+      if (rng.uniform() < 0.2) rate = -rate;
+    } else {
+      arm = to;
+    }
+  }
+  return out;
+}
+
+RC_GTEST_PROP(CollisionBounds, BoundedChecksAnswerAsExhaustiveOnesTickByTick,
+              (std::uint64_t seed)) {
+  const SideBySide r = run_side_by_side(seed);
+  RC_CLASSIFY(r.collisions > 0, "with collisions");
+}
+
+// The comparison above is not vacuous: these fixed trials collide on many ticks, and with more
+// than one pair at once on some (where the reported pair must still agree).
+TEST(CollisionBounds, SideBySideTrialsDoCollide) {
+  int collisions = 0;
+  int ticks = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const SideBySide r = run_side_by_side(seed);
+    collisions += r.collisions;
+    ticks += r.ticks;
+  }
+  EXPECT_EQ(ticks, 20 * 400);
+  EXPECT_GT(collisions, 50);
+}
+
+// After a free tick the bounded world has not moved its FCL bodies, yet every query sees the
+// new state: poses, collide and distance agree with a world set there directly.
+TEST(CollisionBounds, QueriesAfterABoundedTickSeeItsState) {
+  CollisionWorld bounded(telos::testing::tabletop_scene(4));
+  CollisionWorld direct(telos::testing::tabletop_scene(4));
+  const Joints home = (Joints() << 4.80469, 2.92482, 1.002, 4.20319, 1.4458, 1.3233).finished();
+  const ArmState from{home, 0.0};
+  ArmState to = from;
+  to.q[0] += 0.005;
+  ASSERT_FALSE(bounded.check_motion(from, to).in_collision);
+  ASSERT_FALSE(bounded.check_motion(to, from).in_collision);
+  ASSERT_FALSE(bounded.check_motion(from, to).in_collision);
+  direct.set_state(to);
+  EXPECT_EQ(bounded.state().q, to.q);
+  for (std::size_t i = 0; i < bounded.body_poses().size(); ++i) {
+    EXPECT_TRUE(bounded.body_poses()[i].isApprox(direct.body_poses()[i], 0.0));
+  }
+  EXPECT_EQ(bounded.distance().distance, direct.distance().distance);
+  // Every bound is known and positive: the last two ticks needed no exact query.
+  for (std::size_t p = 0; p < bounded.bounds().size(); ++p) {
+    EXPECT_GT(bounded.bounds().lower(p), 0.0);
+  }
+}
+
+}  // namespace
+}  // namespace telos::models
