@@ -11,9 +11,14 @@ std::size_t expected_window_samples(double window_s, double rate_hz) {
   return static_cast<std::size_t>(std::ceil(window_s * rate_hz)) + 2;
 }
 
-ActionSource::ActionSource(double beta, double window_s, std::size_t expected_samples)
-    : beta_(beta), window_s_(window_s), expected_samples_(expected_samples) {
+ActionSource::ActionSource(double beta, double window_s, std::size_t expected_samples,
+                           double idle_weight)
+    : beta_(beta),
+      window_s_(window_s),
+      idle_weight_(idle_weight),
+      expected_samples_(expected_samples) {
   TELOS_CHECK(std::isfinite(beta) && beta >= 0.0, "beta >= 0");
+  TELOS_CHECK(idle_weight >= 0.0 && idle_weight <= 1.0, "idle weight in [0, 1]");
   TELOS_CHECK(std::isfinite(window_s) && window_s > 0.0, "window > 0");
   TELOS_CHECK(expected_samples >= 1, "room for one sample");
 }
@@ -35,7 +40,10 @@ bool ActionSource::log_likelihood(const StepFeatures& features, SourceState* sta
                                   std::span<double> out) const {
   TELOS_CHECK(out.size() == features.size(), "one output per goal");
   if (!update_mean(features, window_s_, &state->window, out)) return false;
-  for (double& v : out) v *= -beta_;
+  const double w = features.action_valid ? 1.0 : idle_weight_;
+  if (w == 0.0) return false;
+  const double scale = w == 1.0 ? -beta_ : -w * beta_;
+  for (double& v : out) v *= scale;
   return true;
 }
 

@@ -139,13 +139,17 @@ void AdaptiveRbiiEstimator::add_evidence(const StepFeatures& features,
   if (features.action_valid) state->action_dims = features.action_dims;
   const bool has = ActionSource::update_mean(features, config_.window_s, &state->sources[0].window,
                                              state->source_out);
+  // An idle step's stale window counts with weight w (InferenceConfig::idle_action_weight).
+  const double w = features.action_valid ? 1.0 : config_.idle_action_weight;
+  const bool act = has && state->action_dims > 0 && w > 0.0;
   double* l = state->joint.data();
   for (std::size_t g = 0; g < n; ++g) {
     for (std::size_t j = 0; j < k; ++j) {
       double v = state->fused[g];
-      if (has && state->action_dims > 0) {
-        v -= beta_[j] * state->source_out[g] +
-             log_z_[j][static_cast<std::size_t>(state->action_dims - 1)];
+      if (act) {
+        const double e = beta_[j] * state->source_out[g] +
+                         log_z_[j][static_cast<std::size_t>(state->action_dims - 1)];
+        v -= w == 1.0 ? e : w * e;
       }
       l[g * k + j] += v;
     }
@@ -159,7 +163,8 @@ void AdaptiveRbiiEstimator::step(const StepFeatures& features, EstimatorState* s
               "state reset for this estimator and goal count");
   double* l = state->joint.data();
   if (state->started && n > 1) {
-    predict(config_.step_delta(n, features.time_s - state->last_time_s), state);
+    predict(config_.step_delta(n, features.time_s - state->last_time_s, features.action_valid),
+            state);
   }
   add_evidence(features, state);
   // Normalise the joint (log and linear), then read the marginals off it.

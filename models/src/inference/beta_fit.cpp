@@ -52,9 +52,13 @@ void BetaObjective::add_step(const StepFeatures& features, std::size_t true_goal
   for (std::size_t g = 0; g < n_; ++g) proximity_[base + g] -= m;
   const bool has = ActionSource::update_mean(features, config_.window_s, &window_, mean_scratch_);
   mean_angle_.insert(mean_angle_.end(), mean_scratch_.begin(), mean_scratch_.end());
-  has_action_.push_back(has ? 1 : 0);
+  // An idle step's stale window counts with weight w, as in ActionSource (0: not at all).
+  const double w = features.action_valid ? 1.0 : config_.idle_action_weight;
+  has_action_.push_back(has && w > 0.0 ? 1 : 0);
+  action_weight_.push_back(w);
   const bool first = starts_.back() == true_goal_.size();
-  step_delta_.push_back(first ? 0.0 : config_.step_delta(n_, features.time_s - last_time_s_));
+  step_delta_.push_back(
+      first ? 0.0 : config_.step_delta(n_, features.time_s - last_time_s_, features.action_valid));
   last_time_s_ = features.time_s;
   true_goal_.push_back(true_goal);
 }
@@ -76,7 +80,8 @@ double BetaObjective::mean_log_loss(double beta) const {
       std::copy_n(prox, n_, fused.begin());
       if (has_action_[i] != 0) {
         const double* mean = &mean_angle_[i * n_];
-        for (std::size_t g = 0; g < n_; ++g) action[g] = mean[g] * -beta;
+        const double scale = action_weight_[i] == 1.0 ? -beta : -action_weight_[i] * beta;
+        for (std::size_t g = 0; g < n_; ++g) action[g] = mean[g] * scale;
         fuse_log_likelihood(action, fused);
       }
       rbii_update(fused, step_delta_[i], log_prior_, i == begin, &belief);

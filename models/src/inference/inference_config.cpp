@@ -13,7 +13,7 @@ namespace telos::models {
 
 namespace {
 
-constexpr std::array<InferenceParameter, 13> kParameters = {{
+constexpr std::array<InferenceParameter, 15> kParameters = {{
     {"delta", &InferenceConfig::delta},
     {"beta", &InferenceConfig::beta},
     {"kappa", &InferenceConfig::kappa},
@@ -27,6 +27,8 @@ constexpr std::array<InferenceParameter, 13> kParameters = {{
     {"beta_grid_min", &InferenceConfig::beta_grid_min},
     {"beta_grid_max", &InferenceConfig::beta_grid_max},
     {"beta_grid_points", &InferenceConfig::beta_grid_points},
+    {"idle_action_weight", &InferenceConfig::idle_action_weight},
+    {"idle_switch_scale", &InferenceConfig::idle_switch_scale},
 }};
 
 // The shortest decimal text that reads back as `x` ("0.5", "1e-06", "inf", "nan").
@@ -113,6 +115,12 @@ std::optional<InferenceConfig::Problem> InferenceConfig::find_problem(std::size_
         beta_grid_points == std::floor(beta_grid_points))) {
     return problem("beta_grid_points", "a whole number in [1, 256]", beta_grid_points);
   }
+  if (!(idle_action_weight >= 0.0 && idle_action_weight <= 1.0)) {
+    return problem("idle_action_weight", "a value in [0, 1]", idle_action_weight);
+  }
+  if (!(idle_switch_scale >= 0.0 && idle_switch_scale <= 1.0)) {
+    return problem("idle_switch_scale", "a value in [0, 1]", idle_switch_scale);
+  }
   if (n_goals > 0 && !prior.empty()) {
     if (prior.size() != n_goals) {
       return Problem{"inference.prior", "inference.prior: expected " + std::to_string(n_goals) +
@@ -142,9 +150,11 @@ std::vector<double> InferenceConfig::beta_grid() const {
   return grid;
 }
 
-double InferenceConfig::step_delta(std::size_t n_goals, double dt_s) const {
-  if (!switch_rate_hz) return delta;
-  return switch_delta(*switch_rate_hz, dt_s, n_goals);
+double InferenceConfig::step_delta(std::size_t n_goals, double dt_s, bool commanded) const {
+  // At the default scale an idle step is an ordinary one, with the same arithmetic.
+  const bool full_speed = commanded || idle_switch_scale == 1.0;
+  if (!switch_rate_hz) return full_speed ? delta : idle_switch_scale * delta;
+  return switch_delta(*switch_rate_hz, full_speed ? dt_s : idle_switch_scale * dt_s, n_goals);
 }
 
 void InferenceConfig::validate(std::size_t n_goals) const {

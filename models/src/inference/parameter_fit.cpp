@@ -17,11 +17,13 @@ namespace telos::models {
 
 namespace {
 
-constexpr std::array<FitParameter, 4> kFitParameters = {{
+constexpr std::array<FitParameter, 6> kFitParameters = {{
     {"beta", 0.0, 20.0, 4.0, 0.01},
     {"switch_rate_hz", 0.0, 2.0, 0.4, 0.001},
     {"kappa", 0.0, 100.0, 20.0, 0.05},
     {"window_s", 0.1, 5.0, 1.0, 0.005},
+    {"idle_action_weight", 0.0, 1.0, 0.2, 0.001},
+    {"idle_switch_scale", 0.0, 1.0, 0.2, 0.001},
 }};
 
 std::string known_keys() {
@@ -118,12 +120,15 @@ double LogLossObjective::log_loss(const Log& log, const InferenceConfig& config)
     } else {
       has = ActionSource::update_mean(f, config.window_s, &window, action);
     }
-    if (has) {
-      for (double& a : action) a *= -config.beta;
+    // As ActionSource: an idle step's stale window counts with weight w (0: not at all).
+    const double w = f.action_valid ? 1.0 : config.idle_action_weight;
+    if (has && w > 0.0) {
+      const double scale = w == 1.0 ? -config.beta : -w * config.beta;
+      for (double& a : action) a *= scale;
       fuse_log_likelihood(action, fused);
     }
     const double delta =
-        i == 0 ? 0.0 : config.step_delta(n_, f.time_s - log.features[i - 1].time_s);
+        i == 0 ? 0.0 : config.step_delta(n_, f.time_s - log.features[i - 1].time_s, f.action_valid);
     rbii_update(fused, delta, log_prior_, i == 0, &belief);
     loss += step_log_loss(belief.probability(log.true_goal[i]));
   }
@@ -177,13 +182,27 @@ ParameterValues fit_parameter_values(const LogLossObjective& objective,
   const auto f = [&](std::span<const double> x) {
     return objective.mean_log_loss(with_values(objective.base(), keys, x), subset);
   };
-  // Coarse grid, in odometer order; ties keep the earlier point.
+  // The base configuration's own values first (when they lie in the ranges), so that the fit
+  // is never worse than them on the logs it is fitted on; then a coarse grid, in odometer
+  // order; ties keep the earlier point.
   const std::size_t points = grid_points(d);
   std::vector<std::size_t> index(d, 0);
   std::vector<double> x(d);
   std::vector<double> best_x;
   double best = std::numeric_limits<double>::infinity();
   int evaluations = 0;
+  bool base_in_range = true;
+  for (std::size_t i = 0; i < d; ++i) {
+    x[i] = fit_parameter_value(objective.base(), keys[i]);
+    // A base without a switch rate uses Δ per step, which no rate reproduces.
+    const bool has_value = keys[i] != "switch_rate_hz" || objective.base().switch_rate_hz;
+    base_in_range = base_in_range && has_value && x[i] >= params[i].lo && x[i] <= params[i].hi;
+  }
+  if (base_in_range) {
+    best = f(x);
+    best_x = x;
+    ++evaluations;
+  }
   for (;;) {
     for (std::size_t i = 0; i < d; ++i) x[i] = grid_value(params[i], index[i], points);
     const double v = f(x);

@@ -51,8 +51,9 @@ void RbiiEstimator::step(const StepFeatures& features, EstimatorState* state) co
       fuse_log_likelihood(state->source_out, state->fused);
     }
   }
-  const double delta =
-      state->started ? config_.step_delta(n, features.time_s - state->last_time_s) : 0.0;
+  const double delta = state->started ? config_.step_delta(n, features.time_s - state->last_time_s,
+                                                           features.action_valid)
+                                      : 0.0;
   rbii_update(state->fused, delta, state->log_prior, !state->started, &state->belief);
   state->started = true;
   state->last_time_s = features.time_s;
@@ -71,7 +72,8 @@ RbiiEstimator make_rbii2(const InferenceConfig& config) {
   std::vector<std::unique_ptr<const ObservationSource>> sources;
   sources.push_back(std::make_unique<ProximitySource>(config.kappa));
   sources.push_back(std::make_unique<ActionSource>(
-      config.beta, config.window_s, expected_window_samples(config.window_s, config.rate_hz)));
+      config.beta, config.window_s, expected_window_samples(config.window_s, config.rate_hz),
+      config.idle_action_weight));
   return RbiiEstimator("rbii-2", config, std::move(sources));
 }
 

@@ -52,6 +52,13 @@ InferenceConfig random_config(std::size_t n, RandomStream& rng) {
   if (rng.bernoulli(0.5)) c.switch_rate_hz = rng.uniform(0.0, 3.0);
   c.kappa = rng.uniform(0.0, 10.0);
   c.beta_grid_points = static_cast<double>(1 + rng.below(20));
+  // Idle rows: the paper's reading (1), none (0), or in between.
+  const auto idle = [&rng] {
+    const auto k = rng.below(3);
+    return k == 0 ? 1.0 : (k == 1 ? 0.0 : rng.uniform(0.0, 1.0));
+  };
+  c.idle_action_weight = idle();
+  c.idle_switch_scale = idle();
   return c;
 }
 
@@ -203,6 +210,9 @@ TEST(AdaptiveRbii, OnePointGridIsRbii2WithThatBeta) {
   c.beta_grid_points = 1;
   c.beta_grid_min = 2.5;
   c.beta = 2.5;
+  c.switch_rate_hz = 0.4;
+  c.idle_action_weight = 0.3;  // the options for idle rows act alike in both
+  c.idle_switch_scale = 0.5;
   const AdaptiveRbiiEstimator adaptive(c);
   const RbiiEstimator rbii2 = make_rbii2(c);
   EstimatorState a;
@@ -214,6 +224,7 @@ TEST(AdaptiveRbii, OnePointGridIsRbii2WithThatBeta) {
   o.beta_true = 2.0;
   o.change_step = 30;
   o.second_goal = 1;
+  o.idle_every = 4;
   StepFeatures f;
   for (const auto& r : testing::synthetic_log(goals, o, rng)) {
     compute_step_features(testing::input_of(r, goals), c.subspace, &f);
@@ -223,7 +234,7 @@ TEST(AdaptiveRbii, OnePointGridIsRbii2WithThatBeta) {
       EXPECT_NEAR(a.belief.probability(g), b.belief.probability(g), 1e-12);
     }
   }
-  EXPECT_EQ(a.beta_mean, 2.5);
+  EXPECT_DOUBLE_EQ(a.beta_mean, 2.5);  // Σ_k P(k) β_k with one k, P(k) = 1 up to rounding
 }
 
 }  // namespace

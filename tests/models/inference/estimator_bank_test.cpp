@@ -42,6 +42,8 @@ RC_GTEST_PROP(EstimatorConformance, EveryEstimatorKeepsAValidBelief, ()) {
   config.beta = rng.uniform(0.0, 20.0);
   config.memory_cost_scale = rng.uniform(0.0, 1000.0);
   config.subspace = rng.bernoulli(0.5) ? ActionSubspace::kFull : ActionSubspace::kActiveMode;
+  config.idle_action_weight = rng.bernoulli(0.5) ? 1.0 : rng.uniform(0.0, 1.0);
+  config.idle_switch_scale = rng.bernoulli(0.5) ? 1.0 : rng.uniform(0.0, 1.0);
   const EstimatorBank bank(config);
   BankState state = bank.make_state(n);
   std::vector<Twist> ur(n);

@@ -174,7 +174,7 @@ TEST_F(InferCli, FitAndParamsRejectBadInput) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.output,
             "telos: --params: unknown parameter 'gamma'; expected one or more of: beta, "
-            "switch_rate_hz, kappa, window_s\n");
+            "switch_rate_hz, kappa, window_s, idle_action_weight, idle_switch_scale\n");
   r = run("fit --goals goals.yaml log.csv log.csv --params beta --folds 3");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.output, "telos: --folds: expected at least as many logs as folds (3), got 2 logs\n");

@@ -93,7 +93,7 @@ TEST(InferenceConfig, ParametersByKey) {
   c.*(p->member) = 1.5;
   EXPECT_EQ(c.window_s, 1.5);
   EXPECT_FALSE(find_inference_parameter("gamma"));
-  EXPECT_EQ(inference_parameters().size(), 13u);
+  EXPECT_EQ(inference_parameters().size(), 15u);
   EXPECT_EQ(parse_action_subspace("full"), ActionSubspace::kFull);
   EXPECT_EQ(action_subspace_name(ActionSubspace::kActiveMode), "active-mode");
 }

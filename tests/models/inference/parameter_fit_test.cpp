@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -19,8 +20,9 @@ struct FitLog {  // one log as a fit reads it
 };
 
 // `count` labelled logs of an operator with β_true = 3 at irregular steps; `cycle_steps` > 0
-// makes the goal move on every that many steps.
-std::vector<FitLog> logs(std::size_t count, std::size_t cycle_steps = 0) {
+// makes the goal move on every that many steps, `idle_every` > 0 zeroes every that many commands.
+std::vector<FitLog> logs(std::size_t count, std::size_t cycle_steps = 0,
+                         std::size_t idle_every = 0) {
   const auto g = testing::three_goals();
   RandomStream rng(77);
   std::vector<FitLog> out;
@@ -31,6 +33,7 @@ std::vector<FitLog> logs(std::size_t count, std::size_t cycle_steps = 0) {
     o.beta_true = 3.0;
     o.first_goal = k % 3;
     o.cycle_steps = cycle_steps;
+    o.idle_every = idle_every;
     FitLog l;
     for (const auto& r : testing::synthetic_log(g, o, rng)) {
       StepFeatures f;
@@ -79,6 +82,17 @@ TEST(LogLossObjective, EqualsTheRbii2EstimatorsMeanLogLoss) {
   EXPECT_EQ(obj.mean_log_loss(c, all), estimator_loss(data, c));
   c.window_s = 0.7;  // not the window the logs were added with: recomputed
   EXPECT_EQ(obj.mean_log_loss(c, all), estimator_loss(data, c));
+  // Logs with idle rows, under the options for them, on the cached window and on another.
+  const auto idle = logs(4, 0, 3);
+  const LogLossObjective idle_obj = objective_of(idle, InferenceConfig{});
+  c.idle_action_weight = 0.25;
+  c.idle_switch_scale = 0.5;
+  EXPECT_EQ(idle_obj.mean_log_loss(c, all), estimator_loss(idle, c));
+  c.window_s = 2.0;
+  c.idle_action_weight = 0.0;
+  c.idle_switch_scale = 0.0;
+  EXPECT_EQ(idle_obj.mean_log_loss(c, all), estimator_loss(idle, c));
+  EXPECT_NE(idle_obj.mean_log_loss(c, all), idle_obj.mean_log_loss(InferenceConfig{}, all));
   const std::vector<std::size_t> two = {1, 3};
   EXPECT_EQ(obj.mean_log_loss(c, two), estimator_loss({data[1], data[3]}, c));
 }
@@ -103,7 +117,8 @@ TEST(ParameterFit, OneParameterAgreesWithADenseGrid) {
   ASSERT_EQ(fit.values.size(), 1u);
   EXPECT_NEAR(fit.values[0], grid_beta, 0.05);
   EXPECT_LE(fit.loss, grid_best + 1e-4);
-  EXPECT_EQ(fit.evaluations, 9 + 161);  // coarse grid, then the start and 160 proposals
+  // The base point, the coarse grid, then the annealing's start and 160 proposals.
+  EXPECT_EQ(fit.evaluations, 1 + 9 + 161);
 }
 
 TEST(ParameterFit, CrossValidationIsSeededAndDealsLogsToFolds) {
@@ -154,6 +169,43 @@ TEST(ParameterFit, FlagsARateAtItsBoundAndAParameterTheLogsCannotIdentify) {
   EXPECT_TRUE(blind.diagnosis[0].flat);
 }
 
+// A base configuration better than every point of the coarse grid (the optimum of a full
+// search, off the grid): the fit starts from it, so even a one-proposal annealing cannot return
+// anything worse.
+TEST(ParameterFit, TriesTheBasePointFirst) {
+  const auto data = logs(4, 0, 3);
+  const std::vector<std::size_t> all = {0, 1, 2, 3};
+  const std::vector<std::string> keys = {"beta", "kappa", "idle_action_weight"};
+  RandomStream search_rng(4);
+  const auto best =
+      fit_parameter_values(objective_of(data, InferenceConfig{}), keys, all, {}, search_rng);
+  InferenceConfig base;
+  base.beta = best.values[0];
+  base.kappa = best.values[1];
+  base.idle_action_weight = best.values[2];
+  const LogLossObjective obj = objective_of(data, base);
+  double grid_best = 1e300;
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) {
+      for (int k = 0; k < 4; ++k) {
+        InferenceConfig c = base;
+        c.beta = 20.0 * i / 3.0;
+        c.kappa = 100.0 * j / 3.0;
+        c.idle_action_weight = k / 3.0;
+        grid_best = std::min(grid_best, obj.mean_log_loss(c, all));
+      }
+    }
+  }
+  const double at_base = obj.mean_log_loss(base, all);
+  ASSERT_LT(at_base, grid_best);
+  RandomStream rng(9);
+  AnnealingSchedule schedule;
+  schedule.iterations = 1;
+  const auto fit = fit_parameter_values(obj, keys, all, schedule, rng);
+  EXPECT_LE(fit.loss, at_base);
+  EXPECT_EQ(fit.evaluations, 1 + 64 + 2);
+}
+
 TEST(ParameterFit, BadOptionsAreInputErrors) {
   const LogLossObjective obj = objective_of(logs(3), InferenceConfig{});
   const auto message = [&](CrossValidationOptions o) {
@@ -169,7 +221,7 @@ TEST(ParameterFit, BadOptionsAreInputErrors) {
   o.folds = 3;
   EXPECT_EQ(message(o),
             "--params: unknown parameter 'gamma'; expected one or more of: beta, switch_rate_hz, "
-            "kappa, window_s");
+            "kappa, window_s, idle_action_weight, idle_switch_scale");
   o.keys = {"beta", "beta"};
   EXPECT_EQ(message(o), "--params: parameter 'beta' is named twice");
   o.keys = {"beta"};

@@ -98,5 +98,36 @@ TEST(SwitchRate, ConfigurationRejectsANegativeRate) {
   EXPECT_EQ(p->message, "inference.switch_rate_hz: expected a finite rate >= 0 (Hz), got -0.1");
 }
 
+// An idle step runs the transition's clock at s: Δ(s·Δt) for a rate, s·Δ per step; a step
+// with a command, or s = 1, is an ordinary step.
+TEST(SwitchRate, IdleStepsRunTheClockAtTheIdleScale) {
+  InferenceConfig c;
+  c.switch_rate_hz = 0.8;
+  c.idle_switch_scale = 0.25;
+  EXPECT_EQ(c.step_delta(3, 0.2, true), switch_delta(0.8, 0.2, 3));
+  EXPECT_EQ(c.step_delta(3, 0.2, false), switch_delta(0.8, 0.05, 3));
+  c.idle_switch_scale = 0.0;
+  EXPECT_EQ(c.step_delta(3, 0.2, false), 0.0);
+  c.idle_switch_scale = 1.0;
+  EXPECT_EQ(c.step_delta(3, 0.2, false), c.step_delta(3, 0.2, true));
+  InferenceConfig per_step;
+  per_step.idle_switch_scale = 0.25;
+  EXPECT_EQ(per_step.step_delta(2, 0.1, true), 0.1);
+  EXPECT_EQ(per_step.step_delta(2, 0.1, false), 0.025);
+}
+
+TEST(SwitchRate, ConfigurationRejectsIdleParametersOutsideTheUnitInterval) {
+  InferenceConfig c;
+  c.idle_action_weight = 1.5;
+  auto p = c.find_problem(2);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_EQ(p->message, "inference.idle_action_weight: expected a value in [0, 1], got 1.5");
+  c.idle_action_weight = 0.0;
+  c.idle_switch_scale = -0.1;
+  p = c.find_problem(2);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_EQ(p->key, "inference.idle_switch_scale");
+}
+
 }  // namespace
 }  // namespace telos::models

@@ -31,6 +31,7 @@ struct SyntheticOptions {
   std::size_t second_goal = 0;  // the goal after the change of intent
   std::size_t change_step = 0;  // 0: no change of intent
   std::size_t cycle_steps = 0;  // > 0: the goal moves on to the next one every this many steps
+  std::size_t idle_every = 0;   // > 0: every this many steps the command is zero (the arm moves on)
   Vec3 start = Vec3::Zero();
 };
 
@@ -57,6 +58,7 @@ inline std::vector<SyntheticRow> synthetic_log(const std::vector<Goal>& goals,
       dir = Vec3(s[0], s[1], s[2]);
     }
     r.u_h.head<3>() = o.speed * dir;
+    if (o.idle_every > 0 && i % o.idle_every == o.idle_every - 1) r.u_h = Twist::Zero();
     rows.push_back(r);
     p += o.speed * o.dt * dir;
   }

@@ -124,6 +124,34 @@ TEST_F(TwoGoalLog, Rbii2) {
   EXPECT_FALSE(states_[2].features.action_valid);
 }
 
+// The same log with idle rows as no evidence (w = 0) and, in the second run, a transition clock
+// that stops while the user does not command (s = 0). Steps 0 and 1 carry a command and are as
+// above; only step 2, the idle one, changes.
+TEST_F(TwoGoalLog, Rbii2IdleRowsAsNoEvidence) {
+  InferenceConfig c = config_;
+  c.idle_action_weight = 0.0;
+  const auto w0 = run(c, goals_, rows_, ControlMode::kTranslation);
+  EXPECT_EQ(w0[1].belief(EstimatorKind::kRbii2).probability(0), p(1, EstimatorKind::kRbii2, 0));
+  // Step 2: b̄(A) = 0.8 · 0.9650277427802469 + 0.1 = 0.8720221942241976; proximity only:
+  // b(A) ∝ b̄(A) e^−0.8, b(B) ∝ (1 − b̄(A)) e^−1.2: 0.910435010646466.
+  EXPECT_NEAR(w0[2].belief(EstimatorKind::kRbii2).probability(0), 0.910435010646466, 1e-12);
+  // Step 2 with s = 0 as well: no transition, b̄(A) = 0.9650277427802469: 0.976283957206698.
+  c.idle_switch_scale = 0.0;
+  const auto s0 = run(c, goals_, rows_, ControlMode::kTranslation);
+  EXPECT_NEAR(s0[2].belief(EstimatorKind::kRbii2).probability(0), 0.976283957206698, 1e-12);
+  // RBII-1 has no action source; its clock stops all the same: b̄(A) = 0.4210498719100384,
+  // b(A) ∝ b̄(A) e^−0.8, b(B) ∝ (1 − b̄(A)) e^−1.2: 0.5203724519898426.
+  EXPECT_NEAR(s0[2].belief(EstimatorKind::kRbii1).probability(0), 0.5203724519898426, 1e-12);
+  // A half weight halves the stale window's log-likelihood: −½ (π/4, 3π/4) on top of proximity.
+  c = config_;
+  c.idle_action_weight = 0.5;
+  const auto half = run(c, goals_, rows_, ControlMode::kTranslation);
+  const double bar = 0.8720221942241976;
+  const double a = bar * std::exp(-0.8 - kPi / 8);
+  const double b = (1 - bar) * std::exp(-1.2 - 3 * kPi / 8);
+  EXPECT_NEAR(half[2].belief(EstimatorKind::kRbii2).probability(0), a / (a + b), 1e-12);
+}
+
 // Three goals: A = (0.3, 0, 0), B = (−0.3, 0, 0), C = (0, 0.4, 0); the end effector goes from
 // the origin along +x: distances (0.3, 0.3, 0.4), (0.2, 0.4, √0.17), (0.1, 0.5, √0.2).
 // Δ = 0.3 (n = 3: b̄ = a b + c with c = Δ/2 = 0.15, a = 1 − 1.5 Δ = 0.55), W = 0.15 s so the

@@ -8,11 +8,14 @@ namespace telos::models {
 
 /// Boltzmann-rational action (SPEC §4.2, Eq. 7): `log P(u_h | g) = −β ā(g)`, ā the mean of the
 /// valid angle samples of the last `window_s` seconds. No sample in the window: no observation.
+/// At a step without a sample of its own the observation is weighted by `idle_weight` w:
+/// `−w β ā(g)` (w = 1: the paper's reading; w = 0: an idle step is no action evidence).
 class ActionSource final : public ObservationSource {
  public:
   /// `expected_samples` sizes the window so that a step never allocates at that rate (e.g.
-  /// ceil(W · rate_hz) + 2). @pre beta >= 0, window_s > 0, both finite.
-  ActionSource(double beta, double window_s, std::size_t expected_samples);
+  /// ceil(W · rate_hz) + 2). @pre beta >= 0, window_s > 0, both finite; idle_weight in [0, 1].
+  ActionSource(double beta, double window_s, std::size_t expected_samples,
+               double idle_weight = 1.0);
 
   [[nodiscard]] std::string_view name() const override { return "action"; }
   void reset(std::size_t n_goals, SourceState* state) const override;
@@ -27,6 +30,7 @@ class ActionSource final : public ObservationSource {
  private:
   double beta_;
   double window_s_;
+  double idle_weight_;
   std::size_t expected_samples_;
 };
 

@@ -46,8 +46,9 @@ class BetaObjective {
   std::vector<double> proximity_;   // per step, n values: −κ θ^d shifted to max 0
   std::vector<double> mean_angle_;  // per step, n values: ā(g), when has_action_
   std::vector<char> has_action_;
-  std::vector<double> step_delta_;  // per step: Δ of the transition into it (0 at a first step)
-  double last_time_s_ = 0.0;        // the time of the current trajectory's last step
+  std::vector<double> action_weight_;  // per step: the action's weight (1, or the idle weight)
+  std::vector<double> step_delta_;     // per step: Δ of the transition into it (0 at a first step)
+  double last_time_s_ = 0.0;           // the time of the current trajectory's last step
   std::vector<std::size_t> true_goal_;
 };
 

@@ -44,6 +44,14 @@ struct InferenceConfig {
   double beta_grid_min = 0.05;
   double beta_grid_max = 20.0;
   double beta_grid_points = 16;  ///< a whole number in [1, 256]
+  /// w ∈ [0, 1]: the weight of the action source's windowed observation at a step that brings
+  /// no command sample of its own (an idle row). 1 (the paper's reading, the default): every
+  /// step counts the window's mean; 0: only steps with a command are action evidence.
+  double idle_action_weight = 1.0;
+  /// s ∈ [0, 1]: how fast the transition's clock runs at a step without a command sample, as a
+  /// fraction of that step (switch rate: Δ(s·Δt); Δ per step: s·Δ). 1 (the default): always at
+  /// full speed; 0: a person who is not commanding does not change goal.
+  double idle_switch_scale = 1.0;
   /// P(g_0): empty for uniform, else one positive weight per goal (normalised when used).
   std::vector<double> prior;
 
@@ -67,9 +75,10 @@ struct InferenceConfig {
   [[nodiscard]] std::vector<double> beta_grid() const;
 
   /// The probability of a change of goal over a step of `dt_s` seconds for `n_goals` goals:
-  /// `delta`, or the switch rate's Δ(Δt) when `switch_rate_hz` is set.
+  /// `delta`, or the switch rate's Δ(Δt) when `switch_rate_hz` is set. A step without a command
+  /// sample (`commanded` false) runs the clock at `idle_switch_scale`: Δ(s·Δt), or s·Δ.
   /// @pre the configuration was validated for `n_goals`; dt_s >= 0.
-  [[nodiscard]] double step_delta(std::size_t n_goals, double dt_s) const;
+  [[nodiscard]] double step_delta(std::size_t n_goals, double dt_s, bool commanded = true) const;
 
   friend bool operator==(const InferenceConfig&, const InferenceConfig&) = default;
 };

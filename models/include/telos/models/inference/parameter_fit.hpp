@@ -25,7 +25,7 @@ struct FitParameter {
 };
 
 /// The fittable parameters: beta [0, 20], switch_rate_hz [0, 2] Hz, kappa [0, 100] 1/m,
-/// window_s [0.1, 5] s.
+/// window_s [0.1, 5] s, idle_action_weight [0, 1], idle_switch_scale [0, 1].
 [[nodiscard]] std::span<const FitParameter> fit_parameters();
 /// The fittable parameter called `key`, or nothing.
 [[nodiscard]] std::optional<FitParameter> find_fit_parameter(std::string_view key);
@@ -123,9 +123,12 @@ struct CrossValidatedFit {
   int evaluations = 0;                        ///< objective evaluations in all
 };
 
-/// The values of `keys` minimising the mean log-loss over the logs `subset`: a coarse grid over
-/// the box of their ranges (9, 6, 4, then 3 points per parameter for 1, 2, 3, 4 parameters),
-/// then simulated annealing from the grid's best point, drawing from `rng` only.
+/// The values of `keys` minimising the mean log-loss over the logs `subset`: the base
+/// configuration's values (when inside the ranges, and when the base sets a switch rate if one
+/// is fitted: Δ per step is not a rate), then a coarse grid over the box of their
+/// ranges (9, 6, 4, 3, then 2 points per parameter for 1, 2, 3, 4, 5+ parameters), then
+/// simulated annealing from the best point so far, drawing from `rng` only. The result is then
+/// never worse on `subset` than the base values.
 /// @pre keys non-empty and fittable; subset non-empty.
 [[nodiscard]] ParameterValues fit_parameter_values(const LogLossObjective& objective,
                                                    std::span<const std::string> keys,
