@@ -35,9 +35,11 @@ void integrate(const InterfaceOutput& u, double dt, Pose* pose, double* closure)
   *closure = std::clamp(*closure + u.gripper_rate * dt, 0.0, 1.0);
 }
 
-void run(benchmark::State& bench, const ControlInterface& interface, OperatorParams params) {
+void run(benchmark::State& bench, const ControlInterface& interface, OperatorParams params,
+         OperatorModel model = OperatorModel::kBoltzmann) {
   SimulatedOperatorConfig config;
   config.params = params;
+  config.model = model;
   config.goals = {{"cup", make_pose(Vec3(0.40, -0.25, 0.15), Vec3(0, 1, 0), 0.5)},
                   {"bowl", make_pose(Vec3(0.45, 0.0, 0.12), Vec3(1, 0, 0), -0.4)},
                   {"can", make_pose(Vec3(0.30, 0.20, 0.18), Vec3(0, 0, 1), 0.7)}};
@@ -86,9 +88,30 @@ void BM_SipNPuffNovice(benchmark::State& s) {
 void BM_SipNPuffEndUser(benchmark::State& s) {
   run(s, SipNPuffInterface(), OperatorParams::end_user());
 }
+// Every operator model with the calibrated profile (hesitation on).
+void BM_JoystickCalibratedBoltzmann(benchmark::State& s) {
+  run(s, JoystickInterface(), OperatorParams::calibrated_gamepad(), OperatorModel::kBoltzmann);
+}
+void BM_JoystickCalibratedSubmovement(benchmark::State& s) {
+  run(s, JoystickInterface(), OperatorParams::calibrated_gamepad(), OperatorModel::kSubmovement);
+}
+void BM_JoystickCalibratedCorrelated(benchmark::State& s) {
+  run(s, JoystickInterface(), OperatorParams::calibrated_gamepad(), OperatorModel::kCorrelated);
+}
+void BM_SipNPuffCalibratedSubmovement(benchmark::State& s) {
+  run(s, SipNPuffInterface(), OperatorParams::calibrated_gamepad(), OperatorModel::kSubmovement);
+}
+void BM_SipNPuffCalibratedCorrelated(benchmark::State& s) {
+  run(s, SipNPuffInterface(), OperatorParams::calibrated_gamepad(), OperatorModel::kCorrelated);
+}
 BENCHMARK(BM_JoystickNovice);
 BENCHMARK(BM_JoystickEndUser);
 BENCHMARK(BM_SipNPuffNovice);
 BENCHMARK(BM_SipNPuffEndUser);
+BENCHMARK(BM_JoystickCalibratedBoltzmann);
+BENCHMARK(BM_JoystickCalibratedSubmovement);
+BENCHMARK(BM_JoystickCalibratedCorrelated);
+BENCHMARK(BM_SipNPuffCalibratedSubmovement);
+BENCHMARK(BM_SipNPuffCalibratedCorrelated);
 
 }  // namespace

@@ -160,9 +160,19 @@ void read_interface(const YamlNode& node, Scenario* s) {
 }
 
 void read_operator(const YamlNode& node, const models::Scene& scene, Scenario* s) {
-  node.expect_keys({"profile", "goal", "intent", "params"});
+  node.expect_keys({"profile", "model", "log", "goal", "intent", "params"});
   if (auto p = node.find("profile")) {
-    s->operator_profile = p->as_choice({"novice", "end-user"});
+    s->operator_profile = p->as_choice({"novice", "end-user", "calibrated-gamepad"});
+  }
+  if (auto m = node.find("model")) {
+    s->operator_model = *models::parse_operator_model(
+        m->as_choice({"boltzmann", "submovement", "correlated", "log"}));
+  }
+  if (auto log = node.find("log")) {
+    if (s->operator_model != models::OperatorModel::kLog) log->fail("only with model: log");
+    s->operator_log = std::filesystem::path(node.file()).parent_path() / log->as_string();
+  } else if (s->operator_model == models::OperatorModel::kLog) {
+    node.fail("operator.log: model log needs a log file");
   }
   s->operator_params = models::OperatorParams::profile(s->operator_profile, node.location());
   if (auto params = node.find("params")) {

@@ -7,6 +7,7 @@
 #include "telos/models/assist/blending.hpp"
 #include "telos/models/assist/potential_field.hpp"
 #include "telos/models/operator/joystick_interface.hpp"
+#include "telos/models/operator/operator_factory.hpp"
 #include "telos/models/operator/simulated_operator.hpp"
 #include "telos/models/operator/sip_n_puff_interface.hpp"
 #include "telos/models/operator/straight_line_reference.hpp"
@@ -368,7 +369,8 @@ Simulation::Simulation(Scenario scenario, SimulationOptions options,
   op.intent = s.intent;
   op.dt_s = s.trial.dt_s;
   op.source = s.source;
-  p.op = std::make_unique<models::SimulatedOperator>(std::move(op));
+  op.model = s.operator_model;
+  p.op = models::make_operator(std::move(op), s.operator_log, s.interface);
   p.references = references ? std::move(references)
                             : std::shared_ptr<const models::ReferenceProvider>(
                                   make_reference_provider(s, p.collision));

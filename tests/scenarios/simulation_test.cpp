@@ -4,6 +4,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <string>
 
 #include "support/source_tree.hpp"
 #include "telos/core/memory_trace_sink.hpp"
@@ -36,6 +38,52 @@ TEST(Simulation, SameSeedGivesTheSameTraceAndSummaryBytes) {
   MemoryTraceSink c;
   (void)sim.run(6, &c);
   EXPECT_NE(a.rows(), c.rows());
+}
+
+TEST(Simulation, EveryOperatorModelGivesTheSameBytesForTheSameSeedAndMoves) {
+  for (const char* model : {"submovement", "correlated"}) {
+    const Simulation sim(load_scenario(
+        paper_scenario("task2-joystick.yaml"),
+        {parse_override("trial.time_limit_s=4"), parse_override("operator.profile=calibrated-gamepad"),
+         parse_override(std::string("operator.model=") + model)}));
+    MemoryTraceSink a;
+    MemoryTraceSink b;
+    MemoryTraceSink c;
+    (void)sim.run(5, &a);
+    (void)sim.run(5, &b);
+    (void)sim.run(6, &c);
+    EXPECT_EQ(a.rows(), b.rows()) << model;
+    EXPECT_NE(a.rows(), c.rows()) << model;
+    const std::size_t vx = a.column("uh_vx");
+    int moving = 0;
+    for (const auto& row : a.rows()) moving += row[vx] != "0" ? 1 : 0;
+    EXPECT_GT(moving, 50) << model;
+  }
+}
+
+TEST(Simulation, ALogOperatorReplaysItsCommandsAsTheTrialsUserTwist) {
+  const auto log = std::filesystem::path(::testing::TempDir()) / "replayed.csv";
+  std::ofstream(log) << "t,x,y,z,vx,vy,vz,goal\n0,0,0,0,0.04,0,0,bottle_left\n"
+                        "0.5,0,0,0,0,-0.03,0,bottle_left\n1.0,0,0,0,0,0,0,bottle_left\n";
+  const Simulation sim(load_scenario(
+      paper_scenario("task1-joystick.yaml"),
+      {parse_override("trial.time_limit_s=2"), parse_override("operator.model=log"),
+       parse_override("operator.log=" + log.string())}));
+  MemoryTraceSink trace;
+  (void)sim.run(1, &trace);
+  const std::size_t vx = trace.column("uh_vx");
+  const std::size_t vy = trace.column("uh_vy");
+  EXPECT_EQ(std::stod(trace.rows()[10][vx]), 0.04);
+  EXPECT_EQ(std::stod(trace.rows()[60][vy]), -0.03);
+  EXPECT_EQ(std::stod(trace.rows()[150][vy]), 0.0);
+  EXPECT_EQ(trace.rows()[10][trace.column("true_goal")], "bottle_left");
+  // A log needs model: log, and model: log needs a log.
+  EXPECT_THROW((void)load_scenario(paper_scenario("task1-joystick.yaml"),
+                                   {parse_override("operator.log=" + log.string())}),
+               InputError);
+  EXPECT_THROW((void)load_scenario(paper_scenario("task1-joystick.yaml"),
+                                   {parse_override("operator.model=log")}),
+               InputError);
 }
 
 TEST(Simulation, ACopiedContextReplaysTheRestOfTheTrial) {

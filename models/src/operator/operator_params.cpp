@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "raw_signal_check.hpp"
@@ -16,7 +17,7 @@ struct Field {
   double OperatorParams::*member;
 };
 
-constexpr std::array<Field, 17> kFields = {{
+constexpr std::array<Field, 30> kFields = {{
     {"operator.beta_true", &OperatorParams::beta_true},
     {"operator.reaction_delay_s", &OperatorParams::reaction_delay_s},
     {"operator.tremor_sd", &OperatorParams::tremor_sd},
@@ -34,6 +35,19 @@ constexpr std::array<Field, 17> kFields = {{
     {"operator.ready_rotation_rad", &OperatorParams::ready_rotation_rad},
     {"operator.deadband_position_m", &OperatorParams::deadband_position_m},
     {"operator.deadband_rotation_rad", &OperatorParams::deadband_rotation_rad},
+    {"operator.correlation_time_s", &OperatorParams::correlation_time_s},
+    {"operator.direction_error_sd_rad", &OperatorParams::direction_error_sd_rad},
+    {"operator.direction_bias_rad", &OperatorParams::direction_bias_rad},
+    {"operator.submovement_count", &OperatorParams::submovement_count},
+    {"operator.primary_fraction", &OperatorParams::primary_fraction},
+    {"operator.submovement_base_s", &OperatorParams::submovement_base_s},
+    {"operator.submovement_per_bit_s", &OperatorParams::submovement_per_bit_s},
+    {"operator.submovement_gap_s", &OperatorParams::submovement_gap_s},
+    {"operator.aim_noise_fraction", &OperatorParams::aim_noise_fraction},
+    {"operator.idle_rate_per_s", &OperatorParams::idle_rate_per_s},
+    {"operator.idle_median_s", &OperatorParams::idle_median_s},
+    {"operator.idle_log_sd", &OperatorParams::idle_log_sd},
+    {"operator.one_axis_at_a_time", &OperatorParams::one_axis_at_a_time},
 }};
 
 constexpr std::array<std::string_view, kFields.size()> kKeys = [] {
@@ -75,11 +89,35 @@ OperatorParams OperatorParams::end_user() {
   return p;
 }
 
+OperatorParams OperatorParams::calibrated_gamepad() {
+  OperatorParams p;
+  // Fitted values (docs/realism.md, Calibration).
+  p.reaction_delay_s = 0.25;
+  p.tremor_sd = 0.0;
+  p.magnitude_noise_sd = 0.15;
+  p.look_ahead_m = 1.0;
+  p.correlation_time_s = 0.8;
+  p.direction_error_sd_rad = 0.35;
+  p.submovement_count = 2.0;
+  p.primary_fraction = 0.8;
+  p.submovement_base_s = 0.6;
+  p.submovement_per_bit_s = 0.4;
+  p.submovement_gap_s = 0.4;
+  p.aim_noise_fraction = 0.15;
+  p.idle_rate_per_s = 0.5;
+  p.idle_median_s = 0.8;
+  p.idle_log_sd = 0.8;
+  return p;
+}
+
 OperatorParams OperatorParams::profile(std::string_view name, const InputLocation& where) {
   if (name == "novice") return novice();
   if (name == "end-user") return end_user();
-  throw InputError(where, "operator.profile: expected \"novice\" or \"end-user\", got \"" +
-                              std::string(name) + "\"");
+  if (name == "calibrated-gamepad") return calibrated_gamepad();
+  throw InputError(where,
+                   "operator.profile: expected \"novice\", \"end-user\" or \"calibrated-gamepad\", "
+                   "got \"" +
+                       std::string(name) + "\"");
 }
 
 void OperatorParams::set(std::string_view key, double value, const InputLocation& where) {
@@ -118,6 +156,34 @@ void OperatorParams::validate(std::string_view source) const {
   check(ready_rotation_rad, "operator.ready_rotation_rad", B::kPositive, source);
   check(deadband_position_m, "operator.deadband_position_m", B::kNonNegative, source);
   check(deadband_rotation_rad, "operator.deadband_rotation_rad", B::kNonNegative, source);
+  validate_model_params(source);
+}
+
+void OperatorParams::validate_model_params(std::string_view source) const {
+  using B = Bound;
+  check(correlation_time_s, "operator.correlation_time_s", B::kPositive, source);
+  check(direction_error_sd_rad, "operator.direction_error_sd_rad", B::kNonNegative, source, 3.0);
+  check(std::abs(direction_bias_rad), "operator.direction_bias_rad", B::kNonNegative, source,
+        std::numbers::pi);
+  check(submovement_count, "operator.submovement_count", B::kPositive, source, 8.0);
+  if (submovement_count != std::floor(submovement_count) || submovement_count < 1.0) {
+    throw InputError(InputLocation(std::string(source)),
+                     "operator.submovement_count: expected an integer from 1 to 8, got " +
+                         detail::format_number(submovement_count));
+  }
+  check(primary_fraction, "operator.primary_fraction", B::kPositive, source, 1.0);
+  check(submovement_base_s, "operator.submovement_base_s", B::kPositive, source);
+  check(submovement_per_bit_s, "operator.submovement_per_bit_s", B::kNonNegative, source);
+  check(submovement_gap_s, "operator.submovement_gap_s", B::kNonNegative, source);
+  check(aim_noise_fraction, "operator.aim_noise_fraction", B::kNonNegative, source, 1.0);
+  check(idle_rate_per_s, "operator.idle_rate_per_s", B::kNonNegative, source, 100.0);
+  check(idle_median_s, "operator.idle_median_s", B::kPositive, source);
+  check(idle_log_sd, "operator.idle_log_sd", B::kNonNegative, source, 3.0);
+  if (one_axis_at_a_time != 0.0 && one_axis_at_a_time != 1.0) {
+    throw InputError(InputLocation(std::string(source)),
+                     "operator.one_axis_at_a_time: expected 0 or 1, got " +
+                         detail::format_number(one_axis_at_a_time));
+  }
 }
 
 }  // namespace telos::models

@@ -62,8 +62,17 @@ void zero_small(Vec3* v, double threshold) {
 }  // namespace
 
 SimulatedOperator::SimulatedOperator(SimulatedOperatorConfig config)
-    : config_(std::move(config)), clock_(make_clock(config_.dt_s, config_.source)) {
+    : config_(std::move(config)),
+      clock_(make_clock(config_.dt_s, config_.source)),
+      correlated_(config_.params, clock_.dt()),
+      submovement_(config_.params, clock_),
+      hesitation_(config_.params, clock_) {
   const std::string& source = config_.source;
+  if (config_.model == OperatorModel::kLog) {
+    throw InputError(InputLocation(source),
+                     "operator.model: a simulated operator is boltzmann, submovement or "
+                     "correlated; log is replayed by the command-log operator");
+  }
   config_.params.validate(source);
   validate_goals(config_.goals, source);
   const auto delay = clock_.ticks(config_.params.reaction_delay_s);
@@ -102,6 +111,7 @@ OperatorState SimulatedOperator::initial_state(RandomStream& rng) const {
   if (config_.params.tremor_sd > 0.0) {
     for (double& x : s.tremor) x = config_.params.tremor_sd * rng.normal();
   }
+  if (config_.model == OperatorModel::kCorrelated) correlated_.start(&s.model.direction_error, rng);
   return s;
 }
 
@@ -117,6 +127,9 @@ OperatorOutput SimulatedOperator::step(const OperatorInput& input,
   state->seen.push(input.ee_pose);
   if (p.tremor_sd > 0.0) {
     for (double& x : state->tremor) x = tremor_decay_ * x + tremor_drive_ * rng.normal();
+  }
+  if (config_.model == OperatorModel::kCorrelated) {
+    correlated_.advance(&state->model.direction_error, rng);
   }
 
   OperatorOutput out;
@@ -136,6 +149,8 @@ OperatorOutput SimulatedOperator::step(const OperatorInput& input,
     state->reference = result.status == ReplanStatus::kOk ? std::move(result.reference) : nullptr;
     state->progress_m = 0.0;
     state->pulse_accumulator = 0.0;
+    SubmovementGenerator::reset(&state->model);
+    Hesitation::reset(&state->model);
     if (state->phase != OperatorPhase::kDone) state->phase = OperatorPhase::kReach;
   }
 
@@ -193,6 +208,7 @@ OperatorOutput SimulatedOperator::step(const OperatorInput& input,
   }
 
   if (state->presses_left > 0) {
+    SubmovementGenerator::interrupt(&state->model);
     // Each switch action: hold the press, then release and wait out the rest of the switch time
     // (the release also unlocks a Sip-N-Puff).
     const std::int64_t total =
@@ -220,35 +236,7 @@ OperatorOutput SimulatedOperator::step(const OperatorInput& input,
     out.status = OperatorStatus::kGrasping;
   } else {
     out.status = OperatorStatus::kMoving;
-    // The wanted twist in the active mode's subspace, in fractions of full speed.
-    const TwistMask mask = twist_mask(active);
-    const InterfaceSpeeds& speeds = interface.speeds();
-    SmallVec c(subspace_dimension(active));
-    int k = 0;
-    for (int i = 0; i < 6; ++i) {
-      if (!mask[static_cast<std::size_t>(i)]) continue;
-      const double full = i < 3 ? speeds.max_linear : speeds.max_angular;
-      c[k++] = p.gain_per_s * want[i] / full;
-    }
-    const double magnitude = c.norm();
-    if (magnitude > 0.0) {
-      double deflection = std::min(1.0, magnitude);
-      if (p.magnitude_noise_sd > 0.0) {
-        deflection = std::clamp(deflection * (1.0 + p.magnitude_noise_sd * rng.normal()), 0.0, 1.0);
-      }
-      bool issue = true;
-      if (!interface.proportional()) {
-        // On/off input: pulses whose duty is the deflection.
-        state->pulse_accumulator += deflection;
-        issue = state->pulse_accumulator >= 1.0;
-        if (issue) state->pulse_accumulator -= 1.0;
-      }
-      if (issue && deflection > 0.0) {
-        const SmallVec mean = c / magnitude;
-        const SmallVec direction = sample_boltzmann_direction(mean, p.beta_true, rng);
-        signal = interface.move_signal(active, deflection * direction);
-      }
-    }
+    signal = move(interface, active, want, state, rng);
   }
 
   // Tremor on the raw channels, then the device's physical range.
@@ -263,6 +251,73 @@ OperatorOutput SimulatedOperator::step(const OperatorInput& input,
   signal.pressure = std::clamp(signal.pressure, -1.0, 1.0);
   out.signal = signal;
   return out;
+}
+
+DeviceSignal SimulatedOperator::move(const ControlInterface& interface, ControlMode active,
+                                     const Twist& want, OperatorState* state,
+                                     RandomStream& rng) const {
+  if (hesitation_.idle(&state->model, rng)) {
+    SubmovementGenerator::interrupt(&state->model);
+    return {};
+  }
+  if (config_.model != OperatorModel::kSubmovement) {
+    return drawn_command(interface, active, want, state, rng);
+  }
+  const SmallVec c =
+      submovement_.command(active, want, interface.speeds(), hesitation_, &state->model, rng);
+  const double deflection = c.norm();
+  if (deflection <= 0.0) return {};
+  if (interface.proportional()) return interface.move_signal(active, c);
+  // On/off input: pulses whose duty is the deflection.
+  state->pulse_accumulator += deflection;
+  if (state->pulse_accumulator < 1.0) return {};
+  state->pulse_accumulator -= 1.0;
+  return interface.move_signal(active, c / deflection);
+}
+
+DeviceSignal SimulatedOperator::drawn_command(const ControlInterface& interface, ControlMode active,
+                                              const Twist& want, OperatorState* state,
+                                              RandomStream& rng) const {
+  const OperatorParams& p = config_.params;
+  // The wanted twist in the active mode's subspace, in fractions of full speed.
+  const TwistMask mask = twist_mask(active);
+  const InterfaceSpeeds& speeds = interface.speeds();
+  SmallVec c(subspace_dimension(active));
+  int k = 0;
+  for (int i = 0; i < 6; ++i) {
+    if (!mask[static_cast<std::size_t>(i)]) continue;
+    const double full = i < 3 ? speeds.max_linear : speeds.max_angular;
+    c[k++] = p.gain_per_s * want[i] / full;
+  }
+  const bool one_axis = interface.proportional() && hesitation_.one_axis_enabled() && c.size() > 1;
+  if (one_axis) hesitation_.one_axis(&c);
+  const double magnitude = c.norm();
+  if (magnitude <= 0.0) return {};
+  double deflection = std::min(1.0, magnitude);
+  if (p.magnitude_noise_sd > 0.0) {
+    deflection = std::clamp(deflection * (1.0 + p.magnitude_noise_sd * rng.normal()), 0.0, 1.0);
+  }
+  if (!interface.proportional()) {
+    // On/off input: pulses whose duty is the deflection.
+    state->pulse_accumulator += deflection;
+    if (state->pulse_accumulator < 1.0) return {};
+    state->pulse_accumulator -= 1.0;
+  }
+  if (deflection <= 0.0) return {};
+  // One axis at a time: the direction is drawn on the pushed axis alone.
+  Eigen::Index axis = 0;
+  if (one_axis) c.cwiseAbs().maxCoeff(&axis);
+  const SmallVec mean =
+      one_axis ? SmallVec::Constant(1, c[axis] / magnitude) : SmallVec(c / magnitude);
+  const SmallVec drawn = config_.model == OperatorModel::kCorrelated
+                             ? correlated_.apply(mean, state->model.direction_error)
+                             : sample_boltzmann_direction(mean, p.beta_true, rng);
+  SmallVec direction = drawn;
+  if (one_axis) {
+    direction = SmallVec::Zero(c.size());
+    direction[axis] = drawn[0];
+  }
+  return interface.move_signal(active, deflection * direction);
 }
 
 }  // namespace telos::models

@@ -4,6 +4,7 @@ telos_test(telos_operator_tests
     intent_schedule_test.cpp
     joystick_interface_test.cpp
     log_operator_test.cpp
+    operator_model_test.cpp
     operator_conformance_test.cpp
     operator_params_test.cpp
     operator_task_test.cpp

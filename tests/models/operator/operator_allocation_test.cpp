@@ -11,9 +11,13 @@
 namespace telos::models {
 namespace {
 
-long allocations_over_ticks(const ControlInterface& interface) {
+long allocations_over_ticks(const ControlInterface& interface,
+                            OperatorModel model = OperatorModel::kBoltzmann) {
   SimulatedOperatorConfig config;
   config.params = OperatorParams::end_user();  // every noise source on
+  config.params.idle_rate_per_s = 1.0;         // and hesitation
+  config.params.one_axis_at_a_time = 1.0;
+  config.model = model;
   config.goals = testing::scene_goals();
   IntentDrawOptions intent;
   intent.initial_goal = 1;
@@ -43,6 +47,13 @@ TEST(OperatorAllocation, JoystickTicksAllocateNothing) {
 
 TEST(OperatorAllocation, SipNPuffTicksAllocateNothing) {
   EXPECT_EQ(allocations_over_ticks(SipNPuffInterface()), 0);
+}
+
+TEST(OperatorAllocation, SubmovementAndCorrelatedTicksAllocateNothing) {
+  for (const OperatorModel model : {OperatorModel::kSubmovement, OperatorModel::kCorrelated}) {
+    EXPECT_EQ(allocations_over_ticks(JoystickInterface(), model), 0);
+    EXPECT_EQ(allocations_over_ticks(SipNPuffInterface(), model), 0);
+  }
 }
 
 TEST(OperatorAllocation, TheCounterSeesAReplan) {

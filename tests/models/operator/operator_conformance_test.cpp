@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "models/operator/kinematic_harness.hpp"
 #include "telos/models/operator/joystick_interface.hpp"
@@ -16,11 +17,13 @@ namespace {
 struct Case {
   InterfaceKind interface;
   std::string_view profile;
+  OperatorModel model = OperatorModel::kBoltzmann;
 };
 
 std::string case_name(const ::testing::TestParamInfo<Case>& info) {
   std::string s = std::string(interface_kind_name(info.param.interface)) + "_" +
-                  std::string(info.param.profile);
+                  std::string(info.param.profile) + "_" +
+                  std::string(operator_model_name(info.param.model));
   for (char& c : s) {
     if (c == '-') c = '_';
   }
@@ -34,6 +37,7 @@ class OperatorConformance : public ::testing::TestWithParam<Case> {
   SimulatedOperatorConfig make_config() const {
     SimulatedOperatorConfig c;
     c.params = OperatorParams::profile(GetParam().profile, {});
+    c.model = GetParam().model;
     c.goals = testing::scene_goals();
     IntentDrawOptions intent;
     intent.change_probability = 0.5;
@@ -151,12 +155,21 @@ TEST_P(OperatorConformance, LabelsFollowTheIntentSchedule) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllInterfacesAndProfiles, OperatorConformance,
-                         ::testing::Values(Case{InterfaceKind::kJoystick, "novice"},
-                                           Case{InterfaceKind::kJoystick, "end-user"},
-                                           Case{InterfaceKind::kSipNPuff, "novice"},
-                                           Case{InterfaceKind::kSipNPuff, "end-user"}),
-                         case_name);
+std::vector<Case> all_cases() {
+  std::vector<Case> out;
+  for (const OperatorModel model :
+       {OperatorModel::kBoltzmann, OperatorModel::kSubmovement, OperatorModel::kCorrelated}) {
+    for (const InterfaceKind interface : {InterfaceKind::kJoystick, InterfaceKind::kSipNPuff}) {
+      for (const std::string_view profile : {"novice", "end-user", "calibrated-gamepad"}) {
+        out.push_back({interface, profile, model});
+      }
+    }
+  }
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllModelsInterfacesAndProfiles, OperatorConformance,
+                         ::testing::ValuesIn(all_cases()), case_name);
 
 }  // namespace
 }  // namespace telos::models

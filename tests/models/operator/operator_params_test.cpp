@@ -46,18 +46,25 @@ TEST(OperatorParams, SetOverridesOneValueByKeyWithOrWithoutPrefix) {
   EXPECT_THAT([&] { p.set("reaction_delay", 1.0, InputLocation("s.yaml", 9)); },
               ThrowsMessage<InputError>(HasSubstr(
                   "\"reaction_delay\": expected one of beta_true, reaction_delay_s, tremor_sd")));
-  EXPECT_EQ(OperatorParams::keys().size(), 17u);
+  EXPECT_EQ(OperatorParams::keys().size(), 30u);
   for (const auto key : OperatorParams::keys()) EXPECT_NO_THROW(p.set(key, 0.05, {})) << key;
 }
 
 TEST(OperatorParams, ValidationNamesTheKey) {
-  const std::array<std::pair<std::string_view, double>, 6> bad = {{
+  const std::array<std::pair<std::string_view, double>, 13> bad = {{
       {"operator.beta_true", -1.0},
       {"operator.beta_true", std::numeric_limits<double>::quiet_NaN()},
       {"operator.reaction_delay_s", -0.1},
       {"operator.tremor_bandwidth_hz", 0.0},
       {"operator.mode_hysteresis", 1.0},
       {"operator.press_hold_s", 0.35},  // longer than a 0.3 s joystick switch
+      {"operator.correlation_time_s", 0.0},
+      {"operator.submovement_count", 2.5},
+      {"operator.submovement_count", 0.0},
+      {"operator.primary_fraction", 1.5},
+      {"operator.idle_rate_per_s", -1.0},
+      {"operator.idle_median_s", 0.0},
+      {"operator.one_axis_at_a_time", 0.5},
   }};
   for (const auto& [key, value] : bad) {
     OperatorParams p;

@@ -11,6 +11,7 @@
 #include "telos/models/inference/inference_config.hpp"
 #include "telos/models/operator/control_interface.hpp"
 #include "telos/models/operator/joystick_interface.hpp"
+#include "telos/models/operator/operator_model.hpp"
 #include "telos/models/operator/simulated_operator.hpp"
 #include "telos/models/operator/sip_n_puff_interface.hpp"
 #include "telos/models/world/scene.hpp"
@@ -69,6 +70,10 @@ struct Scenario {
   InterfaceThresholds thresholds;  ///< `interface.dead_zone`, `interface.soft_threshold`, …
   models::OperatorParams operator_params;
   std::string operator_profile = "novice";
+  /// `operator.model` (docs/operator.md, Operator models).
+  models::OperatorModel operator_model = models::OperatorModel::kBoltzmann;
+  /// `operator.log`, relative to the scenario file's folder: the command log `model: log` replays.
+  std::filesystem::path operator_log;
   models::IntentSpec intent;  ///< `operator.intent`
   models::InferenceConfig inference;
   AssistanceSettings assistance;

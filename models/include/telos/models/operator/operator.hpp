@@ -10,6 +10,7 @@
 #include "telos/core/eigen.hpp"
 #include "telos/core/pose.hpp"
 #include "telos/core/random_stream.hpp"
+#include "telos/models/operator/command_model_state.hpp"
 #include "telos/models/operator/control_interface.hpp"
 #include "telos/models/operator/delay_line.hpp"
 #include "telos/models/operator/device_signal.hpp"
@@ -76,6 +77,7 @@ struct OperatorState {
   // Band-limited tremor on axes x, y, twist and on pressure.
   std::array<double, 4> tremor{};
   DelayLine<Pose, kDelayCapacity> seen;  ///< observed end-effector poses, one per tick
+  CommandModelState model;               ///< the command model's own memory
 };
 
 /// The source of raw device signals: a simulated operator, a replayed log, later a real device.

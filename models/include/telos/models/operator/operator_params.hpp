@@ -31,12 +31,32 @@ struct OperatorParams {
   double ready_rotation_rad = 0.05;      ///< ... and rotated less than this from the goal
   double deadband_position_m = 0.003;    ///< per-axis errors below this are left alone
   double deadband_rotation_rad = 0.015;  ///< per-axis rotation errors below this are left alone
+  // Correlated direction error (`operator.model: correlated`).
+  double correlation_time_s = 0.5;      ///< time constant of the direction error's OU process
+  double direction_error_sd_rad = 0.3;  ///< stationary s.d. of each direction-error component
+  double direction_bias_rad = 0.0;      ///< constant error: rotation about the vertical axis
+  // Submovements (`operator.model: submovement`).
+  double submovement_count = 2.0;       ///< planned submovements per reach (an integer, 1..8)
+  double primary_fraction = 0.85;       ///< share of the remaining error a non-final one covers
+  double submovement_base_s = 0.3;      ///< duration T = base + per_bit · log2(1 + D / ready)
+  double submovement_per_bit_s = 0.15;  ///< Fitts slope of a submovement's duration (s/bit)
+  double submovement_gap_s = 0.25;      ///< reaction gap between submovements
+  double aim_noise_fraction = 0.05;     ///< aimed-point error s.d. per unit distance moved
+  // Hesitation (every model).
+  double idle_rate_per_s = 0.0;     ///< idle bouts started per second of moving
+  double idle_median_s = 0.5;       ///< median idle-bout length (log-normal)
+  double idle_log_sd = 0.5;         ///< s.d. of the log of the idle-bout length
+  double one_axis_at_a_time = 0.0;  ///< 1: on the joystick, push only the largest axis
 
   /// Fewer errors, little tremor: a person without motor impairment on first use.
   [[nodiscard]] static OperatorParams novice();
   /// Lower β_true, more tremor, slower reactions and switching: an assistive end user.
   [[nodiscard]] static OperatorParams end_user();
-  /// The profile called `name` ("novice" or "end-user"); throws `telos::InputError` at `where`.
+  /// Fitted to recorded gamepad teleoperation in Cartesian velocity mode (docs/realism.md):
+  /// the parameters of the `submovement` and `correlated` models and of hesitation.
+  [[nodiscard]] static OperatorParams calibrated_gamepad();
+  /// The profile called `name` ("novice", "end-user" or "calibrated-gamepad"); throws
+  /// `telos::InputError` at `where`.
   [[nodiscard]] static OperatorParams profile(std::string_view name, const InputLocation& where);
 
   /// Sets the field named `key` (e.g. "operator.beta_true" or "beta_true"). Throws
@@ -45,6 +65,8 @@ struct OperatorParams {
   /// Throws `telos::InputError` naming `source` and the key of the first value out of range
   /// (every value finite; times, s.d.s, gains >= 0; probabilities and shares in range).
   void validate(std::string_view source) const;
+  /// The part of `validate` for the correlated, submovement and hesitation parameters.
+  void validate_model_params(std::string_view source) const;
   /// Every key `set` accepts, with the "operator." prefix.
   [[nodiscard]] static std::span<const std::string_view> keys();
 };

@@ -7,8 +7,12 @@
 #include <vector>
 
 #include "telos/core/clock.hpp"
+#include "telos/models/operator/correlated_direction.hpp"
+#include "telos/models/operator/hesitation.hpp"
 #include "telos/models/operator/operator.hpp"
+#include "telos/models/operator/operator_model.hpp"
 #include "telos/models/operator/operator_params.hpp"
+#include "telos/models/operator/submovement_generator.hpp"
 #include "telos/models/world/goal.hpp"
 
 namespace telos::models {
@@ -23,6 +27,9 @@ struct SimulatedOperatorConfig {
   IntentSpec intent = IntentDrawOptions{};
   double dt_s = Clock::kDefaultDt;  ///< the kernel's tick length
   std::string source = "operator";  ///< where the config came from, for error messages
+  /// How commands are made in the active mode (`operator.model`): `boltzmann`, `submovement` or
+  /// `correlated` (a `log` is a `CommandLogOperator`, not a simulated operator).
+  OperatorModel model = OperatorModel::kBoltzmann;
 };
 
 /// A stochastic human at the interface (SPEC §10, issue "simulated operators").
@@ -40,6 +47,9 @@ struct SimulatedOperatorConfig {
 /// `gain_per_s` × error / full speed (capped at 1) with multiplicative magnitude noise — on an
 /// on/off interface as pulses whose duty is that deflection; (6) adds band-limited tremor to the
 /// raw axes (always: the hand rests on the stick) or to the pressure (while blowing).
+/// Step (5) is the `boltzmann` model; `correlated` draws the direction from a persistent error
+/// process instead (`CorrelatedDirection`), `submovement` replaces it by minimum-jerk
+/// submovements (`SubmovementGenerator`); every model may hesitate (`Hesitation`).
 class SimulatedOperator final : public Operator {
  public:
   /// Throws `telos::InputError` (naming `config.source` and the key) when the params, goals,
@@ -55,10 +65,21 @@ class SimulatedOperator final : public Operator {
   [[nodiscard]] const OperatorParams& params() const { return config_.params; }
   [[nodiscard]] std::span<const Goal> goals() const { return config_.goals; }
   [[nodiscard]] const Clock& clock() const { return clock_; }
+  [[nodiscard]] OperatorModel model() const { return config_.model; }
 
  private:
+  // The raw signal of a moving tick in `active`, toward `want` ([m; rad] error).
+  DeviceSignal move(const ControlInterface& interface, ControlMode active, const Twist& want,
+                    OperatorState* state, RandomStream& rng) const;
+  // The boltzmann and correlated models' command, as fractions of full speed.
+  DeviceSignal drawn_command(const ControlInterface& interface, ControlMode active,
+                             const Twist& want, OperatorState* state, RandomStream& rng) const;
+
   SimulatedOperatorConfig config_;
   Clock clock_;
+  CorrelatedDirection correlated_;
+  SubmovementGenerator submovement_;
+  Hesitation hesitation_;
   std::size_t delay_ticks_ = 0;
   double tremor_decay_ = 0.0;  // AR(1) coefficient per tick
   double tremor_drive_ = 0.0;  // s.d. of the innovation per tick
