@@ -26,6 +26,13 @@ import tempfile
 DELTA1 = 0.3
 FIT_SMALL = "beta,switch_rate_hz"
 FIT_LARGE = "beta,switch_rate_hz,kappa,window_s"
+FIT_IDLE = "beta,switch_rate_hz,kappa,window_s,idle_action_weight,idle_switch_scale"
+# Idle rows as no evidence and no time for a change of goal (docs/model.md, § Idle rows).
+IDLE_OFF = ["--set", "inference.idle_action_weight=0", "--set", "inference.idle_switch_scale=0"]
+# rbii-2-adaptive without any fit: one setting for everybody, chosen by the mean log-loss on the
+# training rounds of all participants (docs/real-data.md), never on the test rounds.
+ADAPTIVE_SETTING = IDLE_OFF + ["--set", "inference.switch_rate_hz=1", "--set", "inference.kappa=0",
+                               "--set", "inference.window_s=0.1"]
 
 
 class InputError(Exception):
@@ -109,10 +116,10 @@ def fit_beta(telos, folders, seed):
     return float(m.group(1))
 
 
-def fit(telos, folders, params, seed, out):
+def fit(telos, folders, params, seed, out, extra=()):
     run([telos, "fit", "--goals", os.path.join(folders[0], "goals.yaml"), "--params", params,
          "--folds", str(min(5, len(folders))), "--seed", str(seed), "--out", out] +
-        [os.path.join(f, "log.csv") for f in folders])
+        list(extra) + [os.path.join(f, "log.csv") for f in folders])
     with open(out) as f:
         return json.load(f)
 
@@ -137,7 +144,11 @@ def evaluate(args):
             large_path = os.path.join(tmp, "fit-large.json")
             small = fit(args.telos, train, FIT_SMALL, args.seed, small_path)
             large = fit(args.telos, train, FIT_LARGE, args.seed, large_path)
-            fitted.append((who, beta, small, large))
+            idle_off_path = os.path.join(tmp, "fit-idle-off.json")
+            idle_path = os.path.join(tmp, "fit-idle.json")
+            idle_off = fit(args.telos, train, FIT_LARGE, args.seed, idle_off_path, IDLE_OFF)
+            idle = fit(args.telos, train, FIT_IDLE, args.seed, idle_path)
+            fitted.append((who, beta, small, large, idle_off, idle))
             for folder in test:
                 base = infer(args.telos, folder, [], tmp)
                 for e in ["amnesic", "memory", "rbii-1", "rbii-2", "rbii-2-adaptive"]:
@@ -151,6 +162,14 @@ def evaluate(args):
                 add(f"rbii-2, fit {FIT_LARGE}", big["rbii-2"])
                 add(f"rbii-2-adaptive, fit's switch_rate_hz, kappa, window_s",
                     big["rbii-2-adaptive"])
+                off = infer(args.telos, folder, ["--params", idle_off_path] + IDLE_OFF, tmp)
+                add(f"rbii-2, w = s = 0, fit {FIT_LARGE}", off["rbii-2"])
+                add("rbii-2-adaptive, w = s = 0, fit's switch_rate_hz, kappa, window_s",
+                    off["rbii-2-adaptive"])
+                six = infer(args.telos, folder, ["--params", idle_path], tmp)
+                add(f"rbii-2, fit {FIT_IDLE}", six["rbii-2"])
+                add("rbii-2-adaptive, w = s = 0, no fit (one setting for all)",
+                    infer(args.telos, folder, ADAPTIVE_SETTING, tmp)["rbii-2-adaptive"])
                 peer = peer_metrics(folder)
                 if peer:
                     add("recorded system (peer.csv)", peer)
@@ -187,17 +206,30 @@ def main():
               f"| {mean([m['incorrect_confident_pct'] for m in ms]):.1f} | – |")
     print()
     print("| participant | β* (fit-beta) | fit β, h (Hz) | fit β, h, κ (1/m), W (s) "
-          "| flags of the larger fit |")
-    print("|---|---|---|---|---|")
-    for who, beta, small, large in fitted:
+          "| the same with w = s = 0 | fit β, h, κ, W, w, s |")
+    print("|---|---|---|---|---|---|")
+    for who, beta, small, large, idle_off, idle in fitted:
         sp = small["parameters"]
-        lp = large["parameters"]
-        flags = ", ".join(f"{k}: {' '.join(n for n, v in f.items() if v)}"
-                          for k, f in large["flags"].items() if any(f.values())) or "–"
         print(f"| {who} | {beta:.3g} | {sp['beta']:.3g}, {sp['switch_rate_hz']:.3g} "
-              f"| {lp['beta']:.3g}, {lp['switch_rate_hz']:.3g}, {lp['kappa']:.3g}, "
-              f"{lp['window_s']:.3g} | {flags} |")
+              f"| {values(large)} | {values(idle_off)} | {values(idle)} |")
+    print()
+    print("Flags (a parameter at a bound of its range, or flat):")
+    print()
+    print("| participant | fit β, h, κ, W | the same with w = s = 0 | fit β, h, κ, W, w, s |")
+    print("|---|---|---|---|")
+    for who, _, _, large, idle_off, idle in fitted:
+        print(f"| {who} | {flags(large)} | {flags(idle_off)} | {flags(idle)} |")
     return 0
+
+
+def values(fit_json):
+    return ", ".join(f"{v:.3g}" for v in fit_json["parameters"].values())
+
+
+def flags(fit_json):
+    short = {"at_lower_bound": "low", "at_upper_bound": "high", "flat": "flat"}
+    return ", ".join(f"{k} {' '.join(short[n] for n, v in f.items() if v)}"
+                     for k, f in fit_json["flags"].items() if any(f.values())) or "–"
 
 
 if __name__ == "__main__":
