@@ -20,6 +20,8 @@ namespace telos::models {
 ///   `log P(ā | g, β) = −β ā(g) − log Z_d(β)`, `Z_d(β) = ∫ e^{−βa} s_d(a) da` where
 ///   `s_d(a) ∝ sin^{d−2}(a)` is the angle density of a uniform direction among the d compared
 ///   twist components (d = 1: the angle is 0 or π, each with weight ½), in closed form.
+/// * Idle steps (no action sample) as in RBII: the action term weighted by
+///   `idle_action_weight`, the transition's clock at `idle_switch_scale` (InferenceConfig).
 /// It reports the goal marginal `b(g) = Σ_k P(g, k)` and the posterior mean of β.
 class AdaptiveRbiiEstimator final : public Estimator {
  public:
