@@ -176,7 +176,7 @@ def sweep_throughput(build, quick, skip_mpi):
     ms per trial) per configuration. Each runs N and 2N trials; the difference cancels the
     start-up (loading, planning, mpirun), so trials/s is the marginal rate. On a loaded machine
     the wall figures show the cores the sweep got; the CPU per trial does not depend on the load,
-    and W / (CPU per trial) is the rate W idle cores would give."""
+    and W / (CPU per trial) is the rate W idle cores would give (thread pool only)."""
     telos = os.path.join(build, "tools", "telos")
     if not os.access(telos, os.X_OK):
         return [], "the telos tool is not built"
@@ -203,6 +203,10 @@ def sweep_throughput(build, quick, skip_mpi):
             wall2, cpu2 = best_sweep(telos, workdir, 2 * per_cell, launcher, threads, runs)
             n = 2 * per_cell
             d, c = wall2 - wall1, cpu2 - cpu1
+            if launcher:
+                # The ranks' CPU time reaches this process only through mpirun's own accounting
+                # of its children, which is not reliable: no CPU figures under mpirun.
+                c = 0.0
             rows.append({"label": label, "kind": kind, "workers": workers, "trials": (n, 2 * n),
                          # A difference the load swallowed (not positive) gives no figure.
                          "startup_s": wall1 - d if d > 0 else None,
@@ -362,10 +366,11 @@ def throughput_section(sweep, rows, note, out_dir, fmt_args):
                          f"| {fmt(r['cpu_ms_per_trial'])} | {fmt(r['cpu_startup_s'])} | "
                          f"{fmt(r['idle_trials_per_s'])} |")
         lines += ["", "Workers: threads of the pool, or MPI ranks besides rank 0 (which hands "
-                  "out trials and writes). The CPU columns count every process of the sweep "
-                  "(all ranks under mpirun); *trials/s on W idle cores* is W / (CPU per trial), "
-                  "the rate the same work gives when each worker has a core of its own. "
-                  "n/a: the difference between the two sizes was lost in the noise of the load.",
+                  "out trials and writes). The CPU columns are the sweep process's own CPU time "
+                  "(thread pool only: under mpirun the ranks' CPU time is not reported reliably "
+                  "through mpirun); *trials/s on W idle cores* is W / (CPU per trial), the rate "
+                  "the same work gives when each worker has a core of its own. Elsewhere n/a: "
+                  "the difference between the two sizes was lost in the noise of the load.",
                   ""]
         style.configure(plt)
         fig, ax = plt.subplots(figsize=(4.2, 3.0))
