@@ -45,7 +45,9 @@ Workload workload(std::size_t n) {
   return w;
 }
 
-void BM_BankStep(benchmark::State& st) {
+// Steps a bank's state over the workload for n = st.range(0) goals; `four` leaves out
+// rbii-2-adaptive (the paper's four estimators on the bank's shared features).
+void bank_steps(benchmark::State& st, bool four) {
   const auto n = static_cast<std::size_t>(st.range(0));
   const Workload w = workload(n);
   const EstimatorBank bank(InferenceConfig{});
@@ -54,13 +56,31 @@ void BM_BankStep(benchmark::State& st) {
   for (auto _ : st) {
     InferenceInput in = testing::input_of(w.rows[i % w.rows.size()], w.goals);
     in.time_s = 0.1 * static_cast<double>(i);
-    bank.step(in, &state);
+    if (four) {
+      compute_step_features(in, bank.config().subspace, &state.features);
+      for (const EstimatorKind k : {EstimatorKind::kAmnesic, EstimatorKind::kMemory,
+                                    EstimatorKind::kRbii1, EstimatorKind::kRbii2}) {
+        bank.estimator(k).step(state.features, &state.estimators[static_cast<std::size_t>(k)]);
+      }
+    } else {
+      bank.step(in, &state);
+    }
     benchmark::DoNotOptimize(state.estimators[3].confidence);
     ++i;
   }
+}
+
+void BM_BankStep(benchmark::State& st) {
+  bank_steps(st, false);
   st.SetLabel("all five estimators, one step");
 }
-BENCHMARK(BM_BankStep)->Arg(2)->Arg(4)->Arg(16)->Arg(256)->Arg(1024);
+BENCHMARK(BM_BankStep)->ArgName("goals")->RangeMultiplier(4)->Range(1, 4096);
+
+void BM_BankStepPaperFour(benchmark::State& st) {
+  bank_steps(st, true);
+  st.SetLabel("the paper's four estimators, one step");
+}
+BENCHMARK(BM_BankStepPaperFour)->ArgName("goals")->RangeMultiplier(4)->Range(1, 4096);
 
 // Features precomputed: only the estimator's own work is timed.
 std::vector<StepFeatures> features_of(const Workload& w) {

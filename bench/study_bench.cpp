@@ -1,11 +1,14 @@
 // `telos study` cost: the full default study of scenarios/paper/study.yaml (12 + 12 novice,
-// 3 + 3 end-user subjects, 1,680 trials) on 1 and 2 threads, and what one trial costs (building
-// its simulation, references planned, versus running it).
+// 3 + 3 end-user subjects, 1,680 trials) on 1 and 2 threads, the thread pool's parallel
+// efficiency on real trials, and what one trial costs (building its simulation, references
+// planned, versus running it).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <filesystem>
+#include <utility>
 
+#include "process_cpu.hpp"
 #include "telos/scenarios/results_database.hpp"
 #include "telos/scenarios/scenario.hpp"
 #include "telos/scenarios/simulation.hpp"
@@ -49,6 +52,50 @@ BENCHMARK(BM_StudyFull)
     ->Iterations(1)
     ->UseManualTime()
     ->Unit(benchmark::kSecond);
+
+using telos::bench::process_cpu_s;
+
+// (wall s, CPU s) of one study of `plan` on `threads` threads.
+std::pair<double, double> study_cost(const ts::StudyPlan& plan, std::size_t threads) {
+  const auto db_path = std::filesystem::temp_directory_path() / "telos_study_efficiency.db";
+  std::filesystem::remove(db_path);
+  auto db = ts::ResultsDatabase::open(db_path);
+  ts::StudyOptions options;
+  options.threads = threads;
+  options.progress = nullptr;
+  const double cpu = process_cpu_s();
+  const auto start = std::chrono::steady_clock::now();
+  benchmark::DoNotOptimize(ts::run_study(plan, db, options).ran);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::filesystem::remove(db_path);
+  return {wall, process_cpu_s() - cpu};
+}
+
+// The thread pool's parallel efficiency on real trials: the one-subject-per-cell study (224
+// trials) on 1 thread, then on 2, back to back. cpu_efficiency_pct = CPU time on 1 thread over
+// CPU time on 2 (what running in parallel itself costs: locks, the ordered hand-over, cache
+// sharing; the figure to expect on two idle cores), efficiency_pct = wall time on 1 over twice
+// the wall time on 2 (only meaningful on an idle machine).
+void BM_StudyParallelEfficiency(benchmark::State& state) {
+  ts::StudyOverrides overrides;
+  overrides.subjects_per_cell = 1;
+  const ts::StudyPlan plan = ts::plan_study(ts::load_study(kPaper / "study.yaml", overrides));
+  double wall_one = 0.0, cpu_one = 0.0, wall_two = 0.0, cpu_two = 0.0;
+  for (auto _ : state) {
+    const auto [w1, c1] = study_cost(plan, 1);
+    const auto [w2, c2] = study_cost(plan, 2);
+    wall_one += w1;
+    cpu_one += c1;
+    wall_two += w2;
+    cpu_two += c2;
+  }
+  state.counters["cpu_efficiency_pct"] = 100.0 * cpu_one / cpu_two;
+  state.counters["efficiency_pct"] = 100.0 * wall_one / (2.0 * wall_two);
+  state.counters["trials_per_cpu_s"] =
+      static_cast<double>(plan.trials.size() * state.iterations()) / cpu_two;
+}
+BENCHMARK(BM_StudyParallelEfficiency)->Iterations(1)->Unit(benchmark::kSecond);
 
 void BM_TrialBuild(benchmark::State& state) {
   const auto path =

@@ -2,11 +2,11 @@
 // database's cost per stored trial by batch size.
 //   build/release/bench/sweep_bench
 #include <benchmark/benchmark.h>
-#include <sys/resource.h>
 
 #include <chrono>
 #include <filesystem>
 
+#include "process_cpu.hpp"
 #include "scenarios/sweep/toy_trial_runner.hpp"
 #include "telos/scenarios/sweep_runner.hpp"
 
@@ -34,15 +34,7 @@ SweepSpec toy_spec(const TrialRunner& runner) {
   return spec;
 }
 
-// CPU seconds used by the whole process so far (every thread).
-double process_cpu_s() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  const auto seconds = [](const timeval& t) {
-    return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
-  };
-  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
-}
+using telos::bench::process_cpu_s;
 
 double sweep_seconds(const TrialRunner& runner, std::size_t threads) {
   const auto path = bench_db("telos_sweep_bench.db");
