@@ -50,7 +50,9 @@ Workload workload(std::size_t n) {
 void bank_steps(benchmark::State& st, bool four) {
   const auto n = static_cast<std::size_t>(st.range(0));
   const Workload w = workload(n);
-  const EstimatorBank bank(InferenceConfig{});
+  InferenceConfig config;
+  if (n == 1) config.delta = 0.0;  // one goal: nothing to switch to
+  const EstimatorBank bank(config);
   BankState state = bank.make_state(n);
   std::size_t i = 0;
   for (auto _ : st) {
