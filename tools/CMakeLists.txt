@@ -7,7 +7,7 @@ add_executable(telos
   telos/child_process.cpp
   telos/set_option.cpp
 )
-foreach(command version infer fit_beta fit run validate sweep plot hil study merge replay import)
+foreach(command version infer fit_beta fit run validate sweep plot hil study merge replay import realism)
   include(telos/command_${command}.cmake OPTIONAL)
 endforeach()
 target_include_directories(telos PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

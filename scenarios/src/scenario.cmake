@@ -1,4 +1,6 @@
 target_sources(telos_scenarios PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/realism_report.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/realism_statistics.cpp
   ${CMAKE_CURRENT_LIST_DIR}/reference_planning.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scenario.cpp
   ${CMAKE_CURRENT_LIST_DIR}/simulation.cpp

@@ -1,6 +1,7 @@
 telos_test(telos_scenarios_tests
   SOURCES
     inference_section_test.cpp
+    realism_test.cpp
     scenario_test.cpp
     simulation_test.cpp
     yaml_node_test.cpp

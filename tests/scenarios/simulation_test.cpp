@@ -42,10 +42,10 @@ TEST(Simulation, SameSeedGivesTheSameTraceAndSummaryBytes) {
 
 TEST(Simulation, EveryOperatorModelGivesTheSameBytesForTheSameSeedAndMoves) {
   for (const char* model : {"submovement", "correlated"}) {
-    const Simulation sim(load_scenario(
-        paper_scenario("task2-joystick.yaml"),
-        {parse_override("trial.time_limit_s=4"), parse_override("operator.profile=calibrated-gamepad"),
-         parse_override(std::string("operator.model=") + model)}));
+    const Simulation sim(load_scenario(paper_scenario("task2-joystick.yaml"),
+                                       {parse_override("trial.time_limit_s=4"),
+                                        parse_override("operator.profile=calibrated-gamepad"),
+                                        parse_override(std::string("operator.model=") + model)}));
     MemoryTraceSink a;
     MemoryTraceSink b;
     MemoryTraceSink c;
@@ -65,10 +65,10 @@ TEST(Simulation, ALogOperatorReplaysItsCommandsAsTheTrialsUserTwist) {
   const auto log = std::filesystem::path(::testing::TempDir()) / "replayed.csv";
   std::ofstream(log) << "t,x,y,z,vx,vy,vz,goal\n0,0,0,0,0.04,0,0,bottle_left\n"
                         "0.5,0,0,0,0,-0.03,0,bottle_left\n1.0,0,0,0,0,0,0,bottle_left\n";
-  const Simulation sim(load_scenario(
-      paper_scenario("task1-joystick.yaml"),
-      {parse_override("trial.time_limit_s=2"), parse_override("operator.model=log"),
-       parse_override("operator.log=" + log.string())}));
+  const Simulation sim(
+      load_scenario(paper_scenario("task1-joystick.yaml"),
+                    {parse_override("trial.time_limit_s=2"), parse_override("operator.model=log"),
+                     parse_override("operator.log=" + log.string())}));
   MemoryTraceSink trace;
   (void)sim.run(1, &trace);
   const std::size_t vx = trace.column("uh_vx");

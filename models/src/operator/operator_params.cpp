@@ -91,21 +91,25 @@ OperatorParams OperatorParams::end_user() {
 
 OperatorParams OperatorParams::calibrated_gamepad() {
   OperatorParams p;
-  // Fitted values (docs/realism.md, Calibration).
+  // Fitted to recorded gamepad reaches (docs/realism.md, Calibration); rounded.
   p.reaction_delay_s = 0.25;
   p.tremor_sd = 0.0;
-  p.magnitude_noise_sd = 0.15;
   p.look_ahead_m = 1.0;
-  p.correlation_time_s = 0.8;
-  p.direction_error_sd_rad = 0.35;
+  // correlated
+  p.correlation_time_s = 1.5;
+  p.direction_error_sd_rad = 0.59;
+  p.magnitude_noise_sd = 0.25;
+  p.gain_per_s = 3.3;
+  // submovement
   p.submovement_count = 2.0;
-  p.primary_fraction = 0.8;
-  p.submovement_base_s = 0.6;
-  p.submovement_per_bit_s = 0.4;
-  p.submovement_gap_s = 0.4;
-  p.aim_noise_fraction = 0.15;
-  p.idle_rate_per_s = 0.5;
-  p.idle_median_s = 0.8;
+  p.primary_fraction = 0.52;
+  p.submovement_base_s = 0.25;
+  p.submovement_per_bit_s = 0.03;
+  p.submovement_gap_s = 0.21;
+  p.aim_noise_fraction = 0.1;
+  // hesitation (the submovement fit's)
+  p.idle_rate_per_s = 0.68;
+  p.idle_median_s = 2.0;
   p.idle_log_sd = 0.8;
   return p;
 }

@@ -141,13 +141,13 @@ TEST(SubmovementOperator, AStraightReachHasTheConfiguredNumberOfVelocityPeaks) {
     EXPECT_EQ(p.runs, count);
     EXPECT_EQ(p.peaks, count);
     if (count == 1) continue;  // a lone submovement is cut short when grasping starts
-    // The primary submovement covers the primary fraction.
-    // Its duration is base + per_bit · log2(1 + D / ready) unless its peak 1.875 D / T would
-    // pass the stick's 0.15 m/s; then T = 1.875 D / 0.15 s.
+    // The primary submovement covers the primary fraction. Its duration is
+    // base + per_bit · log2(1 + D / ready) unless even the rim (0.15 m/s) all along could not
+    // cover D in that time; then 1.2 D / 0.15 s.
     const double d = 0.6 * 0.3;
     const double fitts_s =
         c.params.submovement_base_s + c.params.submovement_per_bit_s * std::log2(1.0 + d / 0.01);
-    const double expected_s = std::max(fitts_s, 1.875 * d / 0.15);
+    const double expected_s = std::max(fitts_s, 1.2 * d / 0.15);
     std::size_t first_run = 0;
     for (const auto& u : rec.outputs) {
       if (u.twist.isZero(0.0) && first_run > 0) break;
@@ -174,16 +174,23 @@ TEST(SubmovementOperator, TheVelocityProfileIsMinimumJerkAndReachesTheRimAtMost)
                 0.05 * 30.0 * s * s * (1 - s) * (1 - s), 1e-9)
         << k;
   }
-  // 0.5 m in 2 s would peak at 0.47 m/s, above the stick's 0.15 m/s: stretched to
-  // T = 1.875 · 0.5 / 0.15 = 6.25 s, peaking at full deflection mid-way.
+  // 0.5 m in 2 s would need 0.25 m/s on average, above the stick's 0.15 m/s: stretched to
+  // T = 1.2 · 0.5 / 0.15 = 4 s, held at full deflection through the middle, never past it,
+  // and still covering the whole distance.
   c.goals = straight_goal(0.5);
   const SimulatedOperator fast(c);
   rec = testing::run_trial(fast, JoystickInterface(), StraightLineProvider(),
                            testing::scene_start(), 1, 800);
-  EXPECT_NEAR(rec.outputs[312].twist.x(), 0.15, 1e-4);
+  EXPECT_NEAR(rec.outputs[200].twist.x(), 0.15, 1e-12);
   double top = 0.0;
-  for (const auto& u : rec.outputs) top = std::max(top, u.twist.x());
+  double covered = 0.0;
+  for (std::size_t t = 0; t < 400; ++t) {
+    top = std::max(top, rec.outputs[t].twist.x());
+    covered += rec.outputs[t].twist.x() * 0.01;
+  }
   EXPECT_LE(top, 0.15 + 1e-12);
+  EXPECT_GT(covered, 0.49);  // the last millimetres fall to the grasp phase's tolerance
+  EXPECT_TRUE(rec.outputs[401].twist.isZero(0.0));
 }
 
 TEST(Hesitation, IdleFractionMatchesTheConfiguredRate) {

@@ -19,6 +19,7 @@ struct CommandModelState {
   ControlMode submovement_mode = ControlMode::kFull;  ///< the mode it was planned in
   std::int64_t submovement_tick = 0;                  ///< ticks into it
   std::int64_t submovement_ticks = 0;                 ///< its length; 0: none in progress
+  double submovement_gain = 1.0;                      ///< the profile's gain (held at the rim)
   std::int64_t gap_left = 0;                          ///< reaction-gap ticks before the next
   int submovements = 0;                               ///< planned since the goal last changed
   /// Hesitation: idle ticks left in the current bout.

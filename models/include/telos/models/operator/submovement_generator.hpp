@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstdint>
+
 #include "telos/core/clock.hpp"
 #include "telos/core/eigen.hpp"
 #include "telos/core/random_stream.hpp"
@@ -20,8 +22,10 @@ namespace telos::models {
 /// N(0, (c |f D|)²) (c = `aim_noise_fraction`: error grows with the distance moved). It lasts
 /// T = `submovement_base_s` + `submovement_per_bit_s` · log2(1 + |A| / `ready_position_m`) and
 /// commands the minimum-jerk velocity v(s) = A / T · 30 s² (1 − s)², s = t / T, as fractions of
-/// full speed. A movement whose peak 1.875 A / T would pass full deflection is stretched until
-/// the peak just reaches it (the stick pushed to its rim, for longer). A gap of
+/// full speed. Where that would push an axis past full deflection the stick is held at the rim,
+/// and the profile is scaled up by the gain g >= 1 with which Σ dt · min(g v, rim) still covers
+/// A (people push a gamepad's stick to its rim and hold it); when even the rim all along
+/// could not cover A in T, T is stretched to 1.2 × the time at the rim. A gap of
 /// `submovement_gap_s` follows, after which a corrective submovement is planned from what the
 /// operator then sees.
 class SubmovementGenerator {
@@ -41,6 +45,9 @@ class SubmovementGenerator {
   static void interrupt(CommandModelState* state);
 
  private:
+  // The gain g >= 1 with which min(g · minimum-jerk profile, rim) still covers the planned
+  // displacement over `ticks` (1 when the profile stays below the rim).
+  [[nodiscard]] double rim_gain(std::int64_t ticks, double rim) const;
   bool plan(ControlMode mode, const Twist& error, const InterfaceSpeeds& speeds,
             const Hesitation& hesitation, CommandModelState* state, RandomStream& rng) const;
 

@@ -1,0 +1,1 @@
+target_sources(telos PRIVATE ${CMAKE_CURRENT_LIST_DIR}/command_realism.cpp)

@@ -1,0 +1,79 @@
+// `telos realism --goals GOALS.yaml LOG.csv... --scenario SCENARIO [--trials N] [--seed S]
+// [--set key=value ...] --out DIR`: how people drive against how a simulated operator drives
+// (docs/realism.md).
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "telos/command_infer.hpp"
+#include "telos/command_registry.hpp"
+#include "telos/core/input_error.hpp"
+#include "telos/scenarios/realism_report.hpp"
+#include "telos/set_option.hpp"
+
+namespace {
+
+struct RealismArgs {
+  std::string goals;
+  std::vector<std::string> logs;
+  std::string scenario;
+  std::vector<std::string> sets;
+  std::size_t trials = 50;
+  std::uint64_t seed = 1;
+  std::string out;
+};
+
+void run_realism_command(const RealismArgs& args) {
+  telos::scenarios::RealismRequest request;
+  request.goals_file = args.goals;
+  for (const auto& log : args.logs) request.logs.emplace_back(log);
+  request.scenario = args.scenario;
+  request.overrides = telos::cli::parse_set_options(args.sets);
+  request.trials = args.trials;
+  request.seed = args.seed;
+  const auto start = std::chrono::steady_clock::now();
+  const auto report = telos::scenarios::run_realism(request);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::filesystem::path out(args.out);
+  std::filesystem::create_directories(out);
+  telos::cli::write_file_atomically(out / "distances.csv",
+                                    telos::scenarios::realism_distances_csv(report));
+  telos::cli::write_file_atomically(out / "samples.csv",
+                                    telos::scenarios::realism_samples_csv(report));
+  telos::cli::write_file_atomically(out / "angle_progress.csv",
+                                    telos::scenarios::realism_progress_csv(report));
+  std::printf("%-24s %8s %8s %10s %10s\n", "statistic", "KS", "W1", "LOPO KS", "LOPO max");
+  for (const auto& d : report.distances) {
+    std::printf("%-24s %8.3f %8.4f %10.3f %10.3f\n",
+                std::string(telos::scenarios::realism_statistic_name(d.statistic)).c_str(), d.ks,
+                d.w1, d.lopo_ks_mean, d.lopo_ks_max);
+  }
+  std::printf("%zu logs of %zu participants, %zu simulated trials (%zu reached the goal), %.1f s\n",
+              args.logs.size(), report.participants.size(), args.trials, report.simulated_reached,
+              seconds);
+}
+
+const bool realism_registered = telos::cli::register_command(
+    {"realism", 75, [](CLI::App& app, int* exit_code) {
+       auto args = std::make_shared<RealismArgs>();
+       auto* cmd = app.add_subcommand(
+           "realism", "compare recorded teleoperation with simulated trials of a scenario");
+       cmd->add_option("--goals", args->goals, "the logs' goal file (YAML)")->required();
+       cmd->add_option("logs", args->logs, "labelled command logs (telos infer format)")
+           ->required();
+       cmd->add_option("--scenario", args->scenario, "the simulated layout")->required();
+       cmd->add_option("--trials", args->trials, "simulated trials (default 50)");
+       cmd->add_option("--seed", args->seed, "first trial seed (default 1)");
+       telos::cli::add_set_option(cmd, &args->sets, "override a value of the scenario");
+       cmd->add_option("--out", args->out, "output folder")->required();
+       cmd->callback([args, exit_code] {
+         (void)exit_code;
+         run_realism_command(*args);
+       });
+     }});
+
+}  // namespace
