@@ -2,6 +2,7 @@ telos_test(telos_scenarios_tests
   SOURCES
     hil_trial_test.cpp
     inference_section_test.cpp
+    realism_test.cpp
     scenario_test.cpp
     simulation_test.cpp
     yaml_node_test.cpp
