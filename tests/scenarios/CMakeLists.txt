@@ -18,3 +18,9 @@ telos_test(telos_replay_tests
   SOURCES replay_test.cpp
   DEPS telos::scenarios
 )
+# An HIL tick against the UDP link allocates nothing: its own binary, since
+# support/counting_new.cpp replaces the global operator new.
+telos_test(telos_hil_allocation_tests
+  SOURCES hil_tick_allocation_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/counting_new.cpp
+  DEPS telos::scenarios
+)

@@ -1,0 +1,71 @@
+// An HIL tick against the UDP link allocates no heap memory: the bridge's poll of a real
+// 127.0.0.1 socket, the trial's kernel tick on the measured state (every phase, the collision
+// guard included, 2 goals, all estimators) and the command sent back. Its own binary:
+// support/counting_new.cpp replaces the global operator new.
+#include <gtest/gtest.h>
+
+#include "support/counting_new.hpp"
+#include "support/source_tree.hpp"
+#include "support/udp_driver_socket.hpp"
+#include "telos/hardware/arm_driver.hpp"
+#include "telos/hardware/bridge.hpp"
+#include "telos/hardware/udp_robot_link.hpp"
+#include "telos/scenarios/hil_trial.hpp"
+
+namespace telos::scenarios {
+namespace {
+
+TEST(HilTickAllocation, AnHilTickAgainstTheUdpLinkAllocatesNothing) {
+  const Scenario s = load_scenario(test::paper_scenario("task1-joystick.yaml"),
+                                   {parse_override("planner.name=straight-line")});
+  HilTrialOptions options;
+  options.trial_ticks = 1000;
+  HilTrial trial(s, options, 1);
+
+  // A plain socket plays the driver's transport; the driver core runs in this thread.
+  test::UdpDriverSocket socket;
+  ASSERT_TRUE(socket.bound());
+  hardware::UdpRobotLink link({.driver = {"127.0.0.1", socket.port()}});
+  hardware::Bridge bridge(link, hardware::BridgeOptions{});
+  hardware::ArmDriver driver(hardware::ArmDriverOptions{});
+  const auto driver_tick = [&] { socket.tick(driver, link.local_port()); };
+  // The handshake: zero commands until the first state.
+  for (int i = 0; i < 100 && !bridge.latest_state(); ++i) {
+    (void)bridge.begin_tick(-1);
+    bridge.send(-1, {}, 0.0);
+    driver_tick();
+  }
+  ASSERT_TRUE(bridge.latest_state());
+  trial.prepare(*bridge.latest_state());
+  ASSERT_FALSE(trial.moved());
+  const auto tick = [&](std::int64_t k) {
+    const std::optional<hardware::StatePacket> fresh = bridge.begin_tick(k);
+    hardware::HilTickInput in;
+    in.tick = k;
+    in.state = &*bridge.latest_state();
+    in.fresh = fresh.has_value();
+    const hardware::HilCommand cmd = trial.step(in, nullptr, nullptr);
+    bridge.send(k, cmd.velocity, cmd.gripper_rate);
+    driver_tick();
+  };
+  for (std::int64_t k = 0; k < 20; ++k) tick(k);  // warm-up: first plans, first inference
+  const long before = test::allocation_count();
+  for (std::int64_t k = 20; k < 320; ++k) tick(k);
+  const long after = test::allocation_count();
+  EXPECT_EQ(after - before, 0);
+  EXPECT_EQ(trial.trial_ticks_run(), 320);
+  EXPECT_EQ(bridge.stop(), hardware::HilStop::kRunning);
+  EXPECT_GT(link.counters().states.accepted, 250U) << "the loop really exchanged packets";
+  EXPECT_GT(driver.counters().ticks_moving, 100) << "the operator moved the arm";
+}
+
+TEST(HilTickAllocation, TheCounterSeesAnAllocation) {
+  const long before = test::allocation_count();
+  int* volatile p = new int(3);  // volatile: the compiler may not elide this allocation
+  const long after = test::allocation_count();
+  delete p;
+  EXPECT_EQ(after - before, 1);
+}
+
+}  // namespace
+}  // namespace telos::scenarios
