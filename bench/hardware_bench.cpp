@@ -19,6 +19,7 @@
 #include "telos/hardware/pacer.hpp"
 #include "telos/hardware/protocol.hpp"
 #include "telos/hardware/realtime.hpp"
+#include "telos/hardware/state_check.hpp"
 
 namespace {
 
@@ -93,6 +94,16 @@ void BM_ParseState(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(telos::hardware::parse_state(bytes));
 }
 BENCHMARK(BM_ParseState);
+
+// What the bad-state check adds to every HIL tick: the ranges of one fresh state.
+void BM_CheckState(benchmark::State& state) {
+  telos::hardware::StatePacket s;
+  s.sequence = 1;
+  s.joint_angle = {4.80469, 2.92482, 1.002, 4.20319, 1.4458, 1.3233};
+  const telos::hardware::StateRanges ranges;
+  for (auto _ : state) benchmark::DoNotOptimize(telos::hardware::check_state(s, ranges));
+}
+BENCHMARK(BM_CheckState);
 
 }  // namespace
 
