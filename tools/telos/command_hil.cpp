@@ -197,44 +197,188 @@ std::int64_t prepare_trial(const HilArgs& args, const hw::PacerOptions& pacer_op
   return ticks;
 }
 
-void hil(const HilArgs& args, int* exit_code) {
-  // Every input is checked before anything moves.
-  auto scenario = sc::load_scenario(args.scenario, telos::cli::parse_set_options(args.sets));
-  if (args.seed) scenario.trial.seed = *args.seed;
-  const bool ros_robot = args.robot.starts_with("ros:");
-  hw::UdpLinkOptions link_options;
+/// Where `--robot` points, checked before anything joins a network.
+struct RobotChoice {
+  bool ros = false;
+  hw::UdpLinkOptions udp;
 #if TELOS_HAVE_ROS
   hw::ros::RosLinkOptions ros_options;
-  ros_options.dt_s = scenario.trial.dt_s;
-  if (ros_robot) ros_options.prefix = hw::ros::parse_ros_robot_url(args.robot);
-#else
-  if (ros_robot) no_ros(args.robot);
 #endif
-  if (!ros_robot) link_options.driver = hw::parse_udp_url(args.robot);
-  const InputChoice choice = input_choice(args);
-  const hw::StatusStyle style = status_style(args);
-  // The operator's device, when a real (or recorded) one replaces the simulated operator.
-  std::unique_ptr<hw::InputDevice> input;
+};
+
+RobotChoice robot_choice(const HilArgs& args, const sc::Scenario& scenario) {
+  RobotChoice c;
+  c.ros = args.robot.starts_with("ros:");
 #if TELOS_HAVE_ROS
-  std::optional<hw::ros::JoyMapping> joy_mapping;
-  hw::ros::RosJoyInput* joy = nullptr;
+  c.ros_options.dt_s = scenario.trial.dt_s;
+  if (c.ros) c.ros_options.prefix = hw::ros::parse_ros_robot_url(args.robot);
+#else
+  (void)scenario;
+  if (c.ros) no_ros(args.robot);
 #endif
+  if (!c.ros) c.udp.driver = hw::parse_udp_url(args.robot);
+  return c;
+}
+
+/// The run's link and input device. The one place that chooses between UDP and ROS.
+struct Devices {
+  std::unique_ptr<hw::InputDevice> input;  ///< null: the simulated operator
+  std::unique_ptr<hw::RobotLink> link;
+#if TELOS_HAVE_ROS
+  std::optional<hw::ros::JoyMapping> joy_mapping;  ///< --input ros:…, until it connects
+  hw::ros::RosRobotLink* ros_link = nullptr;
+#endif
+};
+
+/// Opens the input device `--input` names (a ROS /joy input only loads its mapping here).
+void open_input(const HilArgs& args, const InputChoice& choice, const sc::Scenario& scenario,
+                Devices* d) {
   if (choice.kind == InputChoice::Kind::kEvdev) {
     hw::EvdevMapping mapping = hw::EvdevMapping::load(args.map);
     check_device_kind(mapping.kind == hw::InputDeviceKind::kJoystick, args.map, scenario);
-    input =
+    d->input =
         std::make_unique<hw::EvdevInput>(hw::EvdevInput::open(choice.where, std::move(mapping)));
   } else if (choice.kind == InputChoice::Kind::kLog) {
-    input = std::make_unique<hw::RecordedInput>(
+    d->input = std::make_unique<hw::RecordedInput>(
         hw::RecordedInput::load(choice.where, scenario.trial.dt_s));
   } else if (choice.kind == InputChoice::Kind::kRos) {
 #if TELOS_HAVE_ROS
-    joy_mapping = hw::ros::JoyMapping::load(args.map);
-    check_device_kind(joy_mapping->kind == hw::InputDeviceKind::kJoystick, args.map, scenario);
+    d->joy_mapping = hw::ros::JoyMapping::load(args.map);
+    check_device_kind(d->joy_mapping->kind == hw::InputDeviceKind::kJoystick, args.map, scenario);
 #else
     no_ros(args.input);
 #endif
   }
+}
+
+/// Makes the link (and the /joy input): they join the ROS graph only now that every input was
+/// checked.
+void connect(const HilArgs& args, const RobotChoice& robot, const InputChoice& choice, Devices* d) {
+#if TELOS_HAVE_ROS
+  if (robot.ros) {
+    auto l = std::make_unique<hw::ros::RosRobotLink>(robot.ros_options);
+    d->ros_link = l.get();
+    d->link = std::move(l);
+    if (!d->ros_link->wait_for_driver(kRosConnectTimeoutS) && !args.quiet) {
+      std::printf("ros: the driver at %s did not connect within %.0f s\n",
+                  robot.ros_options.prefix.c_str(), kRosConnectTimeoutS);
+    }
+  }
+  if (d->joy_mapping) {
+    auto joy = std::make_unique<hw::ros::RosJoyInput>(choice.where, *d->joy_mapping);
+    if (!joy->wait_for_publisher(kRosConnectTimeoutS) && !args.quiet) {
+      std::printf("ros: nothing publishes on %s yet\n", choice.where.c_str());
+    }
+    d->input = std::move(joy);
+  }
+#else
+  (void)args;
+  (void)choice;
+#endif
+  if (!d->link) d->link = std::make_unique<hw::UdpRobotLink>(robot.udp);
+}
+
+/// The paced trial: trace rows into `out`/trace.csv, one status line per tick stepped.
+hw::HilResult run_trial(const sc::Scenario& scenario, hw::StatusStyle style,
+                        const std::filesystem::path& out, Devices* d, hw::Bridge* bridge,
+                        hw::Pacer* pacer, const hw::HilRunOptions& run_options,
+                        sc::HilTrial* trial) {
+  const auto trace_path = out / "trace.csv";
+  const auto trace_tmp = out / "trace.csv.tmp";
+  hw::HilStatusLine status_line(style, stdout, scenario.trial.dt_s);
+  hw::HilResult hil_result;
+  {
+    telos::CsvTraceWriter trace(trace_tmp);
+    trial->simulation().kernel().begin_trace(trace);
+    bool input_fault_noted = false;
+    hil_result = hw::run_hil(*pacer, *bridge, run_options, [&](const hw::HilTickInput& in) {
+      const hw::InputSample* sample = d->input ? &d->input->poll() : nullptr;
+      telos::models::DeviceSignal signal;
+      if (sample != nullptr) {
+        signal = to_signal(*sample);
+        if (!sample->connected && !input_fault_noted) {
+          bridge->note_fault(hw::HilFault::kInputDevice);
+          input_fault_noted = true;
+        }
+      }
+      const std::int64_t tick = trial->trial_ticks_run();
+      hw::HilCommand cmd = trial->step(in, sample != nullptr ? &signal : nullptr, &trace);
+      if (trial->trial_ticks_run() > tick) {
+        status_line.update(tick, tick_status(scenario, trial->context().state(), *bridge, in,
+                                             trial->context().clock().time(tick)));
+      }
+      return cmd;
+    });
+    trace.end();
+  }
+  status_line.finish();
+  hil_result.move_ticks = trial->move_ticks();
+  hil_result.kernel_ticks = trial->trial_ticks_run();
+  std::error_code ec;
+  std::filesystem::rename(trace_tmp, trace_path, ec);
+  if (ec)
+    throw telos::InputError({trace_path.string()}, "cannot rename into place: " + ec.message());
+  return hil_result;
+}
+
+/// The trial's status as the summary writes it: the run's end when the link, the driver, the
+/// pacer, a signal or an exception ended it, else the kernel's.
+void apply_run_status(const hw::HilResult& hil_result, sc::TrialResult* result) {
+  switch (hil_result.stop) {
+    case hw::HilStop::kCompleted:
+      return;
+    case hw::HilStop::kInterrupted:
+      result->status = "interrupted";
+      return;
+    case hw::HilStop::kControllerFailed:
+      // An exception inside a tick, or a move to the start that never arrived: the kernel
+      // never got to say so.
+      if (!result->status.starts_with("failed")) result->status = "failed: " + hil_result.message;
+      return;
+    default:
+      result->status = "failed: hil: " + hil_result.status_text();
+  }
+}
+
+/// summary.json and timing.json (with the ROS link's report when there is one).
+void write_outputs(const HilArgs& args, const sc::Scenario& scenario, const sc::TrialResult& result,
+                   const hw::HilResult& hil_result, const Devices& d,
+                   const std::filesystem::path& out) {
+  sc::SummaryProvenance provenance;
+  provenance.command = telos::cli::command_line();
+  provenance.overrides = telos::cli::parse_set_options(args.sets);
+  sc::write_file_atomically(out / "summary.json",
+                            sc::summary_json(scenario, result, TELOS_VERSION, provenance));
+  std::string timing = hil_result.to_json();
+#if TELOS_HAVE_ROS
+  if (d.ros_link != nullptr) {
+    // The link's view of the driver's topics, beside the bridge's counters.
+    timing.pop_back();
+    timing += ",\"ros\":" + d.ros_link->report_json() + "}";
+  }
+#endif
+  sc::write_file_atomically(out / "timing.json", timing + "\n");
+  if (d.input && d.input->fault() != hw::InputFault::kNone && !args.quiet) {
+    std::printf("input: %s\n", d.input->fault_message().c_str());
+  }
+#if TELOS_HAVE_ROS
+  if (d.ros_link != nullptr) {
+    const hw::ros::RosLinkReport r = d.ros_link->report();
+    if (r.master_lost) std::printf("ros: the master stopped answering\n");
+    if (r.driver_gone) std::printf("ros: the driver disconnected\n");
+  }
+#endif
+}
+
+void hil(const HilArgs& args, int* exit_code) {
+  // Every input is checked before anything moves.
+  auto scenario = sc::load_scenario(args.scenario, telos::cli::parse_set_options(args.sets));
+  if (args.seed) scenario.trial.seed = *args.seed;
+  const RobotChoice robot = robot_choice(args, scenario);
+  const InputChoice choice = input_choice(args);
+  const hw::StatusStyle style = status_style(args);
+  Devices devices;
+  open_input(args, choice, scenario, &devices);
   const double duration_s = args.duration_s.value_or(scenario.trial.time_limit_s);
   if (!(duration_s > 0.0) || duration_s > 86400.0) {
     throw telos::InputError(
@@ -259,31 +403,8 @@ void hil(const HilArgs& args, int* exit_code) {
     const hw::RealtimeResult rt = hw::request_realtime();
     if (!args.quiet && !rt.message.empty()) std::printf("realtime: %s\n", rt.message.c_str());
   }
-  // The link (and the /joy input) join the ROS graph only now that every input was checked.
-  std::unique_ptr<hw::RobotLink> link_holder;
-#if TELOS_HAVE_ROS
-  hw::ros::RosRobotLink* ros_link = nullptr;
-  if (ros_robot) {
-    auto l = std::make_unique<hw::ros::RosRobotLink>(ros_options);
-    ros_link = l.get();
-    link_holder = std::move(l);
-  }
-  if (joy_mapping) {
-    auto device = std::make_unique<hw::ros::RosJoyInput>(choice.where, *joy_mapping);
-    joy = device.get();
-    input = std::move(device);
-  }
-  if (ros_link != nullptr && !ros_link->wait_for_driver(kRosConnectTimeoutS) && !args.quiet) {
-    std::printf("ros: the driver at %s did not connect within %.0f s\n", ros_options.prefix.c_str(),
-                kRosConnectTimeoutS);
-  }
-  if (joy && !joy->wait_for_publisher(kRosConnectTimeoutS) && !args.quiet) {
-    std::printf("ros: nothing publishes on %s yet\n", choice.where.c_str());
-  }
-#endif
-  if (!link_holder) link_holder = std::make_unique<hw::UdpRobotLink>(link_options);
-  hw::RobotLink& link = *link_holder;
-  hw::Bridge bridge(link, hw::BridgeOptions{});
+  connect(args, robot, choice, &devices);
+  hw::Bridge bridge(*devices.link, hw::BridgeOptions{});
   hw::PacerOptions pacer_options;
   pacer_options.dt_s = scenario.trial.dt_s;
   hw::HilRunOptions run_options;
@@ -294,80 +415,17 @@ void hil(const HilArgs& args, int* exit_code) {
       prepare_trial(args, pacer_options, run_options, &bridge, &trial);
   run_options.max_ticks = trial.max_loop_ticks();
   hw::Pacer pacer(pacer_options);
-
-  const auto trace_path = out / "trace.csv";
-  const auto trace_tmp = out / "trace.csv.tmp";
-  hw::HilResult hil_result;
-  hw::HilStatusLine status_line(style, stdout, scenario.trial.dt_s);
-  {
-    telos::CsvTraceWriter trace(trace_tmp);
-    trial.simulation().kernel().begin_trace(trace);
-    bool input_fault_noted = false;
-    hil_result = hw::run_hil(pacer, bridge, run_options, [&](const hw::HilTickInput& in) {
-      const hw::InputSample* sample_ptr = nullptr;
-      if (input) sample_ptr = &input->poll();
-      telos::models::DeviceSignal signal;
-      if (sample_ptr != nullptr) {
-        signal = to_signal(*sample_ptr);
-        if (!sample_ptr->connected && !input_fault_noted) {
-          bridge.note_fault(hw::HilFault::kInputDevice);
-          input_fault_noted = true;
-        }
-      }
-      const std::int64_t tick = trial.trial_ticks_run();
-      hw::HilCommand cmd = trial.step(in, sample_ptr != nullptr ? &signal : nullptr, &trace);
-      if (trial.trial_ticks_run() > tick) {
-        status_line.update(tick, tick_status(scenario, trial.context().state(), bridge, in,
-                                             trial.context().clock().time(tick)));
-      }
-      return cmd;
-    });
-    trace.end();
-  }
-  status_line.finish();
+  hw::HilResult hil_result =
+      run_trial(scenario, style, out, &devices, &bridge, &pacer, run_options, &trial);
   hil_result.handshake_ticks += handshake_ticks;
-  hil_result.move_ticks = trial.move_ticks();
-  hil_result.kernel_ticks = trial.trial_ticks_run();
-  std::filesystem::rename(trace_tmp, trace_path, ec);
-  if (ec)
-    throw telos::InputError({trace_path.string()}, "cannot rename into place: " + ec.message());
 
   sc::TrialResult result = trial.result();
+  apply_run_status(hil_result, &result);
+  write_outputs(args, scenario, result, hil_result, devices, out);
   const bool interrupted = hil_result.stop == hw::HilStop::kInterrupted;
   const bool hardware_fault = hil_result.stop != hw::HilStop::kCompleted &&
                               hil_result.stop != hw::HilStop::kControllerFailed && !interrupted;
-  if (hardware_fault) result.status = "failed: hil: " + hil_result.status_text();
-  if (interrupted) result.status = "interrupted";
-  if (hil_result.stop == hw::HilStop::kControllerFailed && !result.status.starts_with("failed")) {
-    // An exception inside a tick, or a move to the start that never arrived: the kernel never
-    // got to say so.
-    result.status = "failed: " + hil_result.message;
-  }
-  sc::SummaryProvenance provenance;
-  provenance.command = telos::cli::command_line();
-  provenance.overrides = telos::cli::parse_set_options(args.sets);
-  sc::write_file_atomically(out / "summary.json",
-                            sc::summary_json(scenario, result, TELOS_VERSION, provenance));
-  std::string timing = hil_result.to_json();
-#if TELOS_HAVE_ROS
-  if (ros_link != nullptr) {
-    // The link's view of the driver's topics, beside the bridge's counters.
-    timing.pop_back();
-    timing += ",\"ros\":" + ros_link->report_json() + "}";
-  }
-#endif
-  sc::write_file_atomically(out / "timing.json", timing + "\n");
-  if (input && input->fault() != hw::InputFault::kNone && !args.quiet) {
-    std::printf("input: %s\n", input->fault_message().c_str());
-  }
-#if TELOS_HAVE_ROS
-  if (ros_link != nullptr) {
-    const hw::ros::RosLinkReport r = ros_link->report();
-    if (r.master_lost) std::printf("ros: the master stopped answering\n");
-    if (r.driver_gone) std::printf("ros: the driver disconnected\n");
-  }
-#endif
-  print_outcome(args, scenario, result, hil_result, link, out, hardware_fault);
+  print_outcome(args, scenario, result, hil_result, *devices.link, out, hardware_fault);
   if (interrupted) {
     *exit_code = hw::exit_code_for_signal(hil_result.signal);
   } else if (hardware_fault) {
