@@ -235,9 +235,6 @@ TEST_F(InferCli, PositionsAndCommandsBeyondTheirBound) {
   write("bad.csv", "t,x,y,z,vx,vy,vz\n0,0,0,0,1,0,1e300\n");
   expect_failure("infer --goals goals.yaml bad.csv",
                  "bad.csv:2: column 7 'vz': expected a value within +-1000 m/s, got 1e+300");
-  // 1000 m itself is accepted.
-  write("edge.csv", "t,x,y,z,vx,vy,vz\n0,1000,0,0,1,0,0\n");
-  EXPECT_EQ(run("infer --goals goals.yaml edge.csv").exit_code, 0);
   // A goal beyond the bound, in the file or by --set.
   write("bad.yaml", "goals:\n  - {name: A, position: [1e200, 0, 0]}\n");
   expect_failure("infer --goals bad.yaml log.csv",
@@ -246,8 +243,11 @@ TEST_F(InferCli, PositionsAndCommandsBeyondTheirBound) {
   const Result r = run("infer --goals goals.yaml log.csv --set 'goals[1].position=[0,0,-2e3]'");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.output,
-            "telos: --set goals[1].position: goals[1].position: expected coordinates within "
-            "+-1000 m, got [0, 0, -2000]\n");
+            "telos: --set goals[1].position: expected coordinates within +-1000 m, got [0, 0, "
+            "-2000]\n");
+  // 1000 m itself is accepted.
+  write("bad.csv", "t,x,y,z,vx,vy,vz\n0,1000,0,0,1,0,0\n");
+  EXPECT_EQ(run("infer --goals goals.yaml bad.csv").exit_code, 0);
 }
 
 // A goal file is as strict as a scenario file: an unknown key (a typo) is named with the keys
@@ -261,7 +261,7 @@ TEST_F(InferCli, GoalFileRejectsUnknownKeys) {
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1);
   const Result set = run("infer --goals goals.yaml log.csv --set foo=1 --out b.csv");
   EXPECT_EQ(set.exit_code, 2);
-  EXPECT_THAT(set.output, HasSubstr("telos: --set foo: foo: unknown key; expected one of: goals"));
+  EXPECT_THAT(set.output, HasSubstr("telos: --set foo: unknown key; expected one of: goals, inference"));
   EXPECT_FALSE(fs::exists(dir_ / "b.csv"));
   const Result fit = run("fit-beta --goals goals.yaml log.csv --set foo=1");
   EXPECT_EQ(fit.exit_code, 2);
