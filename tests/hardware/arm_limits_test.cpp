@@ -82,7 +82,7 @@ RC_GTEST_PROP(ArmLimitsProperty, OutputIsAlwaysFiniteAndWithinLimits, ()) {
   const ArmLimits l;
   const SafeCommand s = make_safe(mode, v, g, l);
   for (const double x : s.velocity) RC_ASSERT(std::isfinite(x));
-  RC_ASSERT(std::abs(s.gripper_rate) <= l.gripper_rate);
+  RC_ASSERT(std::abs(s.gripper_rate) <= l.gripper_max_rate);
   if (mode == CommandMode::kJoint) {
     for (std::size_t i = 0; i < 6; ++i)
       RC_ASSERT(std::abs(s.velocity[i]) <= l.max_speed[static_cast<Eigen::Index>(i)]);
