@@ -2,6 +2,9 @@
 # Each area lists its sources in src/<area>.cmake (target_sources on telos_scenarios).
 telos_library(scenarios
   SOURCES
+    src/action_evidence.cpp
+    src/name_rule.cpp
+    src/stop_signal.cpp
     src/yaml_node.cpp
   DEPS
     telos::planners telos::models telos::core yaml-cpp

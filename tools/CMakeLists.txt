@@ -5,6 +5,7 @@ add_executable(telos
   telos/command_registry.cpp
   telos/main.cpp
   telos/child_process.cpp
+  telos/seed_option.cpp
   telos/set_option.cpp
 )
 foreach(command version infer fit_beta fit run validate sweep plot hil study merge replay import)

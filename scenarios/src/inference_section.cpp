@@ -1,8 +1,13 @@
 #include "telos/scenarios/inference_section.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <sstream>
 #include <string>
+
+#include "telos/scenarios/input_bounds.hpp"
+#include "telos/scenarios/name_rule.hpp"
 
 namespace telos::scenarios {
 
@@ -42,8 +47,7 @@ models::Goal read_goal(const YamlNode& node, std::initializer_list<std::string_v
     }
   }
   models::Goal g;
-  g.name = node.at("name").as_string();
-  if (g.name.empty()) node.at("name").fail("expected a non-empty goal name");
+  g.name = read_name(node.at("name"));
   g.pose.position = node.at("position").as_vec3();
   g.pose.orientation = read_orientation(node);
   return g;
@@ -52,6 +56,10 @@ models::Goal read_goal(const YamlNode& node, std::initializer_list<std::string_v
 std::vector<models::Goal> read_goals(const YamlNode& list,
                                      std::initializer_list<std::string_view> extra_keys) {
   std::vector<models::Goal> goals;
+  if (list.size() > kMaxGoals) {
+    list.fail("expected at most " + std::to_string(kMaxGoals) + " goals, got " +
+              std::to_string(list.size()));
+  }
   const auto items = list.elements();
   if (items.empty()) list.fail("expected at least one goal");
   for (const auto& item : items) {
@@ -82,6 +90,43 @@ Superseded superseded_parametrisation(const YamlNode& node) {
   if (from_override(*rate) && !from_override(*delta)) return Superseded::kDelta;
   if (from_override(*delta) && !from_override(*rate)) return Superseded::kSwitchRate;
   rate->fail("expected either delta (per inference step) or switch_rate_hz (per second), not both");
+}
+
+// The value at `key` of the section when the file (or a --set) gives it, else the section.
+YamlNode value_or_section(const YamlNode& node, std::string_view key) {
+  const auto at = node.find(key);
+  return at ? *at : node;
+}
+
+// The rate and the moving-average window within input_bounds.hpp's bounds.
+void check_size_bounds(const YamlNode& node, const models::InferenceConfig& config) {
+  std::ostringstream os;
+  if (config.rate_hz > kMaxInferenceRateHz) {
+    os << "expected an inference rate of at most " << kMaxInferenceRateHz << " Hz, got "
+       << config.rate_hz;
+    value_or_section(node, "rate_hz").fail(os.str());
+  }
+  const double samples = config.window_s * config.rate_hz;
+  if (samples > kMaxWindowSamples) {
+    os << "expected at most " << kMaxWindowSamples
+       << " samples in the moving-average window (window_s * rate_hz), got " << samples;
+    value_or_section(node, node.has("window_s") ? "window_s" : "rate_hz").fail(os.str());
+  }
+}
+
+// Every weight of the prior is representable next to the largest: scaled by the power of two
+// that puts the largest in [1, 2) (how the estimators normalise weights whose sum overflows),
+// none may vanish. A weight that would is an error, not a goal of probability 0.
+void check_prior(const YamlNode& node, const std::vector<double>& prior) {
+  if (prior.empty()) return;
+  const int exponent = std::ilogb(*std::max_element(prior.begin(), prior.end()));
+  for (std::size_t i = 0; i < prior.size(); ++i) {
+    if (!(std::ldexp(prior[i], -exponent) > 0.0)) {
+      node.at("prior").at(i).fail(
+          "expected a weight that is not negligible next to the largest "
+          "(their ratio underflows to 0)");
+    }
+  }
 }
 
 }  // namespace
@@ -131,6 +176,8 @@ models::InferenceConfig read_inference(const YamlNode& node, std::size_t n_goals
     }
     throw InputError(node.location(), problem->message + " (the default value)");
   }
+  check_size_bounds(node, config);
+  check_prior(node, config.prior);
   return config;
 }
 

@@ -70,7 +70,8 @@ class PlannerProvider final : public models::ReferenceProvider {
       const auto result = plan_result(request, scenario.start_gripper);
       if (result->status != planners::PlanStatus::kExact &&
           result->status != planners::PlanStatus::kApproximate) {
-        throw InputError(InputLocation(scenario.source),
+        throw InputError(g < scenario.goal_locations.size() ? scenario.goal_locations[g]
+                                                            : InputLocation(scenario.source),
                          "goals[" + std::to_string(g) + "] '" + goals[g].goal.name +
                              "': no reference from the start configuration (" +
                              std::string(planners::plan_status_name(result->status)) + ": " +

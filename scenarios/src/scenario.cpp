@@ -1,16 +1,21 @@
 #include "telos/scenarios/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "telos/core/random_stream.hpp"
+#include "telos/models/operator/operator.hpp"
 #include "telos/models/robot/joint_limits.hpp"
 #include "telos/models/robot/mico_kinematics.hpp"
 #include "telos/models/world/collision_world.hpp"
 #include "telos/scenarios/hex_id.hpp"
 #include "telos/scenarios/inference_section.hpp"
+#include "telos/scenarios/input_bounds.hpp"
+#include "telos/scenarios/name_rule.hpp"
 
 namespace telos::scenarios {
 
@@ -19,6 +24,37 @@ namespace {
 constexpr double kReachM = 0.75;  // farther than this from the shoulder no pose is reachable
 
 Vec3 read_position(const YamlNode& node) { return node.at("position").as_vec3(); }
+
+// A whole count for a message: "1000000", or "1e+300" past 64 bits.
+std::string count_text(double n) {
+  if (n < 1e18) return std::to_string(static_cast<std::int64_t>(n));
+  std::ostringstream os;
+  os << n;
+  return os.str();
+}
+
+// Every coordinate of an object's position, and every extent, within kMaxWorldExtentM.
+void check_world_extent(const YamlNode& node, const Vec3& v, std::string_view what) {
+  if (v.cwiseAbs().maxCoeff() > kMaxWorldExtentM) {
+    std::ostringstream os;
+    os << "expected " << what << " of at most " << kMaxWorldExtentM << " m";
+    node.fail(os.str());
+  }
+}
+
+// Names are unique within `items` (objects or goals); the second use is the error.
+template <class Item>
+void check_unique_names(const std::vector<Item>& items, const std::vector<YamlNode>& nodes,
+                        std::string_view what) {
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (items[i].name == items[j].name) {
+        nodes[i].at("name").fail("duplicate " + std::string(what) + " name '" + items[i].name +
+                                 "' (also " + nodes[j].path() + ")");
+      }
+    }
+  }
+}
 
 TrialSettings read_trial(const YamlNode& node) {
   node.expect_keys({"dt", "time_limit_s", "seed"});
@@ -29,6 +65,16 @@ TrialSettings read_trial(const YamlNode& node) {
   }
   if (auto v = node.find("time_limit_s")) t.time_limit_s = v->as_positive();
   if (auto v = node.find("seed")) t.seed = v->as_uint();
+  const double ticks = std::ceil(t.time_limit_s / t.dt_s);
+  if (!(ticks <= kMaxTicksPerTrial)) {
+    // At the value a --set gave, else at the time limit (the file's usual culprit).
+    const bool at_dt = !node.has("time_limit_s") ||
+                       (node.has("dt") && node.at("dt").location().file.starts_with("--set ") &&
+                        !node.at("time_limit_s").location().file.starts_with("--set "));
+    node.at(at_dt ? "dt" : "time_limit_s")
+        .fail("expected at most " + count_text(kMaxTicksPerTrial) +
+              " ticks per trial (time_limit_s / dt), got " + count_text(ticks));
+  }
   return t;
 }
 
@@ -40,13 +86,14 @@ models::SceneObject read_object(const YamlNode& node, bool is_table) {
         {"name", "shape", "size", "radius", "height", "position", "orientation", "rpy"});
   }
   models::SceneObject o;
-  o.name = is_table ? "table" : node.at("name").as_string();
+  o.name = is_table ? "table" : read_name(node.at("name"));
   const std::string shape = is_table ? "box" : node.at("shape").as_choice({"box", "cylinder"});
   if (shape == "box") {
     o.kind = models::ShapeKind::kBox;
     const auto size = node.at("size");
     o.size = size.as_vec3();
     if (!(o.size.array() > 0.0).all()) size.fail("expected three positive extents (m)");
+    check_world_extent(size, o.size, "extents");
     for (const auto* key : {"radius", "height"}) {
       if (node.has(key)) node.at(key).fail("a box has a size, not a " + std::string(key));
     }
@@ -54,11 +101,28 @@ models::SceneObject read_object(const YamlNode& node, bool is_table) {
     o.kind = models::ShapeKind::kCylinder;
     o.radius = node.at("radius").as_positive();
     o.height = node.at("height").as_positive();
+    check_world_extent(node.at("radius"), Vec3(o.radius, 0, 0), "a radius");
+    check_world_extent(node.at("height"), Vec3(o.height, 0, 0), "a height");
     if (node.has("size")) node.at("size").fail("a cylinder has a radius and a height, not a size");
   }
   o.pose.position = read_position(node);
+  check_world_extent(node.at("position"), o.pose.position, "coordinates");
   o.pose.orientation = read_orientation(node);
   return o;
+}
+
+// The operator's reaction delay fits its delay line (OperatorState::kDelayCapacity ticks).
+void check_reaction_delay(const YamlNode& node, const Scenario& s) {
+  const double max_ticks = static_cast<double>(models::OperatorState::kDelayCapacity - 1);
+  if (std::round(s.operator_params.reaction_delay_s / s.trial.dt_s) <= max_ticks) return;
+  std::optional<YamlNode> at;
+  if (const auto params = node.find("params")) at = params->find("reaction_delay_s");
+  std::ostringstream os;
+  os << "expected a reaction delay of at most " << max_ticks << " ticks ("
+     << max_ticks * s.trial.dt_s << " s at dt " << s.trial.dt_s << " s), got "
+     << s.operator_params.reaction_delay_s << " s";
+  if (at) at->fail(os.str());
+  node.fail(os.str() + " (operator.params.reaction_delay_s)");
 }
 
 models::Scene read_scene(const YamlNode& root) {
@@ -68,11 +132,22 @@ models::Scene read_scene(const YamlNode& root) {
   if (auto t = world.find("table")) table = read_object(*t, true);
   std::vector<models::SceneObject> objects;
   if (auto list = world.find("objects")) {
-    for (const auto& item : list->elements()) objects.push_back(read_object(item, false));
+    const auto items = list->elements();
+    if (items.size() > kMaxObjects) {
+      list->fail("expected at most " + std::to_string(kMaxObjects) + " objects, got " +
+                 std::to_string(items.size()));
+    }
+    for (const auto& item : items) objects.push_back(read_object(item, false));
+    check_unique_names(objects, items, "object");
   }
   const auto goals_node = root.at("goals");
   std::vector<models::SceneGoal> goals;
-  for (const auto& item : goals_node.elements()) {
+  const auto goal_items = goals_node.elements();
+  if (goal_items.size() > kMaxGoals) {
+    goals_node.fail("expected at most " + std::to_string(kMaxGoals) + " goals, got " +
+                    std::to_string(goal_items.size()));
+  }
+  for (const auto& item : goal_items) {
     models::SceneGoal g;
     g.goal = read_goal(item, {"object"});
     if (auto obj = item.find("object")) {
@@ -91,6 +166,9 @@ models::Scene read_scene(const YamlNode& root) {
     goals.push_back(std::move(g));
   }
   if (goals.empty()) goals_node.fail("expected at least one goal");
+  std::vector<models::Goal> plain;
+  for (const auto& g : goals) plain.push_back(g.goal);
+  check_unique_names(plain, goal_items, "goal");
   return models::Scene(std::move(table), std::move(objects), std::move(goals), root.file());
 }
 
@@ -168,8 +246,12 @@ void read_operator(const YamlNode& node, const models::Scene& scene, Scenario* s
   if (auto params = node.find("params")) {
     for (const auto& key : params->keys()) {
       const auto value = params->at(key);
-      const InputLocation where = value.location();
-      s->operator_params.set(key, value.as_double(), where);
+      const double v = value.as_double();
+      try {
+        s->operator_params.set(key, v, value.location());
+      } catch (const InputError& e) {
+        value.fail(e.message());
+      }
     }
   }
   try {
@@ -177,6 +259,7 @@ void read_operator(const YamlNode& node, const models::Scene& scene, Scenario* s
   } catch (const InputError& e) {
     (node.find("params") ? *node.find("params") : node).fail(e.message());
   }
+  check_reaction_delay(node, *s);
 
   const auto goal_index = [&](const YamlNode& n) {
     const std::string name = n.as_string();
@@ -247,9 +330,28 @@ void read_planner(const YamlNode& node, Scenario* s) {
   if (auto n = node.find("seed")) s->planner.seed = n->as_uint();
   if (auto n = node.find("max_iterations")) {
     s->planner.max_iterations = n->as_int();
-    if (s->planner.max_iterations < 1) n->fail("expected a positive number of iterations");
+    if (s->planner.max_iterations < 1 || s->planner.max_iterations > kMaxPlannerIterations) {
+      n->fail("expected a number of iterations in [1, " + std::to_string(kMaxPlannerIterations) +
+              "], got " + n->as_string());
+    }
   }
   if (auto n = node.find("approach_offset_m")) s->planner.approach_offset_m = n->as_non_negative();
+}
+
+// At most one inference step per tick (a faster rate would be rounded to one per tick).
+void check_inference_rate(const YamlNode& root, const Scenario& s) {
+  const auto fail = [&](const std::string& what) {
+    const auto section = root.find("inference");
+    if (section && section->has("rate_hz")) section->at("rate_hz").fail(what);
+    root.fail(what + " (inference.rate_hz)");
+  };
+  const double per_tick = 1.0 / s.trial.dt_s;
+  if (s.inference.rate_hz > per_tick * (1.0 + 1e-9)) {
+    std::ostringstream os;
+    os << "expected at most one inference step per tick, 1 / dt = " << per_tick << " Hz, got "
+       << s.inference.rate_hz;
+    fail(os.str());
+  }
 }
 
 }  // namespace
@@ -271,12 +373,19 @@ Scenario read_scenario(const YamlNode& root) {
   root.require_keys({"world", "goals", "interface"});
   Scenario s;
   s.source = root.file();
-  s.name = root.has("name") ? root.at("name").as_string()
-                            : std::filesystem::path(root.file()).stem().string();
+  if (root.has("name")) {
+    s.name = read_name(root.at("name"));
+  } else {
+    s.name = std::filesystem::path(root.file()).stem().string();
+    if (const auto problem = name_problem(s.name)) {
+      root.fail("the file's stem is no scenario name (" + *problem + "): give the scenario a name");
+    }
+  }
   if (auto d = root.find("description")) s.description = d->as_string();
   s.content_hash = hex_id(root.content_hash());
   if (auto t = root.find("trial")) s.trial = read_trial(*t);
   s.scene = read_scene(root);
+  for (const auto& goal : root.at("goals").elements()) s.goal_locations.push_back(goal.location());
   s.start = kinova_home();
   if (auto r = root.find("robot")) read_robot(*r, &s);
   read_interface(root.at("interface"), &s);
@@ -291,6 +400,7 @@ Scenario read_scenario(const YamlNode& root) {
   if (auto i = root.find("inference")) {
     s.inference = read_inference(*i, s.scene.goals().size());
   }
+  check_inference_rate(root, s);
   if (auto a = root.find("assistance")) read_assistance(*a, &s);
   if (auto p = root.find("planner")) read_planner(*p, &s);
 

@@ -22,6 +22,13 @@ inline void sort_trials(std::vector<TrialRecord>& batch) {
   });
 }
 
+/// Checks that what `db` stores fits a sweep of `cell_count` cells × `trials` trials per cell
+/// before a resume or a merge trusts it: every trial row lies inside the sweep, every metric row
+/// belongs to a stored trial, and every trial that did not end in an error ("error: …") has
+/// metric rows. Throws `telos::InputError` naming the file and the first rows that do not fit
+/// ("the database does not match its sweep"). Reads the tables once, holding a count per trial.
+void check_stored_trials(const ResultsDatabase& db, std::size_t cell_count, std::size_t trials);
+
 /// Counts a batch once it is committed: the report's transactions, trials run and errors, the
 /// progress display, and each cell whose last missing trial it holds. @pre every r.cell <
 /// missing.size() == cells.size().

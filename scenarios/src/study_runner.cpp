@@ -16,6 +16,7 @@
 #include "telos/models/inference/beta_fit.hpp"
 #include "telos/models/inference/parameter_fit.hpp"
 #include "telos/scenarios/scenario.hpp"
+#include "telos/scenarios/stop_signal.hpp"
 #include "telos/scenarios/thread_pool.hpp"
 
 namespace telos::scenarios {
@@ -196,6 +197,9 @@ TestResult test(const StudyPlan& plan, std::size_t subject, const std::vector<Su
   return out;
 }
 
+/// Thrown by a job that does not start because a `StopSignal` asked to stop.
+struct Interrupted {};
+
 /// Runs `job(i)` for every i in `which` on `pool`; `done(i, result)` is called on this thread in
 /// the order of `which`, as each result is ready. The first exception stops the rest.
 template <class Result, class Job, class Done>
@@ -209,6 +213,7 @@ void run_ordered(ThreadPool& pool, const std::vector<std::size_t>& which, Job jo
   for (std::size_t k = 0; k < which.size(); ++k) {
     pool.submit([p = promises[k], i = which[k], &job] {
       try {
+        if (StopSignal::requested()) throw Interrupted{};
         p->set_value(job(i));
       } catch (...) {
         p->set_exception(std::current_exception());
@@ -288,75 +293,85 @@ StudyReport run_study(const StudyPlan& plan, ResultsDatabase& db, const StudyOpt
     std::fflush(options.progress);
   };
 
-  // Training and the fits: every subject, always (cheap, and the cells record β*).
-  std::vector<TrainingResult> training(n);
-  run_ordered<TrainingResult>(
-      pool, everyone, [&](std::size_t i) { return train(plan, i, shared); },
-      [&](std::size_t i, TrainingResult r) {
-        finished += r.records.size();
-        training[i] = std::move(r);
-        progress("trained subject", i + 1, n, training[i].records.size());
-      });
-  std::vector<SubjectFit> fits(n);
-  std::vector<double> betas(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    fits[i] = training[i].fit;
-    betas[i] = fits[i].beta_star;
-  }
-
-  std::vector<std::vector<Override>> cells;
-  cells.reserve(plan.trials.size());
-  for (std::size_t c = 0; c < plan.trials.size(); ++c) {
-    const SubjectFit& fit = fits[plan.trials[c].subject];
-    cells.push_back(plan.cell(c, fit.beta_star, fit.parameters));
-  }
-  db.begin_sweep(plan.sweep, options.version, cells);
-  const StudyTables tables(db);
-  std::set<std::pair<std::size_t, std::size_t>> stored;
-  for (const auto& key : db.completed_trials()) stored.insert(key);
-  const auto write_new = [&](const std::vector<TrialRecord>& records) {
-    std::vector<TrialRecord> fresh;
-    for (const auto& r : records) {
-      if (!stored.count({r.cell, r.trial})) fresh.push_back(r);
+  // The stages; a stop request ends them once the subjects already started are stored.
+  const auto stages = [&] {
+    // Training and the fits: every subject, always (cheap, and the cells record β*).
+    std::vector<TrainingResult> training(n);
+    run_ordered<TrainingResult>(
+        pool, everyone, [&](std::size_t i) { return train(plan, i, shared); },
+        [&](std::size_t i, TrainingResult r) {
+          finished += r.records.size();
+          training[i] = std::move(r);
+          progress("trained subject", i + 1, n, training[i].records.size());
+        });
+    std::vector<SubjectFit> fits(n);
+    std::vector<double> betas(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      fits[i] = training[i].fit;
+      betas[i] = fits[i].beta_star;
     }
-    if (!fresh.empty()) db.write_trials(fresh);
-  };
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto& id = plan.subjects[i].id;
-    if (const auto fit = tables.read_subject(id)) {
-      if (!(*fit == training[i].fit)) {
-        throw InputError({db.path().string()},
-                         "subject " + id +
-                             ": the stored fit (beta* or another training.fit value) differs "
-                             "from this run's (another telos build made the file); use another "
-                             "--out or remove the file");
+
+    std::vector<std::vector<Override>> cells;
+    cells.reserve(plan.trials.size());
+    for (std::size_t c = 0; c < plan.trials.size(); ++c) {
+      const SubjectFit& fit = fits[plan.trials[c].subject];
+      cells.push_back(plan.cell(c, fit.beta_star, fit.parameters));
+    }
+    db.begin_sweep(plan.sweep, options.version, cells);
+    const StudyTables tables(db);
+    std::set<std::pair<std::size_t, std::size_t>> stored;
+    for (const auto& key : db.completed_trials()) stored.insert(key);
+    const auto write_new = [&](const std::vector<TrialRecord>& records) {
+      std::vector<TrialRecord> fresh;
+      for (const auto& r : records) {
+        if (!stored.count({r.cell, r.trial})) fresh.push_back(r);
+      }
+      if (!fresh.empty()) db.write_trials(fresh);
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& id = plan.subjects[i].id;
+      if (const auto fit = tables.read_subject(id)) {
+        if (!(*fit == training[i].fit)) {
+          throw InputError({db.path().string()},
+                           "subject " + id +
+                               ": the stored fit (beta* or another training.fit value) differs "
+                               "from this run's (another telos build made the file); use another "
+                               "--out or remove the file");
+        }
+      }
+      write_new(training[i].records);
+      if (!tables.read_subject(id)) tables.write_subject(plan, i, training[i].fit);
+    }
+    training.clear();
+
+    // Stages one and two, subject by subject.
+    std::vector<std::size_t> todo;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (tables.has_cross(plan.subjects[i].id)) {
+        ++report.already_done;
+      } else {
+        todo.push_back(i);
       }
     }
-    write_new(training[i].records);
-    if (!tables.read_subject(id)) tables.write_subject(plan, i, training[i].fit);
+    run_ordered<TestResult>(
+        pool, todo, [&](std::size_t i) { return test(plan, i, fits, shared); },
+        [&](std::size_t i, TestResult r) {
+          finished += r.records.size();
+          write_new(r.records);
+          tables.write_cross(plan, i, betas, r.cross, r.trajectories);
+          progress("subject", i + 1, n, r.records.size());
+        });
+  };
+  try {
+    stages();
+  } catch (const Interrupted&) {
+    report.interrupted = true;
   }
-  training.clear();
-
-  // Stages one and two, subject by subject.
-  std::vector<std::size_t> todo;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (tables.has_cross(plan.subjects[i].id)) {
-      ++report.already_done;
-    } else {
-      todo.push_back(i);
-    }
-  }
-  run_ordered<TestResult>(
-      pool, todo, [&](std::size_t i) { return test(plan, i, fits, shared); },
-      [&](std::size_t i, TestResult r) {
-        finished += r.records.size();
-        write_new(r.records);
-        tables.write_cross(plan, i, betas, r.cross, r.trajectories);
-        progress("subject", i + 1, n, r.records.size());
-      });
   if (!lines) {
     // Subjects stored before this run count as done for the bar.
-    bar.trials_stored(plan.trials.size() - std::min(plan.trials.size(), finished));
+    if (!report.interrupted) {
+      bar.trials_stored(plan.trials.size() - std::min(plan.trials.size(), finished));
+    }
     bar.finish();
   }
   report.ran = finished;

@@ -5,9 +5,11 @@
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 
 #include "telos/core/check.hpp"
 #include "telos/core/input_error.hpp"
+#include "telos/scenarios/input_bounds.hpp"
 
 namespace telos::scenarios {
 
@@ -66,6 +68,26 @@ void SweepGrid::add_axis(GridAxis axis, std::string_view source) {
     if (existing.key == axis.key) fail(source, axis.key, "this key is already swept");
   }
   axes_.push_back(std::move(axis));
+}
+
+void check_sweep_size(const SweepGrid& grid, std::uint64_t trials_per_cell,
+                      std::string_view source) {
+  // The product in floating point: a grid of many long axes would overflow 64 bits.
+  double product = 1.0;
+  for (const auto& axis : grid.axes()) product *= static_cast<double>(axis.values.size());
+  if (product > static_cast<double>(kMaxGridCells)) {
+    std::ostringstream os;
+    os << "expected at most " << kMaxGridCells
+       << " grid cells (the product of the axes' sizes), got " << product;
+    throw InputError({"--delta, --beta, --grid"}, os.str());
+  }
+  const std::uint64_t cells = grid.cell_count();
+  if (trials_per_cell > kMaxTrialsPerSweep / cells) {
+    throw InputError({std::string(source)},
+                     "expected at most " + std::to_string(kMaxTrialsPerSweep) +
+                         " trials per sweep, got " + std::to_string(cells) + " cells x " +
+                         std::to_string(trials_per_cell) + " trials");
+  }
 }
 
 std::size_t SweepGrid::cell_count() const {
@@ -154,6 +176,11 @@ GridAxis parse_grid_values(std::string_view key, std::string_view spec, std::str
     const auto n = parse_count(std::string_view(text).substr(c2 + 1));
     if (!a || !b) fail(source, axis.key, "expected finite numbers a and b in a:b:n" + got);
     if (!n || *n < 1) fail(source, axis.key, "expected a whole number n >= 1 in a:b:n" + got);
+    if (*n > kMaxGridCells) {
+      fail(source, axis.key,
+           "expected n <= " + std::to_string(kMaxGridCells) + " (the most grid cells) in a:b:n" +
+               got);
+    }
     if (*n == 1 && *a != *b) fail(source, axis.key, "a:b:1 needs a = b" + got);
     axis.values = linspace_values(*a, *b, *n);
     return axis;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <optional>
 
+#include "stored_trials.hpp"
 #include "telos/core/check.hpp"
 #include "telos/core/input_error.hpp"
 #include "telos/scenarios/results_database.hpp"
@@ -91,12 +92,14 @@ MergeReport merge_databases(const std::filesystem::path& output,
                                               describe_sweep(*spec) +
                                               " of the inputs; use another output file");
     }
+    check_stored_trials(*out, spec->grid.cell_count(), trials);
     for (const auto& [cell, trial] : out->completed_trials())
       owner[cell * trials + trial] = kOutput;
   }
 
   std::vector<Duplicate> duplicates;
   for (std::size_t k = 0; k < dbs.size(); ++k) {
+    check_stored_trials(dbs[k], spec->grid.cell_count(), trials);
     for (const auto& [cell, trial] : dbs[k].completed_trials()) {
       if (cell >= spec->grid.cell_count() || trial >= trials) {
         throw InputError({inputs[k].string()}, "holds cell " + std::to_string(cell) + " trial " +

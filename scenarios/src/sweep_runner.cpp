@@ -10,6 +10,7 @@
 #include "stored_trials.hpp"
 #include "telos/core/check.hpp"
 #include "telos/core/input_error.hpp"
+#include "telos/scenarios/stop_signal.hpp"
 #include "telos/scenarios/sweep_grid.hpp"
 #include "telos/scenarios/thread_pool.hpp"
 
@@ -28,6 +29,31 @@ struct Mailbox {
 };
 
 }  // namespace
+
+void check_stored_trials(const ResultsDatabase& db, std::size_t cell_count, std::size_t trials) {
+  const auto damaged = [&](std::size_t cell, std::size_t trial, const std::string& what) {
+    throw InputError({db.path().string()},
+                     "the database does not match its sweep of " + std::to_string(cell_count) +
+                         " cells x " + std::to_string(trials) + " trials: cell " +
+                         std::to_string(cell) + " trial " + std::to_string(trial) + " " + what);
+  };
+  // Per trial: 0 not stored, 1 stored with an error status, 2 stored and awaiting metrics,
+  // 3 stored with metrics.
+  std::vector<char> state(cell_count * trials, 0);
+  db.for_each_trial([&](std::size_t cell, std::size_t trial, const std::string& status) {
+    if (cell >= cell_count || trial >= trials) damaged(cell, trial, "lies outside it");
+    state[cell * trials + trial] = status.starts_with("error: ") ? 1 : 2;
+  });
+  db.for_each_metric([&](std::size_t cell, std::size_t trial, const std::string& name, double) {
+    if (cell >= cell_count || trial >= trials || state[cell * trials + trial] == 0) {
+      damaged(cell, trial, "has a metric row ('" + name + "') but no trial row");
+    }
+    if (state[cell * trials + trial] == 2) state[cell * trials + trial] = 3;
+  });
+  for (std::size_t i = 0; i < state.size(); ++i) {
+    if (state[i] == 2) damaged(i / trials, i % trials, "is stored without its metric rows");
+  }
+}
 
 SweepReport run_sweep(const TrialRunner& runner, const SweepSpec& spec, ResultsDatabase& db,
                       const SweepOptions& options) {
@@ -57,8 +83,8 @@ SweepReport run_sweep(const TrialRunner& runner, const SweepSpec& spec, ResultsD
       stored[i] = 1;
     }
   }
+  check_stored_trials(db, cell_count, trials);
   for (const auto& [cell, trial] : db.completed_trials()) {
-    TELOS_CHECK(cell < cell_count && trial < trials, "a stored trial lies outside its sweep");
     if (stored[cell * trials + trial]) continue;  // another shard's (a merged file)
     stored[cell * trials + trial] = 1;
     --missing[cell];
@@ -76,7 +102,7 @@ SweepReport run_sweep(const TrialRunner& runner, const SweepSpec& spec, ResultsD
     TrialRecord record{cell, trial, trial_seed(spec.seed, cell, trial), {}, {}};
     std::optional<InputError> rejected;
     bool ran = false;
-    if (!mailbox.stop.load()) {
+    if (!mailbox.stop.load() && !StopSignal::requested()) {
       ran = true;
       try {
         auto outcome = runner.run(cells[cell], record.seed);
@@ -143,6 +169,7 @@ SweepReport run_sweep(const TrialRunner& runner, const SweepSpec& spec, ResultsD
   }
   progress.finish();
   if (mailbox.rejected) throw *mailbox.rejected;
+  report.interrupted = report.already_done + report.ran < report.total;
   return report;
 }
 

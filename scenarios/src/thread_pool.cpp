@@ -1,16 +1,32 @@
 #include "telos/scenarios/thread_pool.hpp"
 
 #include <algorithm>
+#include <string>
+#include <system_error>
+
+#include "telos/core/input_error.hpp"
 
 namespace telos::scenarios {
 
 ThreadPool::ThreadPool(std::size_t threads) {
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
   workers_.reserve(threads);
-  for (std::size_t i = 0; i < threads; ++i) workers_.emplace_back([this] { work(); });
+  try {
+    for (std::size_t i = 0; i < threads; ++i) workers_.emplace_back([this] { work(); });
+  } catch (const std::system_error& e) {
+    // The system refused a thread (a process limit, memory): stop the ones started, then say so.
+    const std::size_t started = workers_.size();
+    stop_and_join();
+    throw InputError({"--threads"}, "could not start " + std::to_string(threads) +
+                                        " threads (the system refused thread " +
+                                        std::to_string(started + 1) + ": " + e.what() +
+                                        "); ask for fewer");
+  }
 }
 
-ThreadPool::~ThreadPool() {
+ThreadPool::~ThreadPool() { stop_and_join(); }
+
+void ThreadPool::stop_and_join() {
   {
     std::lock_guard lock(mutex_);
     stopping_ = true;

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
+#include <utility>
 
 #include "telos/core/random_stream.hpp"
 
@@ -20,26 +23,45 @@ std::string join(std::initializer_list<std::string_view> items) {
   return out;
 }
 
-// Splits "a.b[2].c" into {"a", "b", "[2]", "c"}.
+// Splits "a.b[2].c" into {"a", "b", "[2]", "c"}. Every key is non-empty and every index is
+// decimal digits in brackets; anything else ("a..b", ".a", "a.", "a[1x]", "a[-1]", "a[", "a[0]b")
+// throws naming the path.
 std::vector<std::string> split_path(std::string_view path) {
+  const auto bad = [&](const std::string& what) {
+    throw InputError({"--set " + std::string(path)}, "not a key path: " + what);
+  };
   std::vector<std::string> parts;
-  std::string current;
-  for (const char c : path) {
-    if (c == '.') {
-      if (!current.empty()) parts.push_back(current);
-      current.clear();
-    } else if (c == '[') {
-      if (!current.empty()) parts.push_back(current);
-      current = "[";
-    } else if (c == ']') {
-      current += ']';
-      parts.push_back(current);
-      current.clear();
-    } else {
-      current += c;
+  std::size_t i = 0;
+  while (i < path.size()) {
+    if (path[i] == '[') {
+      const std::size_t close = path.find(']', i);
+      if (close == std::string_view::npos) bad("'[' without ']'");
+      const std::string_view digits = path.substr(i + 1, close - i - 1);
+      if (digits.empty() || digits.size() > 9 ||
+          digits.find_first_not_of("0123456789") != std::string_view::npos) {
+        bad("'[" + std::string(digits) + "]' is not a list index (expected [0], [1], ...)");
+      }
+      parts.emplace_back(path.substr(i, close - i + 1));
+      i = close + 1;
+      if (i < path.size() && path[i] != '.' && path[i] != '[') bad("expected '.' or '[' after ']'");
+      if (i < path.size() && path[i] == '.') {
+        ++i;
+        if (i == path.size()) bad("it ends with '.'");
+      }
+      continue;
+    }
+    const std::size_t end = path.find_first_of(".[]", i);
+    const std::string_view key = path.substr(i, end == std::string_view::npos ? end : end - i);
+    if (key.empty())
+      bad(i == 0 ? "it starts with '" + std::string(1, path[i]) + "'" : "an empty key");
+    if (end != std::string_view::npos && path[end] == ']') bad("']' without '['");
+    parts.emplace_back(key);
+    i = end == std::string_view::npos ? path.size() : end;
+    if (i < path.size() && path[i] == '.') {
+      ++i;
+      if (i == path.size()) bad("it ends with '.'");
     }
   }
-  if (!current.empty()) parts.push_back(current);
   return parts;
 }
 
@@ -62,12 +84,7 @@ void apply_override(YAML::Node& root, const Override& o) {
         throw InputError({"--set " + o.path},
                          "'" + part + "' indexes something that is not a list");
       }
-      std::size_t index = 0;
-      try {
-        index = std::stoul(part.substr(1, part.size() - 2));
-      } catch (const std::exception&) {
-        throw InputError({"--set " + o.path}, "'" + part + "' is not a list index");
-      }
+      const std::size_t index = std::stoul(part.substr(1, part.size() - 2));  // digits only
       if (index >= cur.size()) {
         throw InputError({"--set " + o.path}, "index " + std::to_string(index) +
                                                   " is past the end of a list of " +
@@ -94,6 +111,36 @@ void apply_override(YAML::Node& root, const Override& o) {
   }
 }
 
+// Throws at the second of two equal keys of one map, anywhere under `node` (yaml-cpp keeps the
+// first silently). A node reached again through an alias has its anchor's mark and is walked
+// once, so an alias bomb costs the size of its text, not of its expansion.
+void check_duplicate_keys(const YAML::Node& node, const std::string& path, const std::string& file,
+                          std::set<std::pair<int, int>>* walked) {
+  if (!node.IsMap() && !node.IsSequence()) return;
+  if (!walked->insert({node.Mark().line, node.Mark().column}).second) return;
+  const auto child = [&](const std::string& key) { return path.empty() ? key : path + "." + key; };
+  if (node.IsSequence()) {
+    std::size_t i = 0;
+    for (const auto& item : node) {
+      check_duplicate_keys(item, path + "[" + std::to_string(i++) + "]", file, walked);
+    }
+    return;
+  }
+  std::map<std::string, YAML::Mark, std::less<>> first;
+  for (const auto& kv : node) {
+    if (!kv.first.IsScalar()) continue;  // the reader rejects a non-scalar key by its name
+    const std::string& key = kv.first.Scalar();
+    const auto [it, fresh] = first.emplace(key, kv.first.Mark());
+    if (!fresh) {
+      const YAML::Mark at = kv.first.Mark();
+      throw InputError({file, at.line + 1, at.column + 1},
+                       child(key) + ": duplicate key; it is first given at line " +
+                           std::to_string(it->second.line + 1));
+    }
+    check_duplicate_keys(kv.second, child(key), file, walked);
+  }
+}
+
 }  // namespace
 
 Override parse_override(std::string_view text, std::string_view source) {
@@ -111,6 +158,10 @@ YamlNode::YamlNode(std::shared_ptr<const Document> doc, YAML::Node node, std::st
 
 YamlNode YamlNode::load_file(const std::filesystem::path& path,
                              const std::vector<Override>& overrides) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw InputError({path.string()}, "is a directory; expected a YAML file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError({path.string()}, "cannot open the file for reading");
   std::stringstream ss;
@@ -129,6 +180,8 @@ YamlNode YamlNode::load_string(const std::string& text, const std::string& sourc
     throw InputError({source_name}, "invalid YAML: " + e.msg);
   }
   if (!root || root.IsNull()) throw InputError({source_name}, "the file is empty");
+  std::set<std::pair<int, int>> walked;
+  check_duplicate_keys(root, "", source_name, &walked);
   auto doc = std::make_shared<Document>();
   doc->file = source_name;
   for (const auto& o : overrides) {
@@ -147,7 +200,15 @@ InputLocation YamlNode::location() const {
       return InputLocation("--set " + o);
     }
   }
-  if (mark_.is_null()) return InputLocation(doc_->file);
+  if (mark_.is_null()) {
+    // A node no file line holds: made by a --set below it (`--set foo.bar=1` makes `foo`).
+    for (const auto& o : doc_->overridden) {
+      if (!path_.empty() && (o.starts_with(path_ + ".") || o.starts_with(path_ + "["))) {
+        return InputLocation("--set " + o);
+      }
+    }
+    return InputLocation(doc_->file);
+  }
   return InputLocation(doc_->file, mark_.line + 1, mark_.column + 1);
 }
 

@@ -1,6 +1,7 @@
 telos_test(telos_scenarios_tests
   SOURCES
     inference_section_test.cpp
+    name_rule_test.cpp
     scenario_test.cpp
     simulation_test.cpp
     yaml_node_test.cpp
@@ -17,3 +18,4 @@ telos_test(telos_replay_tests
   SOURCES replay_test.cpp
   DEPS telos::scenarios
 )
+add_subdirectory(fuzz)

@@ -105,6 +105,45 @@ TEST(Scenario, BadInputNamesFileLineColumnAndKey) {
               HasSubstr("--set trial.dt: expected a positive number"));
 }
 
+// Every size-driving value is bounded where it is read (docs/scenario.md's table), at its key.
+TEST(Scenario, SizeDrivingValuesAreBoundedAtTheirKeys) {
+  const auto error_for = [](const std::string& o) {
+    return error_of([&] { (void)read(kBase, {parse_override(o)}); });
+  };
+  EXPECT_EQ(error_for("trial.time_limit_s=1e8"),
+            "--set trial.time_limit_s: expected at most 1000000 ticks per trial "
+            "(time_limit_s / dt), got 10000000000");
+  EXPECT_EQ(error_for("trial.time_limit_s=10000"), "");  // exactly 1e6 ticks
+  EXPECT_EQ(error_for("inference.rate_hz=100.5"),
+            "--set inference.rate_hz: expected at most one inference step per tick, 1 / dt = 100 "
+            "Hz, got 100.5");
+  EXPECT_EQ(error_for("inference.window_s=1e18"),
+            "--set inference.window_s: expected at most 10000 samples in the moving-average window "
+            "(window_s * rate_hz), got 1e+19");
+  EXPECT_EQ(error_for("operator.params.reaction_delay_s=1e17"),
+            "--set operator.params.reaction_delay_s: expected a reaction delay of at most 127 "
+            "ticks (1.27 s at dt 0.01 s), got 1e+17 s");
+  EXPECT_EQ(error_for("operator.params.reaction_delay_s=1.27"), "");
+  EXPECT_EQ(error_for("world.objects[0].radius=1e11"),
+            "--set world.objects[0].radius: expected a radius of at most 10 m");
+  EXPECT_EQ(error_for("planner.max_iterations=10000001"),
+            "--set planner.max_iterations: expected a number of iterations in [1, 10000000], got "
+            "10000001");
+}
+
+// One name rule for the scenario, its objects and goals; names are unique per kind.
+TEST(Scenario, NamesFollowTheNameRuleAndAreUnique) {
+  EXPECT_THAT(error_of([] { (void)read(kBase, {parse_override("name=../../escaped")}); }),
+              HasSubstr("--set name: expected a name of 1 to 64 characters"));
+  EXPECT_THAT(error_of([] { (void)read(kBase, {parse_override("goals[0].name=\"a,b\"")}); }),
+              HasSubstr("--set goals[0].name: expected a name"));
+  EXPECT_EQ(error_of([] { (void)read(kBase, {parse_override("world.objects[1].name=a")}); }),
+            "--set world.objects[1].name: duplicate object name 'a' (also world.objects[0])");
+  // Without a name, the file's stem is the name, and must follow the rule too.
+  EXPECT_THAT(error_of([] { (void)read_scenario(YamlNode::load_string(kBase, "a b.yaml")); }),
+              HasSubstr("the file's stem is no scenario name"));
+}
+
 TEST(Scenario, InterfaceThresholdsAreKeysOfTheirOwnDevice) {
   // Defaults: a dead zone of 0.05; Sip-N-Puff thresholds 0.002 / 0.3 / 0.5.
   const Scenario d = read(kBase);

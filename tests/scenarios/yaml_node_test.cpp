@@ -86,5 +86,54 @@ TEST(YamlNode, OverridesReplaceValuesAndNameThemselvesInErrors) {
               HasSubstr("past the end"));
 }
 
+// yaml-cpp keeps the first of two equal keys silently; the loader names the second.
+TEST(YamlNode, DuplicateKeysAreAnErrorAtTheSecond) {
+  EXPECT_EQ(error_of([] {
+              (void)YamlNode::load_string("trial:\n  dt: 0.01\n  seed: 1\n  dt: 5\n", "d.yaml");
+            }),
+            "d.yaml:4:3: trial.dt: duplicate key; it is first given at line 2");
+  // In a map inside a list, and in a flow map.
+  EXPECT_EQ(
+      error_of([] { (void)YamlNode::load_string("goals:\n  - {name: a, name: b}\n", "f.yaml"); }),
+      "f.yaml:2:15: goals[0].name: duplicate key; it is first given at line 2");
+  // The same key in two different maps is no duplicate, nor is a map reached twice by an alias.
+  EXPECT_EQ(
+      error_of([] { (void)YamlNode::load_string("a: &x {k: 1}\nb: *x\nc: {k: 2}\n", "ok.yaml"); }),
+      "");
+}
+
+// An alias bomb expands to 10^9 nodes but is walked once per anchor: it loads at once.
+TEST(YamlNode, AliasBombsAreWalkedOncePerAnchor) {
+  std::string text = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i < 9; ++i) {
+    const std::string p = "*a" + std::to_string(i - 1);
+    text += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [" + p;
+    for (int k = 1; k < 10; ++k) text += ", " + p;
+    text += "]\n";
+  }
+  EXPECT_EQ(error_of([&] { (void)YamlNode::load_string(text, "bomb.yaml"); }), "");
+}
+
+// A --set key path is keys separated by '.', with [digits] indices; anything else is an error
+// located at the --set, never a silently different path.
+TEST(YamlNode, MalformedOverridePathsAreErrors) {
+  const auto error_for = [](const std::string& path) {
+    return error_of([&] { (void)YamlNode::load_string(kDoc, "s.yaml", {{path, "1"}}); });
+  };
+  EXPECT_EQ(error_for("trial..dt"), "--set trial..dt: not a key path: an empty key");
+  EXPECT_EQ(error_for("world.objects[1x].size"),
+            "--set world.objects[1x].size: not a key path: '[1x]' is not a list index "
+            "(expected [0], [1], ...)");
+  EXPECT_EQ(error_for("world.objects[-1].size"),
+            "--set world.objects[-1].size: not a key path: '[-1]' is not a list index "
+            "(expected [0], [1], ...)");
+  EXPECT_EQ(error_for(".trial"), "--set .trial: not a key path: it starts with '.'");
+  EXPECT_EQ(error_for("trial."), "--set trial.: not a key path: it ends with '.'");
+  EXPECT_EQ(error_for("world.objects[0"), "--set world.objects[0: not a key path: '[' without ']'");
+  EXPECT_EQ(error_for("world.objects[0]size"),
+            "--set world.objects[0]size: not a key path: expected '.' or '[' after ']'");
+  EXPECT_EQ(error_for("world.objects[1].size"), "");
+}
+
 }  // namespace
 }  // namespace telos::scenarios

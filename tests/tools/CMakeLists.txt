@@ -40,3 +40,21 @@ if(TARGET telos_hardware_ros)
                    ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.your_data_doc PROPERTIES TIMEOUT 120)
 endif()
+# One regression test per class of bad input (issue classes: aborts, validated-then-failing,
+# silent wrong output, messages), against the real binary.
+add_test(NAME cli.input_errors
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/input_errors_cli_test.py
+                 $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.input_errors PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1"
+                                                 TIMEOUT 300)
+# A seeded, bounded fuzz pass over the command line: exit codes, one located line, no leftovers,
+# and whatever validate accepts, run does.
+add_test(NAME cli.fuzz
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_fuzz_test.py
+                 $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.fuzz PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 900)
+# SIGINT / SIGTERM to telos sweep and telos study: whole trials stored, exit 130 / 143, resumable.
+add_test(NAME cli.signals
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/signal_cli_test.py
+                 $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.signals PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 600)

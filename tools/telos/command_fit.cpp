@@ -1,5 +1,6 @@
 // `telos fit`: several of RBII-2's parameters personalised to a user's labelled logs by K-fold
 // cross-validation.
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <memory>
@@ -10,8 +11,10 @@
 #include "telos/command_registry.hpp"
 #include "telos/models/inference/parameter_fit.hpp"
 #include "telos/models/inference/teleop_log.hpp"
+#include "telos/scenarios/action_evidence.hpp"
 #include "telos/scenarios/fit_file.hpp"
 #include "telos/scenarios/inference_section.hpp"
+#include "telos/seed_option.hpp"
 
 namespace telos::cli {
 namespace {
@@ -82,12 +85,17 @@ std::vector<std::string> split_keys(const std::vector<std::string>& items) {
 void run_fit(const FitCommandOptions& o) {
   const auto gf = scenarios::load_goal_file(o.goals, o.overrides);
   models::LogLossObjective objective(gf.config, gf.goals.size());
+  scenarios::ActionEvidence evidence;
   for (const auto& path : o.logs) {
     auto log = models::read_labelled_log(path, gf.goals, gf.config.subspace, "fitting");
+    evidence.add(log.features);
     objective.add_log(std::move(log.features), std::move(log.true_goals));
   }
   models::CrossValidationOptions cv;
   cv.keys = split_keys(o.params);
+  if (std::find(cv.keys.begin(), cv.keys.end(), "beta") != cv.keys.end()) {
+    evidence.require_identifiable(o.logs);
+  }
   cv.folds = o.folds;
   cv.seed = o.seed;
   const auto fit = models::fit_parameters_cv(objective, cv);
@@ -111,7 +119,8 @@ void add_fit(CLI::App& app, int* /*exit_code*/) {
       ->required()
       ->allow_extra_args(false);
   cmd->add_option("--folds", options->folds, "number of cross-validation folds K (default 5)");
-  cmd->add_option("--seed", options->seed, "seed of the annealing (default 1)");
+  cmd->add_option("--seed", options->seed, "seed of the annealing (default 1)")
+      ->check(telos::cli::seed_check());
   cmd->add_option("--out", options->out,
                   "write the fit here (JSON; telos infer --params reads it)");
   cmd->add_option("--set", options->overrides, "override a goal-file value: key.path=value")

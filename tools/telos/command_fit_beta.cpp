@@ -12,7 +12,9 @@
 #include "telos/core/random_stream.hpp"
 #include "telos/models/inference/beta_fit.hpp"
 #include "telos/models/inference/teleop_log.hpp"
+#include "telos/scenarios/action_evidence.hpp"
 #include "telos/scenarios/inference_section.hpp"
+#include "telos/seed_option.hpp"
 
 namespace telos::cli {
 namespace {
@@ -27,13 +29,16 @@ struct FitOptions {
 void run_fit_beta(const FitOptions& o) {
   const auto gf = scenarios::load_goal_file(o.goals, o.overrides);
   models::BetaObjective objective(gf.config, gf.goals.size());
+  scenarios::ActionEvidence evidence;
   for (const auto& path : o.logs) {
     const auto log = models::read_labelled_log(path, gf.goals, gf.config.subspace, "fitting β");
+    evidence.add(log.features);
     objective.begin_trajectory();
     for (std::size_t i = 0; i < log.features.size(); ++i) {
       objective.add_step(log.features[i], log.true_goals[i]);
     }
   }
+  evidence.require_identifiable(o.logs);
   RandomStream rng = RandomStream::derive(o.seed, "fit-beta", 0);
   const models::AnnealingOptions annealing;
   const auto fit = models::fit_beta_annealing(objective, annealing, rng);
@@ -57,7 +62,8 @@ void add_fit_beta(CLI::App& app, int* /*exit_code*/) {
       ->required();
   cmd->add_option("logs", options->logs, "labelled teleoperation logs (CSV with a goal column)")
       ->required();
-  cmd->add_option("--seed", options->seed, "seed of the annealing (default 1)");
+  cmd->add_option("--seed", options->seed, "seed of the annealing (default 1)")
+      ->check(telos::cli::seed_check());
   cmd->add_option("--set", options->overrides, "override a goal-file value: key.path=value")
       ->allow_extra_args(false);
   cmd->callback([options] { run_fit_beta(*options); });

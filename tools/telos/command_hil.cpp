@@ -25,6 +25,7 @@
 #include "telos/hardware/pacer.hpp"
 #include "telos/hardware/realtime.hpp"
 #include "telos/hardware/udp_robot_link.hpp"
+#include "telos/seed_option.hpp"
 #include "telos/set_option.hpp"
 #if TELOS_HAVE_ROS
 #include "telos/hardware/ros/joy_mapping.hpp"
@@ -362,7 +363,8 @@ const bool hil_registered = telos::cli::register_command(
                        "mapping file (evdev with --input evdev:..., joy with --input ros:...)");
        cmd->add_option("--duration", args->duration_s,
                        "run at most S seconds (default: the scenario's trial.time_limit_s)");
-       cmd->add_option("--seed", args->seed, "root seed (default: the scenario's trial.seed)");
+       cmd->add_option("--seed", args->seed, "root seed (default: the scenario's trial.seed)")
+           ->check(telos::cli::seed_check());
        cmd->add_option("--out", args->out, "output folder (default: out/<scenario name>-hil)");
        telos::cli::add_set_option(cmd, &args->sets);
        cmd->add_option("--status", args->status,

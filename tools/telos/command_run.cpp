@@ -11,6 +11,7 @@
 #include "telos/scenarios/scenario.hpp"
 #include "telos/scenarios/simulation.hpp"
 #include "telos/scenarios/trial_summary.hpp"
+#include "telos/seed_option.hpp"
 #include "telos/set_option.hpp"
 
 namespace {
@@ -63,7 +64,8 @@ const bool run_registered = telos::cli::register_command(
        auto args = std::make_shared<RunArgs>();
        auto* cmd = app.add_subcommand("run", "run one trial of a scenario");
        cmd->add_option("scenario", args->scenario, "scenario file (YAML)")->required();
-       cmd->add_option("--seed", args->seed, "root seed (default: the scenario's trial.seed)");
+       cmd->add_option("--seed", args->seed, "root seed (default: the scenario's trial.seed)")
+           ->check(telos::cli::seed_check());
        cmd->add_option("--out", args->out, "output folder (default: out/<scenario name>)");
        telos::cli::add_set_option(cmd, &args->sets);
        cmd->add_flag("--quiet", args->quiet, "print nothing on success");

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iterator>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,13 +19,14 @@
 #include "telos/core/data_file.hpp"
 #include "telos/core/input_error.hpp"
 #include "telos/scenarios/results_database.hpp"
+#include "telos/scenarios/stop_signal.hpp"
 #include "telos/scenarios/study_plan.hpp"
 #include "telos/scenarios/study_robustness.hpp"
 #include "telos/scenarios/study_runner.hpp"
 #include "telos/scenarios/study_spec.hpp"
 #include "telos/scenarios/study_tables.hpp"
 #include "telos/scenarios/sweep_progress.hpp"
-
+#include "telos/seed_option.hpp"
 
 namespace {
 
@@ -35,7 +37,7 @@ namespace fs = std::filesystem;
 struct StudyArgs {
   std::string study;
   std::string out;
-  long long seed = -1;
+  std::optional<std::uint64_t> seed;
   long long subjects = -1;
   long long tasks = -1;
   long long threads = 0;
@@ -64,7 +66,7 @@ std::string command_line(const StudyArgs& a) {
     return raw;
   }
   std::string c = "telos study " + a.study;
-  if (a.seed >= 0) c += " --seed " + std::to_string(a.seed);
+  if (a.seed) c += " --seed " + std::to_string(*a.seed);
   if (a.subjects != -1) c += " --subjects " + std::to_string(a.subjects);
   if (a.tasks != -1) c += " --tasks " + std::to_string(a.tasks);
   return c + " --out " + a.out;
@@ -149,7 +151,7 @@ void run(const StudyArgs& args, int* exit_code) {
     throw InputError({"--threads"}, "expected a whole number >= 0 (0: one per hardware thread)");
   }
   ts::StudyOverrides overrides;
-  if (args.seed >= 0) overrides.seed = static_cast<std::uint64_t>(args.seed);
+  if (args.seed) overrides.seed = *args.seed;
   if (args.subjects != -1) {
     if (args.subjects < 1) throw InputError({"--subjects"}, "expected a whole number >= 1");
     overrides.subjects_per_cell = static_cast<std::size_t>(args.subjects);
@@ -170,6 +172,7 @@ void run(const StudyArgs& args, int* exit_code) {
   options.progress_style = style;
   const std::string command = command_line(args);
   ts::StudyReport report;
+  const ts::StopSignal stop_signal;
   {
     // Closed before the report runs, so that the file is complete on disk.
     auto db = ts::ResultsDatabase::open(db_path);
@@ -184,10 +187,24 @@ void run(const StudyArgs& args, int* exit_code) {
       report.id.c_str(), report.subjects, report.total, report.ran, report.already_done,
       report.seconds, report.seconds > 0 ? static_cast<double>(report.ran) / report.seconds : 0.0,
       db_path.string().c_str());
+  if (report.interrupted) {
+    std::fprintf(stderr,
+                 "telos study: interrupted by a signal; the subjects stored are kept: run the "
+                 "same command to resume\n");
+    *exit_code = ts::StopSignal::requested() ? ts::StopSignal::exit_code() : 1;
+    return;
+  }
   if (!args.no_robustness && !plan.spec.robustness.empty()) {
     const ts::RobustnessReport r = ts::run_robustness(plan, out, options, command);
     std::printf("robustness: %zu runs, %zu trials (%zu run by this invocation) in %.1f s into %s\n",
                 r.runs, r.trials, r.ran, r.seconds, (out / "robustness").string().c_str());
+  }
+  if (ts::StopSignal::requested()) {
+    std::fprintf(stderr,
+                 "telos study: interrupted by a signal during the robustness runs; what is stored "
+                 "is kept: run the same command to resume\n");
+    *exit_code = ts::StopSignal::exit_code();
+    return;
   }
   if (!args.no_report) report_or_fail(args, db_path, out, exit_code);
 }
@@ -198,7 +215,8 @@ void add_study_command(CLI::App& app, int* exit_code) {
       "study", "the paper's study with simulated subjects: database, figures and claims report");
   cmd->add_option("study", args->study, "study file (YAML, docs/study.md)");
   cmd->add_option("--out", args->out, "output folder: study.db, report.md, figures/")->required();
-  cmd->add_option("--seed", args->seed, "study seed (default: the file's)");
+  cmd->add_option("--seed", args->seed, "study seed (default: the file's)")
+      ->check(telos::cli::seed_check());
   cmd->add_option("--subjects", args->subjects,
                   "subjects per group and interface (default: the "
                   "file's counts)");

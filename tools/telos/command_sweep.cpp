@@ -7,17 +7,20 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "telos/command_registry.hpp"
 #include "telos/core/input_error.hpp"
 #include "telos/scenarios/results_database.hpp"
+#include "telos/scenarios/stop_signal.hpp"
 #include "telos/scenarios/sweep_mpi.hpp"
 #include "telos/scenarios/sweep_progress.hpp"
 #include "telos/scenarios/sweep_runner.hpp"
 #include "telos/scenarios/sweep_summary.hpp"
 #include "telos/scenarios/trial_runner.hpp"
+#include "telos/seed_option.hpp"
 #include "telos/set_option.hpp"
 
 namespace {
@@ -27,8 +30,8 @@ namespace ts = telos::scenarios;
 
 struct SweepArgs {
   std::string scenario;
-  std::string delta;
-  std::string beta;
+  std::optional<std::string> delta;  // given, even as '' (an error, not a dropped axis)
+  std::optional<std::string> beta;
   std::vector<std::string> grid;
   std::vector<std::string> set;
   long long trials = 10;
@@ -115,17 +118,18 @@ void sweep(const SweepArgs& args, int* exit_code, const ts::MpiSession* mpi) {
   }
   // Everything the command line alone can check is checked before the scenario is loaded.
   ts::SweepSpec spec;
-  if (!args.delta.empty()) {
-    spec.grid.add_axis(ts::parse_grid_values("inference.delta", args.delta, "--delta"), "--delta");
+  if (args.delta) {
+    spec.grid.add_axis(ts::parse_grid_values("inference.delta", *args.delta, "--delta"), "--delta");
   }
-  if (!args.beta.empty()) {
-    spec.grid.add_axis(ts::parse_grid_values("inference.beta", args.beta, "--beta"), "--beta");
+  if (args.beta) {
+    spec.grid.add_axis(ts::parse_grid_values("inference.beta", *args.beta, "--beta"), "--beta");
   }
   for (const auto& g : args.grid) spec.grid.add_axis(ts::parse_grid_axis(g, "--grid"), "--grid");
   if (args.trials < 1) {
     throw InputError({"--trials"},
                      "expected a whole number >= 1, got " + std::to_string(args.trials));
   }
+  ts::check_sweep_size(spec.grid, static_cast<std::uint64_t>(args.trials), "--trials");
   if (args.threads < 0) {
     throw InputError({"--threads"},
                      "expected a whole number >= 0 (0: one per hardware "
@@ -157,6 +161,7 @@ void sweep(const SweepArgs& args, int* exit_code, const ts::MpiSession* mpi) {
     ranks = " (" + std::to_string(mpi->size()) + " MPI ranks)";
   } else {
     auto db = ts::ResultsDatabase::open(db_path);
+    const ts::StopSignal stop_signal;
     report = ts::run_sweep(*runner, spec, db, options);
     stored = db.trial_count();
   }
@@ -169,6 +174,13 @@ void sweep(const SweepArgs& args, int* exit_code, const ts::MpiSession* mpi) {
                 report.id.c_str(), options.shard.index, options.shard.count, report.ran,
                 report.already_done, report.already_done + report.ran, report.total,
                 db_path.c_str(), ranks.c_str());
+  }
+  if (report.interrupted) {
+    std::fprintf(stderr,
+                 "telos sweep: interrupted by a signal; the trials stored are kept: run the same "
+                 "command to resume\n");
+    *exit_code = ts::StopSignal::requested() ? ts::StopSignal::exit_code() : 1;
+    return;
   }
   if (report.errored > 0) {
     std::fprintf(stderr,
@@ -195,7 +207,8 @@ void add_sweep_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--threads", args->threads,
                   "worker threads (default: one per hardware thread; under mpirun: per worker "
                   "rank, default 1)");
-  cmd->add_option("--seed", args->seed, "sweep seed; every trial seed derives from it (default 1)");
+  cmd->add_option("--seed", args->seed, "sweep seed; every trial seed derives from it (default 1)")
+      ->check(telos::cli::seed_check());
   cmd->add_option("--db", args->db, "results database (default: <scenario>.sweep.db)");
   telos::cli::add_set_option(cmd, &args->set);
   cmd->add_option("--progress", args->progress, "auto (bar on a terminal), bar, lines or none");

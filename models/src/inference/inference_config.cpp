@@ -1,9 +1,11 @@
 #include "telos/models/inference/inference_config.hpp"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "telos/core/check.hpp"
 #include "telos/core/input_error.hpp"
@@ -162,7 +164,15 @@ void log_prior(const InferenceConfig& config, std::span<double> out) {
   TELOS_CHECK(config.prior.size() == n, "the prior has one weight per goal");
   double total = 0.0;
   for (const double w : config.prior) total += w;
-  const double log_total = std::log(total);
+  double log_total = std::log(total);
+  if (!std::isfinite(total)) {
+    // Weights near the largest double overflow their sum: add them scaled by 2^-k (exact) so
+    // that the largest lies in [1, 2), then add k log 2 back.
+    const int k = std::ilogb(*std::max_element(config.prior.begin(), config.prior.end()));
+    double scaled = 0.0;
+    for (const double w : config.prior) scaled += std::ldexp(w, -k);
+    log_total = std::log(scaled) + static_cast<double>(k) * std::numbers::ln2;
+  }
   for (std::size_t i = 0; i < n; ++i) out[i] = std::log(config.prior[i]) - log_total;
 }
 

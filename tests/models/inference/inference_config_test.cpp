@@ -86,6 +86,21 @@ TEST(InferenceConfig, PriorIsNormalisedInLogSpace) {
   EXPECT_EQ(l[0], std::log(0.5));
 }
 
+// Weights whose sum overflows a double still normalise: 1e308 three times is uniform, and
+// 1e308 next to 1.5e308 is 0.4, 0.6 (their sum 2.5e308 is past the largest double, 1.8e308).
+TEST(InferenceConfig, PriorWeightsNearTheLargestDoubleNormalise) {
+  InferenceConfig c;
+  c.prior = {1e308, 1e308, 1e308};
+  std::vector<double> l(3);
+  log_prior(c, l);
+  for (const double v : l) EXPECT_NEAR(v, -std::log(3.0), 1e-12);
+  c.prior = {1e308, 1.5e308};
+  std::vector<double> two(2);
+  log_prior(c, two);
+  EXPECT_NEAR(std::exp(two[0]), 0.4, 1e-12);
+  EXPECT_NEAR(std::exp(two[1]), 0.6, 1e-12);
+}
+
 TEST(InferenceConfig, ParametersByKey) {
   InferenceConfig c;
   const auto p = find_inference_parameter("window_s");

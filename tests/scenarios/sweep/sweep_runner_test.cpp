@@ -2,6 +2,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include <cstdio>
 #include <mutex>
@@ -174,6 +175,38 @@ TEST(SweepRunner, LineProgressPrintsOneLinePerCell) {
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 6);
   EXPECT_THAT(text, HasSubstr("cell 6/6 done (inference.delta=0.5 inference.beta=5): "));
   EXPECT_THAT(text, HasSubstr("/12 trials, "));
+}
+
+// A resume trusts the stored rows only when they fit the sweep: a trial row outside it, a metric
+// row without its trial, or a finished trial without metric rows is an error naming the file.
+TEST(SweepRunner, ADatabaseThatDoesNotMatchItsSweepIsRefused) {
+  const ToyTrialRunner runner;
+  const auto dir = scratch_dir();
+  std::string message;
+  const auto tamper = [&](const std::string& name, const char* sql) {
+    const auto path = dir / name;
+    {
+      auto db = ResultsDatabase::open(path);
+      (void)run_sweep(runner, toy_spec(runner), db, quiet(1));
+      ASSERT_EQ(sqlite3_exec(db.connection(), sql, nullptr, nullptr, nullptr), SQLITE_OK) << sql;
+    }
+    auto db = ResultsDatabase::open(path);
+    try {
+      (void)run_sweep(runner, toy_spec(runner), db, quiet(1));
+      ADD_FAILURE() << "no error for " << sql;
+    } catch (const InputError& e) {
+      message = e.what();
+    }
+  };
+  const std::string head = ": the database does not match its sweep of 6 cells x 6 trials: ";
+  tamper("outside.db", "INSERT INTO trials VALUES (99, 0, 1, 'goal-reached')");
+  EXPECT_EQ(message, (dir / "outside.db").string() + head + "cell 99 trial 0 lies outside it");
+  tamper("orphan.db", "DELETE FROM trials WHERE cell = 2 AND trial = 3");
+  EXPECT_EQ(message, (dir / "orphan.db").string() + head +
+                         "cell 2 trial 3 has a metric row ('toy.score') but no trial row");
+  tamper("bare.db", "DELETE FROM metrics WHERE cell = 4 AND trial = 1");
+  EXPECT_EQ(message,
+            (dir / "bare.db").string() + head + "cell 4 trial 1 is stored without its metric rows");
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "telos/core/eigen.hpp"
+#include "telos/core/input_error.hpp"
 #include "telos/models/inference/estimator_bank.hpp"
 #include "telos/models/inference/inference_config.hpp"
 #include "telos/models/operator/control_interface.hpp"
@@ -62,6 +63,8 @@ struct Scenario {
 
   TrialSettings trial;
   models::Scene scene;            ///< `world` and `goals`
+  /// Where each goal of `scene` stands in the file (or the `--set` that gave it), for messages.
+  std::vector<InputLocation> goal_locations;
   Joints start = Joints::Zero();  ///< `robot.start` (rad)
   double start_gripper = 0.0;     ///< `robot.gripper` (0 open … 1 closed)
   models::InterfaceKind interface = models::InterfaceKind::kJoystick;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -24,7 +25,8 @@ struct GridAxis {
 class SweepGrid {
  public:
   /// Appends an axis. Throws `telos::InputError` naming `source` when the key is empty, already
-  /// swept, or has no values.
+  /// swept, or has no values. (A study's grid only names the values its cells use; a sweep's
+  /// size is checked by `check_sweep_size`.)
   void add_axis(GridAxis axis, std::string_view source = "--grid");
 
   [[nodiscard]] const std::vector<GridAxis>& axes() const { return axes_; }
@@ -45,6 +47,12 @@ class SweepGrid {
  private:
   std::vector<GridAxis> axes_;
 };
+
+/// Throws `telos::InputError` naming `source` when `grid` has more than `kMaxGridCells` cells or,
+/// with `trials_per_cell` seeds per cell, would run more than `kMaxTrialsPerSweep` trials
+/// (input_bounds.hpp).
+void check_sweep_size(const SweepGrid& grid, std::uint64_t trials_per_cell,
+                      std::string_view source);
 
 /// "sweep cell C: key=value, …": a cell and its overrides as error messages name them.
 [[nodiscard]] std::string describe_cell(std::size_t cell, const std::vector<Override>& values);

@@ -37,6 +37,9 @@ struct SweepReport {
   std::size_t ran = 0;           ///< trials run and stored by this run
   std::size_t errored = 0;       ///< of `ran`, trials whose runner threw (status "error: …")
   std::size_t transactions = 0;  ///< commits made by this run
+  /// A `StopSignal` asked to stop: the trials that had started were finished and stored, the
+  /// others were not run (the next run resumes them).
+  bool interrupted = false;
 };
 
 /// Runs every trial of `spec` not yet stored in `db` on a thread pool and stores each, keyed
@@ -45,7 +48,9 @@ struct SweepReport {
 /// in transactions, so the stored rows do not depend on the thread count or timing. A trial whose
 /// runner throws a `std::exception` other than `telos::InputError` is stored with status "error:
 /// <what>" and no metrics. Throws `telos::InputError` when `db` holds a different sweep, or (after
-/// storing what finished) when the runner rejects a cell's overrides.
+/// storing what finished) when the runner rejects a cell's overrides. Once
+/// `StopSignal::requested()` (stop_signal.hpp), no further trial starts: the running ones are
+/// finished and stored and the report says `interrupted`.
 /// @pre spec.trials >= 1 and spec.scenario_hash == runner.scenario_hash().
 SweepReport run_sweep(const TrialRunner& runner, const SweepSpec& spec, ResultsDatabase& db,
                       const SweepOptions& options = {});

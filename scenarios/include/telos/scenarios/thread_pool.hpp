@@ -15,6 +15,8 @@ namespace telos::scenarios {
 class ThreadPool {
  public:
   /// Starts `threads` workers; 0 means `std::thread::hardware_concurrency()` (at least 1).
+  /// Throws `telos::InputError` located at `--threads` when the system refuses a thread (the
+  /// threads already started are stopped first).
   explicit ThreadPool(std::size_t threads = 0);
   /// Runs every job still queued, then joins the workers.
   ~ThreadPool();
@@ -32,6 +34,7 @@ class ThreadPool {
 
  private:
   void work();
+  void stop_and_join();
 
   std::mutex mutex_;
   std::condition_variable wake_;
