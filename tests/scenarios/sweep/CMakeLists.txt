@@ -39,6 +39,7 @@ add_executable(telos_sweep_cli
   ${PROJECT_SOURCE_DIR}/tools/telos/command_registry.cpp
   ${PROJECT_SOURCE_DIR}/tools/telos/command_merge.cpp
   ${PROJECT_SOURCE_DIR}/tools/telos/command_sweep.cpp
+  ${PROJECT_SOURCE_DIR}/tools/telos/seed_option.cpp
   ${PROJECT_SOURCE_DIR}/tools/telos/set_option.cpp
   toy_make_trial_runner.cpp
 )
