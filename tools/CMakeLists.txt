@@ -6,6 +6,7 @@ add_executable(telos
   telos/main.cpp
   telos/child_process.cpp
   telos/phase_timeline.cpp
+  telos/seed_option.cpp
   telos/set_option.cpp
 )
 foreach(command version infer fit_beta fit run validate sweep plot hil study merge replay import realism)

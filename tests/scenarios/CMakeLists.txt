@@ -2,6 +2,7 @@ telos_test(telos_scenarios_tests
   SOURCES
     hil_trial_test.cpp
     inference_section_test.cpp
+    name_rule_test.cpp
     realism_test.cpp
     scenario_test.cpp
     simulation_test.cpp
@@ -25,3 +26,4 @@ telos_test(telos_hil_allocation_tests
   SOURCES hil_tick_allocation_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/counting_new.cpp
   DEPS telos::scenarios
 )
+add_subdirectory(fuzz)

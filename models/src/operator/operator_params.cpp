@@ -173,7 +173,7 @@ void OperatorParams::validate_model_params(std::string_view source) const {
   if (submovement_count != std::floor(submovement_count) || submovement_count < 1.0) {
     throw InputError(InputLocation(std::string(source)),
                      "operator.submovement_count: expected an integer from 1 to 8, got " +
-                         detail::format_number(submovement_count));
+                         detail::format_double(submovement_count));
   }
   check(primary_fraction, "operator.primary_fraction", B::kPositive, source, 1.0);
   check(submovement_base_s, "operator.submovement_base_s", B::kPositive, source);
@@ -186,7 +186,7 @@ void OperatorParams::validate_model_params(std::string_view source) const {
   if (one_axis_at_a_time != 0.0 && one_axis_at_a_time != 1.0) {
     throw InputError(InputLocation(std::string(source)),
                      "operator.one_axis_at_a_time: expected 0 or 1, got " +
-                         detail::format_number(one_axis_at_a_time));
+                         detail::format_double(one_axis_at_a_time));
   }
 }
 

@@ -9,6 +9,7 @@ telos_test(telos_sweep_tests
   SOURCES
     results_database_test.cpp
     resume_after_kill_test.cpp
+    stop_signal_test.cpp
     sweep_grid_test.cpp
     sweep_merge_test.cpp
     sweep_progress_test.cpp
@@ -40,6 +41,7 @@ add_executable(telos_sweep_cli
   ${PROJECT_SOURCE_DIR}/tools/telos/phase_timeline.cpp
   ${PROJECT_SOURCE_DIR}/tools/telos/command_merge.cpp
   ${PROJECT_SOURCE_DIR}/tools/telos/command_sweep.cpp
+  ${PROJECT_SOURCE_DIR}/tools/telos/seed_option.cpp
   ${PROJECT_SOURCE_DIR}/tools/telos/set_option.cpp
   toy_make_trial_runner.cpp
 )
