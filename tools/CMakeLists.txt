@@ -32,6 +32,7 @@ if(_telos_have_mpi)
     telos/command_sweep.cpp
     telos/main.cpp
     telos/phase_timeline.cpp
+    telos/seed_option.cpp
     telos/set_option.cpp
   )
   target_include_directories(telos-mpi-sweep PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
