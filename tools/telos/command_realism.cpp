@@ -8,10 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "telos/command_infer.hpp"
 #include "telos/command_registry.hpp"
 #include "telos/core/input_error.hpp"
+#include "telos/core/output_set.hpp"
 #include "telos/scenarios/realism_report.hpp"
+#include "telos/seed_option.hpp"
 #include "telos/set_option.hpp"
 
 namespace {
@@ -39,13 +40,12 @@ void run_realism_command(const RealismArgs& args) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::filesystem::path out(args.out);
-  std::filesystem::create_directories(out);
-  telos::cli::write_file_atomically(out / "distances.csv",
-                                    telos::scenarios::realism_distances_csv(report));
-  telos::cli::write_file_atomically(out / "samples.csv",
-                                    telos::scenarios::realism_samples_csv(report));
-  telos::cli::write_file_atomically(out / "angle_progress.csv",
-                                    telos::scenarios::realism_progress_csv(report));
+  telos::OutputSet outputs;
+  outputs.create_directories(out);
+  outputs.write(out / "distances.csv", telos::scenarios::realism_distances_csv(report));
+  outputs.write(out / "samples.csv", telos::scenarios::realism_samples_csv(report));
+  outputs.write(out / "angle_progress.csv", telos::scenarios::realism_progress_csv(report));
+  outputs.commit();
   std::printf("%-24s %8s %8s %10s %10s\n", "statistic", "KS", "W1", "LOPO KS", "LOPO max");
   for (const auto& d : report.distances) {
     std::printf("%-24s %8.3f %8.4f %10.3f %10.3f\n",
@@ -67,7 +67,8 @@ const bool realism_registered = telos::cli::register_command(
            ->required();
        cmd->add_option("--scenario", args->scenario, "the simulated layout")->required();
        cmd->add_option("--trials", args->trials, "simulated trials (default 50)");
-       cmd->add_option("--seed", args->seed, "first trial seed (default 1)");
+       cmd->add_option("--seed", args->seed, "first trial seed (default 1)")
+           ->check(telos::cli::seed_check());
        telos::cli::add_set_option(cmd, &args->sets, "override a value of the scenario");
        cmd->add_option("--out", args->out, "output folder")->required();
        cmd->callback([args, exit_code] {
