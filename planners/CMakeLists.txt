@@ -4,7 +4,9 @@ telos_library(planners
     src/inverse_kinematics.cpp
     src/plan_cache.cpp
     src/plan_request.cpp
+    src/plan_store.cpp
     src/reference_planner.cpp
     src/reference_trajectory.cpp
   DEPS telos::models telos::ompl
 )
+target_compile_definitions(telos_planners PRIVATE TELOS_VERSION="${PROJECT_VERSION}")

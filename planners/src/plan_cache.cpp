@@ -17,17 +17,23 @@ std::shared_ptr<const PlanResult> PlanCache::get(const ReferencePlanner& planner
   }
   std::promise<std::shared_ptr<const PlanResult>> promise;
   entries_.emplace(k, promise.get_future().share());
-  ++computed_;
   lock.unlock();
   // Plan outside the lock: other keys go on meanwhile.
   try {
-    auto result = std::make_shared<const PlanResult>(planner.plan(request));
+    std::optional<PlanResult> loaded;
+    if (store_) loaded = store_->load(k, request);
+    const bool from_store = loaded.has_value();
+    auto result =
+        std::make_shared<const PlanResult>(from_store ? std::move(*loaded) : planner.plan(request));
+    if (store_ && !from_store) store_->save(k, *result);
+    lock.lock();
+    ++(from_store ? loaded_ : computed_);
+    lock.unlock();
     promise.set_value(result);
     return result;
   } catch (...) {
     lock.lock();
     entries_.erase(k);
-    --computed_;
     lock.unlock();
     promise.set_exception(std::current_exception());
     throw;
@@ -53,6 +59,11 @@ std::size_t PlanCache::size() const {
 std::size_t PlanCache::plans_computed() const {
   const std::lock_guard lock(mutex_);
   return computed_;
+}
+
+std::size_t PlanCache::plans_loaded() const {
+  const std::lock_guard lock(mutex_);
+  return loaded_;
 }
 
 }  // namespace telos::planners

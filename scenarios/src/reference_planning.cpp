@@ -117,7 +117,7 @@ class PlannerProvider final : public models::ReferenceProvider {
   planners::ReferencePlanner planner_;
   PlannerSettings settings_;
   double dt_s_;
-  mutable planners::PlanCache cache_;
+  mutable planners::PlanCache cache_{planners::PlanStore::from_environment()};
 };
 
 }  // namespace

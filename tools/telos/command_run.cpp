@@ -10,6 +10,7 @@
 #include "telos/core/csv_trace_writer.hpp"
 #include "telos/core/input_error.hpp"
 #include "telos/phase_timeline.hpp"
+#include "telos/plan_cache_option.hpp"
 #include "telos/scenarios/scenario.hpp"
 #include "telos/scenarios/simulation.hpp"
 #include "telos/scenarios/trial_summary.hpp"
@@ -76,6 +77,7 @@ const bool run_registered = telos::cli::register_command(
        cmd->add_option("--out", args->out, "output folder (default: out/<scenario name>)");
        telos::cli::add_set_option(cmd, &args->sets);
        cmd->add_flag("--quiet", args->quiet, "print nothing on success");
+       telos::cli::add_plan_cache_option(cmd);
        cmd->add_flag("--timing", args->timing,
                      "print on stderr the monotonic timestamps of exec, main, scenario loaded, "
                      "plans ready, first and last tick and outputs written");

@@ -17,6 +17,7 @@
 #include "telos/command_registry.hpp"
 #include "telos/core/data_file.hpp"
 #include "telos/core/input_error.hpp"
+#include "telos/plan_cache_option.hpp"
 #include "telos/scenarios/results_database.hpp"
 #include "telos/scenarios/study_plan.hpp"
 #include "telos/scenarios/study_robustness.hpp"
@@ -24,7 +25,6 @@
 #include "telos/scenarios/study_spec.hpp"
 #include "telos/scenarios/study_tables.hpp"
 #include "telos/scenarios/sweep_progress.hpp"
-
 
 namespace {
 
@@ -210,6 +210,7 @@ void add_study_command(CLI::App& app, int* exit_code) {
                 "skip the runs of the study file's robustness section and its table");
   cmd->add_flag("--report-only", args->report_only,
                 "only (re)write the report from an existing DIR/study.db");
+  telos::cli::add_plan_cache_option(cmd);
   cmd->add_flag("--no-report", args->no_report, "run the study, skip the report");
   cmd->add_option("--report", args->report, "write the report here (default DIR/report.md)");
   cmd->add_option("--figures", args->figures, "write the figures here (default DIR/figures)");

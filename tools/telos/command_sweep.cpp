@@ -18,6 +18,7 @@
 #include "telos/child_process.hpp"
 #include "telos/command_registry.hpp"
 #include "telos/core/input_error.hpp"
+#include "telos/plan_cache_option.hpp"
 #include "telos/scenarios/results_database.hpp"
 #include "telos/scenarios/sweep_mpi.hpp"
 #include "telos/scenarios/sweep_progress.hpp"
@@ -230,6 +231,7 @@ void add_sweep_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--seed", args->seed, "sweep seed; every trial seed derives from it (default 1)");
   cmd->add_option("--db", args->db, "results database (default: <scenario>.sweep.db)");
   telos::cli::add_set_option(cmd, &args->set);
+  telos::cli::add_plan_cache_option(cmd);
   cmd->add_option("--progress", args->progress, "auto (bar on a terminal), bar, lines or none");
   cmd->add_option("--shard", args->shard,
                   "run only slice K of N (K/N, 1 <= K <= N): trial i of the sweep's (cell, trial) "
