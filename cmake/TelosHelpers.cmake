@@ -50,7 +50,8 @@ function(telos_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   telos_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "TELOS_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+                       PROPERTIES ENVIRONMENT
+                       "TELOS_SOURCE_DIR=${PROJECT_SOURCE_DIR};TELOS_PLAN_CACHE=${TELOS_TEST_PLAN_CACHE}")
 endfunction()
 
 # telos_benchmark(name SOURCES ... DEPS ...): one Google Benchmark binary under bench/.

@@ -1,5 +1,9 @@
 include(GoogleTest)
 
+# No test reads or writes the user's plan cache: the GoogleTest binaries get one under the build
+# folder (telos_test), and tools/test.sh sets it for every other test.
+set(TELOS_TEST_PLAN_CACHE ${CMAKE_BINARY_DIR}/test-plan-cache)
+
 # One test binary per area; each area's list lives beside its tests.
 add_subdirectory(core)
 foreach(area models/robot models/world models/operator models/inference models/assist
@@ -15,3 +19,4 @@ add_test(NAME lint.no_global_randomness
 # README.md and docs/ stand alone: no references to files outside the repository, no machine paths.
 add_test(NAME lint.docs_stand_alone
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint_docs.sh ${PROJECT_SOURCE_DIR})
+

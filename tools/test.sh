@@ -13,6 +13,8 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 tools/build.sh "$preset"
 export RC_PARAMS=${RC_PARAMS:-"seed=20261213 max_success=100"}
+# No test reads or writes the user's plan cache (CMakePresets.json sets the same for ctest).
+export TELOS_PLAN_CACHE=${TELOS_PLAN_CACHE:-"$root/build/$preset/test-plan-cache"}
 
 roscore_pid=""
 ros_scratch=""

@@ -5,6 +5,10 @@ set_tests_properties(cli.run_and_validate PROPERTIES TIMEOUT 300)
 add_test(NAME cli.sweep_real_scenario
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli_test.sh $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.sweep_real_scenario PROPERTIES TIMEOUT 300)
+# The on-disk plan cache: cold and warm runs give the same trace; stale and corrupt files unused.
+add_test(NAME cli.plan_cache
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plan_cache_cli_test.sh $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.plan_cache PROPERTIES TIMEOUT 120)
 # The tool loads no Open MPI (ldd); MPI sweeps run in telos-mpi-sweep, to which `telos sweep`
 # hands over under mpirun (docs/distributed.md).
 if(TARGET telos-mpi-sweep)
