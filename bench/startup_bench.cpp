@@ -103,13 +103,21 @@ std::map<std::string, Stamp> parse_timing(const std::string& text) {
 
 double ms(std::int64_t ns) { return static_cast<double>(ns) / 1e6; }
 
-void BM_StartupToFirstTick(benchmark::State& state, const char* scenario) {
+/// `warm`: the plans come from an on-disk plan cache (a private one, filled by one untimed run);
+/// otherwise every run plans afresh (`--no-plan-cache`).
+void BM_StartupToFirstTick(benchmark::State& state, const char* scenario, bool warm) {
   const auto out_dir =
       std::filesystem::temp_directory_path() / ("telos_startup_bench_" + std::to_string(getpid()));
-  const std::vector<std::string> argv = {
+  std::vector<std::string> argv = {
       TELOS_BINARY,    "run",     std::string(TELOS_SOURCE_DIR) + "/" + scenario,
       "--timing",      "--quiet", "--out",
       out_dir.string()};
+  if (warm) {
+    ::setenv("TELOS_PLAN_CACHE", (out_dir / "plans").c_str(), 1);
+    if (spawn_and_wait(argv).status != 0) state.SkipWithError("telos run failed");
+  } else {
+    argv.emplace_back("--no-plan-cache");
+  }
   std::map<std::string, double> sums;
   double best = 1e300;
   double best_cpu = 1e300;
@@ -148,12 +156,20 @@ void BM_StartupToFirstTick(benchmark::State& state, const char* scenario) {
   state.counters["best_exec_to_first_tick_ms"] = best;
   state.counters["best_cpu_exec_to_first_tick_ms"] = best_cpu;
 }
-// The default scenario (tools/run-default.sh) and the first paper scene.
-BENCHMARK_CAPTURE(BM_StartupToFirstTick, task2_joystick, "scenarios/paper/task2-joystick.yaml")
+// The default scenario (tools/run-default.sh) and the first paper scene, with the plans from the
+// on-disk cache (as every run after the first) and planned afresh.
+BENCHMARK_CAPTURE(BM_StartupToFirstTick, task2_joystick, "scenarios/paper/task2-joystick.yaml",
+                  true)
     ->UseManualTime()
     ->Iterations(20)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_StartupToFirstTick, scene1_joystick, "scenarios/paper/scene1-joystick.yaml")
+BENCHMARK_CAPTURE(BM_StartupToFirstTick, task2_joystick_no_cache,
+                  "scenarios/paper/task2-joystick.yaml", false)
+    ->UseManualTime()
+    ->Iterations(20)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_StartupToFirstTick, scene1_joystick, "scenarios/paper/scene1-joystick.yaml",
+                  true)
     ->UseManualTime()
     ->Iterations(20)
     ->Unit(benchmark::kMillisecond);

@@ -283,7 +283,10 @@ def startup_section(startup, build):
     lines += ["`bench/startup_bench` spawns `telos run SCENARIO --timing --quiet` 20 times and "
               "reads the stamps it prints (`--timing`: CLOCK_MONOTONIC and the process's CPU "
               "time at exec, main, scenario loaded, plans ready, first tick, last tick, outputs "
-              "written). Means over the runs, in ms; *best* is the fastest run:", "",
+              "written). Rows without a suffix take their reference plans from the on-disk plan "
+              "cache (a private one, filled by one untimed run first), as every run after the "
+              "first does; `_no_cache` rows plan them afresh (`--no-plan-cache`). Means over "
+              "the runs, in ms; *best* is the fastest run:", "",
               "| scenario | exec→first tick (wall) | best | CPU exec→first tick | best CPU | "
               "CPU exec→main | CPU main→loaded | CPU loaded→plans | CPU plans→first tick | "
               "whole process (wall) |", "|---|" + "---:|" * 9]
@@ -298,7 +301,7 @@ def startup_section(startup, build):
     lines += ["", "exec→main is the dynamic loader (mapping and relocating every shared object "
               "above) and the static initialisers; loaded→plans is building the collision "
               "geometry and planning the OMPL reference to every goal from the start "
-              "configuration. On a machine whose cores other processes hold, wall times grow "
+              "configuration, or reading those plans from the cache. On a machine whose cores other processes hold, wall times grow "
               "with the load and the CPU columns are the ones to compare.", ""]
     relocs = sorted(((symbol_relocations(p), os.path.basename(p)) for p in [telos, *paths]),
                     reverse=True)
@@ -312,7 +315,9 @@ def startup_section(startup, build):
               "`cli.no_mpi_in_main_binary` keeps it so. OMPL and FCL are needed by every "
               "trial (reference plans, collision checks); the references are planned once per "
               "process and shared by every trial of a sweep, so their cost is paid once per "
-              "sweep, not per trial.", ""]
+              "sweep, not per trial, and kept on disk between processes (docs/robot.md, the "
+              "plan cache), so it is paid once per scenario. OMPL is still linked: its "
+              "library is mapped and relocated even when every plan comes from the cache.", ""]
     return lines
 
 
