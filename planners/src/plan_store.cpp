@@ -1,5 +1,7 @@
 #include "telos/planners/plan_store.hpp"
 
+#include <dlfcn.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -29,6 +31,28 @@ namespace {
 
 constexpr std::string_view kMagic = "telosPLN";
 constexpr std::uint64_t kFormat = 1;
+
+/// The telos version and the identity of the binary this code is in (its size and modification
+/// time): a rebuilt program never reads the plans of an older build, whose planner may differ.
+std::uint64_t build_identity() {
+  static const std::uint64_t identity = [] {
+    std::uint64_t h = hash_name(TELOS_VERSION);
+    // The object holding this code (the program, or a module that links the planners); the
+    // program itself when its name (as it was started) does not resolve.
+    Dl_info info{};
+    struct stat st {};
+    const bool found = ::dladdr(reinterpret_cast<void*>(&build_identity), &info) != 0 &&
+                       info.dli_fname != nullptr && *info.dli_fname != '\0' &&
+                       ::stat(info.dli_fname, &st) == 0;
+    if (found || ::stat("/proc/self/exe", &st) == 0) {
+      h = mix64(h ^ static_cast<std::uint64_t>(st.st_size));
+      h = mix64(h ^ static_cast<std::uint64_t>(st.st_mtim.tv_sec));
+      h = mix64(h ^ static_cast<std::uint64_t>(st.st_mtim.tv_nsec));
+    }
+    return h;
+  }();
+  return identity;
+}
 
 std::uint64_t checksum(std::string_view bytes) {
   std::uint64_t h = 0x51ed27c9a3f4b680ULL;
@@ -228,8 +252,8 @@ std::optional<PlanResult> PlanStore::load(const PlanKey& key, const PlanRequest&
     warn(file, "checksum mismatch");
     return std::nullopt;
   }
-  // Another version's or another key's file under this name is stale, never used.
-  if (version != hash_name(TELOS_VERSION) || scene != key.scene || digest != key.request) {
+  // Another build's or another key's file under this name is stale, never used.
+  if (version != build_identity() || scene != key.scene || digest != key.request) {
     return std::nullopt;
   }
   std::string why;
@@ -242,7 +266,7 @@ void PlanStore::save(const PlanKey& key, const PlanResult& result) const {
   Writer w;
   w.raw(kMagic);
   w.u64(kFormat);
-  w.u64(hash_name(TELOS_VERSION));
+  w.u64(build_identity());
   w.u64(key.scene);
   w.u64(key.request);
   const std::string payload = encode_payload(result);

@@ -14,10 +14,12 @@ struct PlanKey;
 
 /// Reference plans kept on disk between processes, one file per plan, so that a process whose
 /// plans are cached does no planning at all. A file is named after its key and holds the key,
-/// the telos version and a checksum of its contents; a file whose key, version or checksum does
-/// not match is never used (it is reported on stderr in one line and replaced by the next
-/// save). A plan read back rebuilds the very trajectory that was planned: the stored waypoints
-/// are timed again with the request's timing options, which is how the planner made it.
+/// the build's identity (the telos version and the size and modification time of the binary
+/// holding this code, so a rebuilt planner never reads an older build's plans) and a checksum of
+/// its contents; a file whose key, build or checksum does not match is never used (it is reported
+/// on stderr in one line and replaced by the next save). A plan read back rebuilds the very
+/// trajectory that was planned: the stored waypoints are timed again with the request's timing
+/// options, which is how the planner made it.
 ///
 /// Where: `$TELOS_PLAN_CACHE` when set (the value `off` disables the store), else
 /// `$XDG_CACHE_HOME/telos/plans`, else `$HOME/.cache/telos/plans`; nothing when none is set.
