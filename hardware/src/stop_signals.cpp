@@ -13,7 +13,7 @@ std::atomic<int> g_received{0};
 std::atomic<bool> g_installed{false};
 static_assert(std::atomic<int>::is_always_lock_free, "the handler's store must be lock-free");
 
-extern "C" void on_stop_signal(int signal_number) {
+extern "C" void on_hil_stop_signal(int signal_number) {
   // Only the first signal is kept: it names why the run ended.
   int expected = 0;
   g_received.compare_exchange_strong(expected, signal_number, std::memory_order_relaxed);
@@ -27,7 +27,7 @@ StopSignals::StopSignals() : previous_{} {
   TELOS_CHECK(!g_installed.exchange(true), "only one StopSignals may be alive");
   g_received.store(0);
   struct sigaction action {};
-  action.sa_handler = on_stop_signal;
+  action.sa_handler = on_hil_stop_signal;
   sigemptyset(&action.sa_mask);
   action.sa_flags = 0;
   for (std::size_t i = 0; i < kStopSignals.size(); ++i) {

@@ -16,7 +16,7 @@ struct sigaction g_previous_int {};
 struct sigaction g_previous_term {};
 bool g_installed = false;
 
-extern "C" void on_stop_signal(int sig) {
+extern "C" void on_batch_stop_signal(int sig) {
   g_signal.store(sig);
   // A second signal ends the process the ordinary way.
   struct sigaction dfl {};
@@ -32,7 +32,7 @@ StopSignal::StopSignal() {
   g_installed = true;
   g_signal.store(0);
   struct sigaction action {};
-  action.sa_handler = on_stop_signal;
+  action.sa_handler = on_batch_stop_signal;
   sigemptyset(&action.sa_mask);
   action.sa_flags = SA_RESTART;  // blocking calls (SQLite's, a pipe read) resume
   sigaction(SIGINT, &action, &g_previous_int);

@@ -84,9 +84,14 @@ set_tests_properties(cli.input_errors PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYT
                                                  TIMEOUT 300)
 # A seeded, bounded fuzz pass over the command line: exit codes, one located line, no leftovers,
 # and whatever validate accepts, run does.
+# Fewer cases under the sanitizers, whose runs are several times slower.
+set(_telos_fuzz_cases 1000)
+if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
+  set(_telos_fuzz_cases 250)
+endif()
 add_test(NAME cli.fuzz
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_fuzz_test.py
-                 $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
+                 $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR} --cases ${_telos_fuzz_cases})
 set_tests_properties(cli.fuzz PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 900)
 # SIGINT / SIGTERM to telos sweep and telos study: whole trials stored, exit 130 / 143, resumable.
 add_test(NAME cli.signals
