@@ -278,6 +278,7 @@ SweepReport coordinate(const MpiSession& session, const SweepSpec& spec,
   try {
     db.emplace(ResultsDatabase::open(db_path));
     db->begin_sweep(spec, options.version);
+    check_stored_trials(*db, cell_count, trials);
     const std::size_t all = cell_count * trials;
     std::vector<char> skip(all, 0);
     for (std::size_t i = 0; i < all; ++i) {

@@ -26,7 +26,8 @@ for sig in INT TERM HUP; do
   pids+=($hil_pid)
   # Wait until the trial runs (the trace grows), then signal it mid-trial.
   for _ in $(seq 1 100); do
-    [ -f "$dir/out/trace.csv.tmp" ] && [ "$(wc -l < "$dir/out/trace.csv.tmp")" -gt 50 ] && break
+    tmp=$(compgen -G "$dir/out/trace.csv.tmp*" | head -n 1 || true)
+    [ -n "$tmp" ] && [ "$(wc -l < "$tmp")" -gt 50 ] && break
     sleep 0.05
   done
   sleep 0.5
@@ -38,7 +39,7 @@ for sig in INT TERM HUP; do
   for f in trace.csv summary.json timing.json; do
     [ -s "$dir/out/$f" ] || fail "SIG$sig: no $f"
   done
-  [ -e "$dir/out/trace.csv.tmp" ] && fail "SIG$sig: trace.csv.tmp left behind"
+  compgen -G "$dir/out/trace.csv.tmp*" > /dev/null && fail "SIG$sig: a temporary trace left behind"
   [ "$(jq -r .status "$dir/out/summary.json")" = interrupted ] ||
     fail "SIG$sig: summary status $(jq -r .status "$dir/out/summary.json")"
   [ "$(jq -r .status "$dir/out/timing.json")" = interrupted ] ||

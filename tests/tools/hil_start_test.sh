@@ -28,7 +28,7 @@ code=$?
 echo "$out" | grep -q "robot.start: the arm is 0.400 rad from the start (more than 0.050 rad) and --no-move-to-start was given" ||
   fail "--no-move-to-start message: $out"
 [ -e "$work/refused/trace.csv" ] && fail "--no-move-to-start wrote a trace"
-[ -e "$work/refused/trace.csv.tmp" ] && fail "--no-move-to-start left trace.csv.tmp"
+compgen -G "$work/refused/trace.csv.tmp*" > /dev/null && fail "--no-move-to-start left a temporary trace"
 kill -s TERM $fake_pid
 wait $fake_pid
 awk -F, 'NR > 1 && ($8 != 0 || $9 != 0 || $10 != 0 || $11 != 0 || $12 != 0 || $13 != 0) { bad = 1 }

@@ -19,6 +19,7 @@
 #include "telos/core/clock.hpp"
 #include "telos/core/csv_trace_writer.hpp"
 #include "telos/core/input_error.hpp"
+#include "telos/core/output_set.hpp"
 #include "telos/hardware/bridge.hpp"
 #include "telos/hardware/evdev_input.hpp"
 #include "telos/hardware/evdev_mapping.hpp"
@@ -283,13 +284,11 @@ void connect(const HilArgs& args, const RobotChoice& robot, const InputChoice& c
 hw::HilResult run_trial(const sc::Scenario& scenario, hw::StatusStyle style,
                         const std::filesystem::path& out, Devices* d, hw::Bridge* bridge,
                         hw::Pacer* pacer, const hw::HilRunOptions& run_options,
-                        sc::HilTrial* trial) {
-  const auto trace_path = out / "trace.csv";
-  const auto trace_tmp = out / "trace.csv.tmp";
+                        sc::HilTrial* trial, telos::OutputSet* outputs) {
   hw::HilStatusLine status_line(style, stdout, scenario.trial.dt_s);
   hw::HilResult hil_result;
   {
-    telos::CsvTraceWriter trace(trace_tmp);
+    telos::CsvTraceWriter trace(outputs->stage(out / "trace.csv"));
     trial->simulation().kernel().begin_trace(trace);
     bool input_fault_noted = false;
     hil_result = hw::run_hil(*pacer, *bridge, run_options, [&](const hw::HilTickInput& in) {
@@ -315,10 +314,6 @@ hw::HilResult run_trial(const sc::Scenario& scenario, hw::StatusStyle style,
   status_line.finish();
   hil_result.move_ticks = trial->move_ticks();
   hil_result.kernel_ticks = trial->trial_ticks_run();
-  std::error_code ec;
-  std::filesystem::rename(trace_tmp, trace_path, ec);
-  if (ec)
-    throw telos::InputError({trace_path.string()}, "cannot rename into place: " + ec.message());
   return hil_result;
 }
 
@@ -344,12 +339,12 @@ void apply_run_status(const hw::HilResult& hil_result, sc::TrialResult* result) 
 /// summary.json and timing.json (with the ROS link's report when there is one).
 void write_outputs(const HilArgs& args, const sc::Scenario& scenario, const sc::TrialResult& result,
                    const hw::HilResult& hil_result, const Devices& d,
-                   const std::filesystem::path& out) {
+                   const std::filesystem::path& out, telos::OutputSet* outputs) {
   sc::SummaryProvenance provenance;
   provenance.command = telos::cli::command_line();
   provenance.overrides = telos::cli::parse_set_options(args.sets);
-  sc::write_file_atomically(out / "summary.json",
-                            sc::summary_json(scenario, result, TELOS_VERSION, provenance));
+  outputs->write(out / "summary.json",
+                 sc::summary_json(scenario, result, TELOS_VERSION, provenance));
   std::string timing = hil_result.to_json();
 #if TELOS_HAVE_ROS
   if (d.ros_link != nullptr) {
@@ -358,7 +353,8 @@ void write_outputs(const HilArgs& args, const sc::Scenario& scenario, const sc::
     timing += ",\"ros\":" + d.ros_link->report_json() + "}";
   }
 #endif
-  sc::write_file_atomically(out / "timing.json", timing + "\n");
+  outputs->write(out / "timing.json", timing + "\n");
+  outputs->commit();
   if (d.input && d.input->fault() != hw::InputFault::kNone && !args.quiet) {
     std::printf("input: %s\n", d.input->fault_message().c_str());
   }
@@ -388,10 +384,9 @@ void hil(const HilArgs& args, int* exit_code) {
   const std::filesystem::path out = args.out.empty()
                                         ? std::filesystem::path("out") / (scenario.name + "-hil")
                                         : std::filesystem::path(args.out);
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec)
-    throw telos::InputError({out.string()}, "cannot create the output folder: " + ec.message());
+  // The three files appear together at the end; a run that throws leaves none of them.
+  telos::OutputSet outputs;
+  outputs.create_directories(out);
 
   sc::HilTrialOptions trial_options;
   trial_options.trial_ticks = telos::Clock(scenario.trial.dt_s).ticks(duration_s);
@@ -417,12 +412,12 @@ void hil(const HilArgs& args, int* exit_code) {
   run_options.max_ticks = trial.max_loop_ticks();
   hw::Pacer pacer(pacer_options);
   hw::HilResult hil_result =
-      run_trial(scenario, style, out, &devices, &bridge, &pacer, run_options, &trial);
+      run_trial(scenario, style, out, &devices, &bridge, &pacer, run_options, &trial, &outputs);
   hil_result.handshake_ticks += handshake_ticks;
 
   sc::TrialResult result = trial.result();
   apply_run_status(hil_result, &result);
-  write_outputs(args, scenario, result, hil_result, devices, out);
+  write_outputs(args, scenario, result, hil_result, devices, out, &outputs);
   const bool interrupted = hil_result.stop == hw::HilStop::kInterrupted;
   const bool hardware_fault = hil_result.stop != hw::HilStop::kCompleted &&
                               hil_result.stop != hw::HilStop::kControllerFailed && !interrupted;

@@ -89,7 +89,9 @@ void print_summary(const SweepArgs& args) {
   }
 }
 
-void sweep(const SweepArgs& args, int* exit_code, const ts::MpiSession* mpi);
+/// `*in_mpi_sweep` becomes true once the ranks run the sweep together (run_sweep_mpi).
+void sweep(const SweepArgs& args, int* exit_code, const ts::MpiSession* mpi,
+           bool* in_mpi_sweep = nullptr);
 [[maybe_unused]] void hand_over_to_mpi_program();
 
 void run(const SweepArgs& args, int* exit_code) {
@@ -104,9 +106,12 @@ void run(const SweepArgs& args, int* exit_code) {
     // quiet so that a bad argument prints one line, not one per rank.
     if (!ts::mpi_built()) throw InputError({"telos sweep"}, kNoMpi);
     const ts::MpiSession mpi;
+    bool in_mpi_sweep = false;
     try {
-      sweep(args, exit_code, &mpi);
+      sweep(args, exit_code, &mpi, &in_mpi_sweep);
     } catch (const InputError& e) {
+      // Inside the sweep only rank 0 throws, after telling the workers, which end quietly.
+      if (in_mpi_sweep) throw;
       // Every rank fails alike on the same command line. Rank 0 writes its line before the ranks
       // meet: a worker exiting first would have mpirun kill rank 0 before it is written. A rank
       // that fails alone (a file missing on its node) meets no one and speaks for itself.
@@ -134,7 +139,7 @@ void run(const SweepArgs& args, int* exit_code) {
   throw InputError({program.string()}, "cannot start the MPI sweep program: " + why);
 }
 
-void sweep(const SweepArgs& args, int* exit_code, const ts::MpiSession* mpi) {
+void sweep(const SweepArgs& args, int* exit_code, const ts::MpiSession* mpi, bool* in_mpi_sweep) {
   if (mpi != nullptr && mpi->rank() != 0 && !args.summary.empty()) return;
   if (!args.summary.empty()) {
     print_summary(args);
@@ -186,6 +191,7 @@ void sweep(const SweepArgs& args, int* exit_code, const ts::MpiSession* mpi) {
   std::string ranks;
   if (mpi != nullptr && mpi->size() > 1) {
     if constexpr (kMpiInProcess) {
+      if (in_mpi_sweep != nullptr) *in_mpi_sweep = true;
       const auto result = ts::run_sweep_mpi(*mpi, *runner, spec, db_path, options);
       if (!result) return;  // a worker: rank 0 reports
       report = *result;

@@ -75,7 +75,8 @@ if(_telos_have_mpi)
                 two_ranks_with_worker_threads_store_the_single_process_rows
                 a_shard_under_mpi_holds_the_single_process_rows_of_its_slice
                 a_worker_aborting_the_job_leaves_a_database_the_next_run_completes
-                a_database_of_another_sweep_is_refused_once)
+                a_database_of_another_sweep_is_refused_once
+                a_damaged_database_is_refused_once_naming_the_row)
     add_test(NAME sweep_mpi_${_case}
              COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_mpi_test.py
                      --telos $<TARGET_FILE:telos_sweep_cli> --mpirun ${MPIEXEC_EXECUTABLE}

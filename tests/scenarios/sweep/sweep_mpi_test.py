@@ -119,6 +119,20 @@ class MpiSweep(unittest.TestCase):
                       resumed.stdout)
         self.assertEqual(dump(db), self.rows)
 
+    def test_a_damaged_database_is_refused_once_naming_the_row(self):
+        db = self.fresh("damaged.db")
+        seeded = plain(self.scenario, *GRID, "--db", db)
+        self.assertEqual(seeded.returncode, 0, seeded.stderr)
+        con = sqlite3.connect(db)
+        con.execute("INSERT INTO trials VALUES (99, 0, 1, 'goal-reached')")
+        con.commit()
+        con.close()
+        refused = mpirun(3, self.scenario, *GRID, "--db", db)
+        self.assertNotEqual(refused.returncode, 0, refused.stdout + refused.stderr)
+        self.assertEqual(refused.stderr.count("the database does not match its sweep of "), 1,
+                         refused.stderr)
+        self.assertIn("cell 99 trial 0 lies outside it", refused.stderr)
+
     def test_a_database_of_another_sweep_is_refused_once(self):
         db = self.fresh("other.db")
         seeded = plain(self.scenario, *GRID[:-6], "--trials", "3", "--seed", "12", "--db", db)
