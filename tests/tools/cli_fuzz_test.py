@@ -24,10 +24,6 @@ import subprocess
 import sys
 import tempfile
 
-# Leftovers that a failed command still leaves today and that the output-file work (atomic
-# writers, removal of what a failed run started) removes: counted and reported, not failed.
-# Empty this set once that work is in, so that every leftover fails the test.
-KNOWN_LEFTOVERS = {"trace.csv.tmp"}
 
 
 class Stream:
@@ -229,7 +225,7 @@ def check_error(proc, case):
     return problems
 
 
-def run_case(case, known, codes):
+def run_case(case, codes):
     problems = []
     timeout = 60
     try:
@@ -245,10 +241,7 @@ def run_case(case, known, codes):
     if proc.returncode == 2:
         problems += check_error(proc, case)
         for name in leftovers(case.out_dir):
-            if name in KNOWN_LEFTOVERS:
-                known.append(name)
-            else:
-                problems.append("left %s behind after exit 2" % name)
+            problems.append("left %s behind after exit 2" % name)
     if case.kind == "validate-then-run" and proc.returncode == 0:
         # What validate accepts, run does: completes, or fails with a status (exit 3).
         argv = [case.argv[0], "run"] + case.argv[3:] + ["--out", case.out_dir, "--quiet"]
@@ -277,21 +270,18 @@ def main():
     parser.add_argument("--jobs", type=int, default=2)
     a = parser.parse_args()
     failures = []
-    known = []
     codes = []
     with tempfile.TemporaryDirectory() as work:
         cases = make_cases(os.path.abspath(a.telos), os.path.abspath(a.src), work, a.seed,
                            a.cases)
         with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
-            results = list(pool.map(lambda c: run_case(c, known, codes), cases))
+            results = list(pool.map(lambda c: run_case(c, codes), cases))
         for case, problems in zip(cases, results):
             for p in problems:
                 failures.append("case %d (%s; %s): %s" % (case.index, case.note,
                                                           " ".join(case.argv[1:3]), p))
-    print("%d cases, seed %d: exit 0 %d, exit 2 %d, exit 3 %d; %d problems; %d known leftovers "
-          "(%s) tolerated until failed commands remove what they started" %
-          (len(cases), a.seed, codes.count(0), codes.count(2), codes.count(3), len(failures),
-           len(known), ", ".join(sorted(KNOWN_LEFTOVERS))))
+    print("%d cases, seed %d: exit 0 %d, exit 2 %d, exit 3 %d; %d problems" %
+          (len(cases), a.seed, codes.count(0), codes.count(2), codes.count(3), len(failures)))
     for f in failures[:60]:
         print("FAIL " + f)
     return 1 if failures else 0
