@@ -101,17 +101,24 @@ class Aborts(Base):
             import resource
             resource.setrlimit(resource.RLIMIT_NPROC, (40, 40))
 
+        binary = TELOS
         if os.geteuid() == 0:
-            # root ignores RLIMIT_NPROC: run the child as nobody, in a folder it may write.
+            # root ignores RLIMIT_NPROC: run the child as nobody, in a folder it may write, from a
+            # copy of the binary it may execute (the build folder may sit under a private one).
             os.chmod(self.dir, 0o777)
+            binary = os.path.join(self.dir, "telos")
+            shutil.copy(TELOS, binary)
+            os.chmod(binary, 0o755)
 
             def limit():  # noqa: F811
                 import resource
                 os.setgid(65534)
                 os.setuid(65534)
                 resource.setrlimit(resource.RLIMIT_NPROC, (40, 40))
-        r = telos("sweep", os.path.join(self.dir, "t.yaml"), "--trials", "1", "--db", db,
-                  "--threads", "500", "--progress", "none", *SHORT, preexec=limit)
+        r = subprocess.run([binary, "sweep", os.path.join(self.dir, "t.yaml"), "--trials", "1",
+                            "--db", db, "--threads", "500", "--progress", "none", *SHORT],
+                           capture_output=True, text=True, cwd=self.dir, timeout=120,
+                           env=dict(os.environ, TELOS_PLAN_CACHE="off"), preexec_fn=limit)
         self.assert_error(r, re.compile(r"^telos: --threads: could not start 500 threads \(the "
                                         r"system refused thread \d+: .*\); ask for fewer$"))
 
