@@ -13,6 +13,7 @@ telos_library(core
     src/output_set.cpp
     src/random_stream.cpp
     src/rate.cpp
+    src/stop_signal.cpp
   DEPS
     Eigen3::Eigen
 )

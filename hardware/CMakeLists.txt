@@ -19,7 +19,6 @@ telos_library(hardware
     src/realtime.cpp
     src/recorded_input.cpp
     src/state_check.cpp
-    src/stop_signals.cpp
     src/udp_robot_link.cpp
     src/wall_clock.cpp
   DEPS

@@ -4,7 +4,6 @@ telos_library(scenarios
   SOURCES
     src/action_evidence.cpp
     src/name_rule.cpp
-    src/stop_signal.cpp
     src/yaml_node.cpp
   DEPS
     telos::hardware telos::planners telos::models telos::core yaml-cpp

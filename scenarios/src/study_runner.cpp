@@ -17,7 +17,7 @@
 #include "telos/models/inference/beta_fit.hpp"
 #include "telos/models/inference/parameter_fit.hpp"
 #include "telos/scenarios/scenario.hpp"
-#include "telos/scenarios/stop_signal.hpp"
+#include "telos/core/stop_signal.hpp"
 #include "telos/scenarios/thread_pool.hpp"
 
 namespace telos::scenarios {
@@ -207,7 +207,7 @@ void run_ordered(ThreadPool& pool, const std::vector<std::size_t>& which, Job jo
   for (std::size_t k = 0; k < which.size(); ++k) {
     pool.submit([p = promises[k], i = which[k], &job] {
       try {
-        if (StopSignal::requested()) throw Interrupted{};
+        if (core::StopSignal::requested()) throw Interrupted{};
         p->set_value(job(i));
       } catch (...) {
         p->set_exception(std::current_exception());

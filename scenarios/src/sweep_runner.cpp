@@ -10,7 +10,7 @@
 #include "stored_trials.hpp"
 #include "telos/core/check.hpp"
 #include "telos/core/input_error.hpp"
-#include "telos/scenarios/stop_signal.hpp"
+#include "telos/core/stop_signal.hpp"
 #include "telos/scenarios/sweep_grid.hpp"
 #include "telos/scenarios/thread_pool.hpp"
 
@@ -102,7 +102,7 @@ SweepReport run_sweep(const TrialRunner& runner, const SweepSpec& spec, ResultsD
     TrialRecord record{cell, trial, trial_seed(spec.seed, cell, trial), {}, {}};
     std::optional<InputError> rejected;
     bool ran = false;
-    if (!mailbox.stop.load() && !StopSignal::requested()) {
+    if (!mailbox.stop.load() && !core::StopSignal::requested()) {
       ran = true;
       try {
         auto outcome = runner.run(cells[cell], record.seed);

@@ -10,6 +10,7 @@ telos_test(telos_core_tests
     output_set_test.cpp
     random_stream_test.cpp
     rate_test.cpp
+    stop_signal_test.cpp
   DEPS telos::core
 )
 # Its own binary: support/counting_new.cpp replaces the global operator new to count

@@ -14,7 +14,6 @@
 #include "telos/core/input_error.hpp"
 #include "telos/hardware/hil_loop.hpp"
 #include "telos/hardware/state_check.hpp"
-#include "telos/hardware/stop_signals.hpp"
 
 namespace telos::hardware {
 namespace {
@@ -84,22 +83,6 @@ TEST(HilSafety, AStopSignalEndsTheRunAsInterruptedWithStops) {
   EXPECT_EQ(r.kernel_ticks, 41);
   EXPECT_EQ(r.status_text(), "interrupted (signal " + std::to_string(SIGTERM) + ")");
   expect_stopped(rig);
-}
-
-TEST(HilSafety, StopSignalsCatchesTheSignalInsteadOfDying) {
-  {
-    const StopSignals signals;
-    EXPECT_EQ(signals.received(), 0);
-    ASSERT_EQ(std::raise(SIGINT), 0);
-    ASSERT_EQ(std::raise(SIGHUP), 0);
-    EXPECT_EQ(signals.received(), SIGINT) << "the first signal names why the run ended";
-    EXPECT_EQ(StopSignals::flag().load(), SIGINT);
-  }
-  const StopSignals again;  // a fresh scope starts clear
-  EXPECT_EQ(again.received(), 0);
-  EXPECT_EQ(exit_code_for_signal(SIGINT), 130);
-  EXPECT_EQ(exit_code_for_signal(SIGTERM), 143);
-  EXPECT_EQ(exit_code_for_signal(SIGHUP), 129);
 }
 
 TEST(HilSafety, ABridgeDestroyedMidRunStopsTheArm) {

@@ -43,6 +43,9 @@ add_test(NAME cli.hil_move_and_guard
 add_test(NAME cli.hil_signals
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_signal_test.sh $<TARGET_FILE:telos>
                  $<TARGET_FILE:telos-fake-arm> ${PROJECT_SOURCE_DIR})
+# Paced in real time against a 100 Hz arm: alone, so the other tests' load cannot make them lose
+# ticks (which they then report, correctly, as faults).
+set_tests_properties(cli.hil cli.hil_move_and_guard cli.hil_signals PROPERTIES RUN_SERIAL ON)
 add_test(NAME cli.study_small
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_cli_test.sh $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.study_small PROPERTIES TIMEOUT 1200)

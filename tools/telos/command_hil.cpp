@@ -28,7 +28,7 @@
 #include "telos/hardware/pacer.hpp"
 #include "telos/hardware/realtime.hpp"
 #include "telos/hardware/recorded_input.hpp"
-#include "telos/hardware/stop_signals.hpp"
+#include "telos/core/stop_signal.hpp"
 #include "telos/hardware/udp_robot_link.hpp"
 #include "telos/seed_option.hpp"
 #include "telos/set_option.hpp"
@@ -394,7 +394,7 @@ void hil(const HilArgs& args, int* exit_code) {
   sc::HilTrial trial(scenario, trial_options, scenario.trial.seed);
 
   // From here on a stop signal ends the run with the arm stopped, not the process.
-  const hw::StopSignals stop_signals;
+  const telos::core::StopSignal stop_signals(telos::core::StopPolicy::kHardware);
   if (args.realtime) {
     const hw::RealtimeResult rt = hw::request_realtime();
     if (!args.quiet && !rt.message.empty()) std::printf("realtime: %s\n", rt.message.c_str());
@@ -404,7 +404,7 @@ void hil(const HilArgs& args, int* exit_code) {
   hw::PacerOptions pacer_options;
   pacer_options.dt_s = scenario.trial.dt_s;
   hw::HilRunOptions run_options;
-  run_options.stop_signal = &hw::StopSignals::flag();
+  run_options.stop_signal = &telos::core::StopSignal::flag();
   // The handshake first: the move to the start is planned from where the arm is. A refusal
   // throws; the bridge's destructor then stops the arm.
   const std::int64_t handshake_ticks =
@@ -423,7 +423,7 @@ void hil(const HilArgs& args, int* exit_code) {
                               hil_result.stop != hw::HilStop::kControllerFailed && !interrupted;
   print_outcome(args, scenario, result, hil_result, *devices.link, out, hardware_fault);
   if (interrupted) {
-    *exit_code = hw::exit_code_for_signal(hil_result.signal);
+    *exit_code = telos::core::exit_code_for_signal(hil_result.signal);
   } else if (hardware_fault) {
     *exit_code = kExitHardwareFault;
   } else if (result.status.starts_with("failed")) {

@@ -20,7 +20,7 @@
 #include "telos/core/input_error.hpp"
 #include "telos/plan_cache_option.hpp"
 #include "telos/scenarios/results_database.hpp"
-#include "telos/scenarios/stop_signal.hpp"
+#include "telos/core/stop_signal.hpp"
 #include "telos/scenarios/study_plan.hpp"
 #include "telos/scenarios/study_robustness.hpp"
 #include "telos/scenarios/study_runner.hpp"
@@ -173,7 +173,7 @@ void run(const StudyArgs& args, int* exit_code) {
   options.progress_style = style;
   const std::string command = command_line(args);
   ts::StudyReport report;
-  const ts::StopSignal stop_signal;
+  const telos::core::StopSignal stop_signal(telos::core::StopPolicy::kBatch);
   {
     // Closed before the report runs, so that the file is complete on disk.
     auto db = ts::ResultsDatabase::open(db_path);
@@ -192,7 +192,7 @@ void run(const StudyArgs& args, int* exit_code) {
     std::fprintf(stderr,
                  "telos study: interrupted by a signal; the subjects stored are kept: run the "
                  "same command to resume\n");
-    *exit_code = ts::StopSignal::requested() ? ts::StopSignal::exit_code() : 1;
+    *exit_code = telos::core::StopSignal::requested() ? telos::core::StopSignal::exit_code() : 1;
     return;
   }
   if (!args.no_robustness && !plan.spec.robustness.empty()) {
@@ -200,11 +200,11 @@ void run(const StudyArgs& args, int* exit_code) {
     std::printf("robustness: %zu runs, %zu trials (%zu run by this invocation) in %.1f s into %s\n",
                 r.runs, r.trials, r.ran, r.seconds, (out / "robustness").string().c_str());
   }
-  if (ts::StopSignal::requested()) {
+  if (telos::core::StopSignal::requested()) {
     std::fprintf(stderr,
                  "telos study: interrupted by a signal during the robustness runs; what is stored "
                  "is kept: run the same command to resume\n");
-    *exit_code = ts::StopSignal::exit_code();
+    *exit_code = telos::core::StopSignal::exit_code();
     return;
   }
   if (!args.no_report) report_or_fail(args, db_path, out, exit_code);

@@ -21,7 +21,7 @@
 #include "telos/core/input_error.hpp"
 #include "telos/plan_cache_option.hpp"
 #include "telos/scenarios/results_database.hpp"
-#include "telos/scenarios/stop_signal.hpp"
+#include "telos/core/stop_signal.hpp"
 #include "telos/scenarios/sweep_mpi.hpp"
 #include "telos/scenarios/sweep_progress.hpp"
 #include "telos/scenarios/sweep_runner.hpp"
@@ -200,7 +200,7 @@ void sweep(const SweepArgs& args, int* exit_code, const ts::MpiSession* mpi, boo
     }
   } else {
     auto db = ts::ResultsDatabase::open(db_path);
-    const ts::StopSignal stop_signal;
+    const telos::core::StopSignal stop_signal(telos::core::StopPolicy::kBatch);
     report = ts::run_sweep(*runner, spec, db, options);
     stored = db.trial_count();
   }
@@ -218,7 +218,7 @@ void sweep(const SweepArgs& args, int* exit_code, const ts::MpiSession* mpi, boo
     std::fprintf(stderr,
                  "telos sweep: interrupted by a signal; the trials stored are kept: run the same "
                  "command to resume\n");
-    *exit_code = ts::StopSignal::requested() ? ts::StopSignal::exit_code() : 1;
+    *exit_code = telos::core::StopSignal::requested() ? telos::core::StopSignal::exit_code() : 1;
     return;
   }
   if (report.errored > 0) {

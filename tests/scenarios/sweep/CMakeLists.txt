@@ -9,7 +9,6 @@ telos_test(telos_sweep_tests
   SOURCES
     results_database_test.cpp
     resume_after_kill_test.cpp
-    stop_signal_test.cpp
     sweep_grid_test.cpp
     sweep_merge_test.cpp
     sweep_progress_test.cpp

@@ -40,7 +40,7 @@ struct HilRunOptions {
   /// the `overrun` fault only when they exceed this fraction of its ticks. A few late ticks are
   /// normal on a desktop kernel and not a fault.
   double overrun_fault_fraction = 0.05;
-  /// Read at the start of every paced tick: nonzero (a signal number, see `StopSignals`) ends
+  /// Read at the start of every paced tick: nonzero (a signal number, see `core::StopSignal`) ends
   /// the run as `kInterrupted` with the stop commands. Null: never.
   const std::atomic<int>* stop_signal = nullptr;
 };

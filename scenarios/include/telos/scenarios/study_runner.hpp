@@ -51,7 +51,7 @@ struct StudyReport {
   std::size_t ran = 0;           ///< trials run by this invocation (training is always rerun)
   std::size_t already_done = 0;  ///< subjects whose stages were stored before this run
   double seconds = 0.0;          ///< wall time of the run (not part of any result)
-  /// A `StopSignal` asked to stop (stop_signal.hpp): the subjects whose stages had started were
+  /// A `StopSignal` asked to stop (core/stop_signal.hpp): the subjects whose stages had started were
   /// finished and stored, the others were not run (the next run resumes them).
   bool interrupted = false;
 };

@@ -49,7 +49,7 @@ struct SweepReport {
 /// runner throws a `std::exception` other than `telos::InputError` is stored with status "error:
 /// <what>" and no metrics. Throws `telos::InputError` when `db` holds a different sweep, or (after
 /// storing what finished) when the runner rejects a cell's overrides. Once
-/// `StopSignal::requested()` (stop_signal.hpp), no further trial starts: the running ones are
+/// `StopSignal::requested()` (core/stop_signal.hpp), no further trial starts: the running ones are
 /// finished and stored and the report says `interrupted`.
 /// @pre spec.trials >= 1 and spec.scenario_hash == runner.scenario_hash().
 SweepReport run_sweep(const TrialRunner& runner, const SweepSpec& spec, ResultsDatabase& db,
