@@ -19,4 +19,12 @@ add_test(NAME lint.no_global_randomness
 # README.md and docs/ stand alone: no references to files outside the repository, no machine paths.
 add_test(NAME lint.docs_stand_alone
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint_docs.sh ${PROJECT_SOURCE_DIR})
+# The lint catches what it is meant to (planted in a tree of its own); LICENSE is BSD-3-Clause;
+# CITATION.cff, README.md and docs/model.md cite the paper alike; the README documents every
+# trace column.
+add_test(NAME docs.licence_citation_and_lint
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.py ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE:telos>)
+set_tests_properties(docs.licence_citation_and_lint PROPERTIES
+                     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120)
 

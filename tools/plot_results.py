@@ -317,7 +317,7 @@ def plot_heatmaps(trials, out):
         ax.set_xlabel("Δ (change-of-intent probability per inference step)")
         ax.set_ylabel("β (rationality index)")
         n = "–".join(str(c) for c in sorted(counts))
-        ax.set_title(f"RBII-2 {label} over Δ × β (mean of n = {n} trials per cell)")
+        ax.set_title(f"RBII-2 {label} over Δ × β\n(mean of n = {n} trials per cell)")
         if len(deltas) * len(betas) <= 144:  # small grids: print each cell's value
             for i in range(len(betas)):
                 for j in range(len(deltas)):

@@ -6,6 +6,11 @@ add_test(NAME cli.sweep_real_scenario
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli_test.sh $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.sweep_real_scenario PROPERTIES TIMEOUT 300)
 # The on-disk plan cache: cold and warm runs give the same trace; stale and corrupt files unused.
+# tools/run-default.sh builds the telos tool alone: no test, no benchmark (asked of ninja).
+add_test(NAME cli.default_build_only_telos
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/default_build_test.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR} ${CMAKE_MAKE_PROGRAM})
+set_tests_properties(cli.default_build_only_telos PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
 add_test(NAME cli.plan_cache
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plan_cache_cli_test.sh $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.plan_cache PROPERTIES TIMEOUT 120)
@@ -37,6 +42,12 @@ set_tests_properties(cli.input_and_output_files PROPERTIES TIMEOUT 300)
 add_test(NAME cli.hil
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_cli_test.sh $<TARGET_FILE:telos>
                  $<TARGET_FILE:telos-fake-arm> ${PROJECT_SOURCE_DIR})
+# On a terminal (a pseudo-terminal): one status line rewritten ten times per second.
+add_test(NAME cli.hil_live_status
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hil_live_status_test.py
+                 $<TARGET_FILE:telos> $<TARGET_FILE:telos-fake-arm> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.hil_live_status PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1"
+                                                    TIMEOUT 60)
 add_test(NAME cli.hil_move_and_guard
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_start_test.sh $<TARGET_FILE:telos>
                  $<TARGET_FILE:telos-fake-arm> ${PROJECT_SOURCE_DIR})

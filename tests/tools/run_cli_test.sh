@@ -1,8 +1,9 @@
 #!/bin/bash
 # telos run: two runs with the same scenario and seed write byte-identical trace.csv and
 # summary.json; a broken scenario fails with file:line:column and leaves no output behind;
-# --set works in any position, names its key once and lists valid goals; a study file is
-# refused; the interface's dead zone and pressure thresholds are real scenario keys.
+# --set works in any position (in every command that has it), names its key once and lists
+# valid goals; a study file is refused; the interface's dead zone and pressure thresholds are
+# real scenario keys.
 set -u
 telos=$1
 src=$2
@@ -61,6 +62,22 @@ out=$("$telos" run "$scenario" --set inference.delta=0.9 --out "$work/d" 2>&1)
   fail "--set before the scenario"
 cmp -s "$work/a/trace.csv" "$work/e/trace.csv" || fail "--set before the scenario: another trace"
 "$telos" validate --set operator.goal=cup_right "$scenario" > /dev/null || fail "validate --set first"
+# ... and so in every command that has it: the positional after --set is still the positional.
+"$telos" infer --goals "$scenario" --set inference.delta=0.05 "$work/a/trace.csv" \
+  --out "$work/set-infer.csv" > /dev/null || fail "infer --set before the log"
+[ -s "$work/set-infer.csv" ] || fail "infer --set before the log wrote no beliefs"
+"$telos" replay --set trial.time_limit_s=5 "$work/a/trace.csv" --no-references \
+  --out "$work/set-replay.html" --quiet || fail "replay --set before the trace"
+[ -s "$work/set-replay.html" ] || fail "replay --set before the trace wrote no page"
+for cmd in fit fit-beta realism; do
+  extra=()
+  [ $cmd = fit ] && extra=(--params beta)
+  [ $cmd = realism ] && extra=(--scenario "$scenario" --out "$work/set-$cmd")
+  out=$("$telos" $cmd --goals "$scenario" "${extra[@]}" --set inference.delta=0.05 \
+        "$work/missing-$cmd.csv" 2>&1)
+  [ $? -eq 2 ] || fail "$cmd --set before the logs: $out"
+  echo "$out" | grep -q "missing-$cmd.csv" || fail "$cmd --set swallowed the logs: $out"
+done
 # A bad goal lists the goals there are.
 out=$("$telos" run --set operator.goal=cup_leftt "$scenario" --out "$work/f" 2>&1)
 [ $? -eq 2 ] || fail "an unknown goal was accepted"

@@ -59,6 +59,13 @@ mkdir "$work/svg" && cp "$db" "$work/svg/study.db"
 head -c 5 "$work/svg/figures/fig8_mean_log_loss.svg" | grep -q '<?xml' || fail "fig8 is not SVG"
 grep -q "figures/fig8_mean_log_loss.svg" "$work/svg/report.md" || fail "the report does not show the SVG"
 grep -q "n = 2" "$work/svg/figures/fig10_task_change.svg" || fail "fig10 does not state n"
+mkdir "$work/dpi" && cp "$db" "$work/dpi/study.db"
+"$telos" study --report-only --no-robustness --out "$work/dpi" --dpi 100 > /dev/null || fail "--dpi 100"
+/usr/bin/python3 -c "
+import sys; from PIL import Image
+im = Image.open(sys.argv[1]); assert round(im.info['dpi'][0]) == 100, im.info
+assert im.size == (800, 340), im.size
+" "$work/dpi/figures/fig9_own_vs_other_beta.png" || fail "--dpi 100: fig9 is not 100 dpi"
 out=$("$telos" study --report-only --out "$work/svg" --format gif 2>&1); [ $? -eq 2 ] || fail "--format gif"
 echo "$out" | grep -q -- "--format: expected png, pdf or svg" || fail "message for --format gif: $out"
 # The explanations are computed from the data: change the data, and they change.

@@ -16,6 +16,7 @@
 #include "telos/scenarios/fit_file.hpp"
 #include "telos/scenarios/inference_section.hpp"
 #include "telos/seed_option.hpp"
+#include "telos/set_option.hpp"
 
 namespace telos::cli {
 namespace {
@@ -124,8 +125,7 @@ void add_fit(CLI::App& app, int* /*exit_code*/) {
       ->check(telos::cli::seed_check());
   cmd->add_option("--out", options->out,
                   "write the fit here (JSON; telos infer --params reads it)");
-  cmd->add_option("--set", options->overrides, "override a goal-file value: key.path=value")
-      ->allow_extra_args(false);
+  telos::cli::add_set_option(cmd, &options->overrides, "override a goal-file value");
   cmd->callback([options] { run_fit(*options); });
 }
 

@@ -15,6 +15,7 @@
 #include "telos/scenarios/action_evidence.hpp"
 #include "telos/scenarios/inference_section.hpp"
 #include "telos/seed_option.hpp"
+#include "telos/set_option.hpp"
 
 namespace telos::cli {
 namespace {
@@ -64,8 +65,7 @@ void add_fit_beta(CLI::App& app, int* /*exit_code*/) {
       ->required();
   cmd->add_option("--seed", options->seed, "seed of the annealing (default 1)")
       ->check(telos::cli::seed_check());
-  cmd->add_option("--set", options->overrides, "override a goal-file value: key.path=value")
-      ->allow_extra_args(false);
+  telos::cli::add_set_option(cmd, &options->overrides, "override a goal-file value");
   cmd->callback([options] { run_fit_beta(*options); });
 }
 

@@ -9,6 +9,7 @@
 #include "telos/models/inference/teleop_log.hpp"
 #include "telos/scenarios/log_inference.hpp"
 #include "telos/scenarios/yaml_node.hpp"
+#include "telos/set_option.hpp"
 
 namespace telos::cli {
 
@@ -70,8 +71,7 @@ void add_infer(CLI::App& app, int* /*exit_code*/) {
                   "read log columns from other CSV columns: name=column,... (e.g. x=pos_x)");
   cmd->add_option("--interface", options->interface,
                   "the interface of the recording, for the summary: joystick or sip-n-puff");
-  cmd->add_option("--set", options->request.overrides, "override a goal-file value: key.path=value")
-      ->allow_extra_args(false);
+  telos::cli::add_set_option(cmd, &options->request.overrides, "override a goal-file value");
   cmd->callback([options] { run_infer(*options); });
 }
 

@@ -19,7 +19,7 @@
 #include "telos/scenarios/replay_page.hpp"
 #include "telos/scenarios/replay_source.hpp"
 #include "telos/scenarios/trial_summary.hpp"
-
+#include "telos/set_option.hpp"
 
 namespace {
 
@@ -121,8 +121,7 @@ void write_frames(const ReplayArgs& a, const nlohmann::json& data, int* exit_cod
 }
 
 void run(const ReplayArgs& a, int* exit_code) {
-  std::vector<ts::Override> overrides;
-  for (const auto& s : a.sets) overrides.push_back(ts::parse_override(s));
+  const std::vector<ts::Override> overrides = telos::cli::parse_set_options(a.sets);
   if (!a.frames.empty() && a.png.empty()) throw InputError({"--frames"}, "expected --png DIR too");
   const auto assets = ts::load_replay_assets(a.assets, a.three_js);
   const bool needs_scratch = !a.db.empty() && a.trial_out.empty();
@@ -158,7 +157,7 @@ const bool replay_registered = telos::cli::register_command(
        cmd->add_option("--scenario", a->scenario,
                        "the scenario (default: summary.json's source); with --db the sweep's "
                        "scenario or the study file");
-       cmd->add_option("--set", a->sets, "the run's overrides: key.path=value")->take_all();
+       telos::cli::add_set_option(cmd, &a->sets, "the run's overrides");
        cmd->add_option("--db", a->db, "a sweep or study database: re-run one of its trials");
        cmd->add_option("--cell", a->cell, "with --db: the cell");
        cmd->add_option("--trial", a->trial, "with --db: the trial within the cell");

@@ -139,8 +139,11 @@ class PlotResults(unittest.TestCase):
         shutil.rmtree(out, ignore_errors=True)
         result = run_script(*argv, "--out", out, "--format", "svg")
         self.assertEqual(result.returncode, 0, result.stderr)
-        return {name: open(os.path.join(out, name), encoding="utf-8").read()
-                for name in os.listdir(out)}
+        texts = {}
+        for name in os.listdir(out):
+            with open(os.path.join(out, name), encoding="utf-8") as f:
+                texts[name] = f.read()
+        return texts
 
     def test_panels_name_the_interface_and_captions_state_n(self):
         folder = os.path.join(ARGS.workdir, "joystick_only")
@@ -176,6 +179,65 @@ class PlotResults(unittest.TestCase):
         self.assertGreater(dark, 0, "no dark label")
         self.assertGreater(light, 0, "no white label")
         self.assertEqual(dark + light, 9)
+
+    def test_every_title_and_label_fits_in_its_figure(self):
+        # One panel (joystick only) is the narrowest figure; every text the figure draws must
+        # lie inside it, since savefig clips what is outside.
+        folder = os.path.join(ARGS.workdir, "one_panel")
+        write_summaries(folder, interfaces=("joystick",))
+        outside = []
+        original = PLOT.style.save_figure
+
+        def check_then_save(plt, fig, out_dir, stem, fmt, dpi):
+            fig.canvas.draw()
+            renderer = fig.canvas.get_renderer()
+            texts = list(fig.texts)
+            for ax in fig.axes:
+                texts += [ax.title, ax.xaxis.label, ax.yaxis.label, *ax.get_xticklabels()]
+            for t in texts:
+                if t.get_visible() and t.get_text():
+                    box = t.get_window_extent(renderer)
+                    if (box.x0 < -0.5 or box.y0 < -0.5 or box.x1 > fig.bbox.x1 + 0.5 or
+                            box.y1 > fig.bbox.y1 + 0.5):
+                        outside.append(f"{stem}: {t.get_text()!r}")
+            return original(plt, fig, out_dir, stem, fmt, dpi)
+
+        PLOT.style.save_figure = check_then_save
+        try:
+            for argv in (("--json", folder), ("--json", self.json_dir), ("--db", self.db)):
+                out = os.path.join(ARGS.workdir, "fits")
+                result = run_script(*argv, "--out", out)
+                self.assertEqual(result.returncode, 0, result.stderr)
+        finally:
+            PLOT.style.save_figure = original
+        self.assertEqual(outside, [])
+
+    def test_progress_error_bars_are_dodged(self):
+        # The estimators' points at one progress step stand side by side, never on one x.
+        import matplotlib.pyplot as plt
+        xs = {}
+        original = PLOT.style.save_figure
+
+        def record(plt_, fig, out_dir, stem, fmt, dpi):
+            for bars in fig.axes[0].containers:  # one ErrorbarContainer per estimator
+                xs.setdefault(stem, {})[bars.get_label()] = list(bars.lines[0].get_xdata())
+            return original(plt_, fig, out_dir, stem, fmt, dpi)
+
+        PLOT.style.save_figure = record
+        try:
+            result = run_script("--json", self.json_dir, "--out",
+                                os.path.join(ARGS.workdir, "dodged"), "--plot", "progress")
+        finally:
+            PLOT.style.save_figure = original
+            plt.close("all")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        curves = xs["progress_correct_confident"]
+        self.assertEqual(sorted(curves), ["Amnesic", "Memory", "RBII-1", "RBII-2"])
+        for step in range(10):
+            at_step = [curves[e][step] for e in curves]
+            self.assertEqual(len(set(at_step)), 4, at_step)
+            self.assertLess(max(at_step) - min(at_step), 10)  # within one progress step
+            self.assertAlmostEqual(sum(at_step) / 4, 10 * (step + 1))  # centred on it
 
     def test_one_standard_error_helper(self):
         m, se = PLOT.mean_se([4.0])
