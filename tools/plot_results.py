@@ -370,6 +370,10 @@ def main(argv):
         trials = load_db(args.db, args.where) if args.db else load_json(args.json)
         if args.scenario:
             apply_scenario(trials, args.scenario)
+        elif any(t.interface is None or t.assistance is None for t in trials):
+            print("plot_results.py: note: the interface or the assistance is not a swept axis "
+                  "and a database does not record its scenario; --scenario FILE names them",
+                  file=sys.stderr)
         os.makedirs(args.out, exist_ok=True)
         style.configure(plt)
         plt.rcParams.update({"font.size": 10})

@@ -40,9 +40,10 @@ def label(name):
 
 
 def interface_title(interface):
-    """A panel's name for `interface` ("3-axis joystick"); None (not known) reads "all"."""
+    """A panel's name for `interface` ("3-axis joystick"); None (a database whose interface is
+    not a swept axis, without its scenario) says that it is not recorded."""
     if interface is None:
-        return "all"
+        return "interface not recorded"
     return INTERFACE_TITLES.get(interface, interface)
 
 

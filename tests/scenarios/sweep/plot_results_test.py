@@ -169,6 +169,17 @@ class PlotResults(unittest.TestCase):
                             "--where", "assistance.estimator=none")
         self.assertIn("Sip-N-Puff", svg["progress_log_loss.svg"])
 
+    def test_without_its_scenario_a_database_says_the_interface_is_not_recorded(self):
+        out = os.path.join(ARGS.workdir, "no_scenario")
+        result = run_script("--db", self.db, "--plot", "progress", "--where",
+                            "assistance.estimator=none", "--out", out, "--format", "svg")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertIn("--scenario FILE names them", result.stderr)
+        with open(os.path.join(out, "progress_log_loss.svg"), encoding="utf-8") as f:
+            text = f.read()
+        self.assertIn("interface not recorded (n = ", text)
+        self.assertNotIn(">all", text)
+
     def test_heatmap_labels_are_dark_on_light_cells(self):
         svg = self.svg_text("--db", self.db, "--plot", "heatmap")
         text = svg["heatmap_correct_confident.svg"]
