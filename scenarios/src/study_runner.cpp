@@ -282,8 +282,13 @@ StudyReport run_study(const StudyPlan& plan, ResultsDatabase& db, const StudyOpt
     if (options.progress == nullptr) return;
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
     const double rate = elapsed > 0 ? static_cast<double>(finished) / elapsed : 0.0;
-    std::fprintf(options.progress, "study: %s %zu/%zu (%s): %zu trials run, %.1f trials/s\n", what,
-                 subject, of, plan.subjects[subject - 1].id.c_str(), finished, rate);
+    // The ETA as the bar computes it: the trials not yet run at this run's rate.
+    const double left =
+        static_cast<double>(plan.trials.size() - std::min(plan.trials.size(), finished));
+    std::fprintf(options.progress,
+                 "study: %s %zu/%zu (%s): %zu trials run, %.1f trials/s, ETA %s\n", what, subject,
+                 of, plan.subjects[subject - 1].id.c_str(), finished, rate,
+                 format_duration(rate > 0 ? left / rate : -1.0).c_str());
     std::fflush(options.progress);
   };
 

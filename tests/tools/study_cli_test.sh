@@ -13,11 +13,14 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 study="$src/scenarios/paper/study.yaml"
-args=(study "$study" --subjects 2 --tasks 1 --threads 2 --progress none --no-robustness)
+args=(study "$study" --subjects 2 --tasks 1 --threads 2 --progress lines --no-robustness)
 # Relative --out (the command is recorded in the report), so that a second run elsewhere makes
 # the same command line.
 out=$(cd "$work" && "$telos" "${args[@]}" --out a 2>&1) || fail "small study: $out"
 echo "$out" | grep -q "8 subjects, 136 trials" || fail "expected 8 subjects x 17 trials: $out"
+# --progress lines: one line per trained and per finished subject, with the rate and an ETA.
+[ "$(echo "$out" | grep -Ec '^study: (trained )?subject [0-9]/8 \([a-z0-9-]+\): [0-9]+ trials run, [0-9.]+ trials/s, ETA ([0-9hms]+|--)$')" -eq 16 ] ||
+  fail "expected 16 progress lines with an ETA: $out"
 [ -f "$work/a/report.md" ] || fail "no report.md"
 for f in fig6_correct_confident_pct_no_change fig6_correct_confident_pct_change \
          fig7_log_loss_no_change fig7_log_loss_change fig8_mean_log_loss \
