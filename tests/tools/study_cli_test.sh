@@ -62,6 +62,11 @@ mkdir "$work/svg" && cp "$db" "$work/svg/study.db"
 head -c 5 "$work/svg/figures/fig8_mean_log_loss.svg" | grep -q '<?xml' || fail "fig8 is not SVG"
 grep -q "figures/fig8_mean_log_loss.svg" "$work/svg/report.md" || fail "the report does not show the SVG"
 grep -q "n = 2" "$work/svg/figures/fig10_task_change.svg" || fail "fig10 does not state n"
+# Significance marks (*, **, *** or n.s.) above the cells the claims' tests decide (C8, C11, C12).
+marks() { grep -o '<text[^>]*>[^<]*</text>' "$work/svg/figures/$1.svg" |
+          grep -c '>\(\*\{1,3\}\|n\.s\.\)</text>'; }
+[ "$(marks fig10_task_change)" -ge 1 ] || fail "fig10 shows no significance marks"
+[ "$(marks fig9_own_vs_other_beta)" -ge 1 ] || fail "fig9 shows no significance marks"
 mkdir "$work/dpi" && cp "$db" "$work/dpi/study.db"
 "$telos" study --report-only --no-robustness --out "$work/dpi" --dpi 100 > /dev/null || fail "--dpi 100"
 /usr/bin/python3 -c "
