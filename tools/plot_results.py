@@ -317,7 +317,7 @@ def plot_heatmaps(trials, out):
         ax.set_xlabel("Δ (change-of-intent probability per inference step)")
         ax.set_ylabel("β (rationality index)")
         n = "–".join(str(c) for c in sorted(counts))
-        ax.set_title(f"RBII-2 {label} over Δ × β (mean of n = {n} trials per cell)")
+        ax.set_title(f"RBII-2 {label} over Δ × β\n(mean of n = {n} trials per cell)")
         if len(deltas) * len(betas) <= 144:  # small grids: print each cell's value
             for i in range(len(betas)):
                 for j in range(len(deltas)):
@@ -370,6 +370,10 @@ def main(argv):
         trials = load_db(args.db, args.where) if args.db else load_json(args.json)
         if args.scenario:
             apply_scenario(trials, args.scenario)
+        elif any(t.interface is None or t.assistance is None for t in trials):
+            print("plot_results.py: note: the interface or the assistance is not a swept axis "
+                  "and a database does not record its scenario; --scenario FILE names them",
+                  file=sys.stderr)
         os.makedirs(args.out, exist_ok=True)
         style.configure(plt)
         plt.rcParams.update({"font.size": 10})

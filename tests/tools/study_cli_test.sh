@@ -13,11 +13,14 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 study="$src/scenarios/paper/study.yaml"
-args=(study "$study" --subjects 2 --tasks 1 --threads 2 --progress none --no-robustness)
+args=(study "$study" --subjects 2 --tasks 1 --threads 2 --progress lines --no-robustness)
 # Relative --out (the command is recorded in the report), so that a second run elsewhere makes
 # the same command line.
 out=$(cd "$work" && "$telos" "${args[@]}" --out a 2>&1) || fail "small study: $out"
 echo "$out" | grep -q "8 subjects, 136 trials" || fail "expected 8 subjects x 17 trials: $out"
+# --progress lines: one line per trained and per finished subject, with the rate and an ETA.
+[ "$(echo "$out" | grep -Ec '^study: (trained )?subject [0-9]/8 \([a-z0-9-]+\): [0-9]+ trials run, [0-9.]+ trials/s, ETA ([0-9hms]+|--)$')" -eq 16 ] ||
+  fail "expected 16 progress lines with an ETA: $out"
 [ -f "$work/a/report.md" ] || fail "no report.md"
 for f in fig6_correct_confident_pct_no_change fig6_correct_confident_pct_change \
          fig7_log_loss_no_change fig7_log_loss_change fig8_mean_log_loss \
@@ -59,6 +62,18 @@ mkdir "$work/svg" && cp "$db" "$work/svg/study.db"
 head -c 5 "$work/svg/figures/fig8_mean_log_loss.svg" | grep -q '<?xml' || fail "fig8 is not SVG"
 grep -q "figures/fig8_mean_log_loss.svg" "$work/svg/report.md" || fail "the report does not show the SVG"
 grep -q "n = 2" "$work/svg/figures/fig10_task_change.svg" || fail "fig10 does not state n"
+# Significance marks (*, **, *** or n.s.) above the cells the claims' tests decide (C8, C11, C12).
+marks() { grep -o '<text[^>]*>[^<]*</text>' "$work/svg/figures/$1.svg" |
+          grep -c '>\(\*\{1,3\}\|n\.s\.\)</text>'; }
+[ "$(marks fig10_task_change)" -ge 1 ] || fail "fig10 shows no significance marks"
+[ "$(marks fig9_own_vs_other_beta)" -ge 1 ] || fail "fig9 shows no significance marks"
+mkdir "$work/dpi" && cp "$db" "$work/dpi/study.db"
+"$telos" study --report-only --no-robustness --out "$work/dpi" --dpi 100 > /dev/null || fail "--dpi 100"
+/usr/bin/python3 -c "
+import sys; from PIL import Image
+im = Image.open(sys.argv[1]); assert round(im.info['dpi'][0]) == 100, im.info
+assert im.size == (800, 340), im.size
+" "$work/dpi/figures/fig9_own_vs_other_beta.png" || fail "--dpi 100: fig9 is not 100 dpi"
 out=$("$telos" study --report-only --out "$work/svg" --format gif 2>&1); [ $? -eq 2 ] || fail "--format gif"
 echo "$out" | grep -q -- "--format: expected png, pdf or svg" || fail "message for --format gif: $out"
 # The explanations are computed from the data: change the data, and they change.
