@@ -35,7 +35,9 @@ foreach(file __init__.py databases.py trial.py)
   configure_file(telos/${file} ${TELOS_PYTHON_DIR}/${file} COPYONLY)
 endforeach()
 
-set(TELOS_PYTHON_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages CACHE STRING
+# lib/python3/dist-packages, not ${CMAKE_INSTALL_LIBDIR}: configured for the /usr prefix, GNUInstallDirs
+# says lib/x86_64-linux-gnu, where Debian's Python does not look for modules.
+set(TELOS_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
     "where `cmake --install` puts the Python package, below the prefix")
 install(TARGETS telos_python LIBRARY DESTINATION ${TELOS_PYTHON_INSTALL_DIR}/telos
         COMPONENT python)

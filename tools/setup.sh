@@ -10,7 +10,7 @@ PACKAGES="
   librapidcheck-dev googletest libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev libsqlite3-dev sqlite3 nlohmann-json3-dev jq
   python3-matplotlib python3-numpy python3-scipy python3-pandas python3-statsmodels
-  libjs-three chromium
+  libjs-three chromium chromium-driver python3-selenium
   python3-yaml python3-pil
   pybind11-dev python3-pybind11 python3-pytest
   clang libclang-rt-14-dev

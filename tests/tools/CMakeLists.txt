@@ -68,6 +68,11 @@ add_test(NAME cli.infer_trace
                  $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.infer_trace PROPERTIES
                      ENVIRONMENT "MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120)
+# telos hil against the fake arm, then telos infer on its trace: the HIL run's own beliefs.
+add_test(NAME cli.infer_hil_trace
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/infer_hil_trace_test.sh $<TARGET_FILE:telos>
+                 $<TARGET_FILE:telos-fake-arm> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.infer_hil_trace PROPERTIES TIMEOUT 120)
 # docs/your-data.md's worked example runs as written (a synthetic rosbag, needs python3-rosbag).
 if(TARGET telos_hardware_ros)
   add_test(NAME cli.your_data_doc

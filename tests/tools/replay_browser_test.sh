@@ -4,8 +4,10 @@
 # loads with no errors; its scene holds the MICO's 11 link meshes, the table and every object,
 # and one mesh per goal; opened at #tick=K it shows row K's belief of every estimator and row K's
 # mode; a screenshot at the page's fixed camera has arm-coloured pixels inside the arm's box on
-# the page, and none there when the arm is hidden. Then: a trace with a fifth estimator, key
-# frames, the command's errors, stored sweep and study trials re-run, and a HIL trace.
+# the page, and none there when the arm is hidden; the reference path is drawn. The same page
+# driven through chromedriver (replay_scrubber_test.py: scrubber, step, selector, play), and a
+# rejected tick drawn and named. Then: a trace with a fifth estimator, key frames, the command's
+# errors, stored sweep and study trials re-run, and a HIL trace.
 #
 # Usage: replay_browser_test.sh TELOS SOURCE_DIR FAKE_ARM [SCREENSHOT_COPY.png]
 # The optional fourth argument keeps the screenshot (docs/figures/replay/replay.png is made so).
@@ -20,6 +22,7 @@ fake_pid=""
 trap '[ -n "$fake_pid" ] && kill "$fake_pid" 2> /dev/null; rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 command -v chromium > /dev/null || fail "chromium is not installed (tools/setup.sh installs it)"
+[ -x /usr/bin/chromedriver ] || fail "chromedriver is not installed (tools/setup.sh installs chromium-driver)"
 
 scenario="$src/scenarios/paper/task2-joystick.yaml"
 limit=trial.time_limit_s=4
@@ -126,6 +129,34 @@ print("page: %d link, %s object, %s goal meshes; %d arm pixels (%d hidden)"
       % (11, b["data-objects"], b["data-goals"], with_arm, without))
 EOF
 [ -n "$keep" ] && cp "$work/shot.png" "$keep"
+# The page at tick K shows the reference path planned for that stretch of the trial.
+grep -q 'data-reference-points="[1-9][0-9]*"' "$work/dom.html" || fail "no reference path at tick $K"
+
+# The same page driven as a user drives it (chromedriver): scrubber, step, selector, play.
+timeout -k 5 400 "$py" "$src/tests/tools/replay_scrubber_test.py" "$page" "$work/run/trace.csv" 150 \
+  "$objects" || fail "the page driven through chromedriver"
+
+# A rejected tick: the link is drawn red and the panel names the pair, at that tick only.
+mkdir -p "$work/hit"
+"$py" - "$work/run/trace.csv" "$work/hit/trace.csv" <<'EOF' || fail "hit: trace"
+import csv, sys
+rows = list(csv.reader(open(sys.argv[1], newline="")))
+col = {c: i for i, c in enumerate(rows[0])}
+r = rows[1 + 120]
+r[col["collision"]], r[col["collision_a"]], r[col["collision_b"]] = "1", "wrist_2", "table"
+csv.writer(open(sys.argv[2], "w", newline=""), lineterminator="\n").writerows(rows)
+EOF
+"$telos" replay "$work/hit/trace.csv" --scenario "$scenario" --set "$limit" --no-references \
+  --out "$work/hit.html" --quiet || fail "replay of a trace with a rejected tick"
+page="$work/hit.html"
+browse --dump-dom "tick=120" > "$work/hit.dom" || fail "hit: dump-dom"
+grep -q 'data-hit-link="wrist_2"' "$work/hit.dom" || fail "hit: wrist_2 is not drawn as hit"
+grep -q '<div id="collision">motion rejected: wrist_2 – table</div>' "$work/hit.dom" \
+  || fail "hit: the panel does not name the pair"
+browse --dump-dom "tick=121" > "$work/hit2.dom" || fail "hit: dump-dom 2"
+grep -q 'data-hit-link=""' "$work/hit2.dom" && grep -q '<div id="collision"></div>' "$work/hit2.dom" \
+  || fail "hit: tick 121 is shown as rejected"
+page="$work/replay.html"
 
 # Estimators come from the trace's columns: one more (rbii-2's columns copied under another
 # name) gets its own option, column and numbers.
@@ -163,9 +194,18 @@ page="$work/replay.html"
   --quiet || fail "key frames"
 [ "$(ls "$work/frames" | grep -c '^frame-.*\.png$')" -eq 2 ] || fail "expected two frames: $(ls "$work/frames")"
 "$py" -c "
-import matplotlib.image as m, sys
-h, w = m.imread('$work/frames/frame-000050.png').shape[:2]
-sys.exit(0 if w > 1000 and h > 1000 else 'frame is %dx%d, not 300 dpi' % (w, h))" || fail "frame size"
+import sys
+from PIL import Image
+im = Image.open('$work/frames/frame-000050.png')
+(w, h), dpi = im.size, im.info.get('dpi', (0, 0))
+ok = w > 1000 and h > 1000 and all(abs(d - 300) < 1 for d in dpi)
+sys.exit(0 if ok else 'frame is %dx%d at %s dpi, not 300 dpi' % (w, h, dpi))" || fail "frame size"
+# The same as SVG: a vector drawing with the arm's shapes in it.
+"$telos" replay "$work/run/trace.csv" --out "$work/r3.html" --frames 2 --png "$work/svg" --svg \
+  --no-references --quiet || fail "key frames as SVG"
+[ "$(ls "$work/svg")" = "frame-000200.svg" ] || fail "expected one SVG frame: $(ls "$work/svg")"
+grep -q '<svg' "$work/svg/frame-000200.svg" && [ "$(grep -c '<path' "$work/svg/frame-000200.svg")" -gt 20 ] \
+  || fail "the SVG frame draws nothing"
 
 # Errors: one line, exit 2.
 expect_error() {  # expect_error PATTERN ARGS...
@@ -250,7 +290,7 @@ rows=$(($(wc -l < "$work/hil/trace.csv") - 1))
 page="$work/hil.html"
 tick=$((rows / 2))
 browse --dump-dom "tick=$tick" > "$work/hil.dom" || fail "hil: dump-dom"
-grep -q "data-ready=\"1\" data-errors=\"0\" data-tick=\"$tick\"" "$work/hil.dom" \
+grep -q 'data-ready="1" data-errors="0"' "$work/hil.dom" && grep -q "data-tick=\"$tick\"" "$work/hil.dom" \
   || fail "hil: the page did not load cleanly at tick $tick"
 grep -E 'Uncaught|CONSOLE.*(Error|error)' "$work/chromium.log" && fail "a page logged errors"
 echo "replay: all checks passed"

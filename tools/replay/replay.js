@@ -8,7 +8,9 @@
 //   &play=1           start playing
 // After the first frame the body carries data-ready="1", the numbers of link, object and goal
 // meshes in the scene (data-links, data-objects, data-goals), and data-arm-bbox: the arm's
-// bounding box on the page in CSS pixels (x0,y0,x1,y1).
+// bounding box on the page in CSS pixels (x0,y0,x1,y1). Per tick it carries data-tick,
+// data-reference-points (points of the reference path drawn, 0 for none) and data-hit-link (the
+// link drawn red because the tick's motion was rejected, empty otherwise).
 (function () {
   'use strict';
   const D = TELOS_REPLAY;
@@ -314,6 +316,7 @@
     const hit = hitByTick.get(k);
     if (hit && linkIndex.has(hit.a)) linkMeshes[linkIndex.get(hit.a)].material.color.setHex(ARM_HIT_COLOUR);
     $('collision').textContent = hit ? 'motion rejected: ' + hit.a + ' \u2013 ' + hit.b : '';
+    document.body.dataset.hitLink = hit && linkIndex.has(hit.a) ? hit.a : '';
 
     const b = D.beliefs[state.estimator];
     const map = b.map[k];
@@ -334,6 +337,7 @@
     let active = -1;
     D.references.forEach(function (r, i) { if (r.tick <= k) active = i; });
     referenceLines.forEach(function (l, i) { l.visible = i === active; });
+    document.body.dataset.referencePoints = String(active >= 0 ? D.references[active].path.length : 0);
 
     const ee = new THREE.Vector3(D.ee[k][0], D.ee[k][1], D.ee[k][2]);
     [[uhArrow, D.uh[k]], [ubArrow, D.ub[k]]].forEach(function (pair) {
