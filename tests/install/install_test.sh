@@ -58,6 +58,9 @@ metrics=$(echo "$out" | sed -n 's/^metrics //p')
 echo "$out" | awk '/^p_left / { exit !($2 > 0.5 && $2 < 1) }' || fail "p_left not in (0.5, 1)"
 # The installed Python module (when the build has one) imports from the prefix and runs.
 pydir=$prefix/lib/python3/dist-packages
+if ls "$build"/python/telos/_telos*.so > /dev/null 2>&1 && [ ! -d "$pydir/telos" ]; then
+  fail "the build has the Python module but the prefix has no lib/python3/dist-packages/telos"
+fi
 if [ -d "$pydir/telos" ]; then
   PYTHONPATH=$pydir /usr/bin/python3 -c "
 import telos, sys

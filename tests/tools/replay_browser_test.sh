@@ -4,8 +4,8 @@
 # loads with no errors; its scene holds the MICO's 11 link meshes, the table and every object,
 # and one mesh per goal; opened at #tick=K it shows row K's belief of every estimator and row K's
 # mode; a screenshot at the page's fixed camera has arm-coloured pixels inside the arm's box on
-# the page, and none there when the arm is hidden; the reference path is drawn. The same page
-# driven through chromedriver (replay_scrubber_test.py: scrubber, step, selector, play), and a
+# the page, and none there when the arm is hidden; the reference path is drawn. An assisted
+# trial's page driven through chromedriver (replay_scrubber_test.py: scrubber, step, selector, play), and a
 # rejected tick drawn and named. Then: a trace with a fifth estimator, key frames, the command's
 # errors, stored sweep and study trials re-run, and a HIL trace.
 #
@@ -132,9 +132,14 @@ EOF
 # The page at tick K shows the reference path planned for that stretch of the trial.
 grep -q 'data-reference-points="[1-9][0-9]*"' "$work/dom.html" || fail "no reference path at tick $K"
 
-# The same page driven as a user drives it (chromedriver): scrubber, step, selector, play.
-timeout -k 5 400 "$py" "$src/tests/tools/replay_scrubber_test.py" "$page" "$work/run/trace.csv" 150 \
-  "$objects" || fail "the page driven through chromedriver"
+# An assisted trial's page driven as a user drives it (chromedriver): scrubber, step, selector,
+# play; its --set values come from its summary.
+"$telos" run "$scenario" --seed 3 --out "$work/assisted" --set "$limit" \
+  --set assistance.estimator=rbii-2 --quiet || fail "assisted run"
+"$telos" replay "$work/assisted/trace.csv" --out "$work/assisted.html" --quiet \
+  || fail "replay of the assisted run"
+timeout -k 5 400 "$py" "$src/tests/tools/replay_scrubber_test.py" "$work/assisted.html" \
+  "$work/assisted/trace.csv" 150 "$objects" || fail "the page driven through chromedriver"
 
 # A rejected tick: the link is drawn red and the panel names the pair, at that tick only.
 mkdir -p "$work/hit"

@@ -3,13 +3,16 @@
 chromium-driver and python3-selenium; the browser is started here and quit on every way out):
 the page loads with no console error; its scene holds the expected link, object and goal meshes;
 dragging the scrubber (a click on the slider, then arrow keys to the exact tick) to tick K shows
-trace row K's belief of every estimator and goal, its mode, operator state, true goal and α, and
-puts the belief plot's cursor at K; the step button shows row K+1; the estimator selector shows
-that estimator's MAP goal and confidence; play moves the tick on.
+trace row K's belief of every estimator and goal, its mode, operator state, true goal, the goal
+assistance pulls toward, α as a number and as the gauge's width, |u_h| and |u_blend|, and puts
+the belief plot's cursor at K (an assisted trial, so that α and u_blend are not u_h's); the step
+button shows row K+1; the estimator selector shows that estimator's MAP goal and confidence; play
+moves the tick on.
 
 usage: replay_scrubber_test.py PAGE.html TRACE.csv K OBJECTS
 """
 import csv
+import math
 import sys
 import tempfile
 import time
@@ -36,6 +39,8 @@ header = list(rows[0].keys())
 estimators = [c[:-4] for c in header if c.endswith(".map")]
 goals = [c[len(estimators[0]) + 3:] for c in header if c.startswith(estimators[0] + ".p.")]
 check(0 < K < len(rows) - 2, "K=%d is not inside the trace's %d rows" % (K, len(rows)))
+check(float(rows[K]["alpha"]) > 0 and rows[K]["assist_goal"],
+      "row %d has no assistance: replay an assisted trial" % K)
 
 
 def start_browser(profile):
@@ -73,7 +78,8 @@ def check_row(driver, k, estimator):
             check(abs(float(cell.get_attribute("data-p")) - want) <= 1e-12,
                   "tick %d: %s p(%s) = %s, row %r" % (k, e, g, cell.get_attribute("data-p"), want))
     for element_id, column in (("mode", "mode"), ("operator", "operator"),
-                               ("true-goal", "true_goal"), ("map", estimator + ".map")):
+                               ("true-goal", "true_goal"), ("assist-goal", "assist_goal"),
+                               ("map", estimator + ".map")):
         check(text(driver, element_id) == row[column],
               "tick %d: %s shows %r, row %r" % (k, element_id, text(driver, element_id),
                                                 row[column]))
@@ -81,6 +87,14 @@ def check_row(driver, k, estimator):
         check(abs(float(text(driver, element_id)) - float(row[column])) <= 1e-12,
               "tick %d: %s shows %r, row %r" % (k, element_id, text(driver, element_id),
                                                 row[column]))
+    gauge = driver.execute_script("return document.getElementById('alpha-bar').style.width")
+    # CSS keeps a few digits of the width.
+    check(gauge.endswith("%") and abs(float(gauge[:-1]) - 100 * float(row["alpha"])) <= 1e-3,
+          "tick %d: the alpha gauge is %s wide, alpha %s" % (k, gauge, row["alpha"]))
+    speed = lambda p: "%.3f" % math.hypot(*(float(row[p + c]) for c in ("_vx", "_vy", "_vz")))
+    want = "%s, %s m/s" % (speed("uh"), speed("ub"))
+    check(text(driver, "speeds") == want,
+          "tick %d: |u_h|, |u_blend| shows %r, row %r" % (k, text(driver, "speeds"), want))
 
 
 # The x of the belief plot's cursor: the column of the canvas that is black top to bottom.
