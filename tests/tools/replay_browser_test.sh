@@ -234,6 +234,8 @@ expect_error "the run had other --set values" "$work/run/trace.csv" --set "$limi
 cp -r "$work/run" "$work/old"
 jq 'del(.provenance)' "$work/run/summary.json" > "$work/old/summary.json"
 expect_error "the run had other --set values" "$work/old/trace.csv"
+expect_error "^telos: --png: expected --frames" "$work/run/trace.csv" --png "$work/f3"
+expect_error "^telos: --svg: expected --frames and --png" "$work/run/trace.csv" --svg
 expect_error "expected times in seconds" "$work/run/trace.csv" --set "$limit" --frames 1,x \
   --png "$work/f2"
 mkdir -p "$work/bad"

@@ -124,6 +124,10 @@ void run(const ReplayArgs& a, int* exit_code) {
   std::vector<ts::Override> overrides;
   for (const auto& s : a.sets) overrides.push_back(ts::parse_override(s));
   if (!a.frames.empty() && a.png.empty()) throw InputError({"--frames"}, "expected --png DIR too");
+  if (a.frames.empty() && !a.png.empty()) {
+    throw InputError({"--png"}, "expected --frames t1,t2,... too (the times of the key frames)");
+  }
+  if (a.svg && a.png.empty()) throw InputError({"--svg"}, "expected --frames and --png DIR too");
   const auto assets = ts::load_replay_assets(a.assets, a.three_js);
   const bool needs_scratch = !a.db.empty() && a.trial_out.empty();
   std::string scratch_template = (fs::temp_directory_path() / "telos-replay-XXXXXX").string();
