@@ -123,6 +123,10 @@ void write_frames(const ReplayArgs& a, const nlohmann::json& data, int* exit_cod
 void run(const ReplayArgs& a, int* exit_code) {
   const std::vector<ts::Override> overrides = telos::cli::parse_set_options(a.sets);
   if (!a.frames.empty() && a.png.empty()) throw InputError({"--frames"}, "expected --png DIR too");
+  if (a.frames.empty() && !a.png.empty()) {
+    throw InputError({"--png"}, "expected --frames t1,t2,... too (the times of the key frames)");
+  }
+  if (a.svg && a.png.empty()) throw InputError({"--svg"}, "expected --frames and --png DIR too");
   const auto assets = ts::load_replay_assets(a.assets, a.three_js);
   const bool needs_scratch = !a.db.empty() && a.trial_out.empty();
   std::string scratch_template = (fs::temp_directory_path() / "telos-replay-XXXXXX").string();
