@@ -35,9 +35,14 @@ groups:
       switch_time_sip_n_puff_s: {normal: [0.9, 0.15], range: [0.45, 1.8]}
 # Every claim's verdict is also judged at these settings (docs/study.md, "Robustness"): other
 # study seeds, a grid of the memory-based estimator's cost scale λ (1/m) and RBII's proximity
-# scale κ (1/m) around the defaults, and each operator model (today the scenarios' own).
+# scale κ (1/m) around the defaults, and each operator model: the study's own (the scenarios'
+# boltzmann), then the two human-grounded models with the profile calibrated on recorded
+# gamepad users (docs/realism.md) for the novices; end users keep their profile.
 robustness:
   seeds: [1, 9173, 4421]
   memory_cost_scale: [30, 100, 300]
   kappa: [1, 2, 4]
-  operators: [boltzmann]
+  operators:
+    - boltzmann
+    - {name: calibrated-submovement, model: submovement, profile: {novice: calibrated-gamepad}}
+    - {name: calibrated-correlated, model: correlated, profile: {novice: calibrated-gamepad}}

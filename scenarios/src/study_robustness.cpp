@@ -33,14 +33,37 @@ std::vector<double> read_positive_list(const YamlNode& node) {
   return out;
 }
 
-StudyOperatorModel read_operator(const YamlNode& node) {
+/// `profile:` of an operator entry: one profile for every group, or a map {group: profile}.
+std::vector<GroupProfile> read_profiles(const YamlNode& node,
+                                        const std::vector<std::string>& groups) {
+  const auto profile_of = [](const YamlNode& value) {
+    return value.as_choice({"novice", "end-user", "calibrated-gamepad"});
+  };
+  if (node.is_scalar()) return {{"", profile_of(node)}};
+  if (!node.is_map()) node.fail("expected a profile, or a map {group: profile}");
+  std::vector<GroupProfile> out;
+  for (const auto& group : node.keys()) {
+    if (std::find(groups.begin(), groups.end(), group) == groups.end()) {
+      node.at(group).fail("no group '" + group + "' in the study's groups");
+    }
+    out.push_back({group, profile_of(node.at(group))});
+  }
+  if (out.empty()) node.fail("expected a profile, or a map {group: profile}");
+  return out;
+}
+
+StudyOperatorModel read_operator(const YamlNode& node, const std::vector<std::string>& groups) {
   StudyOperatorModel m;
   if (node.is_scalar()) {
     m.name = node.as_string();
   } else {
-    node.expect_keys({"name", "set"});
+    node.expect_keys({"name", "model", "profile", "set"});
     node.require_keys({"name"});
     m.name = node.at("name").as_string();
+    if (auto model = node.find("model")) {
+      m.model = model->as_choice({"boltzmann", "submovement", "correlated"});
+    }
+    if (auto profile = node.find("profile")) m.profiles = read_profiles(*profile, groups);
     if (auto set = node.find("set")) {
       if (!set->is_map()) set->fail("expected a map {scenario.key: value}");
       for (const auto& key : set->keys()) m.settings.push_back({key, set->at(key).as_string()});
@@ -75,7 +98,7 @@ std::string scope_name(VariantScope scope) {
 
 }  // namespace
 
-StudyRobustness read_robustness(const YamlNode& node) {
+StudyRobustness read_robustness(const YamlNode& node, const std::vector<std::string>& groups) {
   if (!node.is_map()) node.fail("expected a map {seeds, memory_cost_scale, kappa, operators}");
   node.expect_keys({"seeds", "memory_cost_scale", "kappa", "operators"});
   StudyRobustness r;
@@ -92,14 +115,17 @@ StudyRobustness read_robustness(const YamlNode& node) {
   if (auto k = node.find("kappa")) r.kappas = read_positive_list(*k);
   if (auto ops = node.find("operators")) {
     for (const auto& e : ops->elements()) {
-      r.operators.push_back(read_operator(e));
+      r.operators.push_back(read_operator(e, groups));
       for (std::size_t k = 0; k + 1 < r.operators.size(); ++k) {
         if (r.operators[k].name == r.operators.back().name) e.fail("operator model listed twice");
       }
-    }
-    if (!r.operators.empty() && !r.operators.front().settings.empty()) {
-      ops->at(std::size_t{0})
-          .fail("the first operator model is the scenarios' own: expected no 'set'");
+      const bool first = r.operators.size() == 1;
+      if (first && !r.operators.back().is_own()) {
+        e.fail("the first operator model is the study's own: expected a name only");
+      }
+      if (!first && r.operators.back().is_own()) {
+        e.fail("expected model, profile or set: what makes this operator model differ");
+      }
     }
   }
   return r;
@@ -149,7 +175,15 @@ StudySpec variant_spec(const StudySpec& base, const StudyVariant& variant) {
     s.settings.push_back({kKappaKey, variant.value});
   } else if (variant.axis == "operator") {
     for (const auto& m : base.robustness.operators) {
-      if (m.name == variant.value) s.settings = m.settings;
+      if (m.name != variant.value) continue;
+      // After the subjects' own keys in every cell, so the model replaces the population's.
+      if (!m.model.empty()) s.settings.push_back({"operator.model", m.model});
+      for (const auto& o : m.settings) s.settings.push_back(o);
+      for (const auto& p : m.profiles) {
+        for (auto& g : s.groups) {
+          if (p.group.empty() || p.group == g.name) g.profile = p.profile;
+        }
+      }
     }
   }
   if (variant.scope == VariantScope::kStageOne) s.assisted.clear();
@@ -166,8 +200,19 @@ StudySpec variant_spec(const StudySpec& base, const StudyVariant& variant) {
     identity += '=';
     identity += o.value;
   }
+  for (std::size_t g = 0; g < s.groups.size(); ++g) {
+    if (s.groups[g].profile == base.groups[g].profile) continue;
+    identity += "\nprofile:";
+    identity += s.groups[g].name;
+    identity += '=';
+    identity += s.groups[g].profile;
+  }
   s.content_hash = hex_id(hash_name(identity));
   return s;
+}
+
+void check_robustness(const StudyPlan& plan) {
+  for (const auto& v : robustness_variants(plan)) (void)plan_study(variant_spec(plan.spec, v));
 }
 
 RobustnessReport run_robustness(const StudyPlan& plan, const std::filesystem::path& out,
@@ -191,6 +236,9 @@ RobustnessReport run_robustness(const StudyPlan& plan, const std::filesystem::pa
     tables.set_info("memory_cost_scale",
                     own([](const Scenario& s) { return s.inference.memory_cost_scale; }));
     tables.set_info("kappa", own([](const Scenario& s) { return s.inference.kappa; }));
+    if (!plan.spec.robustness.operators.empty()) {
+      tables.set_info("operator", plan.spec.robustness.operators.front().name);
+    }
   }
   for (std::size_t k = 0; k < variants.size(); ++k) {
     const StudyVariant& v = variants[k];

@@ -237,7 +237,9 @@ StudySpec read_study(const YamlNode& root, const std::filesystem::path& path,
   }
 
   if (auto r = root.find("robustness")) {
-    s.robustness = read_robustness(*r);
+    std::vector<std::string> group_names;
+    for (const auto& g : s.groups) group_names.push_back(g.name);
+    s.robustness = read_robustness(*r, group_names);
     const auto& fit = s.training.fit;
     if (r->has("kappa") && std::find(fit.begin(), fit.end(), "kappa") != fit.end()) {
       r->at("kappa").fail("kappa is fitted per subject (training.fit), which would replace it");

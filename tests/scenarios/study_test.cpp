@@ -333,7 +333,7 @@ TEST(StudyRobustness, TheSectionIsReadAndBadEntriesNameTheKey) {
   EXPECT_THAT(bad("robustness: {kappa: [0]}\n"), HasSubstr("robustness.kappa[0]"));
   EXPECT_THAT(bad("robustness: {seeds: [1, 1]}\n"), HasSubstr("seed listed twice"));
   EXPECT_THAT(bad("robustness: {operators: [{name: x, set: {operator.goal: a}}]}\n"),
-              HasSubstr("the scenarios' own"));
+              HasSubstr("the study's own"));
 }
 
 TEST(StudyRobustness, VariantsLeaveOutTheStudysOwnSettingAndLambdaStopsAfterStageOne) {
@@ -360,6 +360,38 @@ TEST(StudyRobustness, VariantsLeaveOutTheStudysOwnSettingAndLambdaStopsAfterStag
   const StudyPlan seed = plan_study(variant_spec(plan.spec, variants[0]));
   EXPECT_NE(seed.trials[0].seed, plan.trials[0].seed);
   EXPECT_EQ(lambda.trials[0].seed, plan.trials[0].seed);
+}
+
+const std::string kOperators =
+    "robustness:\n  operators:\n    - boltzmann\n"
+    "    - {name: cal, model: submovement, profile: {novice: calibrated-gamepad}}\n"
+    "    - {name: corr, model: correlated, profile: end-user}\n";
+
+TEST(StudyRobustness, OperatorModelsNameAModelAndGroupProfilesAndBadOnesNameTheKey) {
+  const auto dir = scratch();
+  const StudySpec s = load_study(write_study(dir, tiny_study(kOneNovice) + kOperators));
+  ASSERT_EQ(s.robustness.operators.size(), 3u);
+  EXPECT_TRUE(s.robustness.operators[0].is_own());
+  const StudyOperatorModel& cal = s.robustness.operators[1];
+  EXPECT_EQ(cal.model, "submovement");
+  ASSERT_EQ(cal.profiles.size(), 1u);
+  EXPECT_EQ(cal.profiles[0].group, "novice");
+  EXPECT_EQ(cal.profiles[0].profile, "calibrated-gamepad");
+  EXPECT_EQ(s.robustness.operators[2].profiles[0].group, "");  // one profile: every group
+  const auto bad = [&](const std::string& entry) {
+    return error_of([&] {
+      (void)load_study(write_study(
+          dir, tiny_study(kOneNovice) + "robustness:\n  operators: [boltzmann, " + entry + "]\n",
+          "bad.yaml"));
+    });
+  };
+  const std::string at = "bad\\.yaml:[0-9]+:[0-9]+: robustness\\.operators\\[1\\]";
+  EXPECT_THAT(bad("{name: x, model: log}"), ContainsRegex(at + "\\.model: expected"));
+  EXPECT_THAT(bad("{name: x, profile: {expert: novice}}"),
+              ContainsRegex(at + "\\.profile\\.expert: no group 'expert'"));
+  EXPECT_THAT(bad("{name: x, profile: pro}"), ContainsRegex(at + "\\.profile: expected"));
+  EXPECT_THAT(bad("{name: x}"), ContainsRegex(at + ": expected model, profile or set"));
+  EXPECT_THAT(bad("boltzmann"), HasSubstr("listed twice"));
 }
 
 /// Stage-one metrics of `db`'s trials, by cell: name -> value.
@@ -431,6 +463,49 @@ TEST(StudyRobustness, RunsAreListedInTheStudyAndAResumeRunsOnlyTraining) {
   auto variant = ResultsDatabase::open(dir / "robustness" / "lambda-30" / "study.db");
   EXPECT_EQ(variant.trial_count(), 7u);
   EXPECT_THAT(StudyTables(variant).dump(), HasSubstr("memory_cost_scale=30"));
+}
+
+TEST(StudyRobustness, AnOperatorRunGivesEveryTrialItsModelAndTheGroupsItsProfile) {
+  const auto dir = scratch();
+  const StudyPlan plan =
+      plan_study(load_study(write_study(dir, tiny_study(kOneNovice) + kOperators)));
+  const auto variants = robustness_variants(plan);
+  ASSERT_EQ(variants.size(), 2u);
+  EXPECT_EQ(variants[0].name, "operator-cal");
+  EXPECT_EQ(variants[0].scope, VariantScope::kAllStages);
+  EXPECT_NO_THROW(check_robustness(plan));
+  const StudySpec spec = variant_spec(plan.spec, variants[0]);
+  EXPECT_NE(spec.content_hash, plan.spec.content_hash);
+  EXPECT_NE(spec.content_hash, variant_spec(plan.spec, variants[1]).content_hash);
+  const StudyPlan cal = plan_study(spec);
+  ASSERT_EQ(cal.trials.size(), plan.trials.size());
+  for (std::size_t c = 0; c < cal.trials.size(); ++c) {
+    EXPECT_EQ(cal.trials[c].seed, plan.trials[c].seed);  // the same subjects and trials
+    const auto ov = cal.scenario_overrides(c, 2.0);
+    const auto value_of = [&](const std::string& key) {
+      std::string v;
+      for (const auto& o : ov) {
+        if (o.path == key) v = o.value;  // the last one is the one that counts
+      }
+      return v;
+    };
+    EXPECT_EQ(value_of("operator.model"), "submovement");
+    EXPECT_EQ(value_of("operator.profile"), "calibrated-gamepad");
+    EXPECT_EQ(value_of("operator.params.beta_true"),
+              format_double(plan.subjects[0].params[0].second));  // the drawn value stays
+  }
+  // The model reaches the simulation: the operator moves otherwise, so stage one differs.
+  auto base_db = ResultsDatabase::open(dir / "base.db");
+  (void)run_study(plan, base_db, quiet(2));
+  auto cal_db = ResultsDatabase::open(dir / "cal.db");
+  (void)run_study(cal, cal_db, quiet(2));
+  const auto base = stage_one(base_db, plan);
+  const auto moved = stage_one(cal_db, cal);
+  ASSERT_EQ(base.size(), moved.size());
+  int differ = 0;
+  for (const auto& [cell, metrics] : base)
+    differ += metrics.at("task.time_s") != moved.at(cell).at("task.time_s");
+  EXPECT_EQ(differ, static_cast<int>(base.size()));
 }
 
 TEST(StudyRunner, OneAndTwoThreadsStoreTheSameStudyAndAResumeRunsNothing) {

@@ -192,15 +192,18 @@ def own_beta_measure(trials, data):
 
 
 def beta_interface_measure(trials, data):
-    """C9: β* of joystick subjects against Sip-N-Puff subjects: difference of medians,
-    Mann-Whitney U."""
+    """C9: β* of joystick subjects against Sip-N-Puff subjects, on medians: the Hodges-Lehmann
+    shift (the median of every joystick - Sip-N-Puff difference) with its distribution-free
+    95 % interval, and the Mann-Whitney U test's p. A few Sip-N-Puff fits near the top of the
+    search range would dominate a mean."""
     s = data["subjects"]
     s = s[s.subject.isin(set(trials.subject))]
     a, b = s[s.interface == "joystick"].beta_star, s[s.interface == "sip-n-puff"].beta_star
     r = empty_result()
-    r["effect"], r["p"] = st.mann_whitney(a.values, b.values)
-    r["n"], r["test"], r["vs"] = len(a) + len(b), "Mann-Whitney", "median"
-    r["all_lo_positive"] = not math.isnan(r["p"]) and r["p"] < ALPHA and r["effect"] > 0
+    r["effect"], r["lo"], r["hi"] = st.hodges_lehmann(a.values, b.values)
+    r["p"] = st.mann_whitney(a.values, b.values)[1]
+    r["n"], r["test"] = len(a) + len(b), "Mann-Whitney"
+    r["all_lo_positive"] = not math.isnan(r["lo"]) and r["lo"] > 0
     return r
 
 
@@ -272,8 +275,8 @@ CLAIMS = [
           "(p < 0.001, Fig. 9), and than the best single population beta",
           "stage one, all trials", "nats", True, ["group", "interface"], own_beta_measure),
     Claim("C9", "beta* is higher for 3-axis joystick than for Sip-N-Puff subjects (§6.3.2; "
-          "medians, Mann-Whitney)", "all subjects (between interfaces)", "1/rad", False, [],
-          beta_interface_measure),
+          "Hodges-Lehmann shift, Mann-Whitney)", "all subjects (between interfaces)", "1/rad",
+          False, [], beta_interface_measure),
     Claim("C10", "Sip-N-Puff is slower than the joystick (task time, p < 0.05, Fig. 10)",
           "stage one (between interfaces)", "s", True, ["group"], interface_time_measure),
     Claim("C11", "Assistance (RBII-1 and RBII-2) is faster than teleoperation in all scenarios "

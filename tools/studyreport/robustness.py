@@ -33,8 +33,10 @@ def settings(data):
 
     base = {"seed": str(data["seed"]), "memory_cost_scale": own_value(data, "memory_cost_scale"),
             "kappa": own_value(data, "kappa")}
+    own_operator = data["info"].get("operator")
     out = [("study", f"seed {base['seed']}, λ {base['memory_cost_scale']}, "
-            f"κ {base['kappa']}", lambda: data, {})]
+            f"κ {base['kappa']}" + (f", {own_operator}" if own_operator else ""), lambda: data,
+            {})]
     for v in by_axis.get("seed", []):
         out.append(("seed", f"seed {v['value']}", lambda v=v: db(v), {}))
     lambdas = [None] + by_axis.get("memory_cost_scale", [])

@@ -1,6 +1,6 @@
 """The study's statistics, written out so that each can be checked by hand: 95 % t-intervals,
-paired and Welch's t-tests, Mann-Whitney U on medians, a one-factor repeated-measures ANOVA and
-Bonferroni's adjustment. A p-value that cannot be computed is nan, and `no_variance` tells why
+paired and Welch's t-tests, Mann-Whitney U with the Hodges-Lehmann shift and its interval, a
+one-factor repeated-measures ANOVA and Bonferroni's adjustment. A p-value that cannot be computed is nan, and `no_variance` tells why
 when every difference is the same number (a t-test then has no variance to divide by)."""
 import math
 
@@ -66,6 +66,59 @@ def mann_whitney(a, b):
     if np.all(np.concatenate([a, b]) == a[0]):
         return effect, math.nan
     return effect, float(stats.mannwhitneyu(a, b, alternative="two-sided").pvalue)
+
+
+def u_counts(m, n):
+    """The exact null distribution of the Mann-Whitney U (the number of pairs in which the
+    first sample's value is above the second's) for samples of m and n values without ties:
+    counts[u] is how many of the C(m + n, m) equally likely orderings give U = u. The largest
+    of the m + n values is either the first sample's (above all n: adds n to U) or the
+    second's (adds 0), so c(i, j, u) = c(i - 1, j, u - j) + c(i, j - 1, u)."""
+    prev = [[1] for _ in range(n + 1)]  # i = 0: U = 0 whatever j
+    for i in range(1, m + 1):
+        cur = [[1]]  # j = 0: U = 0
+        for j in range(1, n + 1):
+            c = [0] * (i * j + 1)
+            for u, k in enumerate(prev[j]):
+                c[u + j] += k
+            for u, k in enumerate(cur[j - 1]):
+                c[u] += k
+            cur.append(c)
+        prev = cur
+    return prev[n]
+
+
+# Above this many pairs the exact distribution (O((mn)^2) work) gives way to the normal one.
+EXACT_PAIRS = 1000
+
+
+def hodges_lehmann(a, b, level=0.95):
+    """The Hodges-Lehmann shift of a against b -- the median of the m n differences a_i - b_j --
+    with its distribution-free interval (Moses): the k-th smallest and k-th largest difference,
+    k the largest with P(U <= k - 1) <= (1 - level) / 2 under the exact null distribution of U
+    (the normal approximation above EXACT_PAIRS pairs). The interval excludes 0 exactly when
+    the exact two-sided Mann-Whitney test rejects at 1 - level (tie-free data). Returns
+    (shift, low, high); nan bounds when the samples are too small for any interval."""
+    a, b = finite(a), finite(b)
+    m, n = len(a), len(b)
+    if not m or not n:
+        return math.nan, math.nan, math.nan
+    d = np.sort(np.subtract.outer(a, b).ravel())
+    shift = float(np.median(d))
+    alpha = (1.0 - level) / 2.0
+    if m * n <= EXACT_PAIRS:
+        counts = u_counts(m, n)
+        total = sum(counts)
+        k, below = 0, 0
+        while k < len(counts) and (below + counts[k]) / total <= alpha:
+            below += counts[k]
+            k += 1
+    else:
+        z = float(stats.norm.ppf(1.0 - alpha))
+        k = int(math.floor(m * n / 2.0 - z * math.sqrt(m * n * (m + n + 1) / 12.0)))
+    if k < 1:
+        return shift, math.nan, math.nan
+    return shift, float(d[k - 1]), float(d[m * n - k])
 
 
 def rm_anova(table):

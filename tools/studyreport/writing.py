@@ -114,7 +114,9 @@ CLAIMS_INTRO = (
     "Each claim is judged in every cell where the paper makes it: (group, interface), and for "
     "the task measures also with and without change of intent. Effect: the simulated "
     "difference in the paper's direction (positive = as the paper says), the smallest over the "
-    "comparisons the claim makes (*vs*), with its 95 % interval over subjects (subject means). "
+    "comparisons the claim makes (*vs*), with its 95 % interval over subjects (subject means); "
+    "for beta* between interfaces (C9) the Hodges-Lehmann shift, the median of every joystick "
+    "minus Sip-N-Puff difference, with its distribution-free interval. "
     "p: the largest Bonferroni-adjusted pairwise p (paired t-test; Welch's t-test or "
     "Mann-Whitney U between interfaces), \"no variance\" when every paired difference is the same "
     "number. A claim the paper tests holds in a cell when the effect is positive with p < 0.05 "
@@ -131,10 +133,9 @@ SCOPE = [
     "goal. The simulation has no human observers.",
     "* **Fig. 11 and Table 1 (subjective ratings)**: questionnaires of the subjects about the "
     "assistance. Simulated subjects have no opinions.",
-    "* Differences between the paper's real subjects and the simulated operator model (its "
-    "Boltzmann-rational commands, reaction delay, tremor and mode switching) are a modelling "
-    "choice; the robustness table shows which verdicts depend on the operator model's settings "
-    "that the study varies.",
+    "* Differences between the paper's real subjects and the simulated operators (how they "
+    "command, react, tremble and switch modes) are a modelling choice; the robustness table "
+    "shows which verdicts change with the operator models the study file lists.",
 ]
 
 

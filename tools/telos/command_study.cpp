@@ -163,6 +163,7 @@ void run(const StudyArgs& args, int* exit_code) {
   }
   const ts::StudySpec spec = ts::load_study(args.study, overrides);
   const ts::StudyPlan plan = ts::plan_study(spec);
+  if (!args.no_robustness) ts::check_robustness(plan);  // its errors before any trial runs
   std::error_code ec;
   fs::create_directories(out, ec);
   if (ec) throw InputError({out.string()}, "cannot create the folder: " + ec.message());

@@ -73,6 +73,48 @@ class BetweenTests(unittest.TestCase):
         self.assertEqual(effect, -3.0)
         self.assertAlmostEqual(p, 0.1, places=12)
 
+    def test_u_distribution_by_hand_and_by_enumeration(self):
+        # m = n = 2: the C(4, 2) = 6 orderings give U = 0, 1, 2, 2, 3, 4.
+        self.assertEqual(st.u_counts(2, 2), [1, 1, 2, 1, 1])
+        # Every ordering of 4 + 5 values: U = pairs with the first sample above the second.
+        import itertools
+        counts = [0] * 21
+        for first in itertools.combinations(range(9), 4):
+            counts[sum(1 for x in first for y in set(range(9)) - set(first) if x > y)] += 1
+        self.assertEqual(st.u_counts(4, 5), counts)
+        # The 5 % two-sided critical U of the printed tables for m = n = 5 is 2.
+        c = st.u_counts(5, 5)
+        self.assertLessEqual(sum(c[:3]) / 252, 0.025)
+        self.assertGreater(sum(c[:4]) / 252, 0.025)
+
+    def test_hodges_lehmann_by_hand(self):
+        # Differences (5..8) - (1..4): 1, 2, 2, 3, 3, 3, 4 x 4, 5, 5, 5, 6, 6, 7; median 4.
+        # m = n = 4: P(U <= 0) = 1/70 <= 0.025 < P(U <= 1) = 2/70, so k = 1: [min, max].
+        self.assertEqual(st.hodges_lehmann([5.0, 6.0, 7.0, 8.0], [1.0, 2.0, 3.0, 4.0]),
+                         (4.0, 1.0, 7.0))
+        # m = n = 3: P(U <= 0) = 1/20 > 0.025: no interval at 95 %.
+        shift, lo, hi = st.hodges_lehmann([1.0, 2.0, 3.0], [4.0, 5.0, 6.0])
+        self.assertEqual(shift, -3.0)
+        self.assertTrue(math.isnan(lo) and math.isnan(hi))
+
+    def test_hodges_lehmann_interval_excludes_zero_when_the_exact_test_rejects(self):
+        from scipy import stats
+        rng = np.random.default_rng(11)
+        agree = {True: 0, False: 0}
+        for _ in range(100):
+            a, b = rng.normal(size=7) + rng.uniform(0.0, 2.5), rng.normal(size=8)
+            _, lo, hi = st.hodges_lehmann(a, b)
+            rejects = stats.mannwhitneyu(a, b, method="exact").pvalue <= 0.05
+            self.assertEqual(lo > 0 or hi < 0, rejects)
+            agree[rejects] += 1
+        self.assertGreater(min(agree.values()), 10)  # both outcomes were exercised
+
+    def test_hodges_lehmann_normal_approximation_for_many_pairs(self):
+        # 40 x 40 = 1600 pairs: k = floor(800 - 1.959964 * sqrt(1600 * 81 / 12)) = 596.
+        a, b = np.arange(40.0) + 0.5, np.arange(40.0)
+        d = np.sort(np.subtract.outer(a, b).ravel())
+        self.assertEqual(st.hodges_lehmann(a, b), (0.5, d[595], d[1600 - 596]))
+
     def test_mann_whitney_all_equal_is_no_test(self):
         effect, p = st.mann_whitney([2.0, 2.0], [2.0, 2.0, 2.0])
         self.assertEqual(effect, 0.0)
@@ -148,6 +190,27 @@ class ClaimLogic(unittest.TestCase):
         self.assertEqual(cl.verdict_of(c, [cl.Outcome.HOLDS, cl.Outcome.AGAINST]),
                          cl.Verdict.PARTLY)
         self.assertEqual(cl.verdict_of(c, [cl.Outcome.NO_DATA]), cl.Verdict.NO_DATA)
+
+    def test_beta_between_interfaces_is_judged_on_its_shift_interval(self):
+        def result(joystick, sip):
+            betas = [("joystick", b) for b in joystick] + [("sip-n-puff", b) for b in sip]
+            subjects = pd.DataFrame([{"subject": f"s{k}", "interface": i, "beta_star": b}
+                                     for k, (i, b) in enumerate(betas)])
+            trials = pd.DataFrame({"subject": subjects.subject})
+            return cl.beta_interface_measure(trials, {"subjects": subjects})
+        c9 = next(c for c in cl.CLAIMS if c.id == "C9")
+        # Every joystick beta* above every Sip-N-Puff one (m = n = 5, k = 3): of the 25
+        # differences 0.25, 0.5, 1, 1.25, 1.5, 2, 2, 2.25, 2.5, 3, 3, 3, 3.25, ..., 6, 6, 7 the
+        # 13th is 3.25, the 3rd smallest 1 and the 3rd largest 6.
+        r = result([4.0, 5.0, 6.0, 7.0, 8.0], [1.0, 2.0, 3.0, 3.5, 3.75])
+        self.assertEqual((r["effect"], r["lo"], r["hi"]), (3.25, 1.0, 6.0))
+        self.assertEqual(cl.cell_outcome(c9, r), cl.Outcome.HOLDS)
+        # One Sip-N-Puff fit at the top of the range: the shift stays positive (0.5) but its
+        # interval spans 0: direction only.
+        r = result([2.0, 5.0, 6.0, 1.0, 8.0], [1.5, 2.5, 3.0, 3.5, 20.0])
+        self.assertGreater(r["effect"], 0)
+        self.assertLess(r["lo"], 0)
+        self.assertEqual(cl.cell_outcome(c9, r), cl.Outcome.DIRECTION)
 
     def test_censored_pairs_leave_the_comparison(self):
         rows = []

@@ -14,11 +14,26 @@ struct StudySpec;
 struct StudyPlan;
 struct StudyOptions;
 
-/// An operator model of the robustness table: a name and the scenario keys that select it
-/// (none for the scenarios' own operator, `boltzmann`).
+/// The profile a robustness run's subjects of one group start from (their drawn parameters
+/// are applied on top of it, as in the study).
+struct GroupProfile {
+  std::string group;    ///< a group's name; empty: every group
+  std::string profile;  ///< an operator profile (docs/operator.md), e.g. "calibrated-gamepad"
+};
+
+/// An operator model of the robustness table: a name, the model and profiles it gives the
+/// subjects, and any further scenario keys. None of them for the study's own operators (the
+/// first entry), which are not run again.
 struct StudyOperatorModel {
-  std::string name;                ///< e.g. "boltzmann"; names the table's row
-  std::vector<Override> settings;  ///< scenario keys set on every trial of the model's run
+  std::string name;                    ///< e.g. "calibrated-submovement"; names the column
+  std::string model;                   ///< `operator.model` of every trial; empty: unchanged
+  std::vector<GroupProfile> profiles;  ///< the groups' profiles replaced, in file order
+  std::vector<Override> settings;      ///< scenario keys set on every trial of the model's run
+
+  /// True when the entry changes nothing: the study's own operators.
+  [[nodiscard]] bool is_own() const {
+    return model.empty() && profiles.empty() && settings.empty();
+  }
 };
 
 /// The `robustness:` section of a study file (docs/study.md): the settings every claim's
@@ -27,7 +42,7 @@ struct StudyRobustness {
   std::vector<std::uint64_t> seeds;        ///< study seeds (the run's own seed is added)
   std::vector<double> memory_cost_scales;  ///< λ values (1/m), the memory estimator's cost scale
   std::vector<double> kappas;              ///< κ values (1/m), the proximity scale of RBII-1/2
-  std::vector<StudyOperatorModel> operators;  ///< operator models; the first is the scenarios' own
+  std::vector<StudyOperatorModel> operators;  ///< operator models; the first is the study's own
 
   /// True when the section names no setting besides the study's own.
   [[nodiscard]] bool empty() const {
@@ -49,9 +64,11 @@ struct StudyVariant {
   VariantScope scope = VariantScope::kAllStages;
 };
 
-/// Reads a `robustness:` map (keys `seeds`, `memory_cost_scale`, `kappa`, `operators`). Throws
+/// Reads a `robustness:` map (keys `seeds`, `memory_cost_scale`, `kappa`, `operators`) of a
+/// study whose groups are `groups` (the names a `profile:` map may use). Throws
 /// `telos::InputError` naming file:line:column and key for anything else.
-[[nodiscard]] StudyRobustness read_robustness(const YamlNode& node);
+[[nodiscard]] StudyRobustness read_robustness(const YamlNode& node,
+                                              const std::vector<std::string>& groups);
 
 /// The runs the robustness table needs beyond the study itself, in table order. A value equal
 /// to the study's own (its seed; λ and κ of every scenario file it names; the first operator
@@ -61,9 +78,15 @@ struct StudyVariant {
 /// (stage one is unassisted: its motion is the same under every λ and κ).
 [[nodiscard]] std::vector<StudyVariant> robustness_variants(const StudyPlan& plan);
 
-/// The study of `variant`: `base` with its seed or one scenario key changed on every trial,
-/// stage two dropped for `VariantScope::kStageOne`, and a content hash of its own.
+/// The study of `variant`: `base` with its seed, one scenario key or its operator model (model,
+/// group profiles, keys) changed on every trial, stage two dropped for
+/// `VariantScope::kStageOne`, and a content hash of its own.
 [[nodiscard]] StudySpec variant_spec(const StudySpec& base, const StudyVariant& variant);
+
+/// Plans every run of `robustness_variants(plan)` and drops the plans, so that a setting the
+/// operator model cannot take (e.g. a drawn parameter outside what a replaced profile allows)
+/// is an error before any trial runs. Throws `telos::InputError` as `plan_study`.
+void check_robustness(const StudyPlan& plan);
 
 /// What the robustness runs did.
 struct RobustnessReport {
