@@ -250,6 +250,18 @@ class RobustnessSummary(unittest.TestCase):
         turned = [False, False] + [c[3]["λ"] == "300" for c in self.CHOSEN[2:]]
         self.assertEqual(rb.turning_points(self.CHOSEN, turned), ["λ 300 (at every κ)"])
 
+    def test_the_study_column_names_its_operators_and_each_operator_run_has_a_column(self):
+        data = {"seed": 1, "path": "/nowhere/study.db",
+                "info": {"robustness": "seed-9 seed 9 all-stages\n"
+                                       "operator-cal operator cal all-stages\n",
+                         "memory_cost_scale": "100", "kappa": "2", "operator": "boltzmann"}}
+        chosen = rb.settings(data)
+        self.assertEqual([c[1] for c in chosen],
+                         ["seed 1, λ 100, κ 2, boltzmann", "seed 9", "operator cal"])
+        self.assertEqual([c[0] for c in chosen], ["study", "seed", "operator"])
+        del data["info"]["operator"]  # a study run before operator rows named it
+        self.assertEqual(rb.settings(data)[0][1], "seed 1, λ 100, κ 2")
+
     def test_otherwise_the_settings_are_listed(self):
         turned = [False, True] + [c[1] == "λ 30, κ 4" for c in self.CHOSEN[2:]]
         self.assertEqual(rb.turning_points(self.CHOSEN, turned), ["seed 9", "λ 30, κ 4"])
