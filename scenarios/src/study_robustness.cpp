@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <set>
 #include <system_error>
 
 #include "telos/core/format_double.hpp"
@@ -212,7 +213,19 @@ StudySpec variant_spec(const StudySpec& base, const StudyVariant& variant) {
 }
 
 void check_robustness(const StudyPlan& plan) {
-  for (const auto& v : robustness_variants(plan)) (void)plan_study(variant_spec(plan.spec, v));
+  for (const auto& v : robustness_variants(plan)) {
+    try {
+      const StudyPlan p = plan_study(variant_spec(plan.spec, v));
+      // Each scenario file once, with its first trial's keys: the run's own keys load.
+      std::set<std::string> loaded;
+      for (std::size_t c = 0; c < p.trials.size(); ++c) {
+        if (!loaded.insert(p.trials[c].scenario).second) continue;
+        (void)load_scenario(p.spec.directory / p.trials[c].scenario, p.scenario_overrides(c, 1.0));
+      }
+    } catch (const InputError& e) {
+      throw InputError({plan.spec.source}, "robustness run " + v.name + ": " + e.what());
+    }
+  }
 }
 
 RobustnessReport run_robustness(const StudyPlan& plan, const std::filesystem::path& out,

@@ -474,6 +474,15 @@ TEST(StudyRobustness, AnOperatorRunGivesEveryTrialItsModelAndTheGroupsItsProfile
   EXPECT_EQ(variants[0].name, "operator-cal");
   EXPECT_EQ(variants[0].scope, VariantScope::kAllStages);
   EXPECT_NO_THROW(check_robustness(plan));
+  // A key the scenarios cannot take is the study file's error before anything runs.
+  const StudyPlan bad = plan_study(load_study(write_study(
+      dir,
+      tiny_study(kOneNovice) +
+          "robustness:\n  operators: [boltzmann, {name: shaky, set: {operator.params.tremor_sd: "
+          "-1}}]\n",
+      "bad.yaml")));
+  EXPECT_THAT(error_of([&] { check_robustness(bad); }),
+              ContainsRegex("bad\\.yaml: robustness run operator-shaky: .*tremor_sd: expected"));
   const StudySpec spec = variant_spec(plan.spec, variants[0]);
   EXPECT_NE(spec.content_hash, plan.spec.content_hash);
   EXPECT_NE(spec.content_hash, variant_spec(plan.spec, variants[1]).content_hash);

@@ -83,9 +83,10 @@ struct StudyVariant {
 /// `VariantScope::kStageOne`, and a content hash of its own.
 [[nodiscard]] StudySpec variant_spec(const StudySpec& base, const StudyVariant& variant);
 
-/// Plans every run of `robustness_variants(plan)` and drops the plans, so that a setting the
-/// operator model cannot take (e.g. a drawn parameter outside what a replaced profile allows)
-/// is an error before any trial runs. Throws `telos::InputError` as `plan_study`.
+/// Plans every run of `robustness_variants(plan)` and loads each of its scenario files once
+/// with its first trial's keys, so that a setting the scenarios cannot take (a bad `set:` key
+/// or value of an operator model) is an error before any trial runs. Throws
+/// `telos::InputError` as `study.yaml: robustness run NAME: <the error>`.
 void check_robustness(const StudyPlan& plan);
 
 /// What the robustness runs did.
