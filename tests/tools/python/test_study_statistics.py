@@ -212,6 +212,30 @@ class ClaimLogic(unittest.TestCase):
         self.assertLess(r["lo"], 0)
         self.assertEqual(cl.cell_outcome(c9, r), cl.Outcome.DIRECTION)
 
+    def test_own_beta_against_others_and_the_population_beta(self):
+        # Three joystick subjects with beta* 1, 2, 9 and one Sip-N-Puff subject (ignored as
+        # "other" for them). For s1 the others are s2 (beta 2) and s3 (beta 9): their mean loss
+        # (0.6 + 1.0) / 2 = 0.8, the population beta the lower median of (2, 9) = s2's: 0.6.
+        subjects = pd.DataFrame({"subject": ["s1", "s2", "s3", "p1"],
+                                 "interface": ["joystick"] * 3 + ["sip-n-puff"],
+                                 "beta_star": [1.0, 2.0, 9.0, 0.5]})
+        loss = {"s1": {"s1": 0.5, "s2": 0.6, "s3": 1.0, "p1": 0.1},
+                "s2": {"s1": 0.7, "s2": 0.4, "s3": 0.9, "p1": 0.1},
+                "s3": {"s1": 0.8, "s2": 0.7, "s3": 0.6, "p1": 0.1}}
+        beta = dict(zip(subjects.subject, subjects.beta_star))
+        cross = pd.DataFrame([{"subject": s, "beta_subject": o, "beta": beta[o], "log_loss": v}
+                              for s, row in loss.items() for o, v in row.items()])
+        trials = pd.DataFrame({"subject": ["s1", "s2", "s3"]})
+        r = cl.own_beta_measure(trials, {"cross": cross, "subjects": subjects})
+        # Gains over the others' mean: 0.3, 0.4, 0.15 (mean 0.85/3); over the population beta
+        # (s1: s2's 0.6; s2: s1's 0.7; s3: s1's 0.8): 0.1, 0.3, 0.2 (mean 0.2, the smaller).
+        self.assertEqual(r["vs"], "population beta")
+        self.assertAlmostEqual(r["effect"], 0.2)
+        self.assertEqual(r["n"], 3)
+        p_population = 2 * st.paired_p([0.6, 0.7, 0.8], [0.5, 0.4, 0.6])
+        p_others = 2 * st.paired_p([0.8, 0.8, 0.75], [0.5, 0.4, 0.6])
+        self.assertAlmostEqual(r["p"], min(1.0, max(p_population, p_others)))
+
     def test_censored_pairs_leave_the_comparison(self):
         rows = []
         for s in ["s1", "s2", "s3"]:
