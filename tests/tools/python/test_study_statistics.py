@@ -73,6 +73,48 @@ class BetweenTests(unittest.TestCase):
         self.assertEqual(effect, -3.0)
         self.assertAlmostEqual(p, 0.1, places=12)
 
+    def test_u_distribution_by_hand_and_by_enumeration(self):
+        # m = n = 2: the C(4, 2) = 6 orderings give U = 0, 1, 2, 2, 3, 4.
+        self.assertEqual(st.u_counts(2, 2), [1, 1, 2, 1, 1])
+        # Every ordering of 4 + 5 values: U = pairs with the first sample above the second.
+        import itertools
+        counts = [0] * 21
+        for first in itertools.combinations(range(9), 4):
+            counts[sum(1 for x in first for y in set(range(9)) - set(first) if x > y)] += 1
+        self.assertEqual(st.u_counts(4, 5), counts)
+        # The 5 % two-sided critical U of the printed tables for m = n = 5 is 2.
+        c = st.u_counts(5, 5)
+        self.assertLessEqual(sum(c[:3]) / 252, 0.025)
+        self.assertGreater(sum(c[:4]) / 252, 0.025)
+
+    def test_hodges_lehmann_by_hand(self):
+        # Differences (5..8) - (1..4): 1, 2, 2, 3, 3, 3, 4 x 4, 5, 5, 5, 6, 6, 7; median 4.
+        # m = n = 4: P(U <= 0) = 1/70 <= 0.025 < P(U <= 1) = 2/70, so k = 1: [min, max].
+        self.assertEqual(st.hodges_lehmann([5.0, 6.0, 7.0, 8.0], [1.0, 2.0, 3.0, 4.0]),
+                         (4.0, 1.0, 7.0))
+        # m = n = 3: P(U <= 0) = 1/20 > 0.025: no interval at 95 %.
+        shift, lo, hi = st.hodges_lehmann([1.0, 2.0, 3.0], [4.0, 5.0, 6.0])
+        self.assertEqual(shift, -3.0)
+        self.assertTrue(math.isnan(lo) and math.isnan(hi))
+
+    def test_hodges_lehmann_interval_excludes_zero_when_the_exact_test_rejects(self):
+        from scipy import stats
+        rng = np.random.default_rng(11)
+        agree = {True: 0, False: 0}
+        for _ in range(100):
+            a, b = rng.normal(size=7) + rng.uniform(0.0, 2.5), rng.normal(size=8)
+            _, lo, hi = st.hodges_lehmann(a, b)
+            rejects = stats.mannwhitneyu(a, b, method="exact").pvalue <= 0.05
+            self.assertEqual(lo > 0 or hi < 0, rejects)
+            agree[rejects] += 1
+        self.assertGreater(min(agree.values()), 10)  # both outcomes were exercised
+
+    def test_hodges_lehmann_normal_approximation_for_many_pairs(self):
+        # 40 x 40 = 1600 pairs: k = floor(800 - 1.959964 * sqrt(1600 * 81 / 12)) = 596.
+        a, b = np.arange(40.0) + 0.5, np.arange(40.0)
+        d = np.sort(np.subtract.outer(a, b).ravel())
+        self.assertEqual(st.hodges_lehmann(a, b), (0.5, d[595], d[1600 - 596]))
+
     def test_mann_whitney_all_equal_is_no_test(self):
         effect, p = st.mann_whitney([2.0, 2.0], [2.0, 2.0, 2.0])
         self.assertEqual(effect, 0.0)
@@ -149,6 +191,51 @@ class ClaimLogic(unittest.TestCase):
                          cl.Verdict.PARTLY)
         self.assertEqual(cl.verdict_of(c, [cl.Outcome.NO_DATA]), cl.Verdict.NO_DATA)
 
+    def test_beta_between_interfaces_is_judged_on_its_shift_interval(self):
+        def result(joystick, sip):
+            betas = [("joystick", b) for b in joystick] + [("sip-n-puff", b) for b in sip]
+            subjects = pd.DataFrame([{"subject": f"s{k}", "interface": i, "beta_star": b}
+                                     for k, (i, b) in enumerate(betas)])
+            trials = pd.DataFrame({"subject": subjects.subject})
+            return cl.beta_interface_measure(trials, {"subjects": subjects})
+        c9 = next(c for c in cl.CLAIMS if c.id == "C9")
+        # Every joystick beta* above every Sip-N-Puff one (m = n = 5, k = 3): of the 25
+        # differences 0.25, 0.5, 1, 1.25, 1.5, 2, 2, 2.25, 2.5, 3, 3, 3, 3.25, ..., 6, 6, 7 the
+        # 13th is 3.25, the 3rd smallest 1 and the 3rd largest 6.
+        r = result([4.0, 5.0, 6.0, 7.0, 8.0], [1.0, 2.0, 3.0, 3.5, 3.75])
+        self.assertEqual((r["effect"], r["lo"], r["hi"]), (3.25, 1.0, 6.0))
+        self.assertEqual(cl.cell_outcome(c9, r), cl.Outcome.HOLDS)
+        # One Sip-N-Puff fit at the top of the range: the shift stays positive (0.5) but its
+        # interval spans 0: direction only.
+        r = result([2.0, 5.0, 6.0, 1.0, 8.0], [1.5, 2.5, 3.0, 3.5, 20.0])
+        self.assertGreater(r["effect"], 0)
+        self.assertLess(r["lo"], 0)
+        self.assertEqual(cl.cell_outcome(c9, r), cl.Outcome.DIRECTION)
+
+    def test_own_beta_against_others_and_the_population_beta(self):
+        # Three joystick subjects with beta* 1, 2, 9 and one Sip-N-Puff subject (ignored as
+        # "other" for them). For s1 the others are s2 (beta 2) and s3 (beta 9): their mean loss
+        # (0.6 + 1.0) / 2 = 0.8, the population beta the lower median of (2, 9) = s2's: 0.6.
+        subjects = pd.DataFrame({"subject": ["s1", "s2", "s3", "p1"],
+                                 "interface": ["joystick"] * 3 + ["sip-n-puff"],
+                                 "beta_star": [1.0, 2.0, 9.0, 0.5]})
+        loss = {"s1": {"s1": 0.5, "s2": 0.6, "s3": 1.0, "p1": 0.1},
+                "s2": {"s1": 0.7, "s2": 0.4, "s3": 0.9, "p1": 0.1},
+                "s3": {"s1": 0.8, "s2": 0.7, "s3": 0.6, "p1": 0.1}}
+        beta = dict(zip(subjects.subject, subjects.beta_star))
+        cross = pd.DataFrame([{"subject": s, "beta_subject": o, "beta": beta[o], "log_loss": v}
+                              for s, row in loss.items() for o, v in row.items()])
+        trials = pd.DataFrame({"subject": ["s1", "s2", "s3"]})
+        r = cl.own_beta_measure(trials, {"cross": cross, "subjects": subjects})
+        # Gains over the others' mean: 0.3, 0.4, 0.15 (mean 0.85/3); over the population beta
+        # (s1: s2's 0.6; s2: s1's 0.7; s3: s1's 0.8): 0.1, 0.3, 0.2 (mean 0.2, the smaller).
+        self.assertEqual(r["vs"], "population beta")
+        self.assertAlmostEqual(r["effect"], 0.2)
+        self.assertEqual(r["n"], 3)
+        p_population = 2 * st.paired_p([0.6, 0.7, 0.8], [0.5, 0.4, 0.6])
+        p_others = 2 * st.paired_p([0.8, 0.8, 0.75], [0.5, 0.4, 0.6])
+        self.assertAlmostEqual(r["p"], min(1.0, max(p_population, p_others)))
+
     def test_censored_pairs_leave_the_comparison(self):
         rows = []
         for s in ["s1", "s2", "s3"]:
@@ -186,6 +273,18 @@ class RobustnessSummary(unittest.TestCase):
     def test_a_claim_that_turns_with_lambda_alone_is_named_by_lambda(self):
         turned = [False, False] + [c[3]["λ"] == "300" for c in self.CHOSEN[2:]]
         self.assertEqual(rb.turning_points(self.CHOSEN, turned), ["λ 300 (at every κ)"])
+
+    def test_the_study_column_names_its_operators_and_each_operator_run_has_a_column(self):
+        data = {"seed": 1, "path": "/nowhere/study.db",
+                "info": {"robustness": "seed-9 seed 9 all-stages\n"
+                                       "operator-cal operator cal all-stages\n",
+                         "memory_cost_scale": "100", "kappa": "2", "operator": "boltzmann"}}
+        chosen = rb.settings(data)
+        self.assertEqual([c[1] for c in chosen],
+                         ["seed 1, λ 100, κ 2, boltzmann", "seed 9", "operator cal"])
+        self.assertEqual([c[0] for c in chosen], ["study", "seed", "operator"])
+        del data["info"]["operator"]  # a study run before operator rows named it
+        self.assertEqual(rb.settings(data)[0][1], "seed 1, λ 100, κ 2")
 
     def test_otherwise_the_settings_are_listed(self):
         turned = [False, True] + [c[1] == "λ 30, κ 4" for c in self.CHOSEN[2:]]
