@@ -27,6 +27,9 @@ DELTA1 = 0.3
 FIT_SMALL = "beta,switch_rate_hz"
 FIT_LARGE = "beta,switch_rate_hz,kappa,window_s"
 FIT_IDLE = "beta,switch_rate_hz,kappa,window_s,idle_action_weight,idle_switch_scale"
+# rbii-2-adaptive's own parameters, fitted on its own log-loss (it estimates β online).
+FIT_ADAPTIVE = "switch_rate_hz,kappa,window_s,beta_grid_max"
+FIT_MEMORY = "memory_cost_scale"
 # Idle rows as no evidence and no time for a change of goal (docs/model.md, § Idle rows).
 IDLE_OFF = ["--set", "inference.idle_action_weight=0", "--set", "inference.idle_switch_scale=0"]
 # rbii-2-adaptive without any fit: one setting for everybody, chosen by the mean log-loss on the
@@ -117,6 +120,7 @@ def fit_beta(telos, folders, seed):
 
 
 def fit(telos, folders, params, seed, out, extra=()):
+    """telos fit on the training rounds; `extra` may name the estimator (--estimator)."""
     run([telos, "fit", "--goals", os.path.join(folders[0], "goals.yaml"), "--params", params,
          "--folds", str(min(5, len(folders))), "--seed", str(seed), "--out", out] +
         list(extra) + [os.path.join(f, "log.csv") for f in folders])
@@ -148,7 +152,12 @@ def evaluate(args):
             idle_path = os.path.join(tmp, "fit-idle.json")
             idle_off = fit(args.telos, train, FIT_LARGE, args.seed, idle_off_path, IDLE_OFF)
             idle = fit(args.telos, train, FIT_IDLE, args.seed, idle_path)
-            fitted.append((who, beta, small, large, idle_off, idle))
+            own_path = os.path.join(tmp, "fit-adaptive.json")
+            own = fit(args.telos, train, FIT_ADAPTIVE, args.seed, own_path,
+                      IDLE_OFF + ["--estimator", "rbii-2-adaptive"])
+            memory_path = os.path.join(tmp, "fit-memory.json")
+            memory = fit(args.telos, train, FIT_MEMORY, args.seed, memory_path)
+            fitted.append((who, beta, small, large, idle_off, idle, own, memory))
             for folder in test:
                 base = infer(args.telos, folder, [], tmp)
                 for e in ["amnesic", "memory", "rbii-1", "rbii-2", "rbii-2-adaptive"]:
@@ -170,6 +179,11 @@ def evaluate(args):
                 add(f"rbii-2, fit {FIT_IDLE}", six["rbii-2"])
                 add("rbii-2-adaptive, w = s = 0, no fit (one setting for all)",
                     infer(args.telos, folder, ADAPTIVE_SETTING, tmp)["rbii-2-adaptive"])
+                add(f"rbii-2-adaptive, w = s = 0, fit {FIT_ADAPTIVE} on its own log-loss",
+                    infer(args.telos, folder, ["--params", own_path] + IDLE_OFF,
+                          tmp)["rbii-2-adaptive"])
+                add(f"memory, fit {FIT_MEMORY}",
+                    infer(args.telos, folder, ["--params", memory_path], tmp)["memory"])
                 peer = peer_metrics(folder)
                 if peer:
                     add("recorded system (peer.csv)", peer)
@@ -208,7 +222,7 @@ def main():
     print("| participant | β* (fit-beta) | fit β, h (Hz) | fit β, h, κ (1/m), W (s) "
           "| the same with w = s = 0 | fit β, h, κ, W, w, s |")
     print("|---|---|---|---|---|---|")
-    for who, beta, small, large, idle_off, idle in fitted:
+    for who, beta, small, large, idle_off, idle, _, _ in fitted:
         sp = small["parameters"]
         print(f"| {who} | {beta:.3g} | {sp['beta']:.3g}, {sp['switch_rate_hz']:.3g} "
               f"| {values(large)} | {values(idle_off)} | {values(idle)} |")
@@ -217,8 +231,14 @@ def main():
     print()
     print("| participant | fit β, h, κ, W | the same with w = s = 0 | fit β, h, κ, W, w, s |")
     print("|---|---|---|---|")
-    for who, _, _, large, idle_off, idle in fitted:
+    for who, _, _, large, idle_off, idle, _, _ in fitted:
         print(f"| {who} | {flags(large)} | {flags(idle_off)} | {flags(idle)} |")
+    print()
+    print("| participant | rbii-2-adaptive, w = s = 0: h (Hz), κ (1/m), W (s), β grid max (1/rad) "
+          "| its flags | memory: λ (1/m) | its flags |")
+    print("|---|---|---|---|---|")
+    for who, _, _, _, _, _, own, memory in fitted:
+        print(f"| {who} | {values(own)} | {flags(own)} | {values(memory)} | {flags(memory)} |")
     return 0
 
 

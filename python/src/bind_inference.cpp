@@ -183,7 +183,7 @@ void check_rows(const Rows& a, py::ssize_t rows, std::initializer_list<py::ssize
 }
 
 /// Every row of a log through a fresh bank: probabilities (rows × estimators × goals), MAP goal
-/// indices and confidences (rows × estimators).
+/// indices and confidences (rows × estimators), and rbii-2-adaptive's posterior mean of β (rows).
 py::dict infer(std::vector<models::Goal> goals, const py::object& config, const Rows& t,
                const Rows& ee, const Rows& u_h,
                const std::optional<std::vector<std::string>>& modes) {
@@ -203,6 +203,8 @@ py::dict infer(std::vector<models::Goal> goals, const py::object& config, const 
   auto p = probs.mutable_unchecked<3>();
   auto m = maps.mutable_unchecked<2>();
   auto c = conf.mutable_unchecked<2>();
+  py::array_t<double> beta_mean(static_cast<std::size_t>(rows));
+  auto bm = beta_mean.mutable_unchecked<1>();
   const py::ssize_t w_ee = ee.shape(1);
   const py::ssize_t w_u = u_h.shape(1);
   for (py::ssize_t i = 0; i < rows; ++i) {
@@ -214,11 +216,13 @@ py::dict infer(std::vector<models::Goal> goals, const py::object& config, const 
       m(i, k) = static_cast<std::int64_t>(bank.state().map(kind));
       c(i, k) = bank.state().confidence(kind);
     }
+    bm(i) = bank.state()[models::EstimatorKind::kRbii2Adaptive].beta_mean;
   }
   py::dict out;
   out["probabilities"] = probs;
   out["map"] = maps;
   out["confidence"] = conf;
+  out["beta_mean"] = beta_mean;
   return out;
 }
 

@@ -26,7 +26,7 @@ std::string fit_file_json(const models::CrossValidatedFit& fit, const FitProvena
   j["goals_file"] = p.goals_file;
   j["logs"] = p.log_files;
   j["seed"] = p.seed;
-  j["estimator"] = "rbii-2";
+  j["estimator"] = std::string(models::estimator_name(fit.estimator));
   j["parameters"] = values_json(fit.keys, fit.fit.values);
   j["loss"] = {{"fitted", fit.fit.loss},
                {"at_defaults", fit.loss_at_base},

@@ -68,7 +68,7 @@ LogInference infer_log(const LogInferenceRequest& request, bool write_beliefs) {
   if (write_beliefs) {
     out.beliefs_csv = "t,estimator,map,confidence";
     for (const auto& g : gf.goals) out.beliefs_csv += ",p_" + g.name;
-    out.beliefs_csv += '\n';
+    out.beliefs_csv += ",beta_mean\n";
   }
   for (const models::LogRow& row : out.log.rows) {
     models::potential_field_twists(row.pose, gf.goals, {}, field, autonomy);
@@ -87,6 +87,9 @@ LogInference infer_log(const LogInferenceRequest& request, bool write_beliefs) {
         csv += format_double(row.t) + ',' + std::string(models::estimator_name(k)) + ',' +
                gf.goals[state.map(k)].name + ',' + format_double(state.confidence(k));
         for (const double p : b.probabilities()) csv += ',' + format_double(p);
+        // Only the estimator with an online β has a posterior mean of it; the others: empty.
+        csv += ',';
+        if (k == models::EstimatorKind::kRbii2Adaptive) csv += format_double(state[k].beta_mean);
         csv += '\n';
       }
       if (row.goal)

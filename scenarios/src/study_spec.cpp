@@ -86,17 +86,22 @@ StudyGroup read_group(const YamlNode& node, const std::vector<std::string>& inte
   return g;
 }
 
-// `training.fit`: a non-empty list of distinct fittable parameters that names beta.
+// `training.fit`: a non-empty list of distinct parameters of RBII-2 (the estimator a subject's
+// fit scores) that names beta.
 std::vector<std::string> read_fit_keys(const YamlNode& node) {
   std::string known;
   for (const auto& p : models::fit_parameters()) {
+    if (!p.read_by(models::EstimatorKind::kRbii2)) continue;
     known += (known.empty() ? "" : ", ") + std::string(p.key);
   }
   std::vector<std::string> keys;
   for (const auto& e : node.elements()) {
     const std::string key = e.as_string();
-    if (!models::find_fit_parameter(key)) {
-      e.fail("unknown parameter '" + key + "'; expected one or more of: " + known);
+    const auto p = models::find_fit_parameter(key);
+    if (!p || !p->read_by(models::EstimatorKind::kRbii2)) {
+      e.fail((p ? "'" + key + "' is not a parameter of RBII-2, which a subject's fit scores"
+                : "unknown parameter '" + key + "'") +
+             "; expected one or more of: " + known);
     }
     if (std::find(keys.begin(), keys.end(), key) != keys.end()) e.fail("parameter listed twice");
     keys.push_back(key);

@@ -44,12 +44,13 @@ def write_log(path, t, ee, u, modes):
 def beliefs_csv(goals, t, result):
     """`telos infer --out`'s layout, numbers written as telos writes them."""
     f = telos.format_double
-    lines = ["t,estimator,map,confidence," + ",".join("p_" + g.name for g in goals)]
+    lines = ["t,estimator,map,confidence," + ",".join("p_" + g.name for g in goals) + ",beta_mean"]
     for i in range(len(t)):
         for k, name in enumerate(telos.ESTIMATORS):
             probs = ",".join(f(float(p)) for p in result["probabilities"][i, k])
+            beta = f(float(result["beta_mean"][i])) if name == "rbii-2-adaptive" else ""
             lines.append(f"{f(float(t[i]))},{name},{goals[result['map'][i, k]].name},"
-                         f"{f(float(result['confidence'][i, k]))},{probs}")
+                         f"{f(float(result['confidence'][i, k]))},{probs},{beta}")
     return "\n".join(lines) + "\n"
 
 

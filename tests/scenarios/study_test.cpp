@@ -155,6 +155,11 @@ TEST(StudySpec, TrainingFitDefaultsToBetaAndBadListsAreLocatedErrors) {
   EXPECT_THAT(bad(", fit: [beta, gamma]"), ContainsRegex(at + "training\\.fit\\[1\\]: unknown "
                                                               "parameter 'gamma'; expected one or "
                                                               "more of: beta, switch_rate_hz"));
+  EXPECT_THAT(bad(", fit: [beta, memory_cost_scale]"),
+              ContainsRegex(at + "training\\.fit\\[1\\]: 'memory_cost_scale' is not a parameter "
+                                 "of RBII-2, which a subject's fit scores; expected one or more "
+                                 "of: beta, switch_rate_hz, kappa, window_s, idle_action_weight, "
+                                 "idle_switch_scale$"));
   EXPECT_THAT(bad(", fit: [beta, kappa, beta]"),
               ContainsRegex(at + "training\\.fit\\[2\\]: parameter listed twice"));
   EXPECT_THAT(bad(", fit: []"), ContainsRegex(at + "training\\.fit: expected a list"));

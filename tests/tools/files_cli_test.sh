@@ -18,7 +18,7 @@ goals:
   - {name: B, position: [0.4, -0.3, 0.0]}
 YAML
 printf 't,x,y,z,vx,vy,vz,mode,goal\n0,0,0,0,0.1,0.05,0,translation,A\n0.1,0.01,0.005,0,0.1,0.05,0,translation,A\n' > log.csv
-header="t,estimator,map,confidence,p_A,p_B"
+header="t,estimator,map,confidence,p_A,p_B,beta_mean"
 infer=("$telos" infer --goals goals.yaml log.csv)
 
 # /dev/stdout: the beliefs, then the table, in that order, whether stdout is a pipe or a file.

@@ -1,14 +1,16 @@
-// `telos fit`: several of RBII-2's parameters personalised to a user's labelled logs by K-fold
-// cross-validation.
+// `telos fit`: several parameters of an estimator (RBII-2 by default) personalised to a user's
+// labelled logs by K-fold cross-validation.
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "telos/command_registry.hpp"
 #include "telos/core/format_double.hpp"
+#include "telos/core/input_error.hpp"
 #include "telos/core/output_set.hpp"
 #include "telos/models/inference/parameter_fit.hpp"
 #include "telos/models/inference/teleop_log.hpp"
@@ -24,6 +26,7 @@ struct FitCommandOptions {
   std::string goals;
   std::vector<std::string> logs;
   std::vector<std::string> params;
+  std::string estimator;
   std::size_t folds = 5;
   std::uint64_t seed = 1;
   std::string out;
@@ -42,9 +45,10 @@ std::string flags_text(const models::ParameterDiagnosis& d) {
 
 void print_fit(const models::CrossValidatedFit& fit, const models::LogLossObjective& objective,
                const FitCommandOptions& o) {
-  std::printf("rbii-2 fitted to %zu logs (%zu steps), %zu folds, seed %llu, %d evaluations\n",
-              objective.log_count(), objective.step_count(), o.folds,
-              static_cast<unsigned long long>(o.seed), fit.evaluations);
+  std::printf("%s fitted to %zu logs (%zu steps), %zu folds, seed %llu, %d evaluations\n",
+              std::string(models::estimator_name(fit.estimator)).c_str(), objective.log_count(),
+              objective.step_count(), o.folds, static_cast<unsigned long long>(o.seed),
+              fit.evaluations);
   std::printf("%-16s %12s %12s %18s  %s\n", "parameter", "fitted", "default", "range", "flags");
   for (std::size_t i = 0; i < fit.keys.size(); ++i) {
     const auto p = *models::find_fit_parameter(fit.keys[i]);
@@ -83,17 +87,28 @@ std::vector<std::string> split_keys(const std::vector<std::string>& items) {
   return keys;
 }
 
+models::EstimatorKind fit_estimator(const std::string& name, std::span<const std::string> keys) {
+  if (name.empty()) return models::default_fit_estimator(keys);
+  const auto kind = models::parse_estimator(name);
+  if (!kind || *kind == models::EstimatorKind::kAmnesic) {
+    throw InputError(InputLocation("--estimator"),
+                     "expected memory, rbii-1, rbii-2 or rbii-2-adaptive, got '" + name + "'");
+  }
+  return *kind;
+}
+
 void run_fit(const FitCommandOptions& o) {
   const auto gf = scenarios::load_goal_file(o.goals, o.overrides);
-  models::LogLossObjective objective(gf.config, gf.goals.size());
+  models::CrossValidationOptions cv;
+  cv.keys = split_keys(o.params);
+  const models::EstimatorKind estimator = fit_estimator(o.estimator, cv.keys);
+  models::LogLossObjective objective(gf.config, gf.goals.size(), estimator);
   scenarios::ActionEvidence evidence;
   for (const auto& path : o.logs) {
     auto log = models::read_labelled_log(path, gf.goals, gf.config.subspace, "fitting");
     evidence.add(log.features);
     objective.add_log(std::move(log.features), std::move(log.true_goals));
   }
-  models::CrossValidationOptions cv;
-  cv.keys = split_keys(o.params);
   if (std::find(cv.keys.begin(), cv.keys.end(), "beta") != cv.keys.end()) {
     evidence.require_identifiable(o.logs);
   }
@@ -110,15 +125,20 @@ void run_fit(const FitCommandOptions& o) {
 void add_fit(CLI::App& app, int* /*exit_code*/) {
   auto options = std::make_shared<FitCommandOptions>();
   auto* cmd = app.add_subcommand(
-      "fit", "fit several of RBII-2's parameters to labelled logs by K-fold cross-validation");
+      "fit", "fit an estimator's parameters to labelled logs by K-fold cross-validation");
   cmd->add_option("--goals", options->goals, "goal file (YAML): goals and optional inference")
       ->required();
   cmd->add_option("logs", options->logs, "labelled teleoperation logs (CSV with a goal column)")
       ->required();
   cmd->add_option("--params", options->params,
-                  "parameters to fit, comma-separated: beta, switch_rate_hz, kappa, window_s")
+                  "parameters to fit, comma-separated: beta, switch_rate_hz, kappa, window_s, "
+                  "idle_action_weight, idle_switch_scale, memory_cost_scale, beta_grid_min, "
+                  "beta_grid_max")
       ->required()
       ->allow_extra_args(false);
+  cmd->add_option("--estimator", options->estimator,
+                  "the estimator whose held-out log-loss is minimised: memory, rbii-1, rbii-2 or "
+                  "rbii-2-adaptive (default rbii-2; memory when only memory_cost_scale is named)");
   cmd->add_option("--folds", options->folds, "number of cross-validation folds K (default 5)");
   cmd->add_option("--seed", options->seed, "seed of the annealing (default 1)")
       ->check(telos::cli::seed_check());

@@ -17,18 +17,31 @@ namespace telos::models {
 
 namespace {
 
-constexpr std::array<FitParameter, 6> kFitParameters = {{
-    {"beta", 0.0, 20.0, 4.0, 0.01},
-    {"switch_rate_hz", 0.0, 2.0, 0.4, 0.001},
-    {"kappa", 0.0, 100.0, 20.0, 0.05},
-    {"window_s", 0.1, 5.0, 1.0, 0.005},
-    {"idle_action_weight", 0.0, 1.0, 0.2, 0.001},
-    {"idle_switch_scale", 0.0, 1.0, 0.2, 0.001},
+constexpr std::uint8_t bit(EstimatorKind k) {
+  return static_cast<std::uint8_t>(1U << static_cast<unsigned>(k));
+}
+constexpr std::uint8_t kMemory = bit(EstimatorKind::kMemory);
+constexpr std::uint8_t kRbii1 = bit(EstimatorKind::kRbii1);
+constexpr std::uint8_t kRbii2 = bit(EstimatorKind::kRbii2);
+constexpr std::uint8_t kAdaptive = bit(EstimatorKind::kRbii2Adaptive);
+
+constexpr std::array<FitParameter, 9> kFitParameters = {{
+    {"beta", 0.0, 20.0, 4.0, 0.01, kRbii2},
+    {"switch_rate_hz", 0.0, 2.0, 0.4, 0.001, kRbii1 | kRbii2 | kAdaptive},
+    {"kappa", 0.0, 100.0, 20.0, 0.05, kRbii1 | kRbii2 | kAdaptive},
+    {"window_s", 0.1, 5.0, 1.0, 0.005, kRbii2 | kAdaptive},
+    {"idle_action_weight", 0.0, 1.0, 0.2, 0.001, kRbii2 | kAdaptive},
+    {"idle_switch_scale", 0.0, 1.0, 0.2, 0.001, kRbii1 | kRbii2 | kAdaptive},
+    {"memory_cost_scale", 0.0, 500.0, 100.0, 0.05, kMemory},
+    {"beta_grid_min", 0.01, 1.0, 0.2, 0.001, kAdaptive},
+    {"beta_grid_max", 5.0, 200.0, 40.0, 0.05, kAdaptive},
 }};
 
-std::string known_keys() {
+std::string known_keys(std::optional<EstimatorKind> reader = std::nullopt) {
   std::string s;
-  for (const auto& p : kFitParameters) s += (s.empty() ? "" : ", ") + std::string(p.key);
+  for (const auto& p : kFitParameters) {
+    if (!reader || p.read_by(*reader)) s += (s.empty() ? "" : ", ") + std::string(p.key);
+  }
   return s;
 }
 
@@ -66,8 +79,19 @@ void set_fit_parameter(InferenceConfig* config, std::string_view key, double val
   config->*(p->member) = value;
 }
 
-LogLossObjective::LogLossObjective(const InferenceConfig& base, std::size_t n_goals)
-    : base_(base), n_(n_goals) {
+EstimatorKind default_fit_estimator(std::span<const std::string> keys) {
+  const bool memory_only =
+      !keys.empty() && std::all_of(keys.begin(), keys.end(), [](const auto& k) {
+        const auto p = find_fit_parameter(k);
+        return p && p->readers == kMemory;
+      });
+  return memory_only ? EstimatorKind::kMemory : EstimatorKind::kRbii2;
+}
+
+LogLossObjective::LogLossObjective(const InferenceConfig& base, std::size_t n_goals,
+                                   EstimatorKind estimator)
+    : base_(base), n_(n_goals), estimator_(estimator) {
+  TELOS_CHECK(estimator != EstimatorKind::kAmnesic, "an estimator with a log-loss");
   base_.validate(n_goals);
   log_prior_.resize(n_goals);
   log_prior(base_, log_prior_);
@@ -135,13 +159,28 @@ double LogLossObjective::log_loss(const Log& log, const InferenceConfig& config)
   return loss / static_cast<double>(log.features.size());
 }
 
+double LogLossObjective::estimator_log_loss(const Log& log, const Estimator& estimator) const {
+  EstimatorState state;
+  estimator.reset(n_, &state);
+  double loss = 0.0;
+  for (std::size_t i = 0; i < log.features.size(); ++i) {
+    estimator.step(log.features[i], &state);
+    loss += step_log_loss(state.belief.probability(log.true_goal[i]));
+  }
+  return loss / static_cast<double>(log.features.size());
+}
+
 double LogLossObjective::mean_log_loss(const InferenceConfig& config,
                                        std::span<const std::size_t> subset) const {
   TELOS_CHECK(!subset.empty(), "the objective needs a log");
+  // RBII-2 has its own loop over the cached features; the others run as the bank runs them.
+  std::optional<EstimatorBank> bank;
+  if (estimator_ != EstimatorKind::kRbii2) bank.emplace(config);
   double total = 0.0;
   for (const std::size_t k : subset) {
     TELOS_CHECK(k < logs_.size(), "a log index in range");
-    total += log_loss(logs_[k], config);
+    total += bank ? estimator_log_loss(logs_[k], bank->estimator(estimator_))
+                  : log_loss(logs_[k], config);
   }
   return total / static_cast<double>(subset.size());
 }
@@ -243,6 +282,11 @@ void check_options(const LogLossObjective& objective, const CrossValidationOptio
         throw InputError("--params: parameter '" + o.keys[i] + "' is named twice");
       }
     }
+    const EstimatorKind e = objective.estimator();
+    if (!find_fit_parameter(o.keys[i])->read_by(e)) {
+      throw InputError("--params: " + std::string(estimator_name(e)) + " does not read '" +
+                       o.keys[i] + "'; its fittable parameters: " + known_keys(e));
+    }
   }
   if (o.folds < 2) {
     throw InputError("--folds: expected at least 2 folds, got " + std::to_string(o.folds));
@@ -284,6 +328,7 @@ CrossValidatedFit fit_parameters_cv(const LogLossObjective& objective,
                                     const CrossValidationOptions& o) {
   check_options(objective, o);
   CrossValidatedFit out;
+  out.estimator = objective.estimator();
   out.keys = o.keys;
   std::vector<std::size_t> all(objective.log_count());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;

@@ -95,7 +95,7 @@ TEST_F(InferCli, WritesBeliefsAndSummary) {
   std::ifstream beliefs(path("beliefs.csv"));
   std::string header;
   std::getline(beliefs, header);
-  EXPECT_EQ(header, "t,estimator,map,confidence,p_A,p_B,p_C");
+  EXPECT_EQ(header, "t,estimator,map,confidence,p_A,p_B,p_C,beta_mean");
   int rows = 0;
   for (std::string line; std::getline(beliefs, line);) ++rows;
   EXPECT_EQ(rows, 4 * 5);  // 4 steps × 5 estimators
@@ -169,12 +169,79 @@ TEST_F(InferCli, FitWritesAFitThatInferApplies) {
   EXPECT_EQ(json_entry(summary, "\"inference\"", "switch_rate_hz"), rate);
 }
 
+// memory_cost_scale alone fits the memory baseline; infer --params gives memory that λ.
+TEST_F(InferCli, FitsTheMemoryCostScaleAndAdaptiveParameters) {
+  Result r =
+      run("fit --goals goals.yaml log.csv log.csv log.csv --params memory_cost_scale --folds 3 "
+          "--out memory.json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("memory fitted to 3 logs (12 steps), 3 folds, seed 1"));
+  const std::string fit = read_text(path("memory.json"));
+  EXPECT_THAT(fit, HasSubstr("\"estimator\": \"memory\""));
+  const std::string lambda = json_entry(fit, "\"parameters\"", "memory_cost_scale");
+  ASSERT_FALSE(lambda.empty()) << fit;
+  r = run("infer --goals goals.yaml log.csv --params memory.json --summary summary.json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(json_entry(read_text(path("summary.json")), "\"inference\"", "memory_cost_scale"),
+            lambda);
+  r =
+      run("fit --goals goals.yaml log.csv log.csv --params switch_rate_hz,beta_grid_max --folds 2 "
+          "--estimator rbii-2-adaptive --out adaptive.json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("rbii-2-adaptive fitted to 2 logs"));
+  EXPECT_THAT(read_text(path("adaptive.json")), HasSubstr("\"estimator\": \"rbii-2-adaptive\""));
+}
+
+// rbii-2-adaptive's rows carry its posterior mean of β, the others leave the column empty; on a
+// grid of one point (β = 2.5) the mean is that point at every step (up to rounding).
+TEST_F(InferCli, BeliefsCarryTheAdaptiveEstimatorsBetaMean) {
+  const Result r =
+      run("infer --goals goals.yaml log.csv --out beliefs.csv --set inference.beta_grid_points=1 "
+          "--set inference.beta_grid_min=2.5 --set inference.beta_grid_max=2.5");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream beliefs(path("beliefs.csv"));
+  std::string line;
+  std::getline(beliefs, line);
+  int adaptive_rows = 0;
+  while (std::getline(beliefs, line)) {
+    const std::string last = line.substr(line.rfind(',') + 1);
+    if (line.find(",rbii-2-adaptive,") != std::string::npos) {
+      EXPECT_NEAR(std::stod(last), 2.5, 1e-12) << line;  // Σ_k P(k) β_k, P(k) = 1 up to rounding
+      ++adaptive_rows;
+    } else {
+      EXPECT_EQ(last, "") << line;
+    }
+  }
+  EXPECT_EQ(adaptive_rows, 4);
+  // On the default grid it stays inside the grid's range [0.05, 20].
+  ASSERT_EQ(run("infer --goals goals.yaml log.csv --out beliefs.csv").exit_code, 0);
+  std::ifstream again(path("beliefs.csv"));
+  std::getline(again, line);
+  while (std::getline(again, line)) {
+    if (line.find(",rbii-2-adaptive,") == std::string::npos) continue;
+    const double b = std::stod(line.substr(line.rfind(',') + 1));
+    EXPECT_GE(b, 0.05);
+    EXPECT_LE(b, 20.0);
+  }
+}
+
 TEST_F(InferCli, FitAndParamsRejectBadInput) {
   Result r = run("fit --goals goals.yaml log.csv log.csv --params beta,gamma --folds 2");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.output,
             "telos: --params: unknown parameter 'gamma'; expected one or more of: beta, "
-            "switch_rate_hz, kappa, window_s, idle_action_weight, idle_switch_scale\n");
+            "switch_rate_hz, kappa, window_s, idle_action_weight, idle_switch_scale, "
+            "memory_cost_scale, beta_grid_min, beta_grid_max\n");
+  r = run("fit --goals goals.yaml log.csv log.csv --params beta,memory_cost_scale --folds 2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.output,
+            "telos: --params: rbii-2 does not read 'memory_cost_scale'; its fittable parameters: "
+            "beta, switch_rate_hz, kappa, window_s, idle_action_weight, idle_switch_scale\n");
+  r = run("fit --goals goals.yaml log.csv log.csv --params kappa --estimator amnesic --folds 2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.output,
+            "telos: --estimator: expected memory, rbii-1, rbii-2 or rbii-2-adaptive, got "
+            "'amnesic'\n");
   r = run("fit --goals goals.yaml log.csv log.csv --params beta --folds 3");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.output, "telos: --folds: expected at least as many logs as folds (3), got 2 logs\n");
@@ -261,7 +328,8 @@ TEST_F(InferCli, GoalFileRejectsUnknownKeys) {
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1);
   const Result set = run("infer --goals goals.yaml log.csv --set foo=1 --out b.csv");
   EXPECT_EQ(set.exit_code, 2);
-  EXPECT_THAT(set.output, HasSubstr("telos: --set foo: unknown key; expected one of: goals, inference"));
+  EXPECT_THAT(set.output,
+              HasSubstr("telos: --set foo: unknown key; expected one of: goals, inference"));
   EXPECT_FALSE(fs::exists(dir_ / "b.csv"));
   const Result fit = run("fit-beta --goals goals.yaml log.csv --set foo=1");
   EXPECT_EQ(fit.exit_code, 2);

@@ -20,9 +20,10 @@ struct FitLog {  // one log as a fit reads it
 };
 
 // `count` labelled logs of an operator with β_true = 3 at irregular steps; `cycle_steps` > 0
-// makes the goal move on every that many steps, `idle_every` > 0 zeroes every that many commands.
-std::vector<FitLog> logs(std::size_t count, std::size_t cycle_steps = 0,
-                         std::size_t idle_every = 0) {
+// makes the goal move on every that many steps, `idle_every` > 0 zeroes every that many commands,
+// `change_step` > 0 changes the goal once, to the next one, at that step.
+std::vector<FitLog> logs(std::size_t count, std::size_t cycle_steps = 0, std::size_t idle_every = 0,
+                         std::size_t change_step = 0) {
   const auto g = testing::three_goals();
   RandomStream rng(77);
   std::vector<FitLog> out;
@@ -34,6 +35,8 @@ std::vector<FitLog> logs(std::size_t count, std::size_t cycle_steps = 0,
     o.first_goal = k % 3;
     o.cycle_steps = cycle_steps;
     o.idle_every = idle_every;
+    o.change_step = change_step;
+    o.second_goal = (k + 1) % 3;
     FitLog l;
     for (const auto& r : testing::synthetic_log(g, o, rng)) {
       StepFeatures f;
@@ -46,26 +49,47 @@ std::vector<FitLog> logs(std::size_t count, std::size_t cycle_steps = 0,
   return out;
 }
 
-LogLossObjective objective_of(const std::vector<FitLog>& data, const InferenceConfig& base) {
-  LogLossObjective obj(base, 3);
+LogLossObjective objective_of(const std::vector<FitLog>& data, const InferenceConfig& base,
+                              EstimatorKind estimator = EstimatorKind::kRbii2) {
+  LogLossObjective obj(base, 3, estimator);
   for (const auto& l : data) obj.add_log(l.features, l.goals);
   return obj;
 }
 
-double estimator_loss(const std::vector<FitLog>& data, const InferenceConfig& c) {
-  const RbiiEstimator rbii2 = make_rbii2(c);
+double estimator_loss(const std::vector<FitLog>& data, const InferenceConfig& c,
+                      EstimatorKind kind = EstimatorKind::kRbii2) {
+  const EstimatorBank bank(c);
+  const Estimator& estimator = bank.estimator(kind);
   double total = 0.0;
   for (const auto& l : data) {
     EstimatorState s;
-    rbii2.reset(3, &s);
+    estimator.reset(3, &s);
     std::vector<StepRecord> records;
     for (std::size_t i = 0; i < l.features.size(); ++i) {
-      rbii2.step(l.features[i], &s);
+      estimator.step(l.features[i], &s);
       records.push_back(StepRecord::of(s.belief, l.goals[i]));
     }
     total += *compute_metrics(records, c.delta1, true).log_loss;
   }
   return total / static_cast<double>(data.size());
+}
+
+struct GridMinimum {
+  double value = 0.0;
+  double loss = 1e300;
+};
+
+// The best of `key` = 0, step, 2 step, …, points · step on `subset`, the rest at the defaults.
+GridMinimum dense_grid(const LogLossObjective& obj, std::string_view key, double step, int points,
+                       const std::vector<std::size_t>& subset) {
+  GridMinimum best;
+  for (int k = 0; k <= points; ++k) {
+    InferenceConfig c;
+    set_fit_parameter(&c, key, step * k);
+    const double f = obj.mean_log_loss(c, subset);
+    if (f < best.loss) best = {step * k, f};
+  }
+  return best;
 }
 
 TEST(LogLossObjective, EqualsTheRbii2EstimatorsMeanLogLoss) {
@@ -97,20 +121,58 @@ TEST(LogLossObjective, EqualsTheRbii2EstimatorsMeanLogLoss) {
   EXPECT_EQ(obj.mean_log_loss(c, two), estimator_loss({data[1], data[3]}, c));
 }
 
+// The objective of the other probabilistic estimators is theirs, bit for bit, and depends on
+// exactly the parameters that `FitParameter::read_by` names.
+TEST(LogLossObjective, EqualsTheMemoryRbii1AndAdaptiveEstimatorsMeanLogLoss) {
+  const auto data = logs(3, 0, 4, 25);
+  const std::vector<std::size_t> all = {0, 1, 2};
+  for (const EstimatorKind kind :
+       {EstimatorKind::kMemory, EstimatorKind::kRbii1, EstimatorKind::kRbii2Adaptive}) {
+    SCOPED_TRACE(std::string(estimator_name(kind)));
+    const LogLossObjective obj = objective_of(data, InferenceConfig{}, kind);
+    EXPECT_EQ(obj.estimator(), kind);
+    const double at_defaults = obj.mean_log_loss(InferenceConfig{}, all);
+    EXPECT_EQ(at_defaults, estimator_loss(data, InferenceConfig{}, kind));
+    for (const FitParameter& p : fit_parameters()) {
+      InferenceConfig c;
+      set_fit_parameter(&c, p.key, p.lo + 0.37 * (p.hi - p.lo));
+      const double f = obj.mean_log_loss(c, all);
+      EXPECT_EQ(f, estimator_loss(data, c, kind)) << p.key;
+      // Setting a switch rate replaces Δ = 0.1 per step, which changes every RBII.
+      EXPECT_EQ(f != at_defaults, p.read_by(kind)) << p.key;
+    }
+  }
+}
+
+TEST(ParameterFit, MemoryCostScaleAgreesWithADenseGrid) {
+  // A change of intent half way: the best λ trades early confidence against the switch.
+  const LogLossObjective obj =
+      objective_of(logs(5, 0, 0, 20), InferenceConfig{}, EstimatorKind::kMemory);
+  const std::vector<std::size_t> all = {0, 1, 2, 3, 4};
+  const auto [grid_lambda, grid_best] = dense_grid(obj, "memory_cost_scale", 0.5, 1000, all);
+  ASSERT_GT(grid_lambda, 1.0);
+  ASSERT_LT(grid_lambda, 499.0);
+  RandomStream rng(3);
+  const std::vector<std::string> keys = {"memory_cost_scale"};
+  const auto fit = fit_parameter_values(obj, keys, all, AnnealingSchedule{}, rng);
+  EXPECT_NEAR(fit.values[0], grid_lambda, 0.5);
+  EXPECT_LE(fit.loss, grid_best + 1e-4);
+  // Cross-validated, with the estimator the keys imply.
+  EXPECT_EQ(default_fit_estimator(keys), EstimatorKind::kMemory);
+  CrossValidationOptions o;
+  o.keys = keys;
+  const auto cv = fit_parameters_cv(obj, o);
+  EXPECT_EQ(cv.estimator, EstimatorKind::kMemory);
+  EXPECT_LE(cv.fit.loss, cv.loss_at_base);
+  InferenceConfig c;
+  c.memory_cost_scale = cv.folds[2].fit.values[0];
+  EXPECT_EQ(cv.folds[2].held_out_loss, obj.mean_log_loss(c, cv.folds[2].held_out));
+}
+
 TEST(ParameterFit, OneParameterAgreesWithADenseGrid) {
   const LogLossObjective obj = objective_of(logs(5), InferenceConfig{});
   const std::vector<std::size_t> all = {0, 1, 2, 3, 4};
-  double grid_best = 1e300;
-  double grid_beta = 0.0;
-  for (int k = 0; k <= 400; ++k) {
-    InferenceConfig c;
-    c.beta = 0.05 * k;
-    const double f = obj.mean_log_loss(c, all);
-    if (f < grid_best) {
-      grid_best = f;
-      grid_beta = c.beta;
-    }
-  }
+  const auto [grid_beta, grid_best] = dense_grid(obj, "beta", 0.05, 400, all);
   RandomStream rng(3);
   const std::vector<std::string> keys = {"beta"};
   const auto fit = fit_parameter_values(obj, keys, all, AnnealingSchedule{}, rng);
@@ -221,7 +283,23 @@ TEST(ParameterFit, BadOptionsAreInputErrors) {
   o.folds = 3;
   EXPECT_EQ(message(o),
             "--params: unknown parameter 'gamma'; expected one or more of: beta, switch_rate_hz, "
-            "kappa, window_s, idle_action_weight, idle_switch_scale");
+            "kappa, window_s, idle_action_weight, idle_switch_scale, memory_cost_scale, "
+            "beta_grid_min, beta_grid_max");
+  o.keys = {"beta", "memory_cost_scale"};
+  EXPECT_EQ(default_fit_estimator(o.keys), EstimatorKind::kRbii2);
+  EXPECT_EQ(message(o),
+            "--params: rbii-2 does not read 'memory_cost_scale'; its fittable parameters: beta, "
+            "switch_rate_hz, kappa, window_s, idle_action_weight, idle_switch_scale");
+  const LogLossObjective memory = objective_of(logs(3), InferenceConfig{}, EstimatorKind::kMemory);
+  o.keys = {"kappa"};
+  try {
+    (void)fit_parameters_cv(memory, o);
+    ADD_FAILURE() << "memory does not read kappa";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "--params: memory does not read 'kappa'; its fittable parameters: "
+                 "memory_cost_scale");
+  }
   o.keys = {"beta", "beta"};
   EXPECT_EQ(message(o), "--params: parameter 'beta' is named twice");
   o.keys = {"beta"};

@@ -32,7 +32,8 @@ struct LogInferenceRequest {
 struct LogInference {
   GoalFile goal_file;  ///< the goals and the inference configuration used
   models::TeleopLog log;
-  /// Each step's beliefs: `t,estimator,map,confidence,p_<goal>…`, one row per step and estimator.
+  /// Each step's beliefs: `t,estimator,map,confidence,p_<goal>…,beta_mean`, one row per step and
+  /// estimator; `beta_mean` (rbii-2-adaptive's posterior mean of β) is empty on the other rows.
   std::string beliefs_csv;
   /// Every metric per estimator (SPEC §9) against the log's `goal` column; empty without it.
   std::array<std::optional<models::EstimatorMetrics>, models::kEstimatorCount> metrics;

@@ -9,23 +9,32 @@
 #include <vector>
 
 #include "telos/models/inference/annealing.hpp"
+#include "telos/models/inference/estimator_bank.hpp"
 #include "telos/models/inference/inference_config.hpp"
 #include "telos/models/inference/step_features.hpp"
 
 namespace telos::models {
 
-/// A parameter of RBII-2 that a cross-validated fit can personalise, with the range it is
-/// searched over and its annealing step sizes (units of the parameter).
+/// A parameter that a cross-validated fit can personalise, with the range it is searched over,
+/// its annealing step sizes (units of the parameter) and the estimators that read it.
 struct FitParameter {
   std::string_view key;  ///< below "inference.", e.g. "beta"
   double lo = 0.0;
   double hi = 1.0;
   double initial_step = 0.1;
   double final_step = 1e-3;
+  std::uint8_t readers = 0;  ///< bit `1 << EstimatorKind` for every estimator that reads it
+
+  /// True when `estimator`'s beliefs depend on this parameter.
+  [[nodiscard]] bool read_by(EstimatorKind estimator) const {
+    return (readers >> static_cast<unsigned>(estimator) & 1U) != 0;
+  }
 };
 
-/// The fittable parameters: beta [0, 20], switch_rate_hz [0, 2] Hz, kappa [0, 100] 1/m,
-/// window_s [0.1, 5] s, idle_action_weight [0, 1], idle_switch_scale [0, 1].
+/// The fittable parameters: beta [0, 20] (rbii-2), switch_rate_hz [0, 2] Hz, kappa [0, 100] 1/m,
+/// window_s [0.1, 5] s, idle_action_weight [0, 1], idle_switch_scale [0, 1] (rbii-2 and
+/// rbii-2-adaptive; all but the window and w also rbii-1), memory_cost_scale [0, 500] 1/m
+/// (memory), beta_grid_min [0.01, 1] and beta_grid_max [5, 200] 1/rad (rbii-2-adaptive).
 [[nodiscard]] std::span<const FitParameter> fit_parameters();
 /// The fittable parameter called `key`, or nothing.
 [[nodiscard]] std::optional<FitParameter> find_fit_parameter(std::string_view key);
@@ -35,17 +44,24 @@ struct FitParameter {
 /// Sets `key` in `config`; setting the switch rate makes the transition use it instead of Δ.
 /// @pre `find_fit_parameter(key)`.
 void set_fit_parameter(InferenceConfig* config, std::string_view key, double value);
+/// The estimator a fit of `keys` scores when none is named: memory when every key is read by
+/// memory alone (memory_cost_scale), else rbii-2.
+[[nodiscard]] EstimatorKind default_fit_estimator(std::span<const std::string> keys);
 
-/// Labelled logs and RBII-2's mean log-loss over any subset of them for any configuration
-/// (SPEC §8, generalised from β to several parameters). The β-, κ- and Δ-free features of
-/// every step are computed once; an evaluation redoes the moving average only when the window
-/// differs from the one the logs were added with. An evaluation gives bit for bit the log-loss
-/// an `RbiiEstimator` from `make_rbii2` with that configuration gives.
+/// Labelled logs and one estimator's mean log-loss over any subset of them for any
+/// configuration (SPEC §8, generalised from β to several parameters and to every probabilistic
+/// estimator; RBII-2 by default). The β-, κ- and Δ-free features of every step are computed
+/// once. For RBII-2 an evaluation redoes the moving average only when the window differs from
+/// the one the logs were added with; the other estimators are run step by step. An evaluation
+/// gives bit for bit the log-loss the estimator of an `EstimatorBank` with that configuration
+/// gives.
 class LogLossObjective {
  public:
   /// `base` gives every parameter that is not varied; it must be valid for `n_goals` (throws
-  /// `telos::InputError` otherwise). @pre n_goals >= 1.
-  LogLossObjective(const InferenceConfig& base, std::size_t n_goals);
+  /// `telos::InputError` otherwise). @pre n_goals >= 1; `estimator` is not the amnesic
+  /// baseline (it has no log-loss).
+  LogLossObjective(const InferenceConfig& base, std::size_t n_goals,
+                   EstimatorKind estimator = EstimatorKind::kRbii2);
 
   /// Adds one log: its step features and the true goal of each step.
   /// @pre equal sizes, at least one step, each feature sized for the goal count, goals in range.
@@ -55,9 +71,12 @@ class LogLossObjective {
   [[nodiscard]] std::size_t goal_count() const { return n_; }
   [[nodiscard]] std::size_t step_count() const;
   [[nodiscard]] const InferenceConfig& base() const { return base_; }
+  /// The estimator whose log-loss this objective is.
+  [[nodiscard]] EstimatorKind estimator() const { return estimator_; }
 
   /// The mean over the logs `subset` (indices) of each log's mean per-step log-loss (Eq. 16) of
-  /// RBII-2 under `config`. @pre config valid for the goal count; subset non-empty, in range.
+  /// the estimator under `config`.
+  /// @pre config valid for the goal count; subset non-empty, in range.
   [[nodiscard]] double mean_log_loss(const InferenceConfig& config,
                                      std::span<const std::size_t> subset) const;
 
@@ -69,9 +88,11 @@ class LogLossObjective {
     std::vector<char> has_action;
   };
   [[nodiscard]] double log_loss(const Log& log, const InferenceConfig& config) const;
+  [[nodiscard]] double estimator_log_loss(const Log& log, const Estimator& estimator) const;
 
   InferenceConfig base_;
   std::size_t n_;
+  EstimatorKind estimator_;
   std::vector<double> log_prior_;
   std::vector<Log> logs_;
 };
@@ -113,6 +134,7 @@ struct FoldResult {
 
 /// The outcome of `fit_parameters_cv`.
 struct CrossValidatedFit {
+  EstimatorKind estimator = EstimatorKind::kRbii2;  ///< the objective's estimator
   std::vector<std::string> keys;
   ParameterValues fit;              ///< fitted on every log: the values to use
   double loss_at_base = 0.0;        ///< the base configuration's mean log-loss on every log
@@ -139,7 +161,7 @@ struct CrossValidatedFit {
 /// K-fold cross-validated personalisation: for each fold, fits on the other folds and scores
 /// the held-out logs; then fits on every log and diagnoses each parameter. Seeded: the same
 /// logs, base and options give the same result. Throws `telos::InputError` for an unknown or
-/// repeated key, K < 2, or fewer logs than folds.
+/// repeated key, a key the objective's estimator does not read, K < 2, or fewer logs than folds.
 [[nodiscard]] CrossValidatedFit fit_parameters_cv(const LogLossObjective& objective,
                                                   const CrossValidationOptions& options);
 
