@@ -115,8 +115,16 @@ void AdaptiveRbiiEstimator::predict(double delta, EstimatorState* state) const {
   const double log_c = std::log(c);
   std::array<double, kMaxGridPoints> c_mass{};  // c P(k)
   for (std::size_t j = 0; j < k; ++j) c_mass[j] = c * std::exp(state->beta_mass[j]);
+  bool linear = true;
+  for (std::size_t j = 0; j < k; ++j) linear &= c_mass[j] >= kSmallestLinear;
   double* l = state->joint.data();
   const double* p = state->joint_prob.data();
+  if (linear) {  // the usual case, without a per-element branch
+    for (std::size_t g = 0; g < n; ++g, l += k, p += k) {
+      for (std::size_t j = 0; j < k; ++j) l[j] = std::log(a * p[j] + c_mass[j]);
+    }
+    return;
+  }
   for (std::size_t g = 0; g < n; ++g) {
     for (std::size_t j = 0; j < k; ++j) {
       const std::size_t i = g * k + j;
@@ -141,15 +149,27 @@ void AdaptiveRbiiEstimator::add_evidence(const StepFeatures& features,
   const double w = features.action_valid ? 1.0 : config_.idle_action_weight;
   const bool act = has && state->action_dims > 0 && w > 0.0;
   double* l = state->joint.data();
-  for (std::size_t g = 0; g < n; ++g) {
-    for (std::size_t j = 0; j < k; ++j) {
-      double v = state->fused[g];
-      if (act) {
-        const double e = beta_[j] * state->source_out[g] +
-                         log_z_[j][static_cast<std::size_t>(state->action_dims - 1)];
-        v -= w == 1.0 ? e : w * e;
-      }
-      l[g * k + j] += v;
+  const double* fused = state->fused.data();
+  if (!act) {
+    for (std::size_t g = 0; g < n; ++g, l += k) {
+      for (std::size_t j = 0; j < k; ++j) l[j] += fused[g];
+    }
+    return;
+  }
+  // The per-β constants of this step's sample: β_j and log Z_d(β_j) side by side.
+  std::array<double, kMaxGridPoints> log_z{};
+  for (std::size_t j = 0; j < k; ++j) {
+    log_z[j] = log_z_[j][static_cast<std::size_t>(state->action_dims - 1)];
+  }
+  const double* beta = beta_.data();
+  const double* mean = state->source_out.data();
+  for (std::size_t g = 0; g < n; ++g, l += k) {
+    const double f = fused[g];
+    const double a = mean[g];
+    if (w == 1.0) {
+      for (std::size_t j = 0; j < k; ++j) l[j] += f - (beta[j] * a + log_z[j]);
+    } else {
+      for (std::size_t j = 0; j < k; ++j) l[j] += f - w * (beta[j] * a + log_z[j]);
     }
   }
 }
@@ -177,22 +197,25 @@ void AdaptiveRbiiEstimator::step(const StepFeatures& features, EstimatorState* s
   }
   const double log_total = m + std::log(sum);
   const double inv = 1.0 / sum;
-  for (std::size_t i = 0; i < n * k; ++i) {
-    l[i] -= log_total;
-    p[i] *= inv;
-  }
-  // A marginal too small for linear sums is summed in log space instead.
+  // One pass over the joint: normalise each goal's row, then add it to the goal's marginal and
+  // to the β masses. A marginal too small for linear sums is summed in log space instead.
   const auto marginal = state->belief.mutable_log_values();
-  for (std::size_t g = 0; g < n; ++g) {
-    double s = 0.0;
-    for (std::size_t j = 0; j < k; ++j) s += p[g * k + j];
-    marginal[g] = s >= kSmallestLinear ? std::log(s) : log_sum_strided(l + g * k, k, 1);
-  }
-  state->belief.normalise();
   std::array<double, kMaxGridPoints> mass{};
+  double max_marginal = kNegInf;
   for (std::size_t g = 0; g < n; ++g) {
-    for (std::size_t j = 0; j < k; ++j) mass[j] += p[g * k + j];
+    double* lg = l + g * k;
+    double* pg = p + g * k;
+    double s = 0.0;
+    for (std::size_t j = 0; j < k; ++j) {
+      lg[j] -= log_total;
+      pg[j] *= inv;
+      s += pg[j];
+      mass[j] += pg[j];
+    }
+    marginal[g] = s >= kSmallestLinear ? std::log(s) : log_sum_strided(lg, k, 1);
+    max_marginal = marginal[g] > max_marginal ? marginal[g] : max_marginal;
   }
+  state->belief.normalise_with_max(max_marginal);
   double mean = 0.0;
   for (std::size_t j = 0; j < k; ++j) {
     state->beta_mass[j] =

@@ -25,19 +25,24 @@ void Belief::set_uniform() {
 }
 
 void Belief::normalise() {
-  const std::size_t n = log_.size();
   double m = -std::numeric_limits<double>::infinity();
-  for (const double v : log_) {
-    TELOS_CHECK(!std::isnan(v) && v != std::numeric_limits<double>::infinity(),
-                "belief logs must not be NaN or +inf");
-    m = v > m ? v : m;
-  }
+  for (const double v : log_) m = v > m ? v : m;  // a NaN never wins; the sum below finds it
+  normalise_with_max(m);
+}
+
+void Belief::normalise_with_max(double max_log) {
+  const std::size_t n = log_.size();
+  const double m = max_log;
+  TELOS_CHECK(m != std::numeric_limits<double>::infinity(), "belief logs must not be NaN or +inf");
   TELOS_CHECK(std::isfinite(m), "a belief needs one goal of non-zero probability");
   double s = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     prob_[i] = std::exp(log_[i] - m);
     s += prob_[i];
   }
+  // With m finite, exp(v − m) is NaN only for a NaN log, and a NaN term makes the sum NaN:
+  // one check here instead of one per entry.
+  TELOS_CHECK(!std::isnan(s), "belief logs must not be NaN or +inf");
   // s >= 1 (the maximum contributes e^0), so its log and the divisions are safe. Subtracting
   // m first keeps the logs exact near the maximum even when m is large (1e6).
   const double log_s = std::log(s);

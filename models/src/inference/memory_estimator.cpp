@@ -1,5 +1,7 @@
 #include "telos/models/inference/memory_estimator.hpp"
 
+#include <limits>
+
 #include "telos/core/check.hpp"
 
 namespace telos::models {
@@ -35,10 +37,12 @@ void MemoryEstimator::step(const StepFeatures& features, EstimatorState* state) 
   }
   // log score(g) + λ L_t = λ (|p_s − p_g| − |p_t − p_g|) + log P(g).
   const auto l = state->belief.mutable_log_values();
+  double max_log = -std::numeric_limits<double>::infinity();
   for (std::size_t g = 0; g < n; ++g) {
     l[g] = cost_scale_ * (m.start_distance[g] - features.distance[g]) + state->log_prior[g];
+    max_log = l[g] > max_log ? l[g] : max_log;
   }
-  state->belief.normalise();
+  state->belief.normalise_with_max(max_log);
   state->record_decision();
 }
 

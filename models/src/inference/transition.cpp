@@ -102,10 +102,12 @@ void rbii_update(std::span<const double> fused, double delta, std::span<const do
     m = v > m ? v : m;
   }
   // Evidence that rules out every goal the prediction allows is ignored for this step.
-  if (m != kNegInf) {
-    for (std::size_t i = 0; i < n; ++i) l[i] += fused[i];
+  if (m == kNegInf) {
+    belief->normalise();
+    return;
   }
-  belief->normalise();
+  for (std::size_t i = 0; i < n; ++i) l[i] += fused[i];
+  belief->normalise_with_max(m);  // m is the maximum of the sums just stored
 }
 
 }  // namespace telos::models

@@ -38,6 +38,11 @@ class Belief {
   /// Normalises the log buffer with log-sum-exp and recomputes the probabilities.
   /// @pre the buffer holds no NaN or `+inf` and some finite entry (aborts otherwise).
   void normalise();
+  /// `normalise` for an update that already knows the buffer's maximum: skips the pass that
+  /// finds it. @pre `max_log` is the largest entry of the log buffer, as the scan
+  /// `m = v > m ? v : m` from −inf finds it; the buffer's preconditions are as for `normalise`
+  /// (aborts when `max_log` is +inf or −inf, or an entry is NaN).
+  void normalise_with_max(double max_log);
   /// Sets the belief from unnormalised logs. @pre as for `normalise`; `logs.size() == size()`.
   void assign_log(std::span<const double> logs);
   /// Sets the belief proportional to non-negative `weights`, or uniform when they sum to 0
