@@ -1,8 +1,9 @@
-// Hot paths of intent inference. Targets (issue 3): the bank's estimators in one step, n = 4 in
-// <= 1 µs and n = 1024 in <= 50 µs (set for the four of SPEC §5; rbii-2-adaptive, which joined
-// later, is timed on its own too); RBII-2 within 2× of a minimal hand-written loop doing the
-// same arithmetic; fit-beta on 20 logs × 3000 steps in <= 2 s; telos fit with two parameters
-// and 5 folds on the same logs in <= 10 s.
+// Hot paths of intent inference. Targets: the bank's estimators in one step, n = 4 in <= 1 µs
+// and n = 1024 in <= 50 µs (set for the four of SPEC §5; rbii-2-adaptive, which joined later,
+// is timed on its own too; 25 µs was asked later, see BM_TranscendentalFloor for why the four
+// cannot reach it with bit-identical results); RBII-2 within 2× (later 1.5×) of a minimal
+// hand-written loop doing the same arithmetic; fit-beta on 20 logs × 3000 steps in <= 2 s;
+// telos fit with two parameters and 5 folds on the same logs in <= 10 s.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -83,6 +84,44 @@ void BM_BankStepPaperFour(benchmark::State& st) {
   st.SetLabel("the paper's four estimators, one step");
 }
 BENCHMARK(BM_BankStepPaperFour)->ArgName("goals")->RangeMultiplier(4)->Range(1, 4096);
+
+// The shared features alone (SPEC §4): a distance and an action angle per goal.
+void BM_StepFeatures(benchmark::State& st) {
+  const auto n = static_cast<std::size_t>(st.range(0));
+  const Workload w = workload(n);
+  StepFeatures f;
+  std::size_t i = 0;
+  for (auto _ : st) {
+    compute_step_features(testing::input_of(w.rows[i % w.rows.size()], w.goals),
+                          ActionSubspace::kActiveMode, &f);
+    benchmark::DoNotOptimize(f.angle.data());
+    ++i;
+  }
+  st.SetLabel("distances and action angles");
+}
+BENCHMARK(BM_StepFeatures)->ArgName("goals")->RangeMultiplier(4)->Range(1, 4096);
+
+// The libm calls the paper's four estimators cannot avoid per step without changing their
+// results in the last bit: n acos (the action angles), 3n log (the amnesic weights' logs and
+// the RBII-1 and RBII-2 predictions) and 3n exp (the memory, RBII-1 and RBII-2
+// normalisations), on values of the same ranges. A floor for BM_BankStepPaperFour.
+void BM_TranscendentalFloor(benchmark::State& st) {
+  const auto n = static_cast<std::size_t>(st.range(0));
+  std::vector<double> x(n), y(n), z(n);
+  RandomStream rng(5);
+  for (double& v : x) v = rng.uniform(-0.999, 0.999);
+  for (auto _ : st) {
+    for (std::size_t g = 0; g < n; ++g) y[g] = std::acos(x[g]);
+    double s = 0.0;
+    for (int rep = 0; rep < 3; ++rep) {
+      for (std::size_t g = 0; g < n; ++g) z[g] = std::log(0.5 * y[g] + 1e-3);
+      for (std::size_t g = 0; g < n; ++g) s += std::exp(z[g] - 1.0);
+    }
+    benchmark::DoNotOptimize(s);
+  }
+  st.SetLabel("n acos + 3n log + 3n exp");
+}
+BENCHMARK(BM_TranscendentalFloor)->ArgName("goals")->RangeMultiplier(4)->Range(1, 4096);
 
 // Features precomputed: only the estimator's own work is timed.
 std::vector<StepFeatures> features_of(const Workload& w) {

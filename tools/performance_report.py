@@ -328,18 +328,39 @@ def symbol_relocations(path):
                if " R_X86_64_" in ln and "R_X86_64_RELATIVE" not in ln)
 
 
+INFERENCE_FAMILIES = {
+    "BM_BankStep": "all five estimators",
+    "BM_BankStepPaperFour": "the paper's four",
+    "BM_StepFeatures": "shared features only",
+    "BM_TranscendentalFloor": "libm floor of the four",
+}
+
+
 def inference_section(inference, out_dir, fmt_args):
     lines = ["## Inference: the bank step against the number of goals", ""]
-    bank = [(int(b["name"].split("/")[1]), b) for b in by_name(inference, "BM_BankStep/")]
-    if not bank:
+    fams = {k: v for k, v in families(inference, "goals").items() if k in INFERENCE_FAMILIES}
+    if "BM_BankStep" not in fams:
         return lines + ["inference_bench is missing from this build.", ""]
-    lines += ["`BM_BankStep/N`: every estimator of the bank steps once with N goals.", "",
-              "| goals | CPU per step (µs) |", "|---:|---:|"]
-    for n, b in sorted(bank, key=lambda p: p[0]):
-        lines.append(f"| {n} | {fmt(seconds(b, 'cpu_time') * 1e6)} |")
+    names = [k for k in INFERENCE_FAMILIES if k in fams]
+    lines += ["`BM_BankStep/goals:N`: every estimator of the bank (amnesic, memory, RBII-1, "
+              "RBII-2, rbii-2-adaptive on 16 β values) steps once with N goals, features "
+              "included; `BM_BankStepPaperFour`: the same without rbii-2-adaptive; "
+              "`BM_StepFeatures`: the shared features alone (a distance and an action angle "
+              "per goal); `BM_TranscendentalFloor`: only the N acos, 3N log and 3N exp that "
+              "the paper's four estimators evaluate per step, the floor below which they "
+              "cannot go without changing their results in the last bit.", "",
+              "| goals | " + " | ".join(f"{INFERENCE_FAMILIES[k]} (µs)" for k in names) + " |",
+              "|---:|" + "---:|" * len(names)]
+    by_n = {}
+    for k in names:
+        for n, b in fams[k]:
+            by_n.setdefault(n, {})[k] = seconds(b, "cpu_time") * 1e6
+    for n in sorted(by_n):
+        cells = [fmt(by_n[n][k]) if k in by_n[n] else "n/a" for k in names]
+        lines.append(f"| {n} | " + " | ".join(cells) + " |")
     name = log_plot(out_dir, "performance-bank-goals",
-                    {"bank step": [(n, seconds(b, "cpu_time") * 1e6)
-                                   for n, b in sorted(bank, key=lambda p: p[0])]},
+                    {INFERENCE_FAMILIES[k]: [(n, seconds(b, "cpu_time") * 1e6)
+                                             for n, b in fams[k]] for k in names},
                     "number of goals", "CPU per step (µs)", "Bank step against goals", fmt_args)
     lines += ["", f"![bank step against the number of goals]({name})", ""]
     rbii2 = {int(b["name"].split("/")[1]): b for b in by_name(inference, "BM_Rbii2Step/")}
@@ -506,7 +527,8 @@ def main():
     trial = run_benchmark(args.build, "trial_bench", ".", short)
     startup = run_benchmark(args.build, "startup_bench", ".")
     inference = run_benchmark(args.build, "inference_bench",
-                              "BM_BankStep|BM_Rbii2Step|BM_Rbii2HandLoop", short)
+                              "BM_BankStep|BM_StepFeatures|BM_TranscendentalFloor|BM_Rbii2Step|"
+                              "BM_Rbii2HandLoop", short)
     sweep = run_benchmark(args.build, "sweep_bench",
                           "BM_SweepThroughput|BM_ParallelEfficiency|BM_SweepOverheadPerTrial")
     study = None if args.skip_study else run_benchmark(

@@ -1,6 +1,7 @@
 """Unit tests of tools/performance_report.py's reading of benchmark output: families of
-BM_…/goals:N, the preset from a CMakeCache.txt, the sweep-cost prediction worked by hand, and a
-benchmark target that is not built (named as missing, not an error).
+BM_…/goals:N and the bank-step table, the preset from a CMakeCache.txt, the sweep-cost
+prediction worked by hand, and a benchmark target that is not built (named as missing, not an
+error).
 Run: /usr/bin/python3 -m unittest discover -s tests/tools/python (ctest: python.study_report)."""
 import os
 import sys
@@ -31,6 +32,25 @@ class Families(unittest.TestCase):
     def test_seconds_follows_the_time_unit(self):
         self.assertAlmostEqual(pr.seconds(bench("x", 2.5, "ms")), 2.5e-3)
         self.assertAlmostEqual(pr.seconds(bench("x", 7.0, "ns"), "cpu_time"), 7e-9)
+
+
+class Inference(unittest.TestCase):
+    def test_bank_families_by_goals_in_one_table(self):
+        # Names as inference_bench writes them (ArgName "goals"); 2.5 µs and 60 µs CPU.
+        benches = [bench("BM_BankStep/goals:1024", 60.0), bench("BM_BankStep/goals:4", 2.5),
+                   bench("BM_BankStepPaperFour/goals:4", 0.5, "us"),
+                   bench("BM_TranscendentalFloor/goals:1024", 33000.0, "ns"),
+                   bench("BM_Rbii2Step/4", 100.0, "ns"), bench("BM_Rbii2HandLoop/4", 62.5, "ns")]
+        with tempfile.TemporaryDirectory() as d:
+            text = "\n".join(pr.inference_section(benches, d, {"fmt": "png", "dpi": 50}))
+            self.assertTrue(os.path.exists(os.path.join(d, "performance-bank-goals.png")))
+        self.assertIn("| 4 | 2.5 | 0.5 | n/a |", text)
+        self.assertIn("| 1024 | 60 | n/a | 33 |", text)
+        self.assertIn("| 4 | 0.1 | 0.0625 | 1.60 |", text)  # 100 / 62.5 = 1.6
+
+    def test_without_the_bank_family_named_missing(self):
+        text = "\n".join(pr.inference_section([bench("BM_Other/goals:4", 1.0)], ".", {}))
+        self.assertIn("inference_bench is missing", text)
 
 
 class Preset(unittest.TestCase):
