@@ -317,7 +317,20 @@ def startup_section(startup, build):
               "process and shared by every trial of a sweep, so their cost is paid once per "
               "sweep, not per trial, and kept on disk between processes (docs/robot.md, the "
               "plan cache), so it is paid once per scenario. OMPL is still linked: its "
-              "library is mapped and relocated even when every plan comes from the cache.", ""]
+              "library is mapped and relocated even when every plan comes from the cache.", "",
+              "What the link options can and cannot change: FCL's relocations are paid by every "
+              "process, because Debian 12 ships FCL only as a shared object (libfcl-dev has no "
+              "static archive) and every trial checks collisions. `-Wl,-O1` and "
+              "`-Wl,-z,pack-relative-relocs` act on relative relocations only (a table entry "
+              "each, no lookup), `--hash-style=gnu` is already the toolchain's default, and "
+              "`-fvisibility=hidden` does not apply: the project's libraries are static "
+              "archives linked into the executable, which exports no symbols. Linking "
+              "yaml-cpp and SQLite from their static archives removes their two objects, about "
+              "1,800 of 42,600 relocations (`LD_DEBUG=statistics`) and 4 % of the loader's "
+              "instructions under `valgrind --tool=callgrind` (a count the load of the machine "
+              "does not move); "
+              "the remaining large items are OMPL (needed only on a plan-cache miss) and, until "
+              "they move to their own executable, the ROS client libraries.", ""]
     return lines
 
 
