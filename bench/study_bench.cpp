@@ -28,6 +28,7 @@ void BM_StudyFull(benchmark::State& state) {
   const ts::StudyPlan plan = ts::plan_study(ts::load_study(kPaper / "study.yaml", overrides));
   const auto db_path = std::filesystem::temp_directory_path() / "telos_study_bench.db";
   double trials = 0;
+  double cpu_s = 0;  // the process's CPU time, all threads: what the load does not inflate
   for (auto _ : state) {
     std::filesystem::remove(db_path);
     auto db = ts::ResultsDatabase::open(db_path);
@@ -35,7 +36,9 @@ void BM_StudyFull(benchmark::State& state) {
     options.threads = static_cast<std::size_t>(state.range(0));
     options.progress = nullptr;
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = telos::bench::process_cpu_s();
     const auto report = ts::run_study(plan, db, options);
+    cpu_s += telos::bench::process_cpu_s() - cpu_start;
     state.SetIterationTime(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     trials += static_cast<double>(report.ran);
@@ -43,6 +46,8 @@ void BM_StudyFull(benchmark::State& state) {
   std::filesystem::remove(db_path);
   state.counters["trials"] = static_cast<double>(plan.trials.size());
   state.counters["trials_per_s"] = benchmark::Counter(trials, benchmark::Counter::kIsRate);
+  state.counters["cpu_s"] = cpu_s / static_cast<double>(state.iterations());
+  state.counters["trials_per_cpu_s"] = cpu_s > 0.0 ? trials / cpu_s : 0.0;
 }
 // (threads, subjects per cell; 0 = the file's 12 + 12 + 3 + 3)
 BENCHMARK(BM_StudyFull)

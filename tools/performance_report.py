@@ -462,9 +462,13 @@ def study_section(study, skipped):
     if not full:
         return lines + ["study_bench is missing from this build.", ""]
     for b in full:
+        threads = int(b["name"].split("/")[1])
         lines.append(f"* `{b['name'].split('/iterations')[0]}` (threads, subjects per cell; 0: "
                      f"the file's): {fmt(b['trials'])} trials in {fmt(seconds(b))} s, "
-                     f"**{fmt(b['trials_per_s'])} trials/s**")
+                     f"**{fmt(b['trials_per_s'])} trials/s** (wall)" +
+                     (f"; {fmt(b['cpu_s'])} s CPU, {fmt(b['trials_per_cpu_s'])} trials per CPU "
+                      f"second, so **{fmt(threads * b['trials_per_cpu_s'])} trials/s** on "
+                      f"{threads} idle cores" if b.get("trials_per_cpu_s") else ""))
     for prefix, what in (("BM_TrialBuild/", "building a study trial's simulation (references "
                           "planned)"), ("BM_TrialRun/", "running it")):
         for b in by_name(study, prefix):

@@ -53,6 +53,18 @@ class Inference(unittest.TestCase):
         self.assertIn("inference_bench is missing", text)
 
 
+class Study(unittest.TestCase):
+    def test_cpu_rate_on_idle_cores(self):
+        # 1,680 trials in 29.5 s CPU: 56.9 trials per CPU second, 113.8 on two idle cores.
+        b = {"name": "BM_StudyFull/2/0/iterations:1/manual_time", "real_time": 116.0,
+             "cpu_time": 0.5, "time_unit": "s", "trials": 1680.0, "trials_per_s": 14.4,
+             "cpu_s": 29.5, "trials_per_cpu_s": 1680.0 / 29.5}
+        text = "\n".join(pr.study_section([b], False))
+        self.assertIn("1,680 trials in 116 s, **14.4 trials/s** (wall)", text)
+        self.assertIn("29.5 s CPU, 56.9 trials per CPU second, so **114 trials/s** on 2 idle "
+                      "cores", text)
+
+
 class Preset(unittest.TestCase):
     def test_reads_type_and_flags_of_the_cache(self):
         with tempfile.TemporaryDirectory() as d:
