@@ -17,16 +17,16 @@ class Trivial final : public telos::Component<Counters> {
       : telos::Component<Counters>("c" + std::to_string(id),
                                    static_cast<telos::Phase>(id % telos::kPhaseCount)),
         id_(static_cast<std::size_t>(id)) {}
-  telos::UpdateStatus update(const telos::Context<Counters>&, Counters* next,
-                             telos::RandomStream*) const override {
-    ++next->n[id_];
+  telos::UpdateStatus update(const telos::Context<Counters>&, Counters& state,
+                             telos::RandomStream&) const override {
+    ++state.n[id_];
     return telos::UpdateStatus::ok();
   }
   void declare_columns(std::vector<telos::TraceColumn>* columns) const override {
     columns->push_back({name(), "", ""});
   }
-  void record(const telos::Context<Counters>& ctx, telos::TraceRow* row) const override {
-    row->set(0, ctx.state().n[id_]);
+  void record(const telos::Context<Counters>& ctx, telos::TraceRow& row) const override {
+    row.add(ctx.state().n[id_]);
   }
 
  private:

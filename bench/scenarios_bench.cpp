@@ -39,7 +39,7 @@ void BM_Trial30s(benchmark::State& state) {
       const auto status = sim.kernel().step(ctx, &sink);
       if (status.kind == telos::KernelStatus::Kind::kFailed) state.SkipWithError("trial failed");
     }
-    benchmark::DoNotOptimize(ctx.state().arm);
+    benchmark::DoNotOptimize(ctx.state().plant.arm);
   }
   state.counters["real_time_factor"] = benchmark::Counter(
       30.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);

@@ -94,7 +94,7 @@ py::tuple run_trial(const scenarios::Scenario& scenario, std::optional<std::uint
   }
   const py::tuple trace = sink.to_python();
   return py::make_tuple(trace[0], trace[1], scenarios::summary_json(s, result, TELOS_VERSION),
-                        result.status);
+                        scenarios::to_string(result.status));
 }
 
 }  // namespace

@@ -56,8 +56,8 @@ void check_outcome(const TrialRecord& stored, const TrialResult& result,
   const std::string where = "cell " + std::to_string(r.cell) + " trial " + std::to_string(r.trial);
   const std::string fix = ": the scenario file or the --set values are not the sweep's";
   if (stored.status != result.status) {
-    throw InputError({r.db.string()}, where + " re-ran to status '" + result.status +
-                                          "', stored '" + stored.status + "'" + fix);
+    throw InputError({r.db.string()}, where + " re-ran to status '" + to_string(result.status) +
+                                          "', stored '" + to_string(stored.status) + "'" + fix);
   }
   const auto metrics = result.metric_list();
   for (const auto& [name, value] : stored.metrics) {

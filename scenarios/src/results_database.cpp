@@ -285,7 +285,7 @@ void ResultsDatabase::write_trials(std::span<const TrialRecord> records) {
       trial.bind(1, static_cast<std::int64_t>(r.cell));
       trial.bind(2, static_cast<std::int64_t>(r.trial));
       trial.bind(3, static_cast<std::int64_t>(r.seed));
-      trial.bind(4, r.status);
+      trial.bind(4, to_string(r.status));
       try {
         trial.step();
       } catch (const std::runtime_error&) {
@@ -323,7 +323,9 @@ std::vector<TrialRecord> ResultsDatabase::read_trials() const {
       r.cell = static_cast<std::size_t>(s.int_at(0));
       r.trial = static_cast<std::size_t>(s.int_at(1));
       r.seed = static_cast<std::uint64_t>(s.int_at(2));
-      r.status = s.text_at(3);
+      r.status = parse_trial_status(s.text_at(3), path_.string() + ": trials row cell " +
+                                                         std::to_string(r.cell) + " trial " +
+                                                         std::to_string(r.trial));
       records.push_back(std::move(r));
     }
   }

@@ -4,21 +4,19 @@
 #include <utility>
 
 #include "telos/core/check.hpp"
+#include "telos/core/input_error.hpp"
 #include "telos/models/assist/blending.hpp"
 #include "telos/models/assist/potential_field.hpp"
 #include "telos/models/operator/joystick_interface.hpp"
 #include "telos/models/operator/simulated_operator.hpp"
 #include "telos/models/operator/sip_n_puff_interface.hpp"
 #include "telos/models/operator/straight_line_reference.hpp"
+#include "telos/models/operator/task_tolerance.hpp"
+#include "telos/models/operator/teleop_step.hpp"
 #include "telos/scenarios/reference_planning.hpp"
+#include "telos/scenarios/simulated_plant.hpp"
 
 namespace telos::scenarios {
-
-namespace {
-constexpr double kGoalPositionTolerance = 0.02;  // m (SPEC §9)
-constexpr double kGoalRotationTolerance = 0.1;   // rad
-constexpr double kClosedGripper = 0.95;          // closure that counts as "closed"
-}  // namespace
 
 struct Simulation::Parts {
   std::vector<models::Goal> goals;
@@ -40,15 +38,17 @@ namespace {
 
 using Parts = Simulation::Parts;
 
-class Perception final : public Component<SimState> {
+PlantTick plant_tick(const Context<SimState>& ctx) { return {ctx.tick(), ctx.clock().dt()}; }
+
+// Plant phase: the plant brings the arm up to date; the arm as sensed is what the rest of the
+// tick (and the trace) sees.
+class PlantSense final : public Component<SimState> {
  public:
-  explicit Perception(const Parts& parts)
-      : Component("perception", Phase::kPerception), p_(parts) {}
-  UpdateStatus update(const Context<SimState>& ctx, SimState* next, RandomStream*) const override {
-    next->ee_pose = p_.controller.kinematics().end_effector_pose(ctx.state().arm.q);
-    next->q_seen = ctx.state().arm.q;
-    next->gripper_seen = ctx.state().arm.gripper;
-    return UpdateStatus::ok();
+  explicit PlantSense(const Plant& plant) : Component("plant", Phase::kPlant), plant_(plant) {}
+  UpdateStatus update(const Context<SimState>& ctx, SimState& state, RandomStream&) const override {
+    UpdateStatus status = plant_.sense(plant_tick(ctx), state.plant);
+    state.plant.sensed = state.plant.arm;
+    return status;
   }
   void declare_columns(std::vector<TraceColumn>* c) const override {
     for (int i = 1; i <= 6; ++i) {
@@ -56,6 +56,26 @@ class Perception final : public Component<SimState> {
                     "joint " + std::to_string(i) + ", physical actuator angle (SPEC §0)"});
     }
     c->push_back({"gripper", "", "gripper closure, 0 open to 1 closed"});
+  }
+  void record(const Context<SimState>& ctx, TraceRow& row) const override {
+    const models::ArmState& sensed = ctx.state().plant.sensed;
+    for (int i = 0; i < 6; ++i) row.add(sensed.q[i]);
+    row.add(sensed.gripper);
+  }
+
+ private:
+  const Plant& plant_;
+};
+
+class Perception final : public Component<SimState> {
+ public:
+  explicit Perception(const Parts& parts)
+      : Component("perception", Phase::kPerception), p_(parts) {}
+  UpdateStatus update(const Context<SimState>&, SimState& state, RandomStream&) const override {
+    state.tick.ee_pose = p_.controller.kinematics().end_effector_pose(state.plant.sensed.q);
+    return UpdateStatus::ok();
+  }
+  void declare_columns(std::vector<TraceColumn>* c) const override {
     for (const char* axis : {"x", "y", "z"}) {
       c->push_back({std::string("ee_") + axis, "m", "end-effector position, base frame"});
     }
@@ -63,16 +83,13 @@ class Perception final : public Component<SimState> {
       c->push_back({std::string("ee_") + part, "", "end-effector orientation, unit quaternion"});
     }
   }
-  void record(const Context<SimState>& ctx, TraceRow* row) const override {
-    const SimState& s = ctx.state();
-    for (int i = 0; i < 6; ++i) row->set(static_cast<std::size_t>(i), s.q_seen[i]);
-    row->set(6, s.gripper_seen);
-    for (int i = 0; i < 3; ++i) row->set(7 + static_cast<std::size_t>(i), s.ee_pose.position[i]);
-    const Quat& q = s.ee_pose.orientation;
-    row->set(10, q.w());
-    row->set(11, q.x());
-    row->set(12, q.y());
-    row->set(13, q.z());
+  void record(const Context<SimState>& ctx, TraceRow& row) const override {
+    const Pose& ee = ctx.state().tick.ee_pose;
+    for (int i = 0; i < 3; ++i) row.add(ee.position[i]);
+    row.add(ee.orientation.w());
+    row.add(ee.orientation.x());
+    row.add(ee.orientation.y());
+    row.add(ee.orientation.z());
   }
 
  private:
@@ -87,40 +104,42 @@ void twist_columns(const std::string& prefix, const std::string& what,
   }
 }
 
+void add_twist(const Twist& twist, TraceRow& row) {
+  for (int i = 0; i < 6; ++i) row.add(twist[i]);
+}
+
 class OperatorStep final : public Component<SimState> {
  public:
   explicit OperatorStep(const Parts& parts) : Component("operator", Phase::kOperator), p_(parts) {}
-  UpdateStatus update(const Context<SimState>& ctx, SimState* next,
-                      RandomStream* rng) const override {
-    const SimState& s = ctx.state();
-    models::OperatorOutput out;
-    if (s.external_signal) {
+  UpdateStatus update(const Context<SimState>& ctx, SimState& state,
+                      RandomStream& rng) const override {
+    TeleopSlice& teleop = state.teleop;
+    models::TeleopOutput out;
+    if (teleop.external_signal) {
       // A real device: its signal drives the interface; y_t follows the drawn schedule.
-      out.signal = *s.external_signal;
-      out.intended_goal = s.op.schedule.goal_at(ctx.tick());
-      out.status = models::OperatorStatus::kMoving;
+      out.op.signal = *teleop.external_signal;
+      out.op.intended_goal = teleop.state.op.schedule.goal_at(ctx.tick());
+      out.op.status = models::OperatorStatus::kMoving;
+      out.interface = p_.interface->step(out.op.signal, ctx.tick(), &teleop.state.interface);
     } else {
       models::OperatorInput input;
       input.tick = ctx.tick();
-      input.ee_pose = s.ee_pose;
-      input.joints = s.arm.q;
-      input.gripper_closure = s.arm.gripper;
-      out = p_.op->step(input, *p_.interface, s.interface, *p_.references, &next->op, *rng);
+      input.ee_pose = state.tick.ee_pose;
+      input.joints = state.plant.sensed.q;
+      input.gripper_closure = state.plant.sensed.gripper;
+      out = models::teleop_step(*p_.op, *p_.interface, *p_.references, input, &teleop.state, rng);
     }
-    next->op_status = out.status;
-    if (out.intended_goal != models::kNoGoal && out.intended_goal != s.true_goal) {
-      next->released_object = p_.collision->scene().goal_object(s.true_goal);
-      next->true_goal = out.intended_goal;
+    teleop.status = out.op.status;
+    if (out.op.intended_goal != models::kNoGoal) teleop.true_goal = out.op.intended_goal;
+    state.tick.user = out.interface;
+    const models::InterfaceOutput& user = state.tick.user;
+    if (teleop.first_input_tick < 0 &&
+        (user.twist.squaredNorm() > 0.0 || user.gripper_rate != 0.0 || user.mode_switched)) {
+      teleop.first_input_tick = ctx.tick();
     }
-    next->user = p_.interface->step(out.signal, ctx.tick(), &next->interface);
-    if (next->first_input_tick < 0 &&
-        (next->user.twist.squaredNorm() > 0.0 || next->user.gripper_rate != 0.0 ||
-         next->user.mode_switched)) {
-      next->first_input_tick = ctx.tick();
-    }
-    if (out.status == models::OperatorStatus::kNoReference) {
-      return UpdateStatus::fail("no reference to goal '" + p_.goal_names[next->true_goal] +
-                                "': " + std::string(models::replan_status_name(out.replan_status)));
+    if (out.op.status == models::OperatorStatus::kNoReference) {
+      return UpdateStatus::fail("no reference to goal '" + p_.goal_names[teleop.true_goal] + "': " +
+                                std::string(models::replan_status_name(out.op.replan_status)));
     }
     return UpdateStatus::ok();
   }
@@ -131,13 +150,13 @@ class OperatorStep final : public Component<SimState> {
     c->push_back({"true_goal", "", "the goal the operator wants at this tick (y_t)"});
     c->push_back({"operator", "", "what the operator is doing"});
   }
-  void record(const Context<SimState>& ctx, TraceRow* row) const override {
+  void record(const Context<SimState>& ctx, TraceRow& row) const override {
     const SimState& s = ctx.state();
-    row->set(0, models::control_mode_name(s.user.mode));
-    for (int i = 0; i < 6; ++i) row->set(1 + static_cast<std::size_t>(i), s.user.twist[i]);
-    row->set(7, s.user.gripper_rate);
-    row->set(8, std::string_view(p_.goal_names[s.true_goal]));
-    row->set(9, models::operator_status_name(s.op_status));
+    row.add(models::control_mode_name(s.tick.user.mode));
+    add_twist(s.tick.user.twist, row);
+    row.add(s.tick.user.gripper_rate);
+    row.add(std::string_view(p_.goal_names[s.teleop.true_goal]));
+    row.add(models::operator_status_name(s.teleop.status));
   }
 
  private:
@@ -147,8 +166,8 @@ class OperatorStep final : public Component<SimState> {
 class Autonomy final : public Component<SimState> {
  public:
   explicit Autonomy(const Parts& parts) : Component("autonomy", Phase::kAutonomy), p_(parts) {}
-  UpdateStatus update(const Context<SimState>& ctx, SimState* next, RandomStream*) const override {
-    models::potential_field_twists(ctx.state().ee_pose, p_.goals, {}, p_.field, next->autonomy);
+  UpdateStatus update(const Context<SimState>&, SimState& state, RandomStream&) const override {
+    models::potential_field_twists(state.tick.ee_pose, p_.goals, {}, p_.field, state.tick.autonomy);
     return UpdateStatus::ok();
   }
 
@@ -161,22 +180,24 @@ class Estimation final : public Component<SimState> {
   Estimation(const Parts& parts)
       : Component("estimation", Phase::kEstimation, Rate::every(parts.inference_period)),
         p_(parts) {}
-  UpdateStatus update(const Context<SimState>& ctx, SimState* next, RandomStream*) const override {
-    const SimState& s = ctx.state();
+  UpdateStatus update(const Context<SimState>& ctx, SimState& state, RandomStream&) const override {
+    const TickOutputs& tick = state.tick;
     models::InferenceInput input;
     input.time_s = ctx.time();
-    input.end_effector = s.ee_pose;
-    input.user_twist = s.user.twist;
-    input.user_twist_valid = s.user.mode != models::ControlMode::kFinger;
-    input.mode = s.user.mode;
-    input.autonomy_twists = s.autonomy;
+    input.end_effector = tick.ee_pose;
+    input.user_twist = tick.user.twist;
+    input.user_twist_valid = tick.user.mode != models::ControlMode::kFinger;
+    input.mode = tick.user.mode;
+    input.autonomy_twists = tick.autonomy;
     input.goals = p_.goals;
-    p_.bank.step(input, &next->bank);
-    next->inferred = true;
+    EstimationState& est = state.estimation;
+    p_.bank.step(input, &est.bank);
+    est.inferred = true;
     for (std::size_t e = 0; e < models::kEstimatorCount; ++e) {
-      auto& records = next->records[e];
+      auto& records = est.records[e];
       if (records.size() < records.capacity()) {
-        records.push_back(models::StepRecord::of(next->bank.estimators[e].belief, s.true_goal));
+        records.push_back(
+            models::StepRecord::of(est.bank.estimators[e].belief, state.teleop.true_goal));
       }
     }
     return UpdateStatus::ok();
@@ -194,20 +215,19 @@ class Estimation final : public Component<SimState> {
       }
     }
   }
-  void record(const Context<SimState>& ctx, TraceRow* row) const override {
-    const SimState& s = ctx.state();
-    std::size_t col = 0;
+  void record(const Context<SimState>& ctx, TraceRow& row) const override {
+    const EstimationState& s = ctx.state().estimation;
     for (std::size_t e = 0; e < models::kEstimatorCount; ++e) {
       const auto& est = s.bank.estimators[e];
       const bool adaptive = models::kAllEstimators[e] == models::EstimatorKind::kRbii2Adaptive;
       if (!s.inferred) {
-        col += 2 + p_.goals.size() + (adaptive ? 1 : 0);
+        row.skip(2 + p_.goals.size() + (adaptive ? 1 : 0));
         continue;
       }
-      row->set(col++, std::string_view(p_.goal_names[est.map]));
-      row->set(col++, est.confidence);
-      for (std::size_t g = 0; g < p_.goals.size(); ++g) row->set(col++, est.belief.probability(g));
-      if (adaptive) row->set(col++, est.beta_mean);
+      row.add(std::string_view(p_.goal_names[est.map]));
+      row.add(est.confidence);
+      for (std::size_t g = 0; g < p_.goals.size(); ++g) row.add(est.belief.probability(g));
+      if (adaptive) row.add(est.beta_mean);
     }
   }
 
@@ -219,15 +239,15 @@ class Arbitration final : public Component<SimState> {
  public:
   Arbitration(const Parts& parts, std::optional<models::EstimatorKind> assisting)
       : Component("arbitration", Phase::kArbitration), p_(parts), assisting_(assisting) {}
-  UpdateStatus update(const Context<SimState>& ctx, SimState* next, RandomStream*) const override {
-    const SimState& s = ctx.state();
-    next->alpha = 0.0;
-    next->blended = s.user.twist;
-    if (assisting_ && s.inferred) {
-      const auto& est = s.bank[*assisting_];
-      next->assist_goal = est.map;
-      next->alpha = models::blend_alpha(est.confidence, p_.bank.config());
-      next->blended = models::blend(s.user.twist, s.autonomy[est.map], next->alpha);
+  UpdateStatus update(const Context<SimState>&, SimState& state, RandomStream&) const override {
+    TickOutputs& tick = state.tick;
+    tick.alpha = 0.0;
+    tick.blended = tick.user.twist;
+    if (assisting_ && state.estimation.inferred) {
+      const auto& est = state.estimation.bank[*assisting_];
+      tick.assist_goal = est.map;
+      tick.alpha = models::blend_alpha(est.confidence, p_.bank.config());
+      tick.blended = models::blend(tick.user.twist, tick.autonomy[est.map], tick.alpha);
     }
     return UpdateStatus::ok();
   }
@@ -236,11 +256,15 @@ class Arbitration final : public Component<SimState> {
     c->push_back({"assist_goal", "", "the goal assistance pulls toward (empty without)"});
     twist_columns("ub_", "u_blend, the twist sent to the controller", c);
   }
-  void record(const Context<SimState>& ctx, TraceRow* row) const override {
+  void record(const Context<SimState>& ctx, TraceRow& row) const override {
     const SimState& s = ctx.state();
-    row->set(0, s.alpha);
-    if (assisting_ && s.inferred) row->set(1, std::string_view(p_.goal_names[s.assist_goal]));
-    for (int i = 0; i < 6; ++i) row->set(2 + static_cast<std::size_t>(i), s.blended[i]);
+    row.add(s.tick.alpha);
+    if (assisting_ && s.estimation.inferred) {
+      row.add(std::string_view(p_.goal_names[s.tick.assist_goal]));
+    } else {
+      row.skip();
+    }
+    add_twist(s.tick.blended, row);
   }
 
  private:
@@ -252,10 +276,10 @@ class Controller final : public Component<SimState> {
  public:
   explicit Controller(const Parts& parts)
       : Component("controller", Phase::kController), p_(parts) {}
-  UpdateStatus update(const Context<SimState>& ctx, SimState* next, RandomStream*) const override {
-    const SimState& s = ctx.state();
-    models::ArmCommand command{s.blended, s.user.gripper_rate};
-    next->joint_command = p_.controller.command(s.arm, command, ctx.clock().dt(), ctx.tick());
+  UpdateStatus update(const Context<SimState>& ctx, SimState& state, RandomStream&) const override {
+    const models::ArmCommand command{state.tick.blended, state.tick.user.gripper_rate};
+    state.tick.joint_command =
+        p_.controller.command(state.plant.sensed, command, ctx.clock().dt(), ctx.tick());
     return UpdateStatus::ok();
   }
 
@@ -263,69 +287,38 @@ class Controller final : public Component<SimState> {
   const Parts& p_;
 };
 
-class Integrate final : public Component<SimState> {
+// Integrate phase: the plant applies the joint command.
+class PlantActuate final : public Component<SimState> {
  public:
-  explicit Integrate(const Parts& parts) : Component("integrate", Phase::kIntegrate), p_(parts) {}
-  UpdateStatus update(const Context<SimState>& ctx, SimState* next, RandomStream*) const override {
-    const SimState& s = ctx.state();
-    const models::ArmState to = p_.controller.integrate(s.arm, s.joint_command, ctx.clock().dt());
-    models::MotionCheckOptions options;
-    // The object of the intended goal is the one the hand closes around; right after a change
-    // of intent the hand may still be inside the previous goal's object, which is left out
-    // instead until the hand is clear of it.
-    const auto goal_object = p_.collision->scene().goal_object(s.true_goal);
-    options.request.ignore_object = s.released_object ? s.released_object : goal_object;
-    const auto check = next->world.check_motion(s.arm, to, options);
-    if (s.released_object && !check.in_collision) {
-      models::CollisionRequest clear;
-      clear.ignore_object = goal_object;
-      if (!next->world.collide(to, clear).in_collision) next->released_object.reset();
-    }
-    if (check.in_collision) {
-      ++next->collisions;
-      next->last_collision_tick = ctx.tick();
-      next->collision_a = check.pair.name_a;
-      next->collision_b = check.pair.name_b;
-      next->world.set_state(s.arm);
-    } else {
-      next->arm = to;
-    }
-    return UpdateStatus::ok();
+  explicit PlantActuate(const Plant& plant)
+      : Component("integrate", Phase::kIntegrate), plant_(plant) {}
+  UpdateStatus update(const Context<SimState>& ctx, SimState& state, RandomStream&) const override {
+    const Actuation actuation{state.tick.joint_command, state.teleop.true_goal};
+    return plant_.actuate(plant_tick(ctx), actuation, state.plant);
   }
-  void declare_columns(std::vector<TraceColumn>* c) const override {
-    c->push_back({"collision", "", "1 when this tick's motion was rejected as colliding"});
-    c->push_back({"collision_a", "", "the arm body of that collision"});
-    c->push_back({"collision_b", "", "the body it would have hit"});
-  }
-  void record(const Context<SimState>& ctx, TraceRow* row) const override {
-    const SimState& s = ctx.state();
-    const bool hit = s.last_collision_tick == ctx.tick();
-    row->set(0, std::int64_t{hit ? 1 : 0});
-    if (hit) {
-      row->set(1, s.collision_a);
-      row->set(2, s.collision_b);
-    }
+  void declare_columns(std::vector<TraceColumn>* c) const override { plant_.declare_columns(c); }
+  void record(const Context<SimState>& ctx, TraceRow& row) const override {
+    plant_.record(plant_tick(ctx), ctx.state().plant, row);
   }
 
  private:
-  const Parts& p_;
+  const Plant& plant_;
 };
 
-class TaskMonitor final : public Component<SimState> {
+// Task phase: the gripper closed within tolerance of the intended goal ends the trial.
+class TaskCheck final : public Component<SimState> {
  public:
-  explicit TaskMonitor(const Parts& parts) : Component("task", Phase::kRecord), p_(parts) {}
-  UpdateStatus update(const Context<SimState>& ctx, SimState* next, RandomStream*) const override {
-    const SimState& s = ctx.state();
-    if (s.arm.gripper < kClosedGripper) return UpdateStatus::ok();
-    const Pose ee = p_.controller.kinematics().end_effector_pose(s.arm.q);
-    const Pose& goal = p_.goals[s.true_goal].pose;
-    const double dp = (ee.position - goal.position).norm();
-    const double dr = ee.orientation.angularDistance(goal.orientation);
-    if (dp <= kGoalPositionTolerance && dr <= kGoalRotationTolerance) {
-      next->completed_tick = ctx.tick();
-      return UpdateStatus::terminate("goal-reached");
+  explicit TaskCheck(const Parts& parts) : Component("task", Phase::kRecord), p_(parts) {}
+  UpdateStatus update(const Context<SimState>& ctx, SimState& state, RandomStream&) const override {
+    constexpr double kClosedGripper = 0.95;  // closure that counts as "closed"
+    const models::ArmState& arm = state.plant.arm;
+    if (arm.gripper < kClosedGripper) return UpdateStatus::ok();
+    const Pose ee = p_.controller.kinematics().end_effector_pose(arm.q);
+    if (!models::within_tolerance(ee, p_.goals[state.teleop.true_goal].pose)) {
+      return UpdateStatus::ok();
     }
-    return UpdateStatus::ok();
+    state.task.completed_tick = ctx.tick();
+    return UpdateStatus::terminate("goal-reached");
   }
 
  private:
@@ -379,15 +372,20 @@ Simulation::Simulation(Scenario scenario, SimulationOptions options,
   const std::int64_t ticks = Clock(s.trial.dt_s).ticks(s.trial.time_limit_s);
   p.max_steps = ticks / p.inference_period + 1;
 
+  const PlantFactory make_plant = options_.plant ? options_.plant : make_simulated_plant;
+  plant_ = make_plant(PlantParts{s, p.controller, p.collision});
+  if (!plant_) throw InputError({s.name}, "the plant factory made no plant");
+
   kernel_ = std::make_unique<Kernel<SimState>>(Clock(s.trial.dt_s));
+  kernel_->add(std::make_unique<PlantSense>(*plant_));
   kernel_->add(std::make_unique<Perception>(p));
   kernel_->add(std::make_unique<OperatorStep>(p));
   kernel_->add(std::make_unique<Autonomy>(p));
   kernel_->add(std::make_unique<Estimation>(p));
   kernel_->add(std::make_unique<Arbitration>(p, s.assistance.estimator));
   kernel_->add(std::make_unique<Controller>(p));
-  if (options_.integrate) kernel_->add(std::make_unique<Integrate>(p));
-  kernel_->add(std::make_unique<TaskMonitor>(p));
+  kernel_->add(std::make_unique<PlantActuate>(*plant_));
+  kernel_->add(std::make_unique<TaskCheck>(p));
 }
 
 Simulation::~Simulation() = default;
@@ -399,59 +397,74 @@ std::shared_ptr<const models::ReferenceProvider> Simulation::references() const 
 Context<SimState> Simulation::make_context(std::uint64_t seed) const {
   const Parts& p = *parts_;
   SimState state{models::CollisionWorld(p.collision)};
-  state.arm = {scenario_.start, scenario_.start_gripper};
-  state.world.set_state(state.arm);
-  state.autonomy.assign(p.goals.size(), Twist::Zero());
-  state.bank = p.bank.make_state(p.goals.size());
-  for (auto& r : state.records) r.reserve(static_cast<std::size_t>(p.max_steps));
-  auto ctx = kernel_->make_context(std::move(state), RunSeed{seed, 0});
+  state.plant.arm = {scenario_.start, scenario_.start_gripper};
+  state.plant.sensed = state.plant.arm;
+  state.plant.world.set_state(state.plant.arm);
+  state.tick.autonomy.assign(p.goals.size(), Twist::Zero());
+  state.estimation.bank = p.bank.make_state(p.goals.size());
+  for (auto& r : state.estimation.records) r.reserve(static_cast<std::size_t>(p.max_steps));
   // The operator's initial state draws from the operator's own stream (its intent schedule).
   RandomStream init = RandomStream::derive(seed, "operator-initial", 0);
-  ctx.mutable_state().op = p.op->initial_state(init);
-  ctx.mutable_state().true_goal = ctx.state().op.schedule.goal_at(0);
-  return ctx;
+  state.teleop.state = models::make_teleop_state(*p.op, *p.interface, init);
+  state.teleop.true_goal = state.teleop.state.op.schedule.goal_at(0);
+  state.plant.goal = state.teleop.true_goal;
+  return kernel_->make_context(std::move(state), RunSeed{seed, 0});
 }
 
 TrialResult Simulation::run(std::uint64_t seed, TraceSink* trace) const {
   auto ctx = make_context(seed);
-  if (trace != nullptr) kernel_->begin_trace(*trace);
-  const std::int64_t end = ctx.clock().ticks(scenario_.trial.time_limit_s);
-  const KernelStatus status = kernel_->run_until(ctx, end, trace);
-  if (trace != nullptr) trace->end();
-  return result(ctx, status, seed);
+  TrialHooks hooks;
+  hooks.trace = trace;
+  return run(ctx, seed, hooks);
+}
+
+TrialResult Simulation::run(Context<SimState>& ctx, std::uint64_t seed,
+                            const TrialHooks& hooks) const {
+  const std::int64_t end = hooks.end_tick.value_or(ctx.clock().ticks(scenario_.trial.time_limit_s));
+  TrialMonitor monitor(end, hooks.stop);
+  if (hooks.trace != nullptr) kernel_->begin_trace(*hooks.trace);
+  if (ctx.tick() < end) {
+    RunHooks<SimState> loop;
+    loop.sink = hooks.trace;
+    loop.before_tick = hooks.before_tick;
+    loop.monitor = [&](const Context<SimState>& c, const KernelStatus& status) {
+      if (hooks.after_tick) hooks.after_tick(c);
+      return monitor(c, status);
+    };
+    (void)kernel_->run(ctx, loop);
+  }
+  if (hooks.trace != nullptr) hooks.trace->end();
+  return result(ctx, monitor.status(), seed);
 }
 
 TrialResult Simulation::result(const Context<SimState>& ctx, const KernelStatus& status,
                                std::uint64_t seed) const {
+  return result(ctx, TrialMonitor::status_of(ctx.state(), status), seed);
+}
+
+TrialResult Simulation::result(const Context<SimState>& ctx, TrialStatus status,
+                               std::uint64_t seed) const {
   const SimState& s = ctx.state();
   TrialResult r;
   r.seed = seed;
-  switch (status.kind) {
-    case KernelStatus::Kind::kReachedTermination:
-      r.status = "goal-reached";
-      break;
-    case KernelStatus::Kind::kRunning:
-      r.status = "time-limit";
-      break;
-    case KernelStatus::Kind::kFailed:
-      r.status = "failed: " + status.message;
-      break;
-  }
+  r.status = std::move(status);
   const double delta1 = scenario_.inference.delta1;
   for (std::size_t e = 0; e < models::kEstimatorCount; ++e) {
-    if (s.records[e].empty()) continue;
+    const auto& records = s.estimation.records[e];
+    if (records.empty()) continue;
     const bool probabilistic = models::kAllEstimators[e] != models::EstimatorKind::kAmnesic;
-    r.estimators[e] = models::compute_metrics(s.records[e], delta1, probabilistic);
+    r.estimators[e] = models::compute_metrics(records, delta1, probabilistic);
   }
-  r.task.completed = s.completed_tick >= 0;
+  r.task.completed = s.task.completed_tick >= 0;
   r.task.ticks = ctx.tick();
-  const std::int64_t start = s.first_input_tick >= 0 ? s.first_input_tick : 0;
-  const std::int64_t stop = r.task.completed ? s.completed_tick + 1 : ctx.tick();
+  const std::int64_t first_input = s.teleop.first_input_tick;
+  const std::int64_t start = first_input >= 0 ? first_input : 0;
+  const std::int64_t stop = r.task.completed ? s.task.completed_tick + 1 : ctx.tick();
   r.task.time_s = static_cast<double>(std::max<std::int64_t>(0, stop - start)) * ctx.clock().dt();
-  r.task.mode_switches = s.interface.mode_switches;
-  r.task.collisions = s.collisions;
+  r.task.mode_switches = s.teleop.state.interface.mode_switches;
+  r.task.collisions = s.plant.collisions;
   // Changes scheduled after the trial ended never happened.
-  for (const auto& segment : s.op.schedule.segments()) {
+  for (const auto& segment : s.teleop.state.op.schedule.segments()) {
     if (segment.start_tick > 0 && segment.start_tick < ctx.tick()) ++r.task.intent_changes;
     if (segment.start_tick == 0 || segment.start_tick < ctx.tick()) r.intent.push_back(segment);
   }

@@ -32,7 +32,7 @@ inline void count_stored_trials(const std::vector<TrialRecord>& batch, SweepRepo
   report.ran += batch.size();
   progress.trials_stored(batch.size());
   for (const auto& r : batch) {
-    if (r.status.rfind("error: ", 0) == 0) ++report.errored;
+    if (r.status.kind == TrialStatus::Kind::kError) ++report.errored;
     if (--missing[r.cell] == 0) progress.cell_finished(r.cell, cells.size(), cells[r.cell]);
   }
 }

@@ -229,20 +229,17 @@ void run_ordered(ThreadPool& pool, const std::vector<std::size_t>& which, Job jo
 CapturedTrial run_captured(const Simulation& sim, std::uint64_t seed) {
   CapturedTrial out;
   auto ctx = sim.make_context(seed);
-  const auto& kernel = sim.kernel();
-  const std::int64_t end = ctx.clock().ticks(sim.scenario().trial.time_limit_s);
   constexpr auto kRbii2 = static_cast<std::size_t>(models::EstimatorKind::kRbii2);
-  KernelStatus status{KernelStatus::Kind::kRunning, "", ctx.tick()};
-  while (ctx.tick() < end) {
-    status = kernel.step(ctx);
-    const SimState& s = ctx.state();
+  TrialHooks hooks;
+  // After every tick: the features and the label of each new RBII-2 step.
+  hooks.after_tick = [&out](const Context<SimState>& c) {
+    const EstimationState& s = c.state().estimation;
     if (s.records[kRbii2].size() > out.features.size()) {
       out.features.push_back(s.bank.features);
       out.labels.push_back(s.records[kRbii2].back().true_goal);
     }
-    if (!status.running()) break;
-  }
-  out.result = sim.result(ctx, status, seed);
+  };
+  out.result = sim.run(ctx, seed, hooks);
   return out;
 }
 

@@ -144,7 +144,7 @@ std::vector<char> encode(const WorkerResult& result) {
     w.u64(r.cell);
     w.u64(r.trial);
     w.u64(r.seed);
-    w.str(r.status);
+    w.str(to_string(r.status));
     w.u64(r.metrics.size());
     for (const auto& [name, value] : r.metrics) {
       w.str(name);
@@ -170,7 +170,7 @@ WorkerResult decode(const std::vector<char>& bytes) {
     rec.cell = r.u64();
     rec.trial = r.u64();
     rec.seed = r.u64();
-    rec.status = r.str();
+    rec.status = parse_trial_status(r.str(), "an MPI result message");
     rec.metrics.resize(r.u64());
     for (auto& [name, value] : rec.metrics) {
       name = r.str();
@@ -214,10 +214,10 @@ void run_trial(const TrialRunner& runner, const SweepSpec& spec,
     }
     return;
   } catch (const std::exception& e) {
-    record.status = std::string("error: ") + e.what();
+    record.status = TrialStatus::error(e.what());
     record.metrics.clear();
   } catch (...) {
-    record.status = "error: unknown exception";
+    record.status = TrialStatus::error("unknown exception");
     record.metrics.clear();
   }
   std::lock_guard lock(mutex);

@@ -85,10 +85,10 @@ SweepReport run_sweep(const TrialRunner& runner, const SweepSpec& spec, ResultsD
       } catch (const InputError& e) {
         rejected.emplace(e.where(), e.message() + " (" + describe_cell(cell, cells[cell]) + ")");
       } catch (const std::exception& e) {
-        record.status = std::string("error: ") + e.what();
+        record.status = TrialStatus::error(e.what());
         record.metrics.clear();
       } catch (...) {
-        record.status = "error: unknown exception";
+        record.status = TrialStatus::error("unknown exception");
         record.metrics.clear();
       }
     }

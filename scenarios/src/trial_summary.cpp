@@ -49,7 +49,7 @@ std::string summary_json(const Scenario& scenario, const TrialResult& result,
   j["scenario_hash"] = scenario.content_hash;
   j["seed"] = result.seed;
   j["version"] = version;
-  j["status"] = result.status;
+  j["status"] = to_string(result.status);
   j["interface"] = std::string(models::interface_kind_name(scenario.interface));
   j["assistance"] = scenario.assistance.estimator
                         ? std::string(models::estimator_name(*scenario.assistance.estimator))
@@ -67,7 +67,7 @@ std::string summary_table(const Scenario& scenario, const TrialResult& result) {
   std::string out;
   char line[256];
   std::snprintf(line, sizeof line, "%s  seed %llu  %s\n", scenario.name.c_str(),
-                static_cast<unsigned long long>(result.seed), result.status.c_str());
+                static_cast<unsigned long long>(result.seed), to_string(result.status).c_str());
   out += line;
   std::snprintf(line, sizeof line, "%-15s %8s %8s %8s %9s\n", "estimator", "correct%", "wrong%",
                 "unsure%", "log-loss");

@@ -99,7 +99,7 @@ class Stopper final : public Component<ToyState> {
  public:
   Stopper(std::int64_t at, bool fail)
       : Component<ToyState>("stopper", Phase::kRecord), at_(at), fail_(fail) {}
-  UpdateStatus update(const Context<ToyState>& ctx, ToyState*, RandomStream*) const override {
+  UpdateStatus update(const Context<ToyState>& ctx, ToyState&, RandomStream&) const override {
     if (ctx.tick() != at_) return UpdateStatus::ok();
     return fail_ ? UpdateStatus::fail("broke") : UpdateStatus::terminate("done");
   }
@@ -133,8 +133,93 @@ TEST(KernelStatus, PredicateStopsTheRun) {
   auto ctx = kernel.make_context({});
   const auto status = kernel.run_until(ctx, 1000, nullptr,
                                        [](const Context<ToyState>& c) { return c.tick() == 30; });
-  EXPECT_EQ(status.kind, KernelStatus::Kind::kReachedTermination);
+  // A predicate is not a component asking to end the run: the status says so.
+  EXPECT_EQ(status.kind, KernelStatus::Kind::kStopped);
+  EXPECT_EQ(status.message, "stop condition");
   EXPECT_EQ(ctx.tick(), 30);
+}
+
+TEST(KernelRun, TheMonitorAloneEndsTheLoopAndBeforeTickRunsBeforeEveryTick) {
+  auto kernel = make_walks(1);
+  kernel.add(std::make_unique<Stopper>(40, false));
+  auto ctx = kernel.make_context({});
+  std::vector<std::int64_t> before;
+  std::vector<KernelStatus::Kind> seen;
+  RunHooks<ToyState> hooks;
+  hooks.before_tick = [&](const Context<ToyState>& c) { before.push_back(c.tick()); };
+  // This monitor ignores the stopper's request and ends the run two ticks after it.
+  hooks.monitor = [&](const Context<ToyState>& c, const KernelStatus& s) {
+    seen.push_back(s.kind);
+    return c.tick() == 42 ? MonitorDecision::kStop : MonitorDecision::kContinue;
+  };
+  const KernelStatus last = kernel.run(ctx, hooks);
+  EXPECT_EQ(ctx.tick(), 42);
+  EXPECT_EQ(last.tick, 41);
+  EXPECT_EQ(last.kind, KernelStatus::Kind::kRunning);
+  ASSERT_EQ(before.size(), 42u);
+  for (std::size_t i = 0; i < before.size(); ++i)
+    EXPECT_EQ(before[i], static_cast<std::int64_t>(i));
+  ASSERT_EQ(seen.size(), 42u);
+  EXPECT_EQ(seen[40], KernelStatus::Kind::kReachedTermination);
+  EXPECT_EQ(seen[39], KernelStatus::Kind::kRunning);
+}
+
+TEST(KernelRun, RunUntilAndRunGiveTheSameTrace) {
+  const auto kernel = make_walks(3);
+  auto a = kernel.make_context({}, {5, 0});
+  auto b = kernel.make_context({}, {5, 0});
+  MemoryTraceSink sa;
+  MemoryTraceSink sb;
+  kernel.begin_trace(sa);
+  kernel.begin_trace(sb);
+  (void)kernel.run_until(a, 50, &sa);
+  RunHooks<ToyState> hooks;
+  hooks.sink = &sb;
+  hooks.monitor = [](const Context<ToyState>& c, const KernelStatus&) {
+    return c.tick() < 50 ? MonitorDecision::kContinue : MonitorDecision::kStop;
+  };
+  (void)kernel.run(b, hooks);
+  EXPECT_EQ(sa.rows().size(), 50u);
+  EXPECT_EQ(sa.rows(), sb.rows());
+}
+
+// A component that writes `cells` cells into its one declared column.
+class Miswriter final : public Component<ToyState> {
+ public:
+  explicit Miswriter(std::size_t cells)
+      : Component<ToyState>("miswriter", Phase::kRecord), cells_(cells) {}
+  UpdateStatus update(const Context<ToyState>&, ToyState&, RandomStream&) const override {
+    return UpdateStatus::ok();
+  }
+  void declare_columns(std::vector<TraceColumn>* columns) const override {
+    columns->push_back({"only", "", "the one declared column"});
+  }
+  void record(const Context<ToyState>&, TraceRow& row) const override {
+    EXPECT_EQ(row.next_column().name, "only");
+    for (std::size_t i = 0; i < cells_; ++i) row.add(1.0);
+  }
+
+ private:
+  std::size_t cells_;
+};
+
+TEST(KernelTraceDeathTest, ARowWithMoreOrFewerCellsThanDeclaredColumnsAborts) {
+  for (const std::size_t cells : {std::size_t{0}, std::size_t{2}}) {
+    Kernel<ToyState> kernel;
+    kernel.add(std::make_unique<Miswriter>(cells));
+    auto ctx = kernel.make_context({});
+    MemoryTraceSink sink;
+    kernel.begin_trace(sink);
+    EXPECT_DEATH((void)kernel.step(ctx, &sink), "cells") << cells;
+  }
+  Kernel<ToyState> right;
+  right.add(std::make_unique<Miswriter>(1));
+  auto ctx = right.make_context({});
+  MemoryTraceSink sink;
+  right.begin_trace(sink);
+  (void)right.step(ctx, &sink);
+  ASSERT_EQ(sink.rows().size(), 1u);
+  EXPECT_EQ(sink.rows()[0][1], "1");
 }
 
 TEST(KernelTrace, ColumnsAreTimeThenEachComponentsInRunOrder) {

@@ -23,17 +23,17 @@ class RandomWalk final : public Component<ToyState> {
   RandomWalk(int id, Phase phase, Rate rate)
       : Component<ToyState>("walk" + std::to_string(id), phase, rate), id_(id) {}
 
-  UpdateStatus update(const Context<ToyState>& ctx, ToyState* next,
-                      RandomStream* rng) const override {
-    next->walk[static_cast<std::size_t>(id_)] += 0.1 * rng->normal();
-    if (ctx.state().keep_log) next->log.push_back(ctx.tick() * 64 + id_);
+  UpdateStatus update(const Context<ToyState>& ctx, ToyState& state,
+                      RandomStream& rng) const override {
+    state.walk[static_cast<std::size_t>(id_)] += 0.1 * rng.normal();
+    if (state.keep_log) state.log.push_back(ctx.tick() * 64 + id_);
     return UpdateStatus::ok();
   }
   void declare_columns(std::vector<TraceColumn>* columns) const override {
     columns->push_back({name(), "m", "a random walk"});
   }
-  void record(const Context<ToyState>& ctx, TraceRow* row) const override {
-    row->set(0, ctx.state().walk[static_cast<std::size_t>(id_)]);
+  void record(const Context<ToyState>& ctx, TraceRow& row) const override {
+    row.add(ctx.state().walk[static_cast<std::size_t>(id_)]);
   }
 
  private:

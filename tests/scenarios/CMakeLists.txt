@@ -3,7 +3,14 @@ telos_test(telos_scenarios_tests
     inference_section_test.cpp
     scenario_test.cpp
     simulation_test.cpp
+    trial_status_test.cpp
     yaml_node_test.cpp
+  DEPS telos::scenarios
+)
+# Its own binary: support/counting_new.cpp replaces the global operator new to count
+# allocations.
+telos_test(telos_simulation_allocation_tests
+  SOURCES simulation_allocation_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/counting_new.cpp
   DEPS telos::scenarios
 )
 add_subdirectory(sweep)

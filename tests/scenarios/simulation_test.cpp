@@ -7,6 +7,7 @@
 
 #include "support/source_tree.hpp"
 #include "telos/core/memory_trace_sink.hpp"
+#include "telos/scenarios/external_arm_plant.hpp"
 #include "telos/scenarios/trial_summary.hpp"
 
 namespace telos::scenarios {
@@ -72,7 +73,7 @@ TEST(Simulation, ACarefulOperatorReachesEachGoalOfTaskOne) {
         load_scenario(paper_scenario("task1-joystick.yaml"),
                       careful({parse_override(std::string("operator.goal=") + goal)})));
     const TrialResult r = sim.run(1);
-    EXPECT_EQ(r.status, "goal-reached") << goal;
+    EXPECT_EQ(r.status, TrialStatus::goal_reached()) << goal;
     EXPECT_TRUE(r.task.completed) << goal;
     EXPECT_EQ(r.task.collisions, 0) << goal;
     EXPECT_GT(r.task.time_s, 1.0);
@@ -91,7 +92,7 @@ TEST(Simulation, ACarefulOperatorCompletesEveryGoalOfTaskTwoWithBothInterfaces) 
           paper_scenario(file), careful({parse_override(std::string("operator.goal=") + goal),
                                          parse_override("operator.params.reaction_delay_s=0")})));
       const TrialResult r = sim.run(3);
-      EXPECT_EQ(r.status, "goal-reached") << file << " " << goal;
+      EXPECT_EQ(r.status, TrialStatus::goal_reached()) << file << " " << goal;
       EXPECT_EQ(r.task.collisions, 0) << file << " " << goal;
       EXPECT_LT(r.task.time_s, 60.0) << file << " " << goal;
     }
@@ -129,6 +130,74 @@ TEST(Simulation, MetricListNamesEveryEstimatorAndTheTask) {
   EXPECT_FALSE(has("amnesic.log_loss"));  // the paper computes none for it
   EXPECT_TRUE(has("task.time_s"));
   EXPECT_TRUE(has("task.mode_switches"));
+}
+
+TEST(SimulationLoop, AStopHookEndsTheTrialWithItsOwnStatusNotGoalReached) {
+  const Simulation sim(load_scenario(paper_scenario("task1-joystick.yaml")));
+  auto ctx = sim.make_context(4);
+  TrialHooks hooks;
+  std::int64_t before = 0;
+  std::int64_t after = 0;
+  hooks.before_tick = [&](const Context<SimState>& c) { EXPECT_EQ(c.tick(), before++); };
+  hooks.after_tick = [&](const Context<SimState>& c) { EXPECT_EQ(c.tick(), ++after); };
+  hooks.stop = [](const Context<SimState>& c) -> std::optional<TrialStatus> {
+    if (c.tick() < 50) return std::nullopt;
+    return TrialStatus::stopped("enough");
+  };
+  const TrialResult r = sim.run(ctx, 4, hooks);
+  EXPECT_EQ(r.status, TrialStatus::stopped("enough"));
+  EXPECT_FALSE(r.task.completed);
+  EXPECT_EQ(r.task.ticks, 50);
+  EXPECT_EQ(before, 50);
+  EXPECT_EQ(after, 50);
+}
+
+TEST(SimulationLoop, TheEndTickGivesTimeLimitAndTheSameTraceAsStepping) {
+  const Simulation sim(load_scenario(paper_scenario("task2-joystick.yaml")));
+  MemoryTraceSink looped;
+  auto ctx = sim.make_context(8);
+  TrialHooks hooks;
+  hooks.trace = &looped;
+  hooks.end_tick = 120;
+  const TrialResult r = sim.run(ctx, 8, hooks);
+  EXPECT_EQ(r.status, TrialStatus::time_limit());
+  EXPECT_EQ(r.task.ticks, 120);
+  MemoryTraceSink stepped;
+  auto by_hand = sim.make_context(8);
+  sim.kernel().begin_trace(stepped);
+  for (int i = 0; i < 120; ++i) ASSERT_TRUE(sim.kernel().step(by_hand, &stepped).running());
+  EXPECT_EQ(looped.rows(), stepped.rows());
+}
+
+// The plant seam: a plant that the caller moves (as hardware in the loop does) leaves the arm
+// where the caller put it, has no collision columns, and everything between the two plant
+// phases is the same code: the first tick, before anything moved, gives the same cells.
+TEST(SimulationPlant, AnExternalArmPlantLeavesTheArmToTheCallerAndKeepsTheRestOfTheTick) {
+  const Scenario scenario = load_scenario(paper_scenario("task1-joystick.yaml"));
+  const Simulation simulated(scenario);
+  const Simulation external(scenario, SimulationOptions{.plant = make_external_arm_plant});
+  std::vector<std::string> names;
+  for (const auto& c : external.kernel().columns()) names.push_back(c.name);
+  EXPECT_EQ(std::find(names.begin(), names.end(), "collision"), names.end());
+  EXPECT_EQ(simulated.kernel().columns().size(), names.size() + 3);
+
+  auto a = simulated.make_context(2);
+  auto b = external.make_context(2);
+  MemoryTraceSink ta;
+  MemoryTraceSink tb;
+  simulated.kernel().begin_trace(ta);
+  external.kernel().begin_trace(tb);
+  for (int i = 0; i < 300; ++i) {
+    ASSERT_TRUE(simulated.kernel().step(a, &ta).running());
+    ASSERT_TRUE(external.kernel().step(b, &tb).running());
+  }
+  const auto first = [](const MemoryTraceSink& t, std::size_t n) {
+    return std::vector<std::string>(t.rows()[0].begin(), t.rows()[0].begin() + n);
+  };
+  EXPECT_EQ(first(ta, names.size()), first(tb, names.size()));
+  EXPECT_TRUE(b.state().plant.arm.q.isApprox(scenario.start));
+  EXPECT_FALSE(a.state().plant.arm.q.isApprox(scenario.start));  // the simulated arm moved
+  EXPECT_GT(b.state().tick.joint_command.qdot.norm(), 0.0);      // the command is there to send
 }
 
 }  // namespace

@@ -31,6 +31,7 @@
 #include "telos/hardware/ros/ros_joy_input.hpp"
 #include "telos/hardware/ros/ros_robot_link.hpp"
 #endif
+#include "telos/scenarios/external_arm_plant.hpp"
 #include "telos/scenarios/scenario.hpp"
 #include "telos/scenarios/simulation.hpp"
 #include "telos/scenarios/trial_summary.hpp"
@@ -133,11 +134,11 @@ hw::HilStatus tick_status(const sc::Scenario& scenario, const sc::SimState& stat
       scenario.assistance.estimator.value_or(telos::models::EstimatorKind::kRbii2);
   hw::HilStatus s;
   s.t_s = t_s;
-  s.mode = telos::models::control_mode_name(state.user.mode);
+  s.mode = telos::models::control_mode_name(state.tick.user.mode);
   s.estimator = telos::models::estimator_name(estimator);
-  s.map_goal = scenario.scene.goals()[state.bank.map(estimator)].goal.name;
-  s.confidence = state.bank.confidence(estimator);
-  s.alpha = state.alpha;
+  s.map_goal = scenario.scene.goals()[state.estimation.bank.map(estimator)].goal.name;
+  s.confidence = state.estimation.bank.confidence(estimator);
+  s.alpha = state.tick.alpha;
   s.fresh = in.fresh;
   s.states_lost = bridge.link().counters().states.lost;
   s.ticks_without_state = bridge.report().ticks_without_state;
@@ -214,7 +215,7 @@ void hil(const HilArgs& args, int* exit_code) {
   if (ec)
     throw telos::InputError({out.string()}, "cannot create the output folder: " + ec.message());
 
-  const sc::Simulation sim(scenario, sc::SimulationOptions{.integrate = false});
+  const sc::Simulation sim(scenario, sc::SimulationOptions{.plant = sc::make_external_arm_plant});
   const std::uint64_t seed = scenario.trial.seed;
   auto ctx = sim.make_context(seed);
   const auto& kernel = sim.kernel();
@@ -264,9 +265,9 @@ void hil(const HilArgs& args, int* exit_code) {
     hil_result = hw::run_hil(pacer, bridge, run_options, [&](const hw::HilTickInput& in) {
       auto& state = ctx.mutable_state();
       for (int j = 0; j < 6; ++j)
-        state.arm.q[j] = in.state->joint_angle[static_cast<std::size_t>(j)];
-      state.arm.gripper = in.state->gripper;
-      state.world.set_state(state.arm);
+        state.plant.arm.q[j] = in.state->joint_angle[static_cast<std::size_t>(j)];
+      state.plant.arm.gripper = in.state->gripper;
+      state.plant.world.set_state(state.plant.arm);
       const hw::InputSample* sample_ptr = nullptr;
       if (input) sample_ptr = &input->poll();
 #if TELOS_HAVE_ROS
@@ -274,7 +275,7 @@ void hil(const HilArgs& args, int* exit_code) {
 #endif
       if (sample_ptr != nullptr) {
         const hw::InputSample& sample = *sample_ptr;
-        state.external_signal = to_signal(sample);
+        state.teleop.external_signal = to_signal(sample);
         if (!sample.connected && !input_fault_noted) {
           bridge.note_fault(hw::HilFault::kInputDevice);
           input_fault_noted = true;
@@ -289,7 +290,7 @@ void hil(const HilArgs& args, int* exit_code) {
         cmd.message = status.message;
         return cmd;
       }
-      const auto& jc = ctx.state().joint_command;
+      const auto& jc = ctx.state().tick.joint_command;
       for (int j = 0; j < 6; ++j) cmd.velocity[static_cast<std::size_t>(j)] = jc.qdot[j];
       cmd.gripper_rate = jc.gripper_rate;
       if (status.kind == telos::KernelStatus::Kind::kReachedTermination) {
@@ -308,7 +309,7 @@ void hil(const HilArgs& args, int* exit_code) {
   sc::TrialResult result = sim.result(ctx, status, seed);
   const bool hardware_fault = hil_result.stop != hw::HilStop::kCompleted &&
                               hil_result.stop != hw::HilStop::kControllerFailed;
-  if (hardware_fault) result.status = "failed: hil: " + hil_result.status_text();
+  if (hardware_fault) result.status = sc::TrialStatus::failed("hil: " + hil_result.status_text());
   sc::SummaryProvenance provenance;
   provenance.command = telos::cli::command_line();
   provenance.overrides = telos::cli::parse_set_options(args.sets);
@@ -339,7 +340,7 @@ void hil(const HilArgs& args, int* exit_code) {
   print_outcome(args, scenario, result, hil_result, link, out, hardware_fault);
   if (hardware_fault) {
     *exit_code = kExitHardwareFault;
-  } else if (result.status.starts_with("failed")) {
+  } else if (result.status.kind == sc::TrialStatus::Kind::kFailed) {
     *exit_code = kExitControllerFailed;
   }
 }

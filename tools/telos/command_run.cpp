@@ -55,7 +55,7 @@ void run(const RunArgs& args, int* exit_code) {
     std::fputs(telos::scenarios::summary_table(scenario, result).c_str(), stdout);
     std::printf("wrote %s and %s\n", trace_path.c_str(), (out / "summary.json").c_str());
   }
-  if (result.status.starts_with("failed")) *exit_code = 3;
+  if (result.status.kind == telos::scenarios::TrialStatus::Kind::kFailed) *exit_code = 3;
 }
 
 const bool run_registered = telos::cli::register_command(

@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
     const auto runner = telos::scenarios::make_trial_runner(
         argv[1], {telos::scenarios::Override{"trial.time_limit_s", "2"}});
     const auto outcome = runner->run({}, 7);
-    std::printf("status %s\nmetrics %zu\n", outcome.status.c_str(), outcome.metrics.size());
+    std::printf("status %s\nmetrics %zu\n", telos::scenarios::to_string(outcome.status).c_str(), outcome.metrics.size());
 
     // The end effector between two goals, the user pushing toward the left one (+y).
     const std::vector<models::Goal> goals = {{"left", {telos::Vec3(0.4, 0.2, 0.1)}},

@@ -31,7 +31,7 @@ SweepSpec spec_with_seed(std::uint64_t seed) {
 
 TrialRecord record(std::size_t cell, std::size_t trial, double value) {
   return {
-      cell, trial, 1000 * cell + trial, "goal-reached", {{"b.metric", value}, {"a.metric", 2.0}}};
+      cell, trial, 1000 * cell + trial, TrialStatus::goal_reached(), {{"b.metric", value}, {"a.metric", 2.0}}};
 }
 
 TEST(ResultsDatabase, StoresTheSweepAndItsCells) {
@@ -65,7 +65,7 @@ TEST(ResultsDatabase, TrialsRoundTripInKeyOrderWithNaNAsNull) {
     const std::vector<TrialRecord> first{record(3, 1, 0.25), record(0, 2, -1.5)};
     db.write_trials(first);
     TrialRecord nan_record = record(0, 0, std::numeric_limits<double>::quiet_NaN());
-    nan_record.status = "error: boom";
+    nan_record.status = TrialStatus::error("boom");
     db.write_trials(std::span(&nan_record, 1));
   }
   auto db = ResultsDatabase::open_existing(path);
@@ -73,7 +73,7 @@ TEST(ResultsDatabase, TrialsRoundTripInKeyOrderWithNaNAsNull) {
   ASSERT_EQ(trials.size(), 3u);
   EXPECT_EQ(trials[0].cell, 0u);
   EXPECT_EQ(trials[0].trial, 0u);
-  EXPECT_EQ(trials[0].status, "error: boom");
+  EXPECT_EQ(trials[0].status, TrialStatus::error("boom"));
   EXPECT_TRUE(std::isnan(trials[0].metrics[0].second));
   EXPECT_EQ(trials[1], record(0, 2, -1.5));  // metrics keep their reported order (b before a)
   EXPECT_EQ(trials[2], record(3, 1, 0.25));

@@ -66,7 +66,7 @@ class RecordingRunner final : public TrialRunner {
   TrialOutcome run(const std::vector<Override>& cell, std::uint64_t seed) const override {
     std::lock_guard lock(mutex_);
     calls_.emplace_back(cell[0].value + "/" + cell[1].value, seed);
-    return {"ok", {{"x", 1.0}}};
+    return {TrialStatus::goal_reached(), {{"x", 1.0}}};
   }
   std::string scenario_hash() const override { return "rec"; }
   std::vector<std::pair<std::string, std::uint64_t>> calls() const {
@@ -149,10 +149,10 @@ TEST(SweepRunner, ATrialThatThrowsIsStoredAsAnErrorStatus) {
   EXPECT_EQ(report.errored, 6u);  // cells 2 and 3 (delta 0.25, both betas) x 3 trials
   for (const auto& t : db.read_trials()) {
     if (t.cell == 2 || t.cell == 3) {
-      EXPECT_EQ(t.status, "error: toy failure");
+      EXPECT_EQ(t.status, TrialStatus::error("toy failure"));
       EXPECT_TRUE(t.metrics.empty());
     } else {
-      EXPECT_NE(t.status.rfind("error", 0), 0u);
+      EXPECT_NE(t.status.kind, TrialStatus::Kind::kError);
       EXPECT_EQ(t.metrics.size(), 4u);
     }
   }

@@ -57,11 +57,11 @@ class SummaryOfADatabase : public ::testing::Test {
     db.begin_sweep(spec, "9.9");
     // Cell 0: x = 1..4, y = 10 except a NaN; cell 1: one trial, x = 5, no y; cell 2: none.
     std::vector<TrialRecord> records{
-        {0, 0, 11, "goal-reached", {{"x", 1.0}, {"y", 10.0}}},
-        {0, 1, 12, "goal-reached", {{"x", 2.0}, {"y", kNaN}}},
-        {0, 2, 13, "time-limit", {{"x", 3.0}, {"y", 10.0}}},
-        {0, 3, 14, "goal-reached", {{"x", 4.0}, {"y", 10.0}}},
-        {1, 0, 15, "goal-reached", {{"x", 5.0}}},
+        {0, 0, 11, TrialStatus::goal_reached(), {{"x", 1.0}, {"y", 10.0}}},
+        {0, 1, 12, TrialStatus::goal_reached(), {{"x", 2.0}, {"y", kNaN}}},
+        {0, 2, 13, TrialStatus::time_limit(), {{"x", 3.0}, {"y", 10.0}}},
+        {0, 3, 14, TrialStatus::goal_reached(), {{"x", 4.0}, {"y", 10.0}}},
+        {1, 0, 15, TrialStatus::goal_reached(), {{"x", 5.0}}},
     };
     db.write_trials(records);
   }

@@ -58,7 +58,7 @@ class ToyTrialRunner final : public TrialRunner {
     double work = 0.0;
     for (std::size_t i = 0; i < options_.spin; ++i) work += rng.uniform();
     TrialOutcome out;
-    out.status = rng.uniform() < 0.8 ? "goal-reached" : "time-limit";
+    out.status = rng.uniform() < 0.8 ? TrialStatus::goal_reached() : TrialStatus::time_limit();
     if (!options_.paper_metrics) {
       out.metrics.emplace_back("toy.score", sum + rng.normal());
       out.metrics.emplace_back("toy.uniform", rng.uniform());
@@ -93,7 +93,7 @@ class ToyTrialRunner final : public TrialRunner {
     out.metrics.emplace_back("task.time_s", 40.0 * speedup + 5.0 * rng.uniform());
     out.metrics.emplace_back("task.mode_switches", std::round(12.0 * speedup + 3 * rng.uniform()));
     out.metrics.emplace_back("task.collisions", 0.0);
-    out.metrics.emplace_back("task.completed", out.status == "goal-reached" ? 1.0 : 0.0);
+    out.metrics.emplace_back("task.completed", out.status.kind == TrialStatus::Kind::kGoalReached ? 1.0 : 0.0);
     return out;
   }
 

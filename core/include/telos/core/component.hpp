@@ -5,8 +5,10 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <variant>
 #include <vector>
 
+#include "telos/core/check.hpp"
 #include "telos/core/random_stream.hpp"
 #include "telos/core/rate.hpp"
 #include "telos/core/trace_sink.hpp"
@@ -48,24 +50,54 @@ struct UpdateStatus {
   static UpdateStatus fail(std::string why) { return {Kind::kFail, std::move(why)}; }
 };
 
-/// Cells of the current trace row that belong to one component (its declared columns, in order).
+/// The writer of one component's cells of the current trace row: cells are appended in the order
+/// the component declared its columns (`add` for a value, `skip` for an empty cell), and the
+/// kernel checks after `record` that exactly the declared number were written. Writing past the
+/// declared columns, or leaving some unwritten, aborts: a row can never shift its cells into
+/// another column.
 class TraceRow {
  public:
-  explicit TraceRow(std::span<TraceValue> cells) : cells_(cells) {}
-  void set(std::size_t i, TraceValue value) { cells_[i] = value; }
+  /// A writer of `cells`, which belong to `columns` (the same count).
+  TraceRow(std::span<TraceValue> cells, std::span<const TraceColumn> columns)
+      : cells_(cells), columns_(columns) {
+    TELOS_CHECK(cells.size() == columns.size(), "one cell per declared column");
+  }
+  /// Writes the next declared column's cell. @pre a declared column is left (aborts otherwise).
+  void add(TraceValue value) {
+    TELOS_CHECK(next_ < cells_.size(), "a component wrote more cells than it declared columns");
+    cells_[next_++] = value;
+  }
+  /// Leaves the next `n` declared columns empty this tick.
+  void skip(std::size_t n = 1) {
+    TELOS_CHECK(n <= cells_.size() - next_, "a component skipped past its declared columns");
+    for (std::size_t i = 0; i < n; ++i) cells_[next_++] = std::monostate{};
+  }
+  /// The column the next `add` fills (for a component that checks its order).
+  /// @pre a declared column is left.
+  [[nodiscard]] const TraceColumn& next_column() const {
+    TELOS_CHECK(next_ < columns_.size(), "no declared column is left");
+    return columns_[next_];
+  }
+  /// The declared column count.
   [[nodiscard]] std::size_t size() const { return cells_.size(); }
+  /// How many cells were written (or skipped) so far.
+  [[nodiscard]] std::size_t written() const { return next_; }
 
  private:
   std::span<TraceValue> cells_;
+  std::span<const TraceColumn> columns_;
+  std::size_t next_ = 0;
 };
 
 /// A piece of the simulation: const after construction, with every mutable thing in the context.
 /// It declares a phase and a rate, and on each tick where its rate fires it updates its slice of
 /// the state.
 ///
-/// `update` reads `ctx` and writes `next`. `next` is the state being built during this tick: it
-/// already holds what earlier phases wrote (so `ctx.state()` sees them too), and a component
-/// writes only its own slice of it. `rng` is the component's own stream, kept in the context.
+/// The contract is in place and phase-ordered: `state` is the context's one state (the object
+/// `ctx.state()` returns), updated during the tick by each component in turn. A component reads
+/// what earlier phases of this tick (and earlier ticks) wrote, writes only its own slice, and
+/// never reads a slice that a later phase of the same tick writes. `rng` is the component's own
+/// stream, kept in the context.
 template <class State>
 class Component {
  public:
@@ -79,12 +111,14 @@ class Component {
   [[nodiscard]] Phase phase() const { return phase_; }
   [[nodiscard]] Rate rate() const { return rate_; }
 
-  virtual UpdateStatus update(const Context<State>& ctx, State* next, RandomStream* rng) const = 0;
+  /// Runs this component's part of the tick (see the class comment for what it may touch).
+  virtual UpdateStatus update(const Context<State>& ctx, State& state, RandomStream& rng) const = 0;
 
   /// Appends the trace columns this component fills (none by default).
   virtual void declare_columns(std::vector<TraceColumn>* /*columns*/) const {}
-  /// Fills this component's cells of the row for the tick that just ran.
-  virtual void record(const Context<State>& /*ctx*/, TraceRow* /*row*/) const {}
+  /// Appends this component's cells of the row for the tick that just ran, one per declared
+  /// column, in the declared order.
+  virtual void record(const Context<State>& /*ctx*/, TraceRow& /*row*/) const {}
 
  private:
   std::string name_;

@@ -24,7 +24,8 @@ class Context {
   [[nodiscard]] double time() const { return clock_.time(tick_); }
   [[nodiscard]] const Clock& clock() const { return clock_; }
   [[nodiscard]] const State& state() const { return state_; }
-  /// For setting up a run and for tests; components write through `next` instead.
+  /// For setting up a run and for tests; components write through the `state` that
+  /// `Component::update` is handed instead.
   [[nodiscard]] State& mutable_state() { return state_; }
   [[nodiscard]] std::uint64_t root_seed() const { return root_seed_; }
   [[nodiscard]] std::uint64_t trial_index() const { return trial_index_; }

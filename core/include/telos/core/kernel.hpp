@@ -7,11 +7,12 @@
 ///                   arbitration, controller, integrate, record]:      // Phase, in this order
 ///       for component in components of phase (in the order they were added):
 ///         if component.rate.fires(tick):
-///           status = component.update(ctx, &state, &stream[component])
+///           status = component.update(ctx, state, stream[component])   // in place
 ///           if status is fail: return failed(status.message)        // tick not completed
 ///           if status is terminate: remember it
 ///     if a sink is attached:
 ///       row = [t] + each component's record(ctx) cells, in run order
+///                                         // (each checked against its declared column count)
 ///       sink.write_row(row)
 ///     tick += 1
 ///     return terminated if any component asked to, else running
@@ -19,6 +20,18 @@
 /// A component reads only what earlier phases of the same tick (and earlier ticks) wrote. The
 /// kernel itself is immutable once built and holds no run state, so one kernel can step many
 /// contexts, on many threads. A step allocates nothing on the heap.
+///
+/// The step loop, `Kernel::run`, in the manner of a simulator with a monitor:
+///
+///     loop:
+///       hooks.before_tick(ctx)              // pacing: decides when the tick runs, never what
+///       status = step(ctx, hooks.sink)
+///       if hooks.monitor(ctx, status) is stop: return status
+///
+/// The monitor sees every tick's status and the context after it, and alone decides whether the
+/// run goes on; a caller that needs to know why it stopped keeps that in its monitor. Every run
+/// of a trial (a simulation, the study's captured runs, hardware in the loop with a wall-clock
+/// pacer in `before_tick`) is this one loop.
 
 #include <algorithm>
 #include <cstdint>
@@ -39,7 +52,8 @@ namespace telos {
 struct KernelStatus {
   enum class Kind : std::uint8_t {
     kRunning,             ///< the limit was reached and nothing asked to stop
-    kReachedTermination,  ///< a component or the predicate ended the run
+    kReachedTermination,  ///< a component asked to end the run; `message` says which and why
+    kStopped,             ///< a stop predicate or monitor ended the run (no component asked)
     kFailed,              ///< a component failed; `message` says why
   };
   Kind kind = Kind::kRunning;
@@ -62,6 +76,22 @@ class StepObserver {
   virtual ~StepObserver() = default;
   virtual void before_update(std::size_t component) = 0;
   virtual void after_update(std::size_t component) = 0;
+};
+
+/// What a run's monitor decides after each tick.
+enum class MonitorDecision : std::uint8_t { kContinue, kStop };
+
+/// The hooks of `Kernel::run`.
+template <class State>
+struct RunHooks {
+  /// Receives every tick's row when set (call `Kernel::begin_trace` first).
+  TraceSink* sink = nullptr;
+  /// Called before every tick, e.g. a pacer waiting for the wall clock. It may wait; it must not
+  /// change what the tick does.
+  std::function<void(const Context<State>&)> before_tick;
+  /// Called after every tick with its status; the run ends when it says `kStop`.
+  /// Required: a run without one would never end by itself.
+  std::function<MonitorDecision(const Context<State>&, const KernelStatus&)> monitor;
 };
 
 template <class State>
@@ -123,7 +153,7 @@ class Kernel {
       const Component<State>& c = *components_[i];
       if (!c.rate().fires(tick)) continue;
       if (observer != nullptr) observer->before_update(i);
-      UpdateStatus s = c.update(ctx, &ctx.state_, &ctx.streams_[i]);
+      UpdateStatus s = c.update(ctx, ctx.state_, ctx.streams_[i]);
       if (observer != nullptr) observer->after_update(i);
       if (s.kind == UpdateStatus::Kind::kFail) {
         return {KernelStatus::Kind::kFailed, c.name() + ": " + s.message, tick};
@@ -137,9 +167,11 @@ class Kernel {
       ctx.row_[0] = ctx.time();
       for (std::size_t i = 0; i < components_.size(); ++i) {
         const std::size_t begin = column_offsets_[i];
-        TraceRow row(
-            std::span<TraceValue>(ctx.row_).subspan(begin, column_offsets_[i + 1] - begin));
-        components_[i]->record(ctx, &row);
+        const std::size_t count = column_offsets_[i + 1] - begin;
+        TraceRow row(std::span<TraceValue>(ctx.row_).subspan(begin, count),
+                     std::span<const TraceColumn>(columns_).subspan(begin, count));
+        components_[i]->record(ctx, row);
+        TELOS_CHECK(row.written() == count, "a component wrote fewer cells than it declared");
       }
       sink->write_row(ctx.row_);
     }
@@ -153,19 +185,37 @@ class Kernel {
   /// Tells `sink` the trace's columns. Call once before the first `step` that records.
   void begin_trace(TraceSink& sink) const { sink.begin(columns_); }
 
+  /// The step loop (see the file comment): `before_tick`, `step`, `monitor`, until the monitor
+  /// says stop. Returns the status of the last tick stepped. @pre `hooks.monitor` is set.
+  KernelStatus run(Context<State>& ctx, const RunHooks<State>& hooks) const {
+    TELOS_CHECK(static_cast<bool>(hooks.monitor), "a run needs a monitor to end");
+    for (;;) {
+      if (hooks.before_tick) hooks.before_tick(ctx);
+      const KernelStatus status = step(ctx, hooks.sink);
+      if (hooks.monitor(ctx, status) == MonitorDecision::kStop) return status;
+    }
+  }
+
   /// Steps until the context's tick reaches `end_tick` (exclusive), a component terminates or
-  /// fails, or `stop(ctx)` returns true after a tick.
+  /// fails, or `stop(ctx)` returns true after a tick (then the status is `kStopped`). The loop
+  /// is `run` with a monitor that checks those three.
   KernelStatus run_until(Context<State>& ctx, std::int64_t end_tick, TraceSink* sink = nullptr,
                          const std::function<bool(const Context<State>&)>& stop = {}) const {
-    KernelStatus status{KernelStatus::Kind::kRunning, "", ctx.tick()};
-    while (ctx.tick() < end_tick) {
-      status = step(ctx, sink);
-      if (!status.running()) return status;
-      if (stop && stop(ctx)) {
-        return {KernelStatus::Kind::kReachedTermination, "stop condition", status.tick};
+    KernelStatus last{KernelStatus::Kind::kRunning, "", ctx.tick()};
+    if (ctx.tick() >= end_tick) return last;
+    RunHooks<State> hooks;
+    hooks.sink = sink;
+    hooks.monitor = [&](const Context<State>& c, const KernelStatus& status) {
+      last = status;
+      if (!status.running()) return MonitorDecision::kStop;
+      if (stop && stop(c)) {
+        last = {KernelStatus::Kind::kStopped, "stop condition", status.tick};
+        return MonitorDecision::kStop;
       }
-    }
-    return status;
+      return c.tick() < end_tick ? MonitorDecision::kContinue : MonitorDecision::kStop;
+    };
+    (void)run(ctx, hooks);
+    return last;
   }
 
  private:

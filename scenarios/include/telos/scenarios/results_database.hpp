@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "telos/scenarios/sweep_spec.hpp"
+#include "telos/scenarios/trial_status.hpp"
 
 struct sqlite3;
 
@@ -22,7 +23,7 @@ struct TrialRecord {
   std::size_t cell = 0;
   std::size_t trial = 0;
   std::uint64_t seed = 0;
-  std::string status;
+  TrialStatus status;  ///< stored as its documented text (`to_string`)
   /// (name, value) in the runner's order; a NaN is stored as NULL and reads back as NaN.
   std::vector<std::pair<std::string, double>> metrics;
 

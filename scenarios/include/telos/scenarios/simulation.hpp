@@ -1,25 +1,29 @@
 #pragma once
-/// @file One trial of a scenario as a tick simulation (DESIGN.md): the kernel composes the arm,
-/// its collision world, the operator and its control interface, the autonomy policy, the four
+/// @file One trial of a scenario as a tick simulation (docs/design.md): the kernel composes the
+/// arm (a `Plant`), the operator and its control interface, the autonomy policy, the four
 /// estimators side by side, the assisting estimator's blending, resolved-rate control and the
-/// recorder. Phases, in the kernel's order:
+/// task check. Phases, in the kernel's order, each with the slice of `SimState` it owns
+/// (sim_state.hpp):
 ///
-///     perception   FK of the arm → end-effector pose
-///     operator     operator → raw device signal → interface → (mode, u_h, gripper rate); y_t
-///     autonomy     u_r(g) for every goal (potential field, SPEC §6)
-///     estimation   every k-th tick: all four estimators step; metric records appended
-///     arbitration  α(C) of the assisting estimator, u_blend = (1 − α) u_h + α u_r(g*)
-///     controller   resolved-rate control of u_blend → joint velocities within limits
-///     integrate    q ← q + q̇ dt unless the motion collides (then a collision event, no motion)
-///     record       task completion (gripper closed at the intended goal) ends the trial
+///     plant        plant        the plant's arm now (simulated: as integrated; HIL: measured)
+///     perception   tick         FK of the sensed arm → end-effector pose
+///     operator     teleop       teleop_step: operator → raw device signal → interface →
+///                               (mode, u_h, gripper rate); y_t
+///     autonomy     tick         u_r(g) for every goal (potential field, SPEC §6)
+///     estimation   estimation   every k-th tick: all four estimators step; metric records
+///     arbitration  tick         α(C) of the assisting estimator, u_blend = (1 − α) u_h + α u_r(g*)
+///     controller   tick         resolved-rate control of u_blend → joint velocities within limits
+///     integrate    plant        the plant applies the joint command (simulated: q ← q + q̇ dt
+///                               unless the motion collides, `CollisionWorld::check_tick`)
+///     task         task         `models::task_complete` at the intended goal ends the trial
 ///
-/// For hardware in the loop (`telos hil`), `SimulationOptions::integrate = false` leaves the
-/// integrate phase out: the caller writes the measured arm into the state before each tick and
-/// sends the controller's `joint_command` to the robot. `SimState::external_signal`, when set,
-/// replaces the simulated operator by a real input device.
+/// A trial runs in one step loop (`Simulation::run` with `TrialHooks`): `Kernel::run` with a
+/// `TrialMonitor`; a before-tick hook may pace it against the wall clock. For hardware in the
+/// loop, `SimulationOptions::plant` plugs in another plant (plant.hpp).
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -28,13 +32,13 @@
 #include "telos/core/kernel.hpp"
 #include "telos/models/inference/estimator_bank.hpp"
 #include "telos/models/metrics/estimator_metrics.hpp"
-#include "telos/models/operator/control_interface.hpp"
-#include "telos/models/operator/device_signal.hpp"
 #include "telos/models/operator/intent_schedule.hpp"
 #include "telos/models/operator/operator.hpp"
-#include "telos/models/robot/resolved_rate_controller.hpp"
-#include "telos/models/world/collision_world.hpp"
+#include "telos/scenarios/plant.hpp"
 #include "telos/scenarios/scenario.hpp"
+#include "telos/scenarios/sim_state.hpp"
+#include "telos/scenarios/trial_monitor.hpp"
+#include "telos/scenarios/trial_status.hpp"
 
 namespace telos::scenarios {
 
@@ -48,50 +52,10 @@ struct TaskMetrics {
   std::int64_t ticks = 0;  ///< ticks simulated
 };
 
-/// Everything that changes during a trial: one value, copied to snapshot a run.
-struct SimState {
-  /// A state whose collision world is `world` (the one member without a default).
-  explicit SimState(models::CollisionWorld w) : world(std::move(w)) {}
-
-  models::ArmState arm;
-  models::CollisionWorld world;    ///< this trial's own collision world (shares the geometry)
-  Pose ee_pose;                    ///< end-effector pose at the start of the tick
-  Joints q_seen = Joints::Zero();  ///< joints at the start of the tick (what the trace shows)
-  double gripper_seen = 0.0;
-  models::OperatorState op;
-  models::OperatorStatus op_status = models::OperatorStatus::kMoving;
-  models::InterfaceState interface;
-  models::InterfaceOutput user;  ///< this tick's mode, u_h and gripper rate
-  /// When set (by the caller, before a tick), the raw device signal of a real input device: the
-  /// operator phase feeds it to the interface instead of stepping the simulated operator, and
-  /// the true goal y_t follows the intent schedule drawn at the start (`operator.goal`, if the
-  /// scenario gives one). Unset in simulation.
-  std::optional<models::DeviceSignal> external_signal;
-  std::size_t true_goal = 0;
-  std::vector<Twist> autonomy;  ///< u_r(g), one per goal
-  models::BankState bank;
-  bool inferred = false;  ///< the estimators stepped at least once
-  double alpha = 0.0;
-  std::size_t assist_goal = 0;
-  Twist blended = Twist::Zero();
-  models::JointCommand joint_command;
-  std::int64_t first_input_tick = -1;
-  std::int64_t completed_tick = -1;
-  std::int64_t collisions = 0;
-  std::int64_t last_collision_tick = -1;
-  /// The object of the goal the operator just gave up, while the hand is still inside it: it
-  /// stays out of the collision check until the hand is clear of it.
-  std::optional<std::size_t> released_object;
-  std::string_view collision_a;  ///< the bodies of the last rejected motion (model names)
-  std::string_view collision_b;
-  /// One metric record per inference step and estimator (capacity reserved for the trial).
-  std::array<std::vector<models::StepRecord>, models::kEstimatorCount> records;
-};
-
 /// The outcome of one trial.
 struct TrialResult {
   std::uint64_t seed = 0;
-  std::string status;  ///< "goal-reached", "time-limit" or "failed: <why>"
+  TrialStatus status;  ///< how the trial ended (trial_status.hpp)
   std::array<models::EstimatorMetrics, models::kEstimatorCount> estimators;
   TaskMetrics task;
   /// The operator's intent as it happened: the first goal from tick 0, then each change of
@@ -103,11 +67,27 @@ struct TrialResult {
 
 /// How a `Simulation` is put together.
 struct SimulationOptions {
-  /// Include the integrate phase (q ← q + q̇ dt with collision checks). False for hardware in
-  /// the loop, where the robot moves and the caller writes its measured state into `SimState::arm`
-  /// (and the collision world) before each tick; the trace then has no collision columns and
-  /// `task.collisions` stays 0.
-  bool integrate = true;
+  /// Makes the trial's plant once, at assembly (plant.hpp); unset: `make_simulated_plant`, the
+  /// integrator with its collision check. `make_external_arm_plant` is for a caller that writes
+  /// the measured arm into `PlantState::arm` (and its collision world) before each tick and
+  /// sends `TickOutputs::joint_command` to the robot; the trace then has no collision columns
+  /// and `task.collisions` stays 0.
+  PlantFactory plant;
+};
+
+/// The hooks of one trial's step loop (`Simulation::run`).
+struct TrialHooks {
+  /// Receives one row per tick when set.
+  TraceSink* trace = nullptr;
+  /// Called before every tick (e.g. a pacer waiting for the wall clock); it decides when a tick
+  /// runs, never what it does.
+  std::function<void(const Context<SimState>&)> before_tick;
+  /// Called after every running tick; a status ends the trial with it (`TrialMonitor::Stop`).
+  TrialMonitor::Stop stop;
+  /// Called after every tick, before the monitor decides (e.g. to capture what a tick revealed).
+  std::function<void(const Context<SimState>&)> after_tick;
+  /// The tick the trial ends at, at the latest (exclusive); unset: the scenario's time limit.
+  std::optional<std::int64_t> end_tick;
 };
 
 /// A scenario made runnable: the models built once (collision geometry, interface, operator,
@@ -138,7 +118,14 @@ class Simulation {
   [[nodiscard]] Context<SimState> make_context(std::uint64_t seed) const;
   /// Runs one whole trial; `trace`, if given, receives one row per tick.
   [[nodiscard]] TrialResult run(std::uint64_t seed, TraceSink* trace = nullptr) const;
-  /// The trial's result from a finished context.
+  /// Runs the trial of `ctx` (made by `make_context(seed)`) in the step loop with `hooks` until
+  /// its monitor ends it; the trace, if any, is begun and ended here.
+  [[nodiscard]] TrialResult run(Context<SimState>& ctx, std::uint64_t seed,
+                                const TrialHooks& hooks) const;
+  /// The trial's result from a finished context that ended with `status`.
+  [[nodiscard]] TrialResult result(const Context<SimState>& ctx, TrialStatus status,
+                                   std::uint64_t seed) const;
+  /// As above, for a loop run outside `run`: the status is `TrialMonitor::status_of(status)`.
   [[nodiscard]] TrialResult result(const Context<SimState>& ctx, const KernelStatus& status,
                                    std::uint64_t seed) const;
 
@@ -148,6 +135,7 @@ class Simulation {
   Scenario scenario_;
   SimulationOptions options_;
   std::unique_ptr<Parts> parts_;
+  std::unique_ptr<const Plant> plant_;
   std::unique_ptr<Kernel<SimState>> kernel_;
 };
 

@@ -7,13 +7,14 @@
 #include <utility>
 #include <vector>
 
+#include "telos/scenarios/trial_status.hpp"
 #include "telos/scenarios/yaml_node.hpp"
 
 namespace telos::scenarios {
 
 /// What one trial reports to a sweep or a study: how it ended and every metric, by name.
 struct TrialOutcome {
-  std::string status;  ///< e.g. "goal-reached", "time-limit", "failed: <why>"
+  TrialStatus status;  ///< how the trial ended (trial_status.hpp)
   /// Every metric as (name, value), in a fixed order for a given scenario: per estimator
   /// "<estimator>.<metric>" (SPEC §9) and task metrics ("task.time_s", "task.mode_switches", …).
   std::vector<std::pair<std::string, double>> metrics;
