@@ -16,7 +16,11 @@ Joints joints_of(const hardware::StatePacket& state) {
 }  // namespace
 
 HilTrial::HilTrial(const Scenario& scenario, HilTrialOptions options, std::uint64_t seed)
-    : sim_(scenario, SimulationOptions{.integrate = false}),
+    : sim_(scenario, SimulationOptions{.plant =
+                                           [this](const PlantParts& parts) {
+                                             return std::make_unique<const MeasuredArmPlant>(
+                                                 measurement_, parts.controller, parts.collision);
+                                           }}),
       options_(options),
       seed_(seed),
       ctx_(sim_.make_context(seed)) {}
@@ -78,19 +82,16 @@ hardware::HilCommand HilTrial::trial_step(const hardware::HilTickInput& in,
     cmd.verdict = hardware::HilCommand::Verdict::kFinish;  // zero velocity, then the stops
     return cmd;
   }
-  // Set-up of this tick's plant state: the measured arm (the robot moved it, not the kernel).
-  SimState& state = ctx_.mutable_state();
-  state.arm.q = joints_of(*in.state);
-  state.arm.gripper = in.state->gripper;
-  state.world.set_state(state.arm);
-  if (signal != nullptr) state.external_signal = *signal;
+  measurement_.state = in.state;
+  if (signal != nullptr) ctx_.mutable_state().teleop.external_signal = *signal;
   status_ = sim_.kernel().step(ctx_, trace);
+  measurement_.state = nullptr;  // the packet is the loop's, valid for this tick only
   if (status_.kind == KernelStatus::Kind::kFailed) {
     cmd.verdict = hardware::HilCommand::Verdict::kFail;
     cmd.message = status_.message;
     return cmd;
   }
-  const auto& jc = ctx_.state().joint_command;
+  const auto& jc = ctx_.state().plant.applied;
   for (int j = 0; j < 6; ++j) cmd.velocity[static_cast<std::size_t>(j)] = jc.qdot[j];
   cmd.gripper_rate = jc.gripper_rate;
   if (status_.kind == KernelStatus::Kind::kReachedTermination) {

@@ -84,9 +84,9 @@ TEST(HilTrial, TheCollisionGuardCommandsZeroAndRecordsTheEvent) {
     const hardware::HilCommand cmd = trial.step(in, &forward, nullptr);
     ASSERT_EQ(cmd.verdict, hardware::HilCommand::Verdict::kContinue) << cmd.message;
     const SimState& st = trial.context().state();
-    if (st.last_collision_tick == k) {
+    if (st.plant.last_collision && st.plant.last_collision->tick == k) {
       if (first_collision < 0) first_collision = k;
-      EXPECT_EQ(st.collision_b, "wall");
+      EXPECT_EQ(st.plant.last_collision->pair.name_b, "wall");
       if (velocity_of(cmd).isZero(0.0)) ++zero_commands_at_collision;
     } else if (first_collision < 0) {
       EXPECT_GT(velocity_of(cmd).norm(), 0.0) << "free motion is not held back, tick " << k;
@@ -134,7 +134,7 @@ TEST(HilTrial, AnArmAwayFromTheStartMovesThereSlowlyThenTheTrialBegins) {
   ASSERT_TRUE(trial.in_trial()) << "never arrived";
   EXPECT_EQ(trial.move_ticks(), k) << "the tick that arrived was the trial's first";
   EXPECT_EQ(trial.trial_ticks_run(), 1);
-  EXPECT_LE(distance_to_start(s, trial.context().state().arm.q), move.arrival_tolerance_rad);
+  EXPECT_LE(distance_to_start(s, trial.context().state().plant.arm.q), move.arrival_tolerance_rad);
 }
 
 TEST(HilTrial, NoMoveToStartRefusesAnArmAwayFromTheStart) {

@@ -9,6 +9,7 @@
 
 #include "support/source_tree.hpp"
 #include "telos/core/memory_trace_sink.hpp"
+#include "telos/scenarios/measured_arm_plant.hpp"
 #include "telos/scenarios/trial_summary.hpp"
 
 namespace telos::scenarios {
@@ -120,7 +121,7 @@ TEST(Simulation, ACarefulOperatorReachesEachGoalOfTaskOne) {
         load_scenario(paper_scenario("task1-joystick.yaml"),
                       careful({parse_override(std::string("operator.goal=") + goal)})));
     const TrialResult r = sim.run(1);
-    EXPECT_EQ(r.status, "goal-reached") << goal;
+    EXPECT_EQ(r.status, TrialStatus::goal_reached()) << goal;
     EXPECT_TRUE(r.task.completed) << goal;
     EXPECT_EQ(r.task.collisions, 0) << goal;
     EXPECT_GT(r.task.time_s, 1.0);
@@ -139,7 +140,7 @@ TEST(Simulation, ACarefulOperatorCompletesEveryGoalOfTaskTwoWithBothInterfaces) 
           paper_scenario(file), careful({parse_override(std::string("operator.goal=") + goal),
                                          parse_override("operator.params.reaction_delay_s=0")})));
       const TrialResult r = sim.run(3);
-      EXPECT_EQ(r.status, "goal-reached") << file << " " << goal;
+      EXPECT_EQ(r.status, TrialStatus::goal_reached()) << file << " " << goal;
       EXPECT_EQ(r.task.collisions, 0) << file << " " << goal;
       EXPECT_LT(r.task.time_s, 60.0) << file << " " << goal;
     }
@@ -177,6 +178,81 @@ TEST(Simulation, MetricListNamesEveryEstimatorAndTheTask) {
   EXPECT_FALSE(has("amnesic.log_loss"));  // the paper computes none for it
   EXPECT_TRUE(has("task.time_s"));
   EXPECT_TRUE(has("task.mode_switches"));
+}
+
+TEST(SimulationLoop, AStopHookEndsTheTrialWithItsOwnStatusNotGoalReached) {
+  const Simulation sim(load_scenario(paper_scenario("task1-joystick.yaml")));
+  auto ctx = sim.make_context(4);
+  TrialHooks hooks;
+  std::int64_t before = 0;
+  std::int64_t after = 0;
+  hooks.before_tick = [&](const Context<SimState>& c) { EXPECT_EQ(c.tick(), before++); };
+  hooks.after_tick = [&](const Context<SimState>& c) { EXPECT_EQ(c.tick(), ++after); };
+  hooks.stop = [](const Context<SimState>& c) -> std::optional<TrialStatus> {
+    if (c.tick() < 50) return std::nullopt;
+    return TrialStatus::stopped("enough");
+  };
+  const TrialResult r = sim.run(ctx, 4, hooks);
+  EXPECT_EQ(r.status, TrialStatus::stopped("enough"));
+  EXPECT_FALSE(r.task.completed);
+  EXPECT_EQ(r.task.ticks, 50);
+  EXPECT_EQ(before, 50);
+  EXPECT_EQ(after, 50);
+}
+
+TEST(SimulationLoop, TheEndTickGivesTimeLimitAndTheSameTraceAsStepping) {
+  const Simulation sim(load_scenario(paper_scenario("task2-joystick.yaml")));
+  MemoryTraceSink looped;
+  auto ctx = sim.make_context(8);
+  TrialHooks hooks;
+  hooks.trace = &looped;
+  hooks.end_tick = 120;
+  const TrialResult r = sim.run(ctx, 8, hooks);
+  EXPECT_EQ(r.status, TrialStatus::time_limit());
+  EXPECT_EQ(r.task.ticks, 120);
+  MemoryTraceSink stepped;
+  auto by_hand = sim.make_context(8);
+  sim.kernel().begin_trace(stepped);
+  for (int i = 0; i < 120; ++i) ASSERT_TRUE(sim.kernel().step(by_hand, &stepped).running());
+  EXPECT_EQ(looped.rows(), stepped.rows());
+}
+
+// The plant seam: a measured arm (as hardware in the loop has) stays where the measurement
+// says, has the same collision columns, and everything between the two plant phases is the same
+// code: the first tick, before anything moved, gives the same cells.
+TEST(SimulationPlant, AMeasuredArmPlantLeavesTheArmToTheRobotAndKeepsTheRestOfTheTick) {
+  const Scenario scenario = load_scenario(paper_scenario("task1-joystick.yaml"));
+  const Simulation simulated(scenario);
+  ArmMeasurement measurement;
+  const Simulation measured(scenario, SimulationOptions{.plant = [&](const PlantParts& parts) {
+                              return std::make_unique<const MeasuredArmPlant>(
+                                  measurement, parts.controller, parts.collision);
+                            }});
+  ASSERT_EQ(simulated.kernel().columns().size(), measured.kernel().columns().size());
+  hardware::StatePacket start;
+  for (int j = 0; j < 6; ++j) start.joint_angle[static_cast<std::size_t>(j)] = scenario.start[j];
+  start.gripper = scenario.start_gripper;
+
+  auto a = simulated.make_context(2);
+  auto b = measured.make_context(2);
+  MemoryTraceSink ta;
+  MemoryTraceSink tb;
+  simulated.kernel().begin_trace(ta);
+  measured.kernel().begin_trace(tb);
+  EXPECT_EQ(measured.kernel().step(b, &tb).kind, KernelStatus::Kind::kFailed)
+      << "a tick without a measurement fails";
+  b = measured.make_context(2);
+  MemoryTraceSink tc;
+  measured.kernel().begin_trace(tc);
+  measurement.state = &start;
+  for (int i = 0; i < 300; ++i) {
+    ASSERT_TRUE(simulated.kernel().step(a, &ta).running());
+    ASSERT_TRUE(measured.kernel().step(b, &tc).running());
+  }
+  EXPECT_EQ(ta.rows()[0], tc.rows()[0]);
+  EXPECT_TRUE(b.state().plant.arm.q.isApprox(scenario.start));
+  EXPECT_FALSE(a.state().plant.arm.q.isApprox(scenario.start));  // the simulated arm moved
+  EXPECT_GT(b.state().plant.applied.qdot.norm(), 0.0);            // the command is there to send
 }
 
 }  // namespace

@@ -147,11 +147,11 @@ hw::HilStatus tick_status(const sc::Scenario& scenario, const sc::SimState& stat
       scenario.assistance.estimator.value_or(telos::models::EstimatorKind::kRbii2);
   hw::HilStatus s;
   s.t_s = t_s;
-  s.mode = telos::models::control_mode_name(state.user.mode);
+  s.mode = telos::models::control_mode_name(state.tick.user.mode);
   s.estimator = telos::models::estimator_name(estimator);
-  s.map_goal = scenario.scene.goals()[state.bank.map(estimator)].goal.name;
-  s.confidence = state.bank.confidence(estimator);
-  s.alpha = state.alpha;
+  s.map_goal = scenario.scene.goals()[state.estimation.bank.map(estimator)].goal.name;
+  s.confidence = state.estimation.bank.confidence(estimator);
+  s.alpha = state.tick.alpha;
   s.fresh = in.fresh;
   s.states_lost = bridge.link().counters().states.lost;
   s.ticks_without_state = bridge.report().ticks_without_state;
@@ -324,15 +324,17 @@ void apply_run_status(const hw::HilResult& hil_result, sc::TrialResult* result) 
     case hw::HilStop::kCompleted:
       return;
     case hw::HilStop::kInterrupted:
-      result->status = "interrupted";
+      result->status = sc::TrialStatus::interrupted();
       return;
     case hw::HilStop::kControllerFailed:
       // An exception inside a tick, or a move to the start that never arrived: the kernel
       // never got to say so.
-      if (!result->status.starts_with("failed")) result->status = "failed: " + hil_result.message;
+      if (result->status.kind != sc::TrialStatus::Kind::kFailed) {
+        result->status = sc::TrialStatus::failed(hil_result.message);
+      }
       return;
     default:
-      result->status = "failed: hil: " + hil_result.status_text();
+      result->status = sc::TrialStatus::failed("hil: " + hil_result.status_text());
   }
 }
 
@@ -426,7 +428,7 @@ void hil(const HilArgs& args, int* exit_code) {
     *exit_code = hw::exit_code_for_signal(hil_result.signal);
   } else if (hardware_fault) {
     *exit_code = kExitHardwareFault;
-  } else if (result.status.starts_with("failed")) {
+  } else if (result.status.kind == sc::TrialStatus::Kind::kFailed) {
     *exit_code = kExitControllerFailed;
   }
 }

@@ -1,16 +1,17 @@
 #pragma once
 /// @file The trial side of a hardware-in-the-loop run (`telos hil`): the scenario's simulation
-/// with its integrate phase as a collision guard, stepped once per paced tick on the arm's
-/// measured state, after an optional slow move to `robot.start`. The transport (robot link,
-/// bridge, pacer) stays in telos::hardware; `step` is the `HilStep` of `hardware::run_hil`.
+/// with a `MeasuredArmPlant` (the arm as the robot link measured it; the commanded motion guarded
+/// against collisions), stepped once per paced tick, after an optional slow move to
+/// `robot.start`. The transport (robot link, bridge, pacer) stays in telos::hardware; `step` is
+/// the `HilStep` of `hardware::run_hil`.
 ///
 ///     prepare(first state)   arm within start_tolerance of robot.start: the trial begins at
 ///                            once; farther: plan the move (or refuse when moving is off)
 ///     step(tick):
 ///       moving:   command the move's joint velocities until it arrives (or times out: fail)
-///       trial:    measured joints and gripper → SimState::arm, one kernel tick, joint command
-///                 out (zero where the guard saw a collision); the trial's tick limit or the
-///                 task's completion finishes the run
+///       trial:    the plant reads the tick's measured state, one kernel tick, the plant's
+///                 applied command out (zero joint velocities where the guard saw a collision);
+///                 the trial's tick limit or the task's completion finishes the run
 
 #include <cstdint>
 #include <optional>
@@ -18,6 +19,7 @@
 #include "telos/core/kernel.hpp"
 #include "telos/hardware/hil_loop.hpp"
 #include "telos/models/operator/device_signal.hpp"
+#include "telos/scenarios/measured_arm_plant.hpp"
 #include "telos/scenarios/move_to_start.hpp"
 #include "telos/scenarios/scenario.hpp"
 #include "telos/scenarios/simulation.hpp"
@@ -36,8 +38,8 @@ struct HilTrialOptions {
 /// One hardware-in-the-loop trial of a scenario. Not copyable; one per run.
 class HilTrial {
  public:
-  /// Builds the scenario's simulation (collision guard instead of integration) and the trial's
-  /// context seeded with `seed`. Throws `telos::InputError` as `Simulation` does.
+  /// Builds the scenario's simulation (a `MeasuredArmPlant` instead of the integrator) and the
+  /// trial's context seeded with `seed`. Throws `telos::InputError` as `Simulation` does.
   HilTrial(const Scenario& scenario, HilTrialOptions options, std::uint64_t seed);
 
   /// Decides, from the first measured state, whether the arm must move to the start first, and
@@ -76,6 +78,7 @@ class HilTrial {
   hardware::HilCommand trial_step(const hardware::HilTickInput& in,
                                   const models::DeviceSignal* signal, TraceSink* trace);
 
+  ArmMeasurement measurement_;  // what the plant reads; before `sim_`, whose plant refers to it
   Simulation sim_;
   HilTrialOptions options_;
   std::uint64_t seed_;
