@@ -11,7 +11,7 @@ bool within_tolerance(const Pose& ee, const Pose& goal, const TaskTolerance& tol
 
 bool task_complete(const Pose& ee, const Pose& intended_goal, double gripper_closure,
                    const TaskTolerance& tolerance) {
-  return gripper_closure >= 1.0 && within_tolerance(ee, intended_goal, tolerance);
+  return gripper_closure >= kClosedGripper && within_tolerance(ee, intended_goal, tolerance);
 }
 
 }  // namespace telos::models

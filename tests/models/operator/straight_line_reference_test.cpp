@@ -64,7 +64,8 @@ TEST(TaskTolerance, TaskCompleteNeedsClosedGripperAndBothTolerances) {
   EXPECT_TRUE(task_complete(make_pose(Vec3(0.3, 0.019, 0.2), 0.099), goal, 1.0));
   EXPECT_FALSE(task_complete(make_pose(Vec3(0.3, 0.021, 0.2), 0.0), goal, 1.0));
   EXPECT_FALSE(task_complete(make_pose(Vec3(0.3, 0.0, 0.2), 0.101), goal, 1.0));
-  EXPECT_FALSE(task_complete(goal, goal, 0.99));
+  EXPECT_TRUE(task_complete(goal, goal, 0.95));  // closed around an object: 95 %
+  EXPECT_FALSE(task_complete(goal, goal, 0.9499));
 }
 
 // Progress is monotone and the target is never behind the closest point.

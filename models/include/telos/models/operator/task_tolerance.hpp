@@ -15,8 +15,14 @@ struct TaskTolerance {
 [[nodiscard]] bool within_tolerance(const Pose& ee, const Pose& goal,
                                     const TaskTolerance& tolerance = {});
 
-/// SPEC §9's task completion: the gripper is closed (`gripper_closure >= 1`, fraction) while the
-/// end effector is within `tolerance` of the intended goal's pose.
+/// The gripper closure (fraction, 0 open … 1 closed) from which the gripper counts as closed
+/// around an object. Closing ramps the closure at the finger speed, and a gripper that holds an
+/// object stops short of fully closed, so "closed" is 95 %, not 100 %.
+inline constexpr double kClosedGripper = 0.95;
+
+/// SPEC §9's task completion, the one definition of "done" (a simulated trial, hardware in the
+/// loop and the operator tests all ask this): the gripper is closed (`gripper_closure >=
+/// kClosedGripper`) while the end effector is within `tolerance` of the intended goal's pose.
 [[nodiscard]] bool task_complete(const Pose& ee, const Pose& intended_goal, double gripper_closure,
                                  const TaskTolerance& tolerance = {});
 
