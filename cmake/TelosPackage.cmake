@@ -35,6 +35,10 @@ install(TARGETS telos telos-fake-arm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
 if(TARGET telos-mpi-sweep)
   install(TARGETS telos-mpi-sweep RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
+# Beside telos too: `telos hil` with a ROS robot or input, and `telos import rosbag`, continue in it.
+if(TARGET telos-ros)
+  install(TARGETS telos-ros RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/paper/
         DESTINATION ${CMAKE_INSTALL_DATADIR}/telos/scenarios/paper FILES_MATCHING PATTERN "*.yaml")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})

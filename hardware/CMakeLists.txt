@@ -6,9 +6,11 @@ telos_library(hardware
     src/arm_limits.cpp
     src/bridge.cpp
     src/crc32.cpp
+    src/device_operator.cpp
     src/evdev_input.cpp
     src/evdev_mapping.cpp
     src/fault_injector.cpp
+    src/hil_rig.cpp
     src/hil_loop.cpp
     src/hil_status_line.cpp
     src/lateness_histogram.cpp

@@ -35,6 +35,7 @@ telos_library(hardware_ros NO_INSTALL
     src/kinova_units.cpp
     src/ros_joy_input.cpp
     src/ros_node.cpp
+    src/ros_rig_backend.cpp
     src/ros_robot_link.cpp
   DEPS
     telos::hardware

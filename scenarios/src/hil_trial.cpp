@@ -1,10 +1,13 @@
 #include "telos/scenarios/hil_trial.hpp"
 
 #include <cmath>
+#include <memory>
 #include <cstdio>
 #include <string>
+#include <utility>
 
 #include "telos/core/input_error.hpp"
+#include "telos/hardware/device_operator.hpp"
 
 namespace telos::scenarios {
 namespace {
@@ -13,14 +16,27 @@ Joints joints_of(const hardware::StatePacket& state) {
   return Eigen::Map<const Joints>(state.joint_angle.data());
 }
 
+// The measured arm as the plant, and the device (if any) as the operator.
+SimulationOptions simulation_options(const ArmMeasurement& measurement,
+                                     hardware::InputDevice* device) {
+  SimulationOptions o;
+  o.plant = [&measurement](const PlantParts& parts) {
+    return std::make_unique<const MeasuredArmPlant>(measurement, parts.controller,
+                                                    parts.collision);
+  };
+  if (device != nullptr) {
+    o.make_operator = [device](std::unique_ptr<models::Operator> scenario) {
+      return std::make_unique<hardware::DeviceOperator>(*device, std::move(scenario));
+    };
+  }
+  return o;
+}
+
 }  // namespace
 
-HilTrial::HilTrial(const Scenario& scenario, HilTrialOptions options, std::uint64_t seed)
-    : sim_(scenario, SimulationOptions{.plant =
-                                           [this](const PlantParts& parts) {
-                                             return std::make_unique<const MeasuredArmPlant>(
-                                                 measurement_, parts.controller, parts.collision);
-                                           }}),
+HilTrial::HilTrial(const Scenario& scenario, HilTrialOptions options, std::uint64_t seed,
+                   hardware::InputDevice* device)
+    : sim_(scenario, simulation_options(measurement_, device)),
       options_(options),
       seed_(seed),
       ctx_(sim_.make_context(seed)) {}
@@ -50,18 +66,17 @@ std::int64_t HilTrial::max_loop_ticks() const {
   return move + options_.trial_ticks + 1;
 }
 
-hardware::HilCommand HilTrial::step(const hardware::HilTickInput& in,
-                                    const models::DeviceSignal* signal, TraceSink* trace) {
+hardware::HilCommand HilTrial::step(const hardware::HilTickInput& in, TraceSink* trace) {
   if (in_trial() || !move_) {
     if (!in_trial()) trial_start_ = in.tick;
-    return trial_step(in, signal, trace);
+    return trial_step(in, trace);
   }
   const std::int64_t k = in.tick;  // the move begins at the first paced tick
   const Joints q = joints_of(*in.state);
   hardware::HilCommand cmd;
   if (move_->arrived(k, q)) {
     trial_start_ = in.tick;
-    return trial_step(in, signal, trace);
+    return trial_step(in, trace);
   }
   ++move_ticks_;
   if (move_->timed_out(k)) {
@@ -75,15 +90,13 @@ hardware::HilCommand HilTrial::step(const hardware::HilTickInput& in,
   return cmd;
 }
 
-hardware::HilCommand HilTrial::trial_step(const hardware::HilTickInput& in,
-                                          const models::DeviceSignal* signal, TraceSink* trace) {
+hardware::HilCommand HilTrial::trial_step(const hardware::HilTickInput& in, TraceSink* trace) {
   hardware::HilCommand cmd;
   if (ctx_.tick() >= options_.trial_ticks) {
     cmd.verdict = hardware::HilCommand::Verdict::kFinish;  // zero velocity, then the stops
     return cmd;
   }
   measurement_.state = in.state;
-  if (signal != nullptr) ctx_.mutable_state().teleop.external_signal = *signal;
   status_ = sim_.kernel().step(ctx_, trace);
   measurement_.state = nullptr;  // the packet is the loop's, valid for this tick only
   if (status_.kind == KernelStatus::Kind::kFailed) {
@@ -99,6 +112,61 @@ hardware::HilCommand HilTrial::trial_step(const hardware::HilTickInput& in,
     cmd.message = status_.message;
   }
   return cmd;
+}
+
+HilRunOutcome run_hil_trial(HilTrial& trial, hardware::Bridge& bridge,
+                            const HilRunRequest& request) {
+  // The handshake first: the move to the start is planned from where the arm is.
+  hardware::Pacer handshake(request.pacer);
+  std::int64_t handshake_ticks = 0;
+  const auto first = hardware::await_first_state(handshake, bridge, request.loop, &handshake_ticks);
+  if (first) {
+    trial.prepare(*first);  // no driver, a bad state or a signal: run_hil ends at once
+    if (request.prepared) request.prepared(trial);
+  }
+  hardware::HilRunOptions loop = request.loop;
+  loop.max_ticks = trial.max_loop_ticks();
+  hardware::Pacer pacer(request.pacer);
+  TraceSink* trace = request.trace;
+  if (trace != nullptr) trial.simulation().kernel().begin_trace(*trace);
+  bool input_fault_noted = false;
+  HilRunOutcome out;
+  out.hil = hardware::run_hil(pacer, bridge, loop, [&](const hardware::HilTickInput& in) {
+    const std::int64_t tick = trial.trial_ticks_run();
+    hardware::HilCommand cmd = trial.step(in, trace);
+    if (request.device != nullptr && request.device->fault() != hardware::InputFault::kNone &&
+        !input_fault_noted) {
+      bridge.note_fault(hardware::HilFault::kInputDevice);
+      input_fault_noted = true;
+    }
+    if (request.after_tick && trial.trial_ticks_run() > tick) {
+      request.after_tick(tick, trial.context(), in);
+    }
+    return cmd;
+  });
+  if (trace != nullptr) trace->end();
+  out.hil.handshake_ticks += handshake_ticks;
+  out.hil.move_ticks = trial.move_ticks();
+  out.hil.kernel_ticks = trial.trial_ticks_run();
+  out.result = trial.result();
+  out.result.status = hil_trial_status(out.hil, std::move(out.result.status));
+  return out;
+}
+
+TrialStatus hil_trial_status(const hardware::HilResult& run, TrialStatus trial) {
+  switch (run.stop) {
+    case hardware::HilStop::kCompleted:
+      return trial;
+    case hardware::HilStop::kInterrupted:
+      return TrialStatus::interrupted();
+    case hardware::HilStop::kControllerFailed:
+      // An exception inside a tick, or a move to the start that never arrived: the kernel
+      // never got to say so.
+      if (trial.kind == TrialStatus::Kind::kFailed) return trial;
+      return TrialStatus::failed(run.message);
+    default:
+      return TrialStatus::failed("hil: " + run.status_text());
+  }
 }
 
 }  // namespace telos::scenarios

@@ -115,21 +115,13 @@ class OperatorStep final : public Component<SimState> {
   UpdateStatus update(const Context<SimState>& ctx, SimState& state,
                       RandomStream& rng) const override {
     TeleopSlice& teleop = state.teleop;
-    models::TeleopOutput out;
-    if (teleop.external_signal) {
-      // A real device: its signal drives the interface; y_t follows the drawn schedule.
-      out.op.signal = *teleop.external_signal;
-      out.op.intended_goal = teleop.state.op.schedule.goal_at(ctx.tick());
-      out.op.status = models::OperatorStatus::kMoving;
-      out.interface = p_.interface->step(out.op.signal, ctx.tick(), &teleop.state.interface);
-    } else {
-      models::OperatorInput input;
-      input.tick = ctx.tick();
-      input.ee_pose = state.tick.ee_pose;
-      input.joints = state.plant.sensed.q;
-      input.gripper_closure = state.plant.sensed.gripper;
-      out = models::teleop_step(*p_.op, *p_.interface, *p_.references, input, &teleop.state, rng);
-    }
+    models::OperatorInput input;
+    input.tick = ctx.tick();
+    input.ee_pose = state.tick.ee_pose;
+    input.joints = state.plant.sensed.q;
+    input.gripper_closure = state.plant.sensed.gripper;
+    const models::TeleopOutput out =
+        models::teleop_step(*p_.op, *p_.interface, *p_.references, input, &teleop.state, rng);
     teleop.status = out.op.status;
     if (out.op.intended_goal != models::kNoGoal) teleop.true_goal = out.op.intended_goal;
     state.tick.user = out.interface;
@@ -306,16 +298,16 @@ class PlantActuate final : public Component<SimState> {
   const Plant& plant_;
 };
 
-// Task phase: the gripper closed within tolerance of the intended goal ends the trial.
+// Task phase: `models::task_complete` (the gripper closed within tolerance of the intended goal)
+// ends the trial.
 class TaskCheck final : public Component<SimState> {
  public:
   explicit TaskCheck(const Parts& parts) : Component("task", Phase::kRecord), p_(parts) {}
   UpdateStatus update(const Context<SimState>& ctx, SimState& state, RandomStream&) const override {
-    constexpr double kClosedGripper = 0.95;  // closure that counts as "closed"
     const models::ArmState& arm = state.plant.arm;
-    if (arm.gripper < kClosedGripper) return UpdateStatus::ok();
+    if (arm.gripper < models::kClosedGripper) return UpdateStatus::ok();  // no FK needed
     const Pose ee = p_.controller.kinematics().end_effector_pose(arm.q);
-    if (!models::within_tolerance(ee, p_.goals[state.teleop.true_goal].pose)) {
+    if (!models::task_complete(ee, p_.goals[state.teleop.true_goal].pose, arm.gripper)) {
       return UpdateStatus::ok();
     }
     state.task.completed_tick = ctx.tick();
@@ -364,6 +356,8 @@ Simulation::Simulation(Scenario scenario, SimulationOptions options,
   op.source = s.source;
   op.model = s.operator_model;
   p.op = models::make_operator(std::move(op), s.operator_log, s.interface);
+  if (options_.make_operator) p.op = options_.make_operator(std::move(p.op));
+  if (!p.op) throw InputError({s.name}, "the operator factory made no operator");
   p.references = references ? std::move(references)
                             : std::shared_ptr<const models::ReferenceProvider>(
                                   make_reference_provider(s, p.collision));

@@ -44,7 +44,7 @@ TEST(HilTickAllocation, AnHilTickAgainstTheUdpLinkAllocatesNothing) {
     in.tick = k;
     in.state = &*bridge.latest_state();
     in.fresh = fresh.has_value();
-    const hardware::HilCommand cmd = trial.step(in, nullptr, nullptr);
+    const hardware::HilCommand cmd = trial.step(in, nullptr);
     bridge.send(k, cmd.velocity, cmd.gripper_rate);
     driver_tick();
   };

@@ -9,8 +9,11 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "telos/core/input_error.hpp"
+#include "telos/hardware/recorded_input.hpp"
 #include "telos/models/robot/joint_limits.hpp"
 #include "telos/models/world/collision_world.hpp"
 
@@ -66,13 +69,21 @@ TEST(HilTrial, TheCollisionGuardCommandsZeroAndRecordsTheEvent) {
   const Scenario s = load_scenario(write_scenario(
       "wall",
       "    - {name: wall, shape: box, size: [0.02, 0.8, 0.8], position: [0.32, -0.2, 0.4]}"));
-  HilTrial trial(s, trial_options(300), 1);
+  // A recorded session, played through the same operator as a live device: the stick held
+  // forward (translation mode: full speed along +x, into the wall) for the whole trial.
+  std::vector<hardware::RecordedSample> rows;
+  for (int k = 0; k <= 300; ++k) {
+    hardware::RecordedSample row;
+    row.t_s = k * s.trial.dt_s;
+    row.sample.x = 1.0;
+    rows.push_back(row);
+  }
+  hardware::RecordedInput forward(std::move(rows), s.trial.dt_s, "forward.csv");
+  HilTrial trial(s, trial_options(300), 1, &forward);
   models::ArmState arm{s.start, 0.0};
   trial.prepare(measured(arm, 1));
   ASSERT_FALSE(trial.moved()) << "the arm starts at robot.start";
   const models::CollisionWorld world(models::CollisionModel::make(s.scene));
-  models::DeviceSignal forward;
-  forward.axes = {1.0, 0.0, 0.0};  // translation mode: full speed along +x, into the wall
   int zero_commands_at_collision = 0;
   std::int64_t first_collision = -1;
   for (std::int64_t k = 0; k < 300; ++k) {
@@ -81,7 +92,7 @@ TEST(HilTrial, TheCollisionGuardCommandsZeroAndRecordsTheEvent) {
     const hardware::StatePacket state = measured(arm, static_cast<std::uint32_t>(k + 1));
     in.state = &state;
     in.fresh = true;
-    const hardware::HilCommand cmd = trial.step(in, &forward, nullptr);
+    const hardware::HilCommand cmd = trial.step(in, nullptr);
     ASSERT_EQ(cmd.verdict, hardware::HilCommand::Verdict::kContinue) << cmd.message;
     const SimState& st = trial.context().state();
     if (st.plant.last_collision && st.plant.last_collision->tick == k) {
@@ -121,7 +132,7 @@ TEST(HilTrial, AnArmAwayFromTheStartMovesThereSlowlyThenTheTrialBegins) {
     in.tick = k;
     const hardware::StatePacket state = measured(arm, static_cast<std::uint32_t>(k + 1));
     in.state = &state;
-    const hardware::HilCommand cmd = trial.step(in, nullptr, nullptr);
+    const hardware::HilCommand cmd = trial.step(in, nullptr);
     ASSERT_EQ(cmd.verdict, hardware::HilCommand::Verdict::kContinue) << cmd.message;
     if (trial.in_trial()) break;  // this tick was the trial's first: the operator's command
     for (int j = 0; j < 6; ++j) {

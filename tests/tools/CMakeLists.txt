@@ -31,6 +31,16 @@ else()
   add_test(NAME cli.no_mpi_in_main_binary
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_mpi_in_main_binary_test.sh $<TARGET_FILE:telos>)
 endif()
+# Nor any ROS 1 library (nor Open MPI): a ROS robot or input runs in telos-ros, to which `telos
+# hil` hands over (docs/ros.md); where it was built, the same check must find ROS there.
+if(TARGET telos-ros)
+  add_test(NAME cli.no_ros_in_main_binary
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_ros_in_main_binary_test.sh $<TARGET_FILE:telos>
+                   $<TARGET_FILE:telos-ros>)
+else()
+  add_test(NAME cli.no_ros_in_main_binary
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_ros_in_main_binary_test.sh $<TARGET_FILE:telos>)
+endif()
 add_test(NAME cli.input_and_output_files
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/files_cli_test.sh $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.input_and_output_files PROPERTIES TIMEOUT 300)

@@ -7,6 +7,10 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <utility>
+
+#include "telos/command_registry.hpp"
+#include "telos/core/input_error.hpp"
 
 extern char** environ;
 
@@ -48,6 +52,15 @@ std::string exec_program(std::vector<std::string> argv) {
   auto args = c_argv(argv);
   execv(args[0], args.data());
   return std::strerror(errno);
+}
+
+void hand_over(std::string_view program, const std::string& where, const std::string& missing) {
+  const auto path = sibling_program(program);
+  if (!std::filesystem::exists(path)) throw InputError({where}, missing);
+  auto argv = command_line();
+  argv.front() = path.string();
+  const auto why = exec_program(std::move(argv));
+  throw InputError({path.string()}, "cannot start " + std::string(program) + ": " + why);
 }
 
 }  // namespace telos::cli

@@ -24,4 +24,12 @@ namespace telos::cli {
 /// stdout and stderr. Returns only when the program could not be started: why (strerror).
 [[nodiscard]] std::string exec_program(std::vector<std::string> argv);
 
+/// Continues this command line in `program`, a sibling program of the telos tools
+/// (`sibling_program`), by `exec_program`: for a command whose backend only that program links
+/// (MPI, ROS 1), so that `telos` itself never loads it. Returns only by throwing
+/// `telos::InputError`: `missing` (naming `where`) when the program is not there, else why it
+/// could not start.
+[[noreturn]] void hand_over(std::string_view program, const std::string& where,
+                            const std::string& missing);
+
 }  // namespace telos::cli

@@ -4,9 +4,11 @@
 // one trial of a scenario against a robot driver, paced by the wall clock (docs/hardware.md,
 // docs/ros.md for the kinova-ros driver and /joy).
 //
-// Each paced tick: the driver's newest joint angles and gripper become the arm state, the kernel
-// (the simulation without its integrate phase) steps once, and the controller's joint velocities
-// go to the driver. Outputs are those of `telos run` (trace.csv, summary.json) plus timing.json.
+// Argument parsing and printing only: the link and the input device come from
+// `hardware::HilRig` (the one choice between UDP and ROS), the trial and its paced loop from
+// `scenarios::run_hil_trial`. A ROS robot or input continues in `telos-ros`, which sits beside
+// `telos` and links the ROS 1 bridge, so that `telos` itself loads no ROS library. Outputs are
+// those of `telos run` (trace.csv, summary.json) plus timing.json.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -15,32 +17,24 @@
 #include <utility>
 #include <vector>
 
+#include "telos/child_process.hpp"
 #include "telos/command_registry.hpp"
 #include "telos/core/clock.hpp"
 #include "telos/core/csv_trace_writer.hpp"
 #include "telos/core/input_error.hpp"
 #include "telos/core/output_set.hpp"
 #include "telos/hardware/bridge.hpp"
-#include "telos/hardware/evdev_input.hpp"
-#include "telos/hardware/evdev_mapping.hpp"
 #include "telos/hardware/hil_loop.hpp"
+#include "telos/hardware/hil_rig.hpp"
 #include "telos/hardware/hil_status_line.hpp"
-#include "telos/hardware/pacer.hpp"
 #include "telos/hardware/realtime.hpp"
-#include "telos/hardware/recorded_input.hpp"
 #include "telos/hardware/stop_signals.hpp"
-#include "telos/hardware/udp_robot_link.hpp"
-#include "telos/seed_option.hpp"
-#include "telos/set_option.hpp"
-#if TELOS_HAVE_ROS
-#include "telos/hardware/ros/joy_mapping.hpp"
-#include "telos/hardware/ros/ros_joy_input.hpp"
-#include "telos/hardware/ros/ros_robot_link.hpp"
-#endif
 #include "telos/scenarios/hil_trial.hpp"
 #include "telos/scenarios/scenario.hpp"
 #include "telos/scenarios/simulation.hpp"
 #include "telos/scenarios/trial_summary.hpp"
+#include "telos/seed_option.hpp"
+#include "telos/set_option.hpp"
 
 namespace {
 
@@ -64,71 +58,6 @@ struct HilArgs {
 
 constexpr int kExitControllerFailed = 3;  // like `telos run`: the kernel failed
 constexpr int kExitHardwareFault = 4;     // the link, the driver or the pacer ended the run
-[[maybe_unused]] constexpr double kRosConnectTimeoutS = 10.0;  // driver / joy publisher, s
-
-/// Which operator input `--input` names.
-struct InputChoice {
-  enum class Kind : std::uint8_t { kSim, kEvdev, kRos, kLog };
-  Kind kind = Kind::kSim;
-  std::string where;  ///< the evdev device path or the ROS topic
-};
-
-InputChoice input_choice(const HilArgs& args) {
-  if (args.input.starts_with("log:") && args.input.size() > 4) {
-    if (!args.map.empty()) {
-      throw telos::InputError({"--map"}, "a recorded device log (--input log:FILE) needs no --map");
-    }
-    return {InputChoice::Kind::kLog, args.input.substr(4)};
-  }
-  if (args.input == "sim") {
-    if (!args.map.empty()) {
-      throw telos::InputError({"--map"},
-                              "a mapping file needs --input evdev:/dev/input/eventN or ros:TOPIC");
-    }
-    return {};
-  }
-  for (const auto& [prefix, kind] :
-       {std::pair{std::string_view("evdev:"), InputChoice::Kind::kEvdev},
-        std::pair{std::string_view("ros:"), InputChoice::Kind::kRos}}) {
-    if (args.input.starts_with(prefix) && args.input.size() > prefix.size()) {
-      if (args.map.empty()) {
-        throw telos::InputError({"--input"},
-                                "--input " + std::string(prefix) + "... needs --map MAPFILE");
-      }
-      return {kind, args.input.substr(prefix.size())};
-    }
-  }
-  throw telos::InputError(
-      {"--input"}, "expected 'sim', 'evdev:/dev/input/eventN', 'ros:TOPIC' or 'log:FILE', got '" +
-                       args.input + "'");
-}
-
-void check_device_kind(bool joystick, const std::string& map,
-                       const telos::scenarios::Scenario& scenario) {
-  if (joystick != (scenario.interface == telos::models::InterfaceKind::kJoystick)) {
-    throw telos::InputError(
-        {map}, std::string("the mapping is for a ") + (joystick ? "joystick" : "sip-n-puff") +
-                   " but the scenario's interface is " +
-                   std::string(telos::models::interface_kind_name(scenario.interface)));
-  }
-}
-
-#if !TELOS_HAVE_ROS
-[[noreturn]] void no_ros(const std::string& what) {
-  throw telos::InputError({what},
-                          "this telos was built without ROS (the ROS 1 packages were not "
-                          "found at configure time; see docs/ros.md)");
-}
-#endif
-
-/// SPEC §10's raw signal from one evdev sample. A press shorter than a tick still counts.
-telos::models::DeviceSignal to_signal(const hw::InputSample& sample) {
-  telos::models::DeviceSignal s;
-  s.axes = {sample.x, sample.y, sample.twist};
-  s.button = sample.mode_button || sample.mode_presses > 0;
-  s.pressure = sample.pressure;
-  return s;
-}
 
 hw::StatusStyle status_style(const HilArgs& args) {
   if (args.quiet || args.status == "none") return hw::StatusStyle::kNone;
@@ -182,202 +111,52 @@ void print_outcome(const HilArgs& args, const sc::Scenario& scenario, const sc::
   }
 }
 
-/// The handshake, then the trial's decision on moving to `robot.start` from the arm's first
-/// measured state (planned here, before the paced trial loop). Returns the handshake's ticks.
-std::int64_t prepare_trial(const HilArgs& args, const hw::PacerOptions& pacer_options,
-                           const hw::HilRunOptions& run_options, hw::Bridge* bridge,
-                           sc::HilTrial* trial) {
-  hw::Pacer handshake(pacer_options);
-  std::int64_t ticks = 0;
-  const auto first = hw::await_first_state(handshake, *bridge, run_options, &ticks);
-  if (!first) return ticks;  // no driver, a bad state or a signal: run_hil ends at once
-  trial->prepare(*first);
-  if (trial->moved() && !args.quiet) {
-    std::printf("hil: moving the arm to robot.start first (%.1f s planned)\n",
-                trial->move_duration_s());
-  }
-  return ticks;
+/// The rig `--robot`, `--input` and `--map` name, for `scenario`'s interface.
+hw::HilRigRequest rig_request(const HilArgs& args, const sc::Scenario& scenario) {
+  hw::HilRigRequest r;
+  r.robot = args.robot;
+  r.input = args.input;
+  r.map = args.map;
+  r.joystick = scenario.interface == telos::models::InterfaceKind::kJoystick;
+  r.interface_name = std::string(telos::models::interface_kind_name(scenario.interface));
+  r.dt_s = scenario.trial.dt_s;
+  r.quiet = args.quiet;
+  return r;
 }
 
-/// Where `--robot` points, checked before anything joins a network.
-struct RobotChoice {
-  bool ros = false;
-  hw::UdpLinkOptions udp;
-#if TELOS_HAVE_ROS
-  hw::ros::RosLinkOptions ros_options;
-#endif
-};
-
-RobotChoice robot_choice(const HilArgs& args, const sc::Scenario& scenario) {
-  RobotChoice c;
-  c.ros = args.robot.starts_with("ros:");
-#if TELOS_HAVE_ROS
-  c.ros_options.dt_s = scenario.trial.dt_s;
-  if (c.ros) c.ros_options.prefix = hw::ros::parse_ros_robot_url(args.robot);
-#else
-  (void)scenario;
-  if (c.ros) no_ros(args.robot);
-#endif
-  if (!c.ros) c.udp.driver = hw::parse_udp_url(args.robot);
-  return c;
-}
-
-/// The run's link and input device. The one place that chooses between UDP and ROS.
-struct Devices {
-  std::unique_ptr<hw::InputDevice> input;  ///< null: the simulated operator
-  std::unique_ptr<hw::RobotLink> link;
-#if TELOS_HAVE_ROS
-  std::optional<hw::ros::JoyMapping> joy_mapping;  ///< --input ros:…, until it connects
-  hw::ros::RosRobotLink* ros_link = nullptr;
-#endif
-};
-
-/// Opens the input device `--input` names (a ROS /joy input only loads its mapping here).
-void open_input(const HilArgs& args, const InputChoice& choice, const sc::Scenario& scenario,
-                Devices* d) {
-  if (choice.kind == InputChoice::Kind::kEvdev) {
-    hw::EvdevMapping mapping = hw::EvdevMapping::load(args.map);
-    check_device_kind(mapping.kind == hw::InputDeviceKind::kJoystick, args.map, scenario);
-    d->input =
-        std::make_unique<hw::EvdevInput>(hw::EvdevInput::open(choice.where, std::move(mapping)));
-  } else if (choice.kind == InputChoice::Kind::kLog) {
-    d->input = std::make_unique<hw::RecordedInput>(
-        hw::RecordedInput::load(choice.where, scenario.trial.dt_s));
-  } else if (choice.kind == InputChoice::Kind::kRos) {
-#if TELOS_HAVE_ROS
-    d->joy_mapping = hw::ros::JoyMapping::load(args.map);
-    check_device_kind(d->joy_mapping->kind == hw::InputDeviceKind::kJoystick, args.map, scenario);
-#else
-    no_ros(args.input);
-#endif
-  }
-}
-
-/// Makes the link (and the /joy input): they join the ROS graph only now that every input was
-/// checked.
-void connect(const HilArgs& args, const RobotChoice& robot, const InputChoice& choice, Devices* d) {
-#if TELOS_HAVE_ROS
-  if (robot.ros) {
-    auto l = std::make_unique<hw::ros::RosRobotLink>(robot.ros_options);
-    d->ros_link = l.get();
-    d->link = std::move(l);
-    if (!d->ros_link->wait_for_driver(kRosConnectTimeoutS) && !args.quiet) {
-      std::printf("ros: the driver at %s did not connect within %.0f s\n",
-                  robot.ros_options.prefix.c_str(), kRosConnectTimeoutS);
-    }
-  }
-  if (d->joy_mapping) {
-    auto joy = std::make_unique<hw::ros::RosJoyInput>(choice.where, *d->joy_mapping);
-    if (!joy->wait_for_publisher(kRosConnectTimeoutS) && !args.quiet) {
-      std::printf("ros: nothing publishes on %s yet\n", choice.where.c_str());
-    }
-    d->input = std::move(joy);
-  }
-#else
-  (void)args;
-  (void)choice;
-#endif
-  if (!d->link) d->link = std::make_unique<hw::UdpRobotLink>(robot.udp);
-}
-
-/// The paced trial: trace rows into `out`/trace.csv, one status line per tick stepped.
-hw::HilResult run_trial(const sc::Scenario& scenario, hw::StatusStyle style,
-                        const std::filesystem::path& out, Devices* d, hw::Bridge* bridge,
-                        hw::Pacer* pacer, const hw::HilRunOptions& run_options,
-                        sc::HilTrial* trial, telos::OutputSet* outputs) {
-  hw::HilStatusLine status_line(style, stdout, scenario.trial.dt_s);
-  hw::HilResult hil_result;
-  {
-    telos::CsvTraceWriter trace(outputs->stage(out / "trace.csv"));
-    trial->simulation().kernel().begin_trace(trace);
-    bool input_fault_noted = false;
-    hil_result = hw::run_hil(*pacer, *bridge, run_options, [&](const hw::HilTickInput& in) {
-      const hw::InputSample* sample = d->input ? &d->input->poll() : nullptr;
-      telos::models::DeviceSignal signal;
-      if (sample != nullptr) {
-        signal = to_signal(*sample);
-        if (!sample->connected && !input_fault_noted) {
-          bridge->note_fault(hw::HilFault::kInputDevice);
-          input_fault_noted = true;
-        }
-      }
-      const std::int64_t tick = trial->trial_ticks_run();
-      hw::HilCommand cmd = trial->step(in, sample != nullptr ? &signal : nullptr, &trace);
-      if (trial->trial_ticks_run() > tick) {
-        status_line.update(tick, tick_status(scenario, trial->context().state(), *bridge, in,
-                                             trial->context().clock().time(tick)));
-      }
-      return cmd;
-    });
-    trace.end();
-  }
-  status_line.finish();
-  hil_result.move_ticks = trial->move_ticks();
-  hil_result.kernel_ticks = trial->trial_ticks_run();
-  return hil_result;
-}
-
-/// The trial's status as the summary writes it: the run's end when the link, the driver, the
-/// pacer, a signal or an exception ended it, else the kernel's.
-void apply_run_status(const hw::HilResult& hil_result, sc::TrialResult* result) {
-  switch (hil_result.stop) {
-    case hw::HilStop::kCompleted:
-      return;
-    case hw::HilStop::kInterrupted:
-      result->status = sc::TrialStatus::interrupted();
-      return;
-    case hw::HilStop::kControllerFailed:
-      // An exception inside a tick, or a move to the start that never arrived: the kernel
-      // never got to say so.
-      if (result->status.kind != sc::TrialStatus::Kind::kFailed) {
-        result->status = sc::TrialStatus::failed(hil_result.message);
-      }
-      return;
-    default:
-      result->status = sc::TrialStatus::failed("hil: " + hil_result.status_text());
-  }
-}
-
-/// summary.json and timing.json (with the ROS link's report when there is one).
-void write_outputs(const HilArgs& args, const sc::Scenario& scenario, const sc::TrialResult& result,
-                   const hw::HilResult& hil_result, const Devices& d,
-                   const std::filesystem::path& out, telos::OutputSet* outputs) {
+/// summary.json and timing.json, then the notes on the input device and the link.
+void write_outputs(const HilArgs& args, const sc::Scenario& scenario, const sc::HilRunOutcome& run,
+                   hw::HilRig& rig, const std::filesystem::path& out, telos::OutputSet* outputs) {
   sc::SummaryProvenance provenance;
   provenance.command = telos::cli::command_line();
   provenance.overrides = telos::cli::parse_set_options(args.sets);
   outputs->write(out / "summary.json",
-                 sc::summary_json(scenario, result, TELOS_VERSION, provenance));
-  std::string timing = hil_result.to_json();
-#if TELOS_HAVE_ROS
-  if (d.ros_link != nullptr) {
-    // The link's view of the driver's topics, beside the bridge's counters.
-    timing.pop_back();
-    timing += ",\"ros\":" + d.ros_link->report_json() + "}";
-  }
-#endif
-  outputs->write(out / "timing.json", timing + "\n");
+                 sc::summary_json(scenario, run.result, TELOS_VERSION, provenance));
+  outputs->write(out / "timing.json", rig.timing_json(run.hil) + "\n");
   outputs->commit();
-  if (d.input && d.input->fault() != hw::InputFault::kNone && !args.quiet) {
-    std::printf("input: %s\n", d.input->fault_message().c_str());
+  const hw::InputDevice* input = rig.input();
+  if (input != nullptr && input->fault() != hw::InputFault::kNone && !args.quiet) {
+    std::printf("input: %s\n", input->fault_message().c_str());
   }
-#if TELOS_HAVE_ROS
-  if (d.ros_link != nullptr) {
-    const hw::ros::RosLinkReport r = d.ros_link->report();
-    if (r.master_lost) std::printf("ros: the master stopped answering\n");
-    if (r.driver_gone) std::printf("ros: the driver disconnected\n");
-  }
-#endif
+  for (const auto& note : rig.link_notes()) std::printf("%s\n", note.c_str());
 }
 
 void hil(const HilArgs& args, int* exit_code) {
+  {
+    hw::HilRigRequest names;
+    names.robot = args.robot;
+    names.input = args.input;
+    if (hw::needs_ros(names) && hw::ros_rig() == nullptr) {
+      telos::cli::hand_over("telos-ros", names.robot.starts_with("ros:") ? args.robot : args.input,
+                            "this telos was built without ROS (the ROS 1 packages were not "
+                            "found at configure time; see docs/ros.md)");
+    }
+  }
   // Every input is checked before anything moves.
   auto scenario = sc::load_scenario(args.scenario, telos::cli::parse_set_options(args.sets));
   if (args.seed) scenario.trial.seed = *args.seed;
-  const RobotChoice robot = robot_choice(args, scenario);
-  const InputChoice choice = input_choice(args);
+  hw::HilRig rig(rig_request(args, scenario));
   const hw::StatusStyle style = status_style(args);
-  Devices devices;
-  open_input(args, choice, scenario, &devices);
   const double duration_s = args.duration_s.value_or(scenario.trial.time_limit_s);
   if (!(duration_s > 0.0) || duration_s > 86400.0) {
     throw telos::InputError(
@@ -389,11 +168,9 @@ void hil(const HilArgs& args, int* exit_code) {
   // The three files appear together at the end; a run that throws leaves none of them.
   telos::OutputSet outputs;
   outputs.create_directories(out);
-
   sc::HilTrialOptions trial_options;
   trial_options.trial_ticks = telos::Clock(scenario.trial.dt_s).ticks(duration_s);
   trial_options.move_to_start = !args.no_move_to_start;
-  sc::HilTrial trial(scenario, trial_options, scenario.trial.seed);
 
   // From here on a stop signal ends the run with the arm stopped, not the process.
   const hw::StopSignals stop_signals;
@@ -401,34 +178,43 @@ void hil(const HilArgs& args, int* exit_code) {
     const hw::RealtimeResult rt = hw::request_realtime();
     if (!args.quiet && !rt.message.empty()) std::printf("realtime: %s\n", rt.message.c_str());
   }
-  connect(args, robot, choice, &devices);
-  hw::Bridge bridge(*devices.link, hw::BridgeOptions{});
-  hw::PacerOptions pacer_options;
-  pacer_options.dt_s = scenario.trial.dt_s;
-  hw::HilRunOptions run_options;
-  run_options.stop_signal = &hw::StopSignals::flag();
-  // The handshake first: the move to the start is planned from where the arm is. A refusal
-  // throws; the bridge's destructor then stops the arm.
-  const std::int64_t handshake_ticks =
-      prepare_trial(args, pacer_options, run_options, &bridge, &trial);
-  run_options.max_ticks = trial.max_loop_ticks();
-  hw::Pacer pacer(pacer_options);
-  hw::HilResult hil_result =
-      run_trial(scenario, style, out, &devices, &bridge, &pacer, run_options, &trial, &outputs);
-  hil_result.handshake_ticks += handshake_ticks;
+  rig.connect();
+  // The operator is the device when there is one (a person, or a recorded session).
+  sc::HilTrial trial(scenario, trial_options, scenario.trial.seed, rig.input());
+  hw::Bridge bridge(rig.link(), hw::BridgeOptions{});
+  hw::HilStatusLine status_line(style, stdout, scenario.trial.dt_s);
+  sc::HilRunRequest request;
+  request.pacer.dt_s = scenario.trial.dt_s;
+  request.loop.stop_signal = &hw::StopSignals::flag();
+  request.device = rig.input();
+  request.prepared = [&args](const sc::HilTrial& t) {
+    if (t.moved() && !args.quiet) {
+      std::printf("hil: moving the arm to robot.start first (%.1f s planned)\n",
+                  t.move_duration_s());
+    }
+  };
+  request.after_tick = [&](std::int64_t tick, const telos::Context<sc::SimState>& ctx,
+                           const hw::HilTickInput& in) {
+    status_line.update(tick, tick_status(scenario, ctx.state(), bridge, in, ctx.clock().time(tick)));
+  };
+  sc::HilRunOutcome run;
+  {
+    telos::CsvTraceWriter trace(outputs.stage(out / "trace.csv"));
+    request.trace = &trace;
+    run = sc::run_hil_trial(trial, bridge, request);
+  }
+  status_line.finish();
 
-  sc::TrialResult result = trial.result();
-  apply_run_status(hil_result, &result);
-  write_outputs(args, scenario, result, hil_result, devices, out, &outputs);
-  const bool interrupted = hil_result.stop == hw::HilStop::kInterrupted;
-  const bool hardware_fault = hil_result.stop != hw::HilStop::kCompleted &&
-                              hil_result.stop != hw::HilStop::kControllerFailed && !interrupted;
-  print_outcome(args, scenario, result, hil_result, *devices.link, out, hardware_fault);
+  write_outputs(args, scenario, run, rig, out, &outputs);
+  const bool interrupted = run.hil.stop == hw::HilStop::kInterrupted;
+  const bool hardware_fault = run.hil.stop != hw::HilStop::kCompleted &&
+                              run.hil.stop != hw::HilStop::kControllerFailed && !interrupted;
+  print_outcome(args, scenario, run.result, run.hil, rig.link(), out, hardware_fault);
   if (interrupted) {
-    *exit_code = hw::exit_code_for_signal(hil_result.signal);
+    *exit_code = hw::exit_code_for_signal(run.hil.signal);
   } else if (hardware_fault) {
     *exit_code = kExitHardwareFault;
-  } else if (result.status.kind == sc::TrialStatus::Kind::kFailed) {
+  } else if (run.result.status.kind == sc::TrialStatus::Kind::kFailed) {
     *exit_code = kExitControllerFailed;
   }
 }

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "telos/child_process.hpp"
 #include "telos/command_registry.hpp"
 #include "telos/core/input_error.hpp"
 #include "telos/core/output_set.hpp"
@@ -53,10 +54,11 @@ void import_rosbag(const ImportArgs& a) {
   std::printf("%zu rows from %zu joint states, %zu joy and %zu goal messages; wrote %s\n", log.rows,
               log.joint_messages, log.joy_messages, log.goal_messages, a.out.c_str());
 #else
-  throw telos::InputError({a.bag},
-                          "this telos was built without the ROS bridge (install "
-                          "the ROS packages of tools/setup.sh, then "
-                          "configure again)");
+  // `telos` links no ROS: the importer runs in telos-ros, beside it, when it was built.
+  telos::cli::hand_over("telos-ros", a.bag,
+                        "this telos was built without the ROS bridge (install "
+                        "the ROS packages of tools/setup.sh, then "
+                        "configure again)");
 #endif
 }
 

@@ -14,11 +14,14 @@
 ///                 the trial's tick limit or the task's completion finishes the run
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 
 #include "telos/core/kernel.hpp"
+#include "telos/hardware/bridge.hpp"
 #include "telos/hardware/hil_loop.hpp"
-#include "telos/models/operator/device_signal.hpp"
+#include "telos/hardware/pacer.hpp"
+#include "telos/hardware/input_device.hpp"
 #include "telos/scenarios/measured_arm_plant.hpp"
 #include "telos/scenarios/move_to_start.hpp"
 #include "telos/scenarios/scenario.hpp"
@@ -39,8 +42,11 @@ struct HilTrialOptions {
 class HilTrial {
  public:
   /// Builds the scenario's simulation (a `MeasuredArmPlant` instead of the integrator) and the
-  /// trial's context seeded with `seed`. Throws `telos::InputError` as `Simulation` does.
-  HilTrial(const Scenario& scenario, HilTrialOptions options, std::uint64_t seed);
+  /// trial's context seeded with `seed`. With `device` (which outlives the trial) the operator is
+  /// a `hardware::DeviceOperator` polling it once per kernel tick; without, the scenario's own
+  /// (simulated or replayed) operator. Throws `telos::InputError` as `Simulation` does.
+  HilTrial(const Scenario& scenario, HilTrialOptions options, std::uint64_t seed,
+           hardware::InputDevice* device = nullptr);
 
   /// Decides, from the first measured state, whether the arm must move to the start first, and
   /// plans that move. Throws `telos::InputError` (naming `robot.start` and the distance) when
@@ -50,11 +56,9 @@ class HilTrial {
   /// to finish.
   [[nodiscard]] std::int64_t max_loop_ticks() const;
 
-  /// One paced tick (see the file comment). `signal`, when not null, is a real input device's
-  /// raw signal for this tick; `trace`, when not null, receives the trial's rows (begun by the
-  /// caller with `simulation().kernel().begin_trace`).
-  [[nodiscard]] hardware::HilCommand step(const hardware::HilTickInput& in,
-                                          const models::DeviceSignal* signal, TraceSink* trace);
+  /// One paced tick (see the file comment). `trace`, when not null, receives the trial's rows
+  /// (begun by the caller with `simulation().kernel().begin_trace`).
+  [[nodiscard]] hardware::HilCommand step(const hardware::HilTickInput& in, TraceSink* trace);
 
   /// True once the move (if any) arrived and the trial's ticks run.
   [[nodiscard]] bool in_trial() const { return trial_start_ >= 0; }
@@ -75,8 +79,7 @@ class HilTrial {
   [[nodiscard]] TrialResult result() const { return sim_.result(ctx_, status_, seed_); }
 
  private:
-  hardware::HilCommand trial_step(const hardware::HilTickInput& in,
-                                  const models::DeviceSignal* signal, TraceSink* trace);
+  hardware::HilCommand trial_step(const hardware::HilTickInput& in, TraceSink* trace);
 
   ArmMeasurement measurement_;  // what the plant reads; before `sim_`, whose plant refers to it
   Simulation sim_;
@@ -88,5 +91,43 @@ class HilTrial {
   std::int64_t trial_start_ = -1;
   KernelStatus status_{KernelStatus::Kind::kRunning, "", 0};
 };
+
+/// What a whole paced run needs besides its trial and bridge (`run_hil_trial`).
+struct HilRunRequest {
+  hardware::PacerOptions pacer;  ///< the pacer of the handshake and of the loop (dt: the tick)
+  hardware::HilRunOptions loop;  ///< stop signal, overrun threshold (`max_ticks` is the trial's)
+  TraceSink* trace = nullptr;    ///< receives the trial's rows (begun and ended here), if set
+  /// The operator's device, if any: its failure adds the `input-device` fault once.
+  const hardware::InputDevice* device = nullptr;
+  /// Called once the first state came and the trial decided whether to move to the start.
+  std::function<void(const HilTrial&)> prepared;
+  /// Called after every kernel tick of the trial (e.g. a live status line): the tick that just
+  /// ran, the context after it and the loop's input of that tick.
+  std::function<void(std::int64_t, const Context<SimState>&, const hardware::HilTickInput&)>
+      after_tick;
+};
+
+/// The outcome of `run_hil_trial`.
+struct HilRunOutcome {
+  hardware::HilResult hil;  ///< the loop's (handshake and move ticks counted apart)
+  TrialResult result;       ///< the trial's, with the run's status (`hil_trial_status`)
+};
+
+/// A whole hardware-in-the-loop run of `trial` through `bridge`:
+///
+///     first = await_first_state(pacer, bridge)     // the handshake (zero commands)
+///     trial.prepare(first); request.prepared(trial)
+///     run_hil(pacer, bridge, step = trial.step)     // paced; the plant reads the bridge's state
+///     result = trial.result() with hil_trial_status
+///
+/// Throws what `prepare` throws (the bridge's destructor then stops the arm).
+[[nodiscard]] HilRunOutcome run_hil_trial(HilTrial& trial, hardware::Bridge& bridge,
+                                          const HilRunRequest& request);
+
+/// The trial status a run ended with: the kernel's `trial` status when the run completed; else
+/// the run's end — `interrupted` for a stop signal, `failed: <why>` for an exception inside a
+/// tick or a move that never arrived (unless the kernel failed first), and `failed: hil:
+/// <status>` when the link, the driver or the pacer ended it.
+[[nodiscard]] TrialStatus hil_trial_status(const hardware::HilResult& run, TrialStatus trial);
 
 }  // namespace telos::scenarios

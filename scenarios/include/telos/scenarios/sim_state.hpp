@@ -21,7 +21,6 @@
 #include "telos/core/pose.hpp"
 #include "telos/models/inference/estimator_bank.hpp"
 #include "telos/models/metrics/estimator_metrics.hpp"
-#include "telos/models/operator/device_signal.hpp"
 #include "telos/models/operator/teleop_step.hpp"
 #include "telos/models/robot/resolved_rate_controller.hpp"
 #include "telos/models/world/collision_world.hpp"
@@ -62,10 +61,6 @@ struct TeleopSlice {
   models::OperatorStatus status = models::OperatorStatus::kMoving;
   std::size_t true_goal = 0;           ///< y_t, the goal the operator wants at this tick
   std::int64_t first_input_tick = -1;  ///< the first tick with a user command (-1: none yet)
-  /// An input, set by the caller before a tick: the raw signal of a real input device, fed to
-  /// the interface instead of stepping the simulated operator (y_t then follows the intent
-  /// schedule drawn at the start). Unset in simulation.
-  std::optional<models::DeviceSignal> external_signal;
 };
 
 /// The estimation phase's slice: the four estimators and their metric records.

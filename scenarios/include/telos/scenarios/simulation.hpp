@@ -72,6 +72,12 @@ struct SimulationOptions {
   /// `MeasuredArmPlant`: the arm as the robot link measured it, the command guarded and left in
   /// `PlantState::applied` for the robot, with the same trace columns.
   PlantFactory plant;
+  /// Makes the trial's operator once, at assembly, from the operator the scenario names
+  /// (`operator.model`); unset: that operator. Hardware in the loop wraps it in a
+  /// `hardware::DeviceOperator`: a person at a real input device, with y_t from the scenario's
+  /// intent schedule. The operator phase is the same code for every operator.
+  std::function<std::unique_ptr<models::Operator>(std::unique_ptr<models::Operator> scenario)>
+      make_operator;
 };
 
 /// The hooks of one trial's step loop (`Simulation::run`).
