@@ -2,6 +2,7 @@ telos_test(telos_hardware_tests
   SOURCES
     arm_driver_test.cpp
     arm_limits_test.cpp
+    device_operator_test.cpp
     evdev_input_test.cpp
     fault_injector_test.cpp
     fuzz/packet_mutation_test.cpp

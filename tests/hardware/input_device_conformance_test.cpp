@@ -2,16 +2,26 @@
 // a press while deflected, a release with twist, another press, then the device goes away) is
 // played through each implementation, which must report it sample by sample, count each press
 // once, and after the loss read neutral and disconnected with a one-line fault, for good.
-// Backends: evdev through a pipe of real `struct input_event` records, and a recorded device
-// log written to a file. (The ROS /joy input runs the same script in tests/hardware/ros.)
+// Backends: evdev through a pipe of real `struct input_event` records, evdev on a real kernel
+// input device made with uinput (skipped, with the reason, where /dev/uinput cannot be used, as
+// in most containers), and a recorded device log written to a file. (The ROS /joy input runs
+// the same script in tests/hardware/ros.)
 #include <gtest/gtest.h>
+#include <fcntl.h>
 #include <linux/input.h>
+#include <linux/uinput.h>
+#include <sys/ioctl.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <memory>
+#include <string>
+#include <thread>
 #include <vector>
 
 #include "telos/core/input_error.hpp"
@@ -40,6 +50,30 @@ std::vector<InputSample> device_script() {
           scripted(0, 0, 0.5, false), scripted(0, 0, 0, true)};
 }
 
+// The mapping every evdev backend uses: a joystick, axes in thousandths, the trigger as mode.
+EvdevMapping conformance_mapping() {
+  return EvdevMapping::parse(
+      "device joystick\naxis x ABS_X -1000 1000\naxis y ABS_Y -1000 1000\n"
+      "axis twist ABS_RZ -1000 1000\nbutton mode BTN_TRIGGER\n",
+      "conformance.map");
+}
+
+// One frame of `s` as the conformance mapping reads it (axes in thousandths), written to `fd`.
+void write_frame(int fd, const InputSample& s) {
+  const auto event = [fd](std::uint16_t type, std::uint16_t code, std::int32_t value) {
+    input_event e{};
+    e.type = type;
+    e.code = code;
+    e.value = value;
+    ASSERT_EQ(::write(fd, &e, sizeof e), static_cast<ssize_t>(sizeof e));
+  };
+  event(EV_ABS, ABS_X, static_cast<std::int32_t>(s.x * 1000));
+  event(EV_ABS, ABS_Y, static_cast<std::int32_t>(s.y * 1000));
+  event(EV_ABS, ABS_RZ, static_cast<std::int32_t>(s.twist * 1000));
+  event(EV_KEY, BTN_TRIGGER, s.mode_button ? 1 : 0);
+  event(EV_SYN, SYN_REPORT, 0);
+}
+
 /// A device under test and the means to make it deliver the script.
 class DeviceBackend {
  public:
@@ -55,37 +89,91 @@ class EvdevPipeBackend final : public DeviceBackend {
  public:
   EvdevPipeBackend() {
     EXPECT_EQ(::pipe(fds_), 0);
-    const EvdevMapping m = EvdevMapping::parse(
-        "device joystick\naxis x ABS_X -1000 1000\naxis y ABS_Y -1000 1000\n"
-        "axis twist ABS_RZ -1000 1000\nbutton mode BTN_TRIGGER\n",
-        "conformance.map");
+    const EvdevMapping m = conformance_mapping();
     input_ = std::make_unique<EvdevInput>(fds_[0], m, "pipe");
   }
   ~EvdevPipeBackend() override {
     if (fds_[1] >= 0) ::close(fds_[1]);
   }
   InputDevice& device() override { return *input_; }
-  void deliver(const InputSample& s) override {
-    event(EV_ABS, ABS_X, static_cast<std::int32_t>(s.x * 1000));
-    event(EV_ABS, ABS_Y, static_cast<std::int32_t>(s.y * 1000));
-    event(EV_ABS, ABS_RZ, static_cast<std::int32_t>(s.twist * 1000));
-    event(EV_KEY, BTN_TRIGGER, s.mode_button ? 1 : 0);
-    event(EV_SYN, SYN_REPORT, 0);
-  }
+  void deliver(const InputSample& s) override { write_frame(fds_[1], s); }
   void disconnect() override {
     ::close(fds_[1]);
     fds_[1] = -1;
   }
 
  private:
-  void event(std::uint16_t type, std::uint16_t code, std::int32_t value) {
-    input_event e{};
-    e.type = type;
-    e.code = code;
-    e.value = value;
-    ASSERT_EQ(::write(fds_[1], &e, sizeof e), static_cast<ssize_t>(sizeof e));
-  }
   int fds_[2] = {-1, -1};
+  std::unique_ptr<EvdevInput> input_;
+};
+
+// Why a uinput device cannot be made here (empty: it can); the uinput backend is skipped then.
+std::string g_uinput_unavailable;
+
+// A real kernel input device: events written to /dev/uinput come out of /dev/input/eventN, which
+// EvdevInput opens as it would a joystick; destroying the device unplugs it (ENODEV).
+class EvdevUinputBackend final : public DeviceBackend {
+ public:
+  EvdevUinputBackend() {
+    ufd_ = ::open("/dev/uinput", O_WRONLY | O_NONBLOCK | O_CLOEXEC);
+    if (ufd_ < 0) {
+      g_uinput_unavailable = std::string("cannot open /dev/uinput: ") + std::strerror(errno);
+      return;
+    }
+    bool ok = ::ioctl(ufd_, UI_SET_EVBIT, EV_KEY) == 0 &&
+              ::ioctl(ufd_, UI_SET_KEYBIT, BTN_TRIGGER) == 0 &&
+              ::ioctl(ufd_, UI_SET_EVBIT, EV_ABS) == 0;
+    for (const int code : {ABS_X, ABS_Y, ABS_RZ}) {
+      uinput_abs_setup abs{};
+      abs.code = static_cast<std::uint16_t>(code);
+      abs.absinfo.minimum = -1000;
+      abs.absinfo.maximum = 1000;
+      ok = ok && ::ioctl(ufd_, UI_SET_ABSBIT, code) == 0 && ::ioctl(ufd_, UI_ABS_SETUP, &abs) == 0;
+    }
+    uinput_setup setup{};
+    setup.id.bustype = BUS_VIRTUAL;
+    std::strncpy(setup.name, "telos conformance joystick", UINPUT_MAX_NAME_SIZE - 1);
+    ok = ok && ::ioctl(ufd_, UI_DEV_SETUP, &setup) == 0 && ::ioctl(ufd_, UI_DEV_CREATE) == 0;
+    char sysname[64] = {};
+    ok = ok && ::ioctl(ufd_, UI_GET_SYSNAME(sizeof sysname), sysname) >= 0;
+    const std::string node = ok ? event_node(sysname) : std::string();
+    if (node.empty()) {
+      g_uinput_unavailable = "uinput made no /dev/input/event node: " + std::string(std::strerror(errno));
+      return;
+    }
+    const EvdevMapping m = conformance_mapping();
+    input_ = std::make_unique<EvdevInput>(EvdevInput::open(node, m));
+  }
+  ~EvdevUinputBackend() override { disconnect(); }
+  [[nodiscard]] bool available() const { return input_ != nullptr; }
+  InputDevice& device() override { return *input_; }
+  void deliver(const InputSample& s) override {
+    write_frame(ufd_, s);
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));  // the kernel hands them on
+  }
+  void disconnect() override {
+    if (ufd_ < 0) return;
+    (void)::ioctl(ufd_, UI_DEV_DESTROY);
+    ::close(ufd_);
+    ufd_ = -1;
+  }
+
+ private:
+  // /dev/input/eventN of the uinput device `sysname`, once udev (or devtmpfs) made it (≤ 2 s).
+  static std::string event_node(const std::string& sysname) {
+    const auto dir = std::filesystem::path("/sys/devices/virtual/input") / sysname;
+    for (int i = 0; i < 200; ++i) {
+      std::error_code ec;
+      for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+        const std::string name = entry.path().filename().string();
+        const auto node = std::filesystem::path("/dev/input") / name;
+        if (name.starts_with("event") && std::filesystem::exists(node)) return node.string();
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return {};
+  }
+  int ufd_ = -1;
   std::unique_ptr<EvdevInput> input_;
 };
 
@@ -123,6 +211,7 @@ class InputDeviceConformance : public ::testing::TestWithParam<NamedDevice> {};
 
 TEST_P(InputDeviceConformance, ReportsTheSessionSampleBySample) {
   auto backend = GetParam().make();
+  if (!backend) GTEST_SKIP() << g_uinput_unavailable;
   const auto rows = device_script();
   const int expected_presses[] = {0, 0, 1, 0, 1};
   for (std::size_t k = 0; k < rows.size(); ++k) {
@@ -141,6 +230,7 @@ TEST_P(InputDeviceConformance, ReportsTheSessionSampleBySample) {
 
 TEST_P(InputDeviceConformance, APollWithNothingNewKeepsTheStateAndCountsNoPress) {
   auto backend = GetParam().make();
+  if (!backend) GTEST_SKIP() << g_uinput_unavailable;
   const auto rows = device_script();
   backend->deliver(rows[0]);
   (void)backend->device().poll();
@@ -156,6 +246,7 @@ TEST_P(InputDeviceConformance, APollWithNothingNewKeepsTheStateAndCountsNoPress)
 
 TEST_P(InputDeviceConformance, ALostDeviceReadsNeutralAndDisconnectedForGood) {
   auto backend = GetParam().make();
+  if (!backend) GTEST_SKIP() << g_uinput_unavailable;
   for (const InputSample& s : device_script()) {
     backend->deliver(s);
     (void)backend->device().poll();
@@ -188,6 +279,12 @@ INSTANTIATE_TEST_SUITE_P(
     EveryDevice, InputDeviceConformance,
     ::testing::Values(
         NamedDevice{"evdev_pipe", [] { return std::make_unique<EvdevPipeBackend>(); }},
+        NamedDevice{"evdev_uinput",
+                    []() -> std::unique_ptr<DeviceBackend> {
+                      auto b = std::make_unique<EvdevUinputBackend>();
+                      if (!b->available()) return nullptr;
+                      return b;
+                    }},
         NamedDevice{"recorded_log", [] { return std::make_unique<RecordedLogBackend>(); }}),
     [](const auto& info) { return std::string(info.param.name); });
 

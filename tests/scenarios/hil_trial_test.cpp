@@ -170,5 +170,29 @@ TEST(HilTrial, NoMoveToStartRefusesAnArmAwayFromTheStart) {
   EXPECT_FALSE(close.moved());
 }
 
+// How a run's end becomes the trial's status (docs/hardware.md's exit codes rest on it): a
+// completed run keeps the kernel's status; a signal is "interrupted"; an exception is a
+// failure unless the kernel failed first; the link, the driver or the pacer "failed: hil: …".
+TEST(HilTrialStatus, TheRunsEndDecidesUnlessTheRunCompleted) {
+  hardware::HilResult run;
+  run.stop = hardware::HilStop::kCompleted;
+  EXPECT_EQ(hil_trial_status(run, TrialStatus::goal_reached()), TrialStatus::goal_reached());
+  EXPECT_EQ(hil_trial_status(run, TrialStatus::time_limit()), TrialStatus::time_limit());
+  run.stop = hardware::HilStop::kInterrupted;
+  EXPECT_EQ(hil_trial_status(run, TrialStatus::goal_reached()), TrialStatus::interrupted());
+  run.stop = hardware::HilStop::kControllerFailed;
+  run.message = "the arm did not reach robot.start within 6 s";
+  EXPECT_EQ(hil_trial_status(run, TrialStatus::time_limit()),
+            TrialStatus::failed("the arm did not reach robot.start within 6 s"));
+  EXPECT_EQ(hil_trial_status(run, TrialStatus::failed("operator: no reference")),
+            TrialStatus::failed("operator: no reference"));
+  run.stop = hardware::HilStop::kMissingState;
+  run.message.clear();
+  const TrialStatus lost = hil_trial_status(run, TrialStatus::time_limit());
+  EXPECT_EQ(lost.kind, TrialStatus::Kind::kFailed);
+  EXPECT_EQ(to_string(lost), "failed: hil: " + run.status_text());
+  EXPECT_TRUE(to_string(lost).starts_with("failed: hil: missing-state")) << to_string(lost);
+}
+
 }  // namespace
 }  // namespace telos::scenarios

@@ -224,25 +224,25 @@ TEST(SimulationPlant, AMeasuredArmPlantLeavesTheArmToTheRobotAndKeepsTheRestOfTh
   const Scenario scenario = load_scenario(paper_scenario("task1-joystick.yaml"));
   const Simulation simulated(scenario);
   ArmMeasurement measurement;
-  const Simulation measured(scenario, SimulationOptions{.plant = [&](const PlantParts& parts) {
-                              return std::make_unique<const MeasuredArmPlant>(
-                                  measurement, parts.controller, parts.collision);
-                            }});
+  SimulationOptions options;
+  options.plant = [&](const PlantParts& parts) {
+    return std::make_unique<const MeasuredArmPlant>(measurement, parts.controller,
+                                                    parts.collision);
+  };
+  const Simulation measured(scenario, options);
   ASSERT_EQ(simulated.kernel().columns().size(), measured.kernel().columns().size());
   hardware::StatePacket start;
   for (int j = 0; j < 6; ++j) start.joint_angle[static_cast<std::size_t>(j)] = scenario.start[j];
   start.gripper = scenario.start_gripper;
 
+  auto unmeasured = measured.make_context(2);
+  EXPECT_EQ(measured.kernel().step(unmeasured).kind, KernelStatus::Kind::kFailed)
+      << "a tick without a measurement fails";
   auto a = simulated.make_context(2);
   auto b = measured.make_context(2);
   MemoryTraceSink ta;
-  MemoryTraceSink tb;
-  simulated.kernel().begin_trace(ta);
-  measured.kernel().begin_trace(tb);
-  EXPECT_EQ(measured.kernel().step(b, &tb).kind, KernelStatus::Kind::kFailed)
-      << "a tick without a measurement fails";
-  b = measured.make_context(2);
   MemoryTraceSink tc;
+  simulated.kernel().begin_trace(ta);
   measured.kernel().begin_trace(tc);
   measurement.state = &start;
   for (int i = 0; i < 300; ++i) {

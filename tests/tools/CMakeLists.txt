@@ -11,10 +11,11 @@ add_test(NAME cli.plan_cache
 set_tests_properties(cli.plan_cache PROPERTIES TIMEOUT 120)
 # The tool loads no Open MPI (ldd); MPI sweeps run in telos-mpi-sweep, to which `telos sweep`
 # hands over under mpirun (docs/distributed.md).
+set(_telos_mpi_libraries "libmpi[._]|libopen-rte|libopen-pal")
 if(TARGET telos-mpi-sweep)
   add_test(NAME cli.no_mpi_in_main_binary
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_mpi_in_main_binary_test.sh $<TARGET_FILE:telos>
-                   $<TARGET_FILE:telos-mpi-sweep>)
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_library_in_binary_test.sh "Open MPI"
+                   ${_telos_mpi_libraries} $<TARGET_FILE:telos> $<TARGET_FILE:telos-mpi-sweep>)
   find_package(MPI COMPONENTS CXX QUIET)
   set(_telos_sanitized 0)
   if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
@@ -29,17 +30,21 @@ if(TARGET telos-mpi-sweep)
     ENVIRONMENT "TELOS_SANITIZED=${_telos_sanitized};ASAN_OPTIONS=detect_leaks=0;OMPI_MCA_btl=self,vader;OMPI_MCA_oob_tcp_if_include=lo;OMPI_MCA_btl_tcp_if_include=lo")
 else()
   add_test(NAME cli.no_mpi_in_main_binary
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_mpi_in_main_binary_test.sh $<TARGET_FILE:telos>)
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_library_in_binary_test.sh "Open MPI"
+                   ${_telos_mpi_libraries} $<TARGET_FILE:telos>)
 endif()
 # Nor any ROS 1 library (nor Open MPI): a ROS robot or input runs in telos-ros, to which `telos
 # hil` hands over (docs/ros.md); where it was built, the same check must find ROS there.
+set(_telos_ros_libraries "libros|roscpp|librosconsole|librostime|libxmlrpcpp|libcpp_common")
 if(TARGET telos-ros)
   add_test(NAME cli.no_ros_in_main_binary
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_ros_in_main_binary_test.sh $<TARGET_FILE:telos>
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_library_in_binary_test.sh "ROS 1 or Open MPI"
+                   "${_telos_ros_libraries}|${_telos_mpi_libraries}" $<TARGET_FILE:telos>
                    $<TARGET_FILE:telos-ros>)
 else()
   add_test(NAME cli.no_ros_in_main_binary
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_ros_in_main_binary_test.sh $<TARGET_FILE:telos>)
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_library_in_binary_test.sh "ROS 1 or Open MPI"
+                   "${_telos_ros_libraries}|${_telos_mpi_libraries}" $<TARGET_FILE:telos>)
 endif()
 add_test(NAME cli.input_and_output_files
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/files_cli_test.sh $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
