@@ -43,9 +43,11 @@ HilRig::HilRig(HilRigRequest request) : request_(std::move(request)) {
   if (input_kind_ == InputKind::kEvdev) {
     EvdevMapping mapping = EvdevMapping::load(request_.map);
     check_kind(mapping.kind == InputDeviceKind::kJoystick);
-    input_ = std::make_unique<EvdevInput>(EvdevInput::open(input_where_, std::move(mapping)));
+    input_.device =
+        std::make_unique<EvdevInput>(EvdevInput::open(input_where_, std::move(mapping)));
   } else if (input_kind_ == InputKind::kLog) {
-    input_ = std::make_unique<RecordedInput>(RecordedInput::load(input_where_, request_.dt_s));
+    input_.device =
+        std::make_unique<RecordedInput>(RecordedInput::load(input_where_, request_.dt_s));
   } else if (input_kind_ == InputKind::kRos) {
     check_kind(g_ros_rig->joy_mapping_is_joystick(request_.map));
   }
@@ -106,7 +108,7 @@ void HilRig::connect() {
     link_ = std::make_unique<UdpRobotLink>(udp);
   }
   if (input_kind_ == InputKind::kRos) {
-    input_ = g_ros_rig->connect_joy(input_where_, request_.map, request_.quiet);
+    input_.device = g_ros_rig->connect_joy(input_where_, request_.map, request_.quiet);
   }
 }
 

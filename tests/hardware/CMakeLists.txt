@@ -7,6 +7,7 @@ telos_test(telos_hardware_tests
     fault_injector_test.cpp
     fuzz/packet_mutation_test.cpp
     hil_loop_test.cpp
+    hil_rig_test.cpp
     hil_safety_test.cpp
     hil_status_line_test.cpp
     input_device_conformance_test.cpp

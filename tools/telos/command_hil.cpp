@@ -171,6 +171,9 @@ void hil(const HilArgs& args, int* exit_code) {
   sc::HilTrialOptions trial_options;
   trial_options.trial_ticks = telos::Clock(scenario.trial.dt_s).ticks(duration_s);
   trial_options.move_to_start = !args.no_move_to_start;
+  // The operator is the device when there is one (a person, or a recorded session). The trial
+  // (its references planned) is ready before the link and a /joy input join the network.
+  sc::HilTrial trial(scenario, trial_options, scenario.trial.seed, rig.input());
 
   // From here on a stop signal ends the run with the arm stopped, not the process.
   const hw::StopSignals stop_signals;
@@ -179,8 +182,6 @@ void hil(const HilArgs& args, int* exit_code) {
     if (!args.quiet && !rt.message.empty()) std::printf("realtime: %s\n", rt.message.c_str());
   }
   rig.connect();
-  // The operator is the device when there is one (a person, or a recorded session).
-  sc::HilTrial trial(scenario, trial_options, scenario.trial.seed, rig.input());
   hw::Bridge bridge(rig.link(), hw::BridgeOptions{});
   hw::HilStatusLine status_line(style, stdout, scenario.trial.dt_s);
   sc::HilRunRequest request;

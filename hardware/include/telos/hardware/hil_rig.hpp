@@ -78,8 +78,9 @@ class HilRig {
   [[nodiscard]] RobotLink& link();
   [[nodiscard]] const RobotLink& link() const;
   /// The operator's device, or null for the scenario's own (simulated or replayed) operator.
-  /// A /joy input exists only after `connect`.
-  [[nodiscard]] InputDevice* input() { return input_.get(); }
+  /// Valid from construction, so a trial can be built around it before anything joins a
+  /// network: a /joy input reads neutral until `connect` subscribed it.
+  [[nodiscard]] InputDevice* input() { return input_kind_ == InputKind::kSim ? nullptr : &input_; }
   /// `run`'s timing report (`HilResult::to_json`) with the link's own report, when it has one
   /// (the ROS link's view of the driver's topics), as the member `ros`: timing.json.
   [[nodiscard]] std::string timing_json(const HilResult& run) const;
@@ -88,6 +89,21 @@ class HilRig {
 
  private:
   enum class InputKind : std::uint8_t { kSim, kEvdev, kRos, kLog };
+  // The rig's input as one device from construction on: the opened device once there is one.
+  class Input final : public InputDevice {
+   public:
+    const InputSample& poll() override { return device ? device->poll() : neutral_; }
+    [[nodiscard]] InputFault fault() const override {
+      return device ? device->fault() : InputFault::kNone;
+    }
+    [[nodiscard]] std::string fault_message() const override {
+      return device ? device->fault_message() : std::string();
+    }
+    std::unique_ptr<InputDevice> device;
+
+   private:
+    InputSample neutral_;
+  };
   void choose_input();
   void check_kind(bool joystick) const;
 
@@ -95,7 +111,7 @@ class HilRig {
   InputKind input_kind_ = InputKind::kSim;
   std::string input_where_;  // the evdev device, the ROS topic or the log file
   std::string ros_prefix_;   // the ROS driver's namespace, for a ros: robot
-  std::unique_ptr<InputDevice> input_;
+  Input input_;
   std::unique_ptr<RobotLink> link_;
 };
 
