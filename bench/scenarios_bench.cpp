@@ -45,7 +45,7 @@ void BM_Trial30s(benchmark::State& state) {
       const auto status = sim.kernel().step(ctx, &sink);
       if (status.kind == telos::KernelStatus::Kind::kFailed) state.SkipWithError("trial failed");
     }
-    benchmark::DoNotOptimize(ctx.state().arm);
+    benchmark::DoNotOptimize(ctx.state().plant.arm);
   }
   state.counters["real_time_factor"] = benchmark::Counter(
       30.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
@@ -132,7 +132,7 @@ void run_ticks(benchmark::State& state, const Simulation& sim) {
       if (status.kind == telos::KernelStatus::Kind::kFailed) state.SkipWithError("trial failed");
       ++ticks;
     }
-    benchmark::DoNotOptimize(ctx.state().arm);
+    benchmark::DoNotOptimize(ctx.state().plant.arm);
   }
   state.SetItemsProcessed(ticks);
   state.counters["tick_us"] = benchmark::Counter(

@@ -312,7 +312,10 @@ def startup_section(startup, build):
               "The tool therefore links only what its commands use (`-Wl,--as-needed`) and no "
               "Open MPI at all: MPI sweeps run in `telos-mpi-sweep`, to which `telos sweep` "
               "hands over under mpirun (docs/distributed.md), and the test "
-              "`cli.no_mpi_in_main_binary` keeps it so. OMPL and FCL are needed by every "
+              "`cli.no_mpi_in_main_binary` keeps it so; nor any ROS 1 library (libroscpp, "
+              "liblog4cxx through librosconsole): `telos hil` with a ROS robot or input and "
+              "`telos import rosbag` run in `telos-ros` (docs/ros.md), which "
+              "`cli.no_ros_in_main_binary` keeps so. OMPL and FCL are needed by every "
               "trial (reference plans, collision checks); the references are planned once per "
               "process and shared by every trial of a sweep, so their cost is paid once per "
               "sweep, not per trial, and kept on disk between processes (docs/robot.md, the "
@@ -329,8 +332,7 @@ def startup_section(startup, build):
               "1,800 of 42,600 relocations (`LD_DEBUG=statistics`) and 4 % of the loader's "
               "instructions under `valgrind --tool=callgrind` (a count the load of the machine "
               "does not move); "
-              "the remaining large items are OMPL (needed only on a plan-cache miss) and, until "
-              "they move to their own executable, the ROS client libraries.", ""]
+              "the remaining large item is OMPL (needed only on a plan-cache miss).", ""]
     return lines
 
 

@@ -134,7 +134,7 @@ RealismReport run_realism(const RealismRequest& request) {
   for (std::size_t i = 0; i < request.trials; ++i) {
     MemoryTraceSink trace;
     const TrialResult result = sim.run(request.seed + i, &trace);
-    report.simulated_reached += result.status == "goal-reached" ? 1 : 0;
+    report.simulated_reached += result.status.kind == TrialStatus::Kind::kGoalReached ? 1 : 0;
     add_realism_samples(simulated_trajectory(trace, sim.scenario(), every), &report.simulated);
   }
   for (std::size_t s = 0; s < kRealismStatisticCount; ++s) {

@@ -2,10 +2,12 @@ telos_test(telos_hardware_tests
   SOURCES
     arm_driver_test.cpp
     arm_limits_test.cpp
+    device_operator_test.cpp
     evdev_input_test.cpp
     fault_injector_test.cpp
     fuzz/packet_mutation_test.cpp
     hil_loop_test.cpp
+    hil_rig_test.cpp
     hil_safety_test.cpp
     hil_status_line_test.cpp
     input_device_conformance_test.cpp

@@ -9,8 +9,11 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "telos/core/input_error.hpp"
+#include "telos/hardware/recorded_input.hpp"
 #include "telos/models/robot/joint_limits.hpp"
 #include "telos/models/world/collision_world.hpp"
 
@@ -66,13 +69,21 @@ TEST(HilTrial, TheCollisionGuardCommandsZeroAndRecordsTheEvent) {
   const Scenario s = load_scenario(write_scenario(
       "wall",
       "    - {name: wall, shape: box, size: [0.02, 0.8, 0.8], position: [0.32, -0.2, 0.4]}"));
-  HilTrial trial(s, trial_options(300), 1);
+  // A recorded session, played through the same operator as a live device: the stick held
+  // forward (translation mode: full speed along +x, into the wall) for the whole trial.
+  std::vector<hardware::RecordedSample> rows;
+  for (int k = 0; k <= 300; ++k) {
+    hardware::RecordedSample row;
+    row.t_s = k * s.trial.dt_s;
+    row.sample.x = 1.0;
+    rows.push_back(row);
+  }
+  hardware::RecordedInput forward(std::move(rows), s.trial.dt_s, "forward.csv");
+  HilTrial trial(s, trial_options(300), 1, &forward);
   models::ArmState arm{s.start, 0.0};
   trial.prepare(measured(arm, 1));
   ASSERT_FALSE(trial.moved()) << "the arm starts at robot.start";
   const models::CollisionWorld world(models::CollisionModel::make(s.scene));
-  models::DeviceSignal forward;
-  forward.axes = {1.0, 0.0, 0.0};  // translation mode: full speed along +x, into the wall
   int zero_commands_at_collision = 0;
   std::int64_t first_collision = -1;
   for (std::int64_t k = 0; k < 300; ++k) {
@@ -81,12 +92,12 @@ TEST(HilTrial, TheCollisionGuardCommandsZeroAndRecordsTheEvent) {
     const hardware::StatePacket state = measured(arm, static_cast<std::uint32_t>(k + 1));
     in.state = &state;
     in.fresh = true;
-    const hardware::HilCommand cmd = trial.step(in, &forward, nullptr);
+    const hardware::HilCommand cmd = trial.step(in, nullptr);
     ASSERT_EQ(cmd.verdict, hardware::HilCommand::Verdict::kContinue) << cmd.message;
     const SimState& st = trial.context().state();
-    if (st.last_collision_tick == k) {
+    if (st.plant.last_collision && st.plant.last_collision->tick == k) {
       if (first_collision < 0) first_collision = k;
-      EXPECT_EQ(st.collision_b, "wall");
+      EXPECT_EQ(st.plant.last_collision->pair.name_b, "wall");
       if (velocity_of(cmd).isZero(0.0)) ++zero_commands_at_collision;
     } else if (first_collision < 0) {
       EXPECT_GT(velocity_of(cmd).norm(), 0.0) << "free motion is not held back, tick " << k;
@@ -121,7 +132,7 @@ TEST(HilTrial, AnArmAwayFromTheStartMovesThereSlowlyThenTheTrialBegins) {
     in.tick = k;
     const hardware::StatePacket state = measured(arm, static_cast<std::uint32_t>(k + 1));
     in.state = &state;
-    const hardware::HilCommand cmd = trial.step(in, nullptr, nullptr);
+    const hardware::HilCommand cmd = trial.step(in, nullptr);
     ASSERT_EQ(cmd.verdict, hardware::HilCommand::Verdict::kContinue) << cmd.message;
     if (trial.in_trial()) break;  // this tick was the trial's first: the operator's command
     for (int j = 0; j < 6; ++j) {
@@ -134,7 +145,7 @@ TEST(HilTrial, AnArmAwayFromTheStartMovesThereSlowlyThenTheTrialBegins) {
   ASSERT_TRUE(trial.in_trial()) << "never arrived";
   EXPECT_EQ(trial.move_ticks(), k) << "the tick that arrived was the trial's first";
   EXPECT_EQ(trial.trial_ticks_run(), 1);
-  EXPECT_LE(distance_to_start(s, trial.context().state().arm.q), move.arrival_tolerance_rad);
+  EXPECT_LE(distance_to_start(s, trial.context().state().plant.arm.q), move.arrival_tolerance_rad);
 }
 
 TEST(HilTrial, NoMoveToStartRefusesAnArmAwayFromTheStart) {
@@ -157,6 +168,30 @@ TEST(HilTrial, NoMoveToStartRefusesAnArmAwayFromTheStart) {
   HilTrial close(s, trial_options(50, false), 1);
   EXPECT_NO_THROW(close.prepare(measured({near, 0.0}, 1)));
   EXPECT_FALSE(close.moved());
+}
+
+// How a run's end becomes the trial's status (docs/hardware.md's exit codes rest on it): a
+// completed run keeps the kernel's status; a signal is "interrupted"; an exception is a
+// failure unless the kernel failed first; the link, the driver or the pacer "failed: hil: …".
+TEST(HilTrialStatus, TheRunsEndDecidesUnlessTheRunCompleted) {
+  hardware::HilResult run;
+  run.stop = hardware::HilStop::kCompleted;
+  EXPECT_EQ(hil_trial_status(run, TrialStatus::goal_reached()), TrialStatus::goal_reached());
+  EXPECT_EQ(hil_trial_status(run, TrialStatus::time_limit()), TrialStatus::time_limit());
+  run.stop = hardware::HilStop::kInterrupted;
+  EXPECT_EQ(hil_trial_status(run, TrialStatus::goal_reached()), TrialStatus::interrupted());
+  run.stop = hardware::HilStop::kControllerFailed;
+  run.message = "the arm did not reach robot.start within 6 s";
+  EXPECT_EQ(hil_trial_status(run, TrialStatus::time_limit()),
+            TrialStatus::failed("the arm did not reach robot.start within 6 s"));
+  EXPECT_EQ(hil_trial_status(run, TrialStatus::failed("operator: no reference")),
+            TrialStatus::failed("operator: no reference"));
+  run.stop = hardware::HilStop::kMissingState;
+  run.message.clear();
+  const TrialStatus lost = hil_trial_status(run, TrialStatus::time_limit());
+  EXPECT_EQ(lost.kind, TrialStatus::Kind::kFailed);
+  EXPECT_EQ(to_string(lost), "failed: hil: " + run.status_text());
+  EXPECT_TRUE(to_string(lost).starts_with("failed: hil: missing-state")) << to_string(lost);
 }
 
 }  // namespace
