@@ -30,7 +30,8 @@ BOXES = {
         "submovement_gap_s": (0.1, 1.0),
         "aim_noise_fraction": (0.0, 0.4),
         "idle_rate_per_s": (0.0, 1.5),
-        "idle_median_s": (0.2, 2.0),
+        "idle_median_s": (0.2, 4.0),
+        "release_angle_rad": (0.0, 1.0),
     },
     "correlated": {
         "correlation_time_s": (0.1, 2.0),
@@ -38,7 +39,8 @@ BOXES = {
         "magnitude_noise_sd": (0.0, 0.5),
         "gain_per_s": (0.5, 4.0),
         "idle_rate_per_s": (0.0, 1.5),
-        "idle_median_s": (0.2, 2.0),
+        "idle_median_s": (0.2, 4.0),
+        "release_angle_rad": (0.0, 1.0),
     },
 }
 

@@ -33,8 +33,10 @@ RealismTrajectory recorded_trajectory(const models::TeleopLog& log,
   return r;
 }
 
+// The trace's rows at the recording's row times: the first tick at or after each multiple of
+// `period_s` (rows every 5 or 6 ticks at dt = 0.01 s for 0.055 s, as irregular as recorded).
 RealismTrajectory simulated_trajectory(const MemoryTraceSink& trace, const Scenario& scenario,
-                                       std::size_t every) {
+                                       double period_s) {
   RealismTrajectory r;
   r.participant = "simulated";
   const auto goals = scenario.scene.goal_list();
@@ -46,9 +48,12 @@ RealismTrajectory simulated_trajectory(const MemoryTraceSink& trace, const Scena
   const std::array<std::size_t, 7> cols = {
       trace.column("t"),     trace.column("ee_x"),  trace.column("ee_y"), trace.column("ee_z"),
       trace.column("uh_vx"), trace.column("uh_vy"), trace.column("uh_vz")};
-  for (std::size_t i = 0; i < rows.size(); i += every) {
-    const auto& row = rows[i];
-    r.t.push_back(std::stod(row[cols[0]]));
+  double next_s = 0.0;
+  for (const auto& row : rows) {
+    const double t = std::stod(row[cols[0]]);
+    if (t < next_s - 1e-9) continue;
+    next_s += period_s;
+    r.t.push_back(t);
     r.position.emplace_back(std::stod(row[cols[1]]), std::stod(row[cols[2]]),
                             std::stod(row[cols[3]]));
     r.command.emplace_back(std::stod(row[cols[4]]), std::stod(row[cols[5]]),
@@ -128,14 +133,15 @@ RealismReport run_realism(const RealismRequest& request) {
     report.participants.emplace_back(name, std::move(samples));
   }
   const Simulation sim(load_scenario(request.scenario, request.overrides));
-  const double dt = sim.scenario().trial.dt_s;
-  const auto every =
-      static_cast<std::size_t>(std::max<long long>(1, std::llround(request.sample_period_s / dt)));
+  if (!(request.sample_period_s > 0.0)) {
+    throw InputError(InputLocation("sample_period_s"), "expected a positive row spacing (s)");
+  }
   for (std::size_t i = 0; i < request.trials; ++i) {
     MemoryTraceSink trace;
     const TrialResult result = sim.run(request.seed + i, &trace);
     report.simulated_reached += result.status == "goal-reached" ? 1 : 0;
-    add_realism_samples(simulated_trajectory(trace, sim.scenario(), every), &report.simulated);
+    add_realism_samples(simulated_trajectory(trace, sim.scenario(), request.sample_period_s),
+                        &report.simulated);
   }
   for (std::size_t s = 0; s < kRealismStatisticCount; ++s) {
     report.distances.push_back(distance_of(static_cast<RealismStatistic>(s), report));

@@ -82,8 +82,16 @@ std::string_view realism_statistic_name(RealismStatistic statistic) {
 
 void add_realism_samples(const RealismTrajectory& r, RealismSamples* s) {
   using S = RealismStatistic;
-  const std::size_t n = r.t.size();
-  if (n < 3 || r.position.size() != n || r.command.size() != n) return;
+  if (r.position.size() != r.t.size() || r.command.size() != r.t.size()) return;
+  // A reach ends at its first row within kReachEndRadius of the goal, as the recordings do.
+  std::size_t n = r.t.size();
+  for (std::size_t i = 0; i < r.t.size(); ++i) {
+    if ((r.goal - r.position[i]).norm() <= kReachEndRadius) {
+      n = i + 1;
+      break;
+    }
+  }
+  if (n < 3) return;
   std::vector<double> speed(n);
   std::size_t last_moving = n;
   for (std::size_t i = 0; i < n; ++i) {
@@ -114,14 +122,14 @@ void add_realism_samples(const RealismTrajectory& r, RealismSamples* s) {
     ++s->angle_count[bin];
   }
   add(s, S::kIdleFraction, static_cast<double>(idle) / static_cast<double>(n));
-  const double mean_dt = (r.t.back() - r.t.front()) / static_cast<double>(n - 1);
+  const double mean_dt = (r.t[n - 1] - r.t.front()) / static_cast<double>(n - 1);
   if (const std::size_t lag = decorrelation_lag(angles); lag > 0)
     add(s, S::kErrorCorrelationTime, static_cast<double>(lag) * mean_dt);
   double path = 0.0;
   for (std::size_t i = 1; i < n; ++i) path += (r.position[i] - r.position[i - 1]).norm();
   if (start_distance > 0.0) {
     add(s, S::kPathRatio, path / start_distance);
-    add(s, S::kTimePerDistance, (r.t.back() - r.t.front()) / start_distance);
+    add(s, S::kTimePerDistance, (r.t[n - 1] - r.t.front()) / start_distance);
   }
   add(s, S::kVelocityPeaks, velocity_peaks(speed));
 }

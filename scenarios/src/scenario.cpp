@@ -324,12 +324,13 @@ void read_operator(const YamlNode& node, const models::Scene& scene, Scenario* s
 }
 
 void read_assistance(const YamlNode& node, Scenario* s) {
-  node.expect_keys({"estimator"});
+  node.expect_keys({"estimator", "max_linear"});
   if (auto e = node.find("estimator")) {
     const std::string name =
         e->as_choice({"none", "amnesic", "memory", "rbii-1", "rbii-2", "rbii-2-adaptive"});
     if (name != "none") s->assistance.estimator = models::parse_estimator(name);
   }
+  if (auto v = node.find("max_linear")) s->assistance.max_linear = v->as_positive();
 }
 
 void read_planner(const YamlNode& node, Scenario* s) {

@@ -381,7 +381,7 @@ Simulation::Simulation(Scenario scenario, SimulationOptions options,
   p.references = references ? std::move(references)
                             : std::shared_ptr<const models::ReferenceProvider>(
                                   make_reference_provider(s, p.collision));
-  p.field.v_max = s.speeds.max_linear;
+  p.field.v_max = s.assistance.max_linear.value_or(s.speeds.max_linear);
   p.field.w_max = s.speeds.max_angular;
   const double period = 1.0 / (s.trial.dt_s * s.inference.rate_hz);
   p.inference_period = std::max<std::int64_t>(1, std::llround(period));

@@ -55,16 +55,33 @@ ParamDistribution read_distribution(const YamlNode& node) {
   return d;
 }
 
+// An operator model a simulated subject can follow (the `log` model replays recordings).
+std::string read_population_model(const YamlNode& node) {
+  return node.as_choice({"boltzmann", "submovement", "correlated"});
+}
+
+// `population: {model: M}`: every group's subjects follow M (e.g. the boltzmann population).
+void read_population(const YamlNode& node, std::vector<StudyGroup>* groups) {
+  if (!node.is_map()) node.fail("expected a map {model: boltzmann|submovement|correlated}");
+  node.expect_keys({"model"});
+  node.require_keys({"model"});
+  const std::string model = read_population_model(node.at("model"));
+  for (auto& g : *groups) g.model = model;
+}
+
 StudyGroup read_group(const YamlNode& node, const std::vector<std::string>& interfaces) {
-  node.expect_keys({"name", "profile", "subjects", "params"});
+  node.expect_keys({"name", "profile", "model", "subjects", "params"});
   node.require_keys({"name", "subjects"});
   StudyGroup g;
   g.name = node.at("name").as_string();
   if (g.name.empty() || g.name.find_first_of(" /") != std::string::npos) {
     node.at("name").fail("expected a non-empty name without spaces or '/'");
   }
-  g.profile = node.has("profile") ? node.at("profile").as_choice({"novice", "end-user"}) : g.name;
+  g.profile = node.has("profile")
+                  ? node.at("profile").as_choice({"novice", "end-user", "calibrated-gamepad"})
+                  : g.name;
   (void)models::OperatorParams::profile(g.profile, node.location());
+  if (node.has("model")) g.model = read_population_model(node.at("model"));
   const auto subjects = node.at("subjects");
   if (!subjects.is_map()) subjects.fail("expected a map {interface: count}");
   g.counts.assign(interfaces.size(), 0);
@@ -187,8 +204,8 @@ StudySpec load_study(const std::filesystem::path& path, const StudyOverrides& ov
 StudySpec read_study(const YamlNode& root, const std::filesystem::path& path,
                      const StudyOverrides& overrides) {
   if (!root.is_map()) root.fail("expected a map (a study file, docs/study.md)");
-  root.expect_keys({"name", "description", "seed", "interfaces", "groups", "training", "tasks",
-                    "assistance", "robustness"});
+  root.expect_keys({"name", "description", "seed", "interfaces", "groups", "population", "training",
+                    "tasks", "assistance", "robustness"});
   root.require_keys({"interfaces", "groups", "tasks"});
   StudySpec s;
   s.source = path.string();
@@ -210,6 +227,7 @@ StudySpec read_study(const YamlNode& root, const std::filesystem::path& path,
     }
   }
   if (s.groups.empty()) root.at("groups").fail("expected at least one group");
+  if (auto population = root.find("population")) read_population(*population, &s.groups);
   if (auto t = root.find("training")) read_training(*t, &s.training);
   for (const auto& t : root.at("tasks").elements()) {
     t.expect_keys({"name", "scenario"});

@@ -12,6 +12,8 @@ namespace telos::scenarios {
 std::vector<Override> Subject::overrides(const StudySpec& spec) const {
   std::vector<Override> out;
   out.push_back({"operator.profile", spec.groups[group].profile});
+  if (!spec.groups[group].model.empty())
+    out.push_back({"operator.model", spec.groups[group].model});
   for (const auto& [key, value] : params) {
     out.push_back({"operator.params." + key, format_double(value)});
   }

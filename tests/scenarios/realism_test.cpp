@@ -29,15 +29,15 @@ TEST(RealismDistances, WassersteinAndKolmogorovSmirnovByHand) {
 }
 
 TEST(RealismStatistics, AHandMadeReach) {
-  // Six rows 0.1 s apart along +x toward a goal 0.05 m ahead; moving, moving, idle, idle,
-  // moving, idle.
+  // Six rows 0.1 s apart, 4 mm each along +x toward a goal 0.05 m ahead (never within the
+  // 0.02 m where a reach ends); moving, moving, idle, idle, moving, idle.
   RealismTrajectory r;
   r.goal = Vec3(0.05, 0.0, 0.0);
   const double v = 0.04;
   const std::array<double, 6> cmd = {v, v, 0.0, 0.0, v, 0.0};
   for (int i = 0; i < 6; ++i) {
     r.t.push_back(0.1 * i);
-    r.position.emplace_back(0.008 * i, 0.0, 0.0);
+    r.position.emplace_back(0.004 * i, 0.0, 0.0);
     r.command.emplace_back(cmd[static_cast<std::size_t>(i)], 0.0, 0.0);
   }
   RealismSamples s;
@@ -48,13 +48,37 @@ TEST(RealismStatistics, AHandMadeReach) {
   EXPECT_EQ(s.of(S::kIdleFraction), (std::vector<double>{0.5}));
   ASSERT_EQ(s.of(S::kIdleBout).size(), 1u);  // the trailing idle row is not a bout
   EXPECT_NEAR(s.of(S::kIdleBout)[0], 0.2, 1e-12);
-  EXPECT_NEAR(s.of(S::kPathRatio)[0], 0.04 / 0.05, 1e-12);
+  EXPECT_NEAR(s.of(S::kPathRatio)[0], 0.02 / 0.05, 1e-12);
   EXPECT_NEAR(s.of(S::kTimePerDistance)[0], 0.5 / 0.05, 1e-12);
   EXPECT_EQ(s.of(S::kVelocityPeaks), (std::vector<double>{2.0}));
-  // Progress 0, 0.16 and 0.64 of the way: bins 0, 1 and 6.
-  EXPECT_EQ(s.angle_count[0], 1u);
-  EXPECT_EQ(s.angle_count[1], 1u);
-  EXPECT_EQ(s.angle_count[6], 1u);
+  // Progress 0, 0.08 and 0.32 of the way: bins 0, 0 and 3.
+  EXPECT_EQ(s.angle_count[0], 2u);
+  EXPECT_EQ(s.angle_count[3], 1u);
+}
+
+TEST(RealismStatistics, AReachEndsAtItsFirstRowWithinTheEndRadiusOfTheGoal) {
+  // Rows 0.1 s apart, 1 cm each along +x toward a goal 4.5 cm ahead, moving at every row: row 3
+  // (1.5 cm from the goal) is the reach's last; rows 4–6 (at the goal and past it) are not part
+  // of it, as a simulated trial that goes on to grasp is cut where the recordings stop.
+  RealismTrajectory r;
+  r.goal = Vec3(0.045, 0.0, 0.0);
+  for (int i = 0; i < 7; ++i) {
+    r.t.push_back(0.1 * i);
+    r.position.emplace_back(0.01 * i, 0.0, 0.0);
+    r.command.emplace_back(0.1, 0.0, 0.0);
+  }
+  RealismSamples s;
+  add_realism_samples(r, &s);
+  using S = RealismStatistic;
+  EXPECT_EQ(s.of(S::kSpeed).size(), 4u);  // rows 0–3
+  ASSERT_EQ(s.of(S::kTimePerDistance).size(), 1u);
+  EXPECT_NEAR(s.of(S::kTimePerDistance)[0], 0.3 / 0.045, 1e-12);
+  EXPECT_NEAR(s.of(S::kPathRatio)[0], 0.03 / 0.045, 1e-12);
+  // Row 1 already within the end radius: two rows, not a reach.
+  r.position[1] = Vec3(0.04, 0.0, 0.0);
+  RealismSamples short_reach;
+  add_realism_samples(r, &short_reach);
+  EXPECT_TRUE(short_reach.of(S::kSpeed).empty());
 }
 
 TEST(RealismStatistics, AReachWithoutCommandsAddsNothing) {

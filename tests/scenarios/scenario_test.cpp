@@ -60,6 +60,12 @@ TEST(Scenario, OverridesChangeValuesAndTheHash) {
   EXPECT_EQ(b.inference.beta, 4.0);
   EXPECT_NE(a.content_hash, b.content_hash);
   EXPECT_EQ(a.content_hash, read(kBase).content_hash);
+  // The autonomy command's own speed limit: absent by default (the interface's is used).
+  EXPECT_FALSE(a.assistance.max_linear.has_value());
+  EXPECT_EQ(read(kBase, {parse_override("assistance.max_linear=0.07")}).assistance.max_linear,
+            0.07);
+  EXPECT_THAT(error_of([&] { (void)read(kBase, {parse_override("assistance.max_linear=0")}); }),
+              HasSubstr("--set assistance.max_linear: expected a positive number"));
 }
 
 TEST(Scenario, BadInputNamesFileLineColumnAndKey) {

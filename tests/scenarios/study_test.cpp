@@ -136,6 +136,70 @@ TEST(StudySpec, BadFilesNameTheKeyAndLine) {
               HasSubstr("subject novice-joystick-01"));
 }
 
+TEST(StudySpec, GroupsNameTheirOperatorModelAndThePopulationCanReplaceIt) {
+  const auto dir = scratch();
+  const std::string groups =
+      "  - name: novice\n    profile: calibrated-gamepad\n    model: submovement\n"
+      "    subjects: {joystick: 2}\n    params:\n"
+      "      aim_noise_fraction: {lognormal: [0.1, 0.4], range: [0.01, 0.5]}\n"
+      "  - name: end-user\n    subjects: {joystick: 1}\n";
+  const StudySpec own = load_study(write_study(dir, tiny_study(groups)));
+  EXPECT_EQ(own.groups[0].model, "submovement");
+  EXPECT_EQ(own.groups[0].profile, "calibrated-gamepad");
+  EXPECT_EQ(own.groups[1].model, "");  // the scenario files' own operator model
+  const auto subjects = draw_population(own);
+  const auto o = subjects.front().overrides(own);
+  ASSERT_EQ(o.size(), 3u);
+  EXPECT_EQ(o[0].path, "operator.profile");
+  EXPECT_EQ(o[0].value, "calibrated-gamepad");
+  EXPECT_EQ(o[1].path, "operator.model");
+  EXPECT_EQ(o[1].value, "submovement");
+  EXPECT_EQ(o[2].path, "operator.params.aim_noise_fraction");
+  EXPECT_EQ(subjects.back().overrides(own).size(), 1u);  // end-user: its profile only
+
+  // `population.model` replaces every group's model; the drawn parameters stay the same.
+  const StudySpec boltzmann = load_study(
+      write_study(dir, tiny_study(groups) + "population: {model: boltzmann}\n", "b.yaml"));
+  for (const auto& g : boltzmann.groups) EXPECT_EQ(g.model, "boltzmann");
+  const auto same = draw_population(boltzmann);
+  ASSERT_EQ(same.size(), subjects.size());
+  for (std::size_t i = 0; i < same.size(); ++i) EXPECT_EQ(same[i].params, subjects[i].params);
+  EXPECT_EQ(same.front().overrides(boltzmann)[1].value, "boltzmann");
+  EXPECT_NE(boltzmann.content_hash, own.content_hash);
+
+  const auto bad = [&](const std::string& body) {
+    return error_of([&] { (void)load_study(write_study(dir, body, "bad.yaml")); });
+  };
+  EXPECT_THAT(
+      bad(tiny_study("  - name: novice\n    model: tremble\n    subjects: {joystick: 1}\n")),
+      ContainsRegex("bad\\.yaml:[0-9]+:[0-9]+: groups\\[0\\]\\.model: .*submovement"));
+  EXPECT_THAT(bad(tiny_study("  - name: novice\n    model: log\n    subjects: {joystick: 1}\n")),
+              HasSubstr("groups[0].model"));
+  EXPECT_THAT(bad(tiny_study(kNovices) + "population: {modle: boltzmann}\n"),
+              HasSubstr("population.modle"));
+  EXPECT_THAT(bad(tiny_study(kNovices) + "population: boltzmann\n"),
+              ContainsRegex("population: expected a map"));
+  EXPECT_THAT(bad(tiny_study(kNovices) + "population: {}\n"), HasSubstr("model"));
+}
+
+RC_GTEST_PROP(SubjectPopulation, ThePaperPopulationIsTheSameForTheSameSeed, (std::uint32_t seed)) {
+  // Determinism: the same study file and seed draw the same subjects, and the boltzmann
+  // population draws exactly the subjects of the calibrated one (only the model differs).
+  StudyOverrides seeded;
+  seeded.seed = seed;
+  const StudySpec spec = load_study(paper_dir() / "study.yaml", seeded);
+  const auto a = draw_population(spec);
+  RC_ASSERT(a == draw_population(load_study(paper_dir() / "study.yaml", seeded)));
+  StudySpec boltzmann = spec;
+  for (auto& g : boltzmann.groups) g.model = "boltzmann";
+  const auto b = draw_population(boltzmann);
+  RC_ASSERT(a == b);
+  for (const auto& s : a) {
+    RC_ASSERT(s.overrides(spec)[1].value != "boltzmann");
+    RC_ASSERT(s.overrides(boltzmann)[1].value == "boltzmann");
+  }
+}
+
 TEST(StudySpec, TrainingFitDefaultsToBetaAndBadListsAreLocatedErrors) {
   const auto dir = scratch();
   EXPECT_EQ(load_study(write_study(dir, tiny_study(kNovices))).training.fit,
@@ -210,7 +274,7 @@ TEST(SubjectPopulation, IdsAreUniqueAndParametersVaryAndStayInRange) {
   std::set<double> betas;
   for (const auto& s : population) {
     ids.insert(s.id);
-    ASSERT_EQ(s.params.size(), 5u);
+    ASSERT_EQ(s.params.size(), 12u);  // 5 of every model, 7 of the calibrated correlated one
     EXPECT_EQ(s.params[0].first, "beta_true");
     betas.insert(s.params[0].second);
     const double lo = spec.groups[s.group].params[0].distribution.min;
@@ -224,8 +288,10 @@ TEST(SubjectPopulation, IdsAreUniqueAndParametersVaryAndStayInRange) {
   EXPECT_EQ(population.back().id, "end-user-sip-n-puff-03");
   const auto o = population.front().overrides(spec);
   EXPECT_EQ(o[0].path, "operator.profile");
-  EXPECT_EQ(o[1].path, "operator.params.beta_true");
-  EXPECT_EQ(std::stod(o[1].value), population.front().params[0].second);
+  EXPECT_EQ(o[1].path, "operator.model");
+  EXPECT_EQ(o[1].value, "correlated");
+  EXPECT_EQ(o[2].path, "operator.params.beta_true");
+  EXPECT_EQ(std::stod(o[2].value), population.front().params[0].second);
 }
 
 TEST(StudyPlan, TrialsArePairedAcrossStagesAndCellsAreReplayable) {

@@ -12,7 +12,14 @@ src=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
-study="$src/scenarios/paper/study.yaml"
+# The paper's study with its subjects under the boltzmann model and without the calibrated
+# model's parameters (the population whose small study has the censored trials and constant
+# differences checked below); scenario files stay the paper's.
+study="$work/study-boltzmann.yaml"
+sed -e 's/^    model: correlated$/    model: boltzmann/' \
+    -e '/# The calibrated correlated model/,/square_gate: 1/d' \
+    -e "s|scenario: \"\(.*\)-{interface}.yaml\"|scenario: \"$src/scenarios/paper/\1-{interface}.yaml\"|" \
+    "$src/scenarios/paper/study.yaml" > "$study"
 args=(study "$study" --subjects 2 --tasks 1 --threads 2 --progress none --no-robustness)
 # Relative --out (the command is recorded in the report), so that a second run elsewhere makes
 # the same command line.

@@ -17,7 +17,7 @@ struct Field {
   double OperatorParams::*member;
 };
 
-constexpr std::array<Field, 30> kFields = {{
+constexpr std::array<Field, 32> kFields = {{
     {"operator.beta_true", &OperatorParams::beta_true},
     {"operator.reaction_delay_s", &OperatorParams::reaction_delay_s},
     {"operator.tremor_sd", &OperatorParams::tremor_sd},
@@ -48,6 +48,8 @@ constexpr std::array<Field, 30> kFields = {{
     {"operator.idle_median_s", &OperatorParams::idle_median_s},
     {"operator.idle_log_sd", &OperatorParams::idle_log_sd},
     {"operator.one_axis_at_a_time", &OperatorParams::one_axis_at_a_time},
+    {"operator.release_angle_rad", &OperatorParams::release_angle_rad},
+    {"operator.square_gate", &OperatorParams::square_gate},
 }};
 
 constexpr std::array<std::string_view, kFields.size()> kKeys = [] {
@@ -97,20 +99,23 @@ OperatorParams OperatorParams::calibrated_gamepad() {
   p.look_ahead_m = 1.0;
   // correlated
   p.correlation_time_s = 1.5;
-  p.direction_error_sd_rad = 0.59;
-  p.magnitude_noise_sd = 0.25;
-  p.gain_per_s = 3.3;
+  p.direction_error_sd_rad = 0.58;
+  p.magnitude_noise_sd = 0.2;
+  p.gain_per_s = 2.9;
   // submovement
   p.submovement_count = 2.0;
-  p.primary_fraction = 0.52;
-  p.submovement_base_s = 0.25;
-  p.submovement_per_bit_s = 0.03;
-  p.submovement_gap_s = 0.21;
-  p.aim_noise_fraction = 0.1;
-  // hesitation (the submovement fit's)
-  p.idle_rate_per_s = 0.68;
-  p.idle_median_s = 2.0;
+  p.primary_fraction = 0.91;
+  p.submovement_base_s = 0.37;
+  p.submovement_per_bit_s = 0.2;
+  p.submovement_gap_s = 0.27;
+  p.aim_noise_fraction = 0.375;
+  // hesitation and letting go (the submovement fit's)
+  p.idle_rate_per_s = 0.25;
+  p.idle_median_s = 1.7;
   p.idle_log_sd = 0.8;
+  p.release_angle_rad = 0.3;
+  // The recorded gamepad's axes saturate separately (0.05 m/s each, 0.071 m/s on a diagonal).
+  p.square_gate = 1.0;
   return p;
 }
 
@@ -183,6 +188,12 @@ void OperatorParams::validate_model_params(std::string_view source) const {
   check(idle_rate_per_s, "operator.idle_rate_per_s", B::kNonNegative, source, 100.0);
   check(idle_median_s, "operator.idle_median_s", B::kPositive, source);
   check(idle_log_sd, "operator.idle_log_sd", B::kNonNegative, source, 3.0);
+  check(release_angle_rad, "operator.release_angle_rad", B::kNonNegative, source, std::numbers::pi);
+  if (square_gate != 0.0 && square_gate != 1.0) {
+    throw InputError(InputLocation(std::string(source)),
+                     "operator.square_gate: expected 0 or 1, got " +
+                         detail::format_double(square_gate));
+  }
   if (one_axis_at_a_time != 0.0 && one_axis_at_a_time != 1.0) {
     throw InputError(InputLocation(std::string(source)),
                      "operator.one_axis_at_a_time: expected 0 or 1, got " +

@@ -84,6 +84,10 @@ SimulatedOperator::SimulatedOperator(SimulatedOperatorConfig config)
                          " s), got " + detail::format_double(config_.params.reaction_delay_s));
   }
   delay_ticks_ = static_cast<std::size_t>(delay);
+  // The arm's motion is judged over 0.2 s (or what the ring buffer still holds behind the delay).
+  release_window_ticks_ =
+      std::min<std::size_t>(static_cast<std::size_t>(std::max<std::int64_t>(1, clock_.ticks(0.2))),
+                            OperatorState::kDelayCapacity - 1 - delay_ticks_);
   // Validate the intent spec now, so that a bad script fails at load time, not at trial start.
   if (const auto* script = std::get_if<std::vector<ScriptedIntent>>(&config_.intent)) {
     (void)IntentSchedule::scripted(*script, config_.goals.size(), clock_, source);
@@ -260,6 +264,8 @@ DeviceSignal SimulatedOperator::move(const ControlInterface& interface, ControlM
     SubmovementGenerator::interrupt(&state->model);
     return {};
   }
+  // A submovement once begun is finished; a new command waits while the arm goes the right way.
+  if (state->model.submovement_ticks == 0 && lets_go(interface, want, *state)) return {};
   if (config_.model != OperatorModel::kSubmovement) {
     return drawn_command(interface, active, want, state, rng);
   }
@@ -273,6 +279,18 @@ DeviceSignal SimulatedOperator::move(const ControlInterface& interface, ControlM
   if (state->pulse_accumulator < 1.0) return {};
   state->pulse_accumulator -= 1.0;
   return interface.move_signal(active, c / deflection);
+}
+
+bool SimulatedOperator::lets_go(const ControlInterface& interface, const Twist& want,
+                                const OperatorState& state) const {
+  const double angle_limit = config_.params.release_angle_rad;
+  const Vec3 wanted = want.head<3>();
+  if (angle_limit <= 0.0 || release_window_ticks_ == 0 || wanted.isZero(0.0)) return false;
+  const Vec3 moved = state.seen.delayed(delay_ticks_).position -
+                     state.seen.delayed(delay_ticks_ + release_window_ticks_).position;
+  const double window_s = clock_.time(static_cast<std::int64_t>(release_window_ticks_));
+  if (moved.norm() < 0.5 * interface.speeds().max_linear * window_s) return false;
+  return std::atan2(moved.cross(wanted).norm(), moved.dot(wanted)) <= angle_limit;
 }
 
 DeviceSignal SimulatedOperator::drawn_command(const ControlInterface& interface, ControlMode active,
@@ -316,6 +334,11 @@ DeviceSignal SimulatedOperator::drawn_command(const ControlInterface& interface,
   if (one_axis) {
     direction = SmallVec::Zero(c.size());
     direction[axis] = drawn[0];
+  }
+  // A gamepad's axes saturate separately: the push is measured on the largest axis.
+  if (p.square_gate != 0.0 && interface.proportional()) {
+    const double largest = direction.cwiseAbs().maxCoeff();
+    if (largest > 0.0) direction /= largest;
   }
   return interface.move_signal(active, deflection * direction);
 }

@@ -257,6 +257,68 @@ TEST(Hesitation, OneAxisAtATimeMovesAlongOneAxisOnly) {
   }
 }
 
+// Drives the arm itself at `velocity` (m/s) whatever the operator commands, as an assistance
+// would, and counts the ticks after the first 0.3 s at which the operator pushed the stick.
+int pushes_while_driven(OperatorModel model, double release_angle_rad, const Vec3& velocity) {
+  SimulatedOperatorConfig c = quiet_config(model, 20.0);
+  c.params.release_angle_rad = release_angle_rad;
+  const SimulatedOperator op(c);
+  const JoystickInterface joystick;
+  const StraightLineProvider lines;
+  RandomStream rng = RandomStream::derive(4, "operator", 0);
+  TeleopState state = make_teleop_state(op, joystick, rng);
+  Pose pose = testing::scene_start();
+  int pushes = 0;
+  for (std::int64_t tick = 0; tick < 400; ++tick) {
+    OperatorInput in;
+    in.tick = tick;
+    in.ee_pose = pose;
+    const TeleopOutput out = teleop_step(op, joystick, lines, in, &state, rng);
+    if (tick >= 30 && !out.interface.twist.isZero(0.0)) ++pushes;
+    pose.position += velocity * 0.01;
+  }
+  return pushes;
+}
+
+TEST(Hesitation, AnOperatorLetsGoWhileTheArmGoesTheRightWay) {
+  // Goal 20 m ahead (+x); full speed 0.15 m/s. Driven toward it at 0.1 m/s (above half full
+  // speed, 0° off) the operator with a release angle of 0.3 rad never pushes once it has seen
+  // 0.2 s of that motion; driven sideways (90° off), slower than half full speed, or without a
+  // release angle, it pushes at every tick.
+  for (const OperatorModel model : {OperatorModel::kBoltzmann, OperatorModel::kCorrelated}) {
+    const auto name = operator_model_name(model);
+    EXPECT_EQ(pushes_while_driven(model, 0.3, Vec3(0.1, 0.0, 0.0)), 0) << name;
+    EXPECT_EQ(pushes_while_driven(model, 0.3, Vec3(0.0, 0.1, 0.0)), 370) << name;
+    EXPECT_EQ(pushes_while_driven(model, 0.3, Vec3(0.07, 0.0, 0.0)), 370) << name;
+    EXPECT_EQ(pushes_while_driven(model, 0.0, Vec3(0.1, 0.0, 0.0)), 370) << name;
+  }
+  // A submovement once begun is finished, but no new one starts while the arm goes the right way.
+  EXPECT_LT(pushes_while_driven(OperatorModel::kSubmovement, 0.3, Vec3(0.1, 0.0, 0.0)),
+            pushes_while_driven(OperatorModel::kSubmovement, 0.0, Vec3(0.1, 0.0, 0.0)) / 4);
+}
+
+TEST(Hesitation, ASquareGatePushesTheLargestAxisToTheDeflection) {
+  // A goal 2 m away along (1, 1, 0): a rational operator (β 1000, gain far past the cap) pushes
+  // full deflection. Round gate: both axes at 1/√2, speed 0.15 m/s. Square gate: both at the
+  // rim, speed 0.15 √2 m/s.
+  SimulatedOperatorConfig c = quiet_config(OperatorModel::kBoltzmann, 0.0);
+  Pose g = testing::scene_start();
+  g.position += Vec3(std::sqrt(2.0), std::sqrt(2.0), 0.0);
+  c.goals = {{"diagonal", g}};
+  c.params.beta_true = 1e3;
+  for (const double gate : {0.0, 1.0}) {
+    c.params.square_gate = gate;
+    const auto rec = testing::run_trial(SimulatedOperator(c), JoystickInterface(),
+                                        StraightLineProvider(), testing::scene_start(), 1, 50);
+    const Vec3 v = rec.outputs[40].twist.head<3>();
+    EXPECT_NEAR(v.norm(), gate == 0.0 ? 0.15 : 0.15 * std::sqrt(2.0), 1e-3) << gate;
+    EXPECT_NEAR(v.x(), v.y(), 1e-3) << gate;
+  }
+  c.params.square_gate = 0.5;
+  EXPECT_THAT([&] { (void)SimulatedOperator(c); },
+              ThrowsMessage<InputError>(HasSubstr("operator.square_gate: expected 0 or 1")));
+}
+
 TEST(OperatorModelParams, ModelsAreKnownByTheirNames) {
   EXPECT_EQ(parse_operator_model("submovement"), OperatorModel::kSubmovement);
   EXPECT_EQ(parse_operator_model("gaussian"), std::nullopt);

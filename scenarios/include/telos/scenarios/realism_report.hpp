@@ -21,7 +21,9 @@ struct RealismRequest {
   std::vector<Override> overrides;          ///< `--set` values for the scenario
   std::size_t trials = 50;  ///< simulated reaches, seeds seed … seed + trials − 1
   std::uint64_t seed = 1;
-  double sample_period_s = 0.055;  ///< simulated ticks are thinned to about this row spacing
+  /// Simulated rows are taken at the first tick at or after each multiple of this (s): the
+  /// recordings' mean row spacing.
+  double sample_period_s = 0.055;
 };
 
 /// The distances of one statistic: recorded (all participants) against simulated, and each

@@ -57,8 +57,13 @@ struct RealismSamples {
 /// A command slower than this is idle (m/s).
 inline constexpr double kIdleSpeed = 1e-3;
 
-/// Adds the statistics of `trajectory` to `samples` (docs/realism.md gives each definition).
-/// Reaches with fewer than three rows or no moving row add nothing.
+/// A reach ends at its first row this close to its goal (m): the recorded reaches stop there,
+/// so a simulated one (which goes on to grasp) is cut the same way.
+inline constexpr double kReachEndRadius = 0.02;
+
+/// Adds the statistics of `trajectory` to `samples` (docs/realism.md gives each definition),
+/// over its rows up to the first one within `kReachEndRadius` of the goal. Reaches with fewer
+/// than three such rows or no moving row add nothing.
 void add_realism_samples(const RealismTrajectory& trajectory, RealismSamples* samples);
 
 /// Wasserstein-1 distance between two empirical distributions: ∫ |F_a − F_b| dx.

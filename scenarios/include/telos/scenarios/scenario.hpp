@@ -31,6 +31,8 @@ struct TrialSettings {
 /// the inference configuration, where the metrics read δ1 too.
 struct AssistanceSettings {
   std::optional<models::EstimatorKind> estimator;  ///< nothing: teleoperation only ("none")
+  /// The autonomy command's linear speed limit v_max (m/s); nothing: `interface.max_linear`.
+  std::optional<double> max_linear;
 };
 
 /// The `planner` section: how the operator's reference motions are made.

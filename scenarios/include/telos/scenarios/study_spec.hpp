@@ -37,8 +37,11 @@ struct StudyParam {
 
 /// A group of subjects (the paper's subjects without motor impairment, or its end users).
 struct StudyGroup {
-  std::string name;                 ///< e.g. "novice", "end-user"
-  std::string profile;              ///< the operator profile the subjects start from
+  std::string name;     ///< e.g. "novice", "end-user"
+  std::string profile;  ///< the operator profile the subjects start from
+  /// The subjects' operator model (`operator.model`: boltzmann, submovement or correlated);
+  /// empty: the scenario files' own. `population.model` replaces it in every group.
+  std::string model;
   std::vector<std::size_t> counts;  ///< subjects per interface, in `StudySpec::interfaces` order
   std::vector<StudyParam> params;   ///< drawn per subject, in file order
 };

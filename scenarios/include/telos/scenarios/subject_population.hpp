@@ -19,8 +19,9 @@ struct Subject {
   /// (key, value) of every drawn parameter, in the group's order.
   std::vector<std::pair<std::string, double>> params;
 
-  /// The scenario overrides that make a scenario's operator this subject: the profile, then
-  /// `operator.params.<key>=<value>` (values in shortest round-trip form).
+  /// The scenario overrides that make a scenario's operator this subject: the profile, the
+  /// group's operator model when it names one, then `operator.params.<key>=<value>` (values in
+  /// shortest round-trip form).
   [[nodiscard]] std::vector<Override> overrides(const StudySpec& spec) const;
 
   friend bool operator==(const Subject&, const Subject&) = default;

@@ -47,6 +47,12 @@ struct OperatorParams {
   double idle_median_s = 0.5;       ///< median idle-bout length (log-normal)
   double idle_log_sd = 0.5;         ///< s.d. of the log of the idle-bout length
   double one_axis_at_a_time = 0.0;  ///< 1: on the joystick, push only the largest axis
+  /// Letting go while the arm goes the right way (every model): no new command while the arm
+  /// seen moves at >= half full speed within this angle of the wanted direction (rad, 0: never).
+  double release_angle_rad = 0.0;
+  /// 1: the joystick's axes saturate separately (a gamepad): the `boltzmann` and `correlated`
+  /// commands push their largest axis to the deflection, so a diagonal is faster than an axis.
+  double square_gate = 0.0;
 
   /// Fewer errors, little tremor: a person without motor impairment on first use.
   [[nodiscard]] static OperatorParams novice();

@@ -71,6 +71,10 @@ class SimulatedOperator final : public Operator {
   // The raw signal of a moving tick in `active`, toward `want` ([m; rad] error).
   DeviceSignal move(const ControlInterface& interface, ControlMode active, const Twist& want,
                     OperatorState* state, RandomStream& rng) const;
+  // True when the operator lets go (`release_angle_rad`): over the last 0.2 s it saw, the arm
+  // moved at >= half full linear speed within that angle of `want`'s translation.
+  [[nodiscard]] bool lets_go(const ControlInterface& interface, const Twist& want,
+                             const OperatorState& state) const;
   // The boltzmann and correlated models' command, as fractions of full speed.
   DeviceSignal drawn_command(const ControlInterface& interface, ControlMode active,
                              const Twist& want, OperatorState* state, RandomStream& rng) const;
@@ -81,8 +85,9 @@ class SimulatedOperator final : public Operator {
   SubmovementGenerator submovement_;
   Hesitation hesitation_;
   std::size_t delay_ticks_ = 0;
-  double tremor_decay_ = 0.0;  // AR(1) coefficient per tick
-  double tremor_drive_ = 0.0;  // s.d. of the innovation per tick
+  std::size_t release_window_ticks_ = 0;  // how far back the arm's own motion is judged
+  double tremor_decay_ = 0.0;             // AR(1) coefficient per tick
+  double tremor_drive_ = 0.0;             // s.d. of the innovation per tick
 };
 
 }  // namespace telos::models
