@@ -8,14 +8,33 @@ function(telos_warnings target)
   endif()
 endfunction()
 
-# telos_library(name [EXPORT set] [NO_INSTALL] SOURCES ... DEPS ...): one static library per
-# top-level folder, aliased telos::<name>, with its public headers under <folder>/include. The
+# telos_library(name [INTERFACE] [EXPORT set] [NO_INSTALL] SOURCES ... DEPS ...): one static
+# library per folder, aliased telos::<name>, with its public headers under <folder>/include. The
 # libraries are static and position-independent, so the Python module (a shared object) can link
 # them. Unless NO_INSTALL, `cmake --install` puts the archive under lib/ and the headers under
 # include/, and the target joins the export set `EXPORT` (default telosTargets), which an
-# installed telosConfig.cmake imports as telos::<name>.
+# installed telosConfig.cmake imports as telos::<name>. INTERFACE: no sources, no archive, only
+# the DEPS in one name (an umbrella such as telos::scenarios over its sub-libraries).
+# tests/lint/layering_test.py reads the DEPS of every telos_library call and checks them against
+# the dependency table of docs/design.md.
 function(telos_library name)
-  cmake_parse_arguments(ARG "NO_INSTALL" "EXPORT" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "NO_INSTALL;INTERFACE" "EXPORT" "SOURCES;DEPS" ${ARGN})
+  if(ARG_INTERFACE)
+    if(ARG_SOURCES)
+      message(FATAL_ERROR "telos_library(${name} INTERFACE) takes no SOURCES")
+    endif()
+    add_library(telos_${name} INTERFACE)
+    add_library(telos::${name} ALIAS telos_${name})
+    target_link_libraries(telos_${name} INTERFACE ${ARG_DEPS})
+    set_target_properties(telos_${name} PROPERTIES EXPORT_NAME ${name})
+    if(NOT ARG_NO_INSTALL)
+      if(NOT ARG_EXPORT)
+        set(ARG_EXPORT telosTargets)
+      endif()
+      install(TARGETS telos_${name} EXPORT ${ARG_EXPORT})
+    endif()
+    return()
+  endif()
   add_library(telos_${name} STATIC ${ARG_SOURCES})
   add_library(telos::${name} ALIAS telos_${name})
   target_include_directories(telos_${name} PUBLIC

@@ -1,17 +1,14 @@
 # The installable package (docs/library.md): `cmake --install` puts the static libraries and
 # their headers, the `telos` tools, the paper's scenario files and the docs under the prefix, with
 # a telosConfig.cmake that `find_package(telos)` reads. Imported targets: telos::core,
-# telos::models, telos::planners, telos::scenarios, telos::hardware, the umbrella telos::telos
-# (all five), and telos::sweep_mpi when MPI is found.
+# telos::models, telos::planners, telos::hardware, the four scenarios libraries
+# (telos::scenarios_loading, _trial, _experiments, _replay) and their umbrella telos::scenarios,
+# the umbrella telos::telos (all of them), and telos::sweep_mpi when MPI is found.
 include(CMakePackageConfigHelpers)
 
 # telos::telos: every library a program outside the build may link, in one name.
-add_library(telos_telos INTERFACE)
-add_library(telos::telos ALIAS telos_telos)
-target_link_libraries(telos_telos INTERFACE telos::scenarios telos::hardware telos::planners
-                                            telos::models telos::core)
-set_target_properties(telos_telos PROPERTIES EXPORT_NAME telos)
-install(TARGETS telos_telos EXPORT telosTargets)
+telos_library(telos INTERFACE
+  DEPS telos::scenarios telos::hardware telos::planners telos::models telos::core)
 
 set(TELOS_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/telos)
 install(EXPORT telosTargets NAMESPACE telos:: DESTINATION ${TELOS_CMAKE_INSTALL_DIR}
@@ -43,8 +40,10 @@ install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/LICENSE
 # Scripts the commands run (the study report, the replay page and its key frames, the bag
 # reader), installed where telos::data_file looks first: <prefix>/share/telos/.
 install(FILES ${PROJECT_SOURCE_DIR}/tools/study_report.py ${PROJECT_SOURCE_DIR}/tools/telos_plot_style.py
-              ${PROJECT_SOURCE_DIR}/tools/plot_results.py ${PROJECT_SOURCE_DIR}/tools/rosbag_messages.py
+              ${PROJECT_SOURCE_DIR}/tools/plot_results.py
         DESTINATION ${CMAKE_INSTALL_DATADIR}/telos/tools)
+install(FILES ${PROJECT_SOURCE_DIR}/hardware/ros/scripts/rosbag_messages.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/telos/ros)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/tools/studyreport/
         DESTINATION ${CMAKE_INSTALL_DATADIR}/telos/tools/studyreport FILES_MATCHING PATTERN "*.py")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/tools/replay/ DESTINATION ${CMAKE_INSTALL_DATADIR}/telos/replay)

@@ -8,9 +8,7 @@ set(TELOS_TEST_PLAN_CACHE ${CMAKE_BINARY_DIR}/test-plan-cache)
 add_subdirectory(core)
 foreach(area models/robot models/world models/operator models/inference models/assist
              models/metrics planners hardware hardware/ros scenarios tools install python)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
-    add_subdirectory(${area})
-  endif()
+  add_subdirectory(${area})
 endforeach()
 
 # No global, implementation-defined or clock-seeded randomness anywhere in our sources.

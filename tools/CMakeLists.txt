@@ -9,8 +9,8 @@ add_executable(telos
   telos/seed_option.cpp
   telos/set_option.cpp
 )
-foreach(command version infer fit_beta fit run validate sweep plot hil study merge replay import realism)
-  include(telos/command_${command}.cmake OPTIONAL)
+foreach(command version infer fit_beta fit run validate sweep hil study merge replay import realism)
+  include(telos/command_${command}.cmake)
 endforeach()
 target_include_directories(telos PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(telos PRIVATE telos::scenarios telos::hardware telos::planners telos::models
@@ -32,6 +32,7 @@ if(_telos_have_mpi)
     telos/command_sweep.cpp
     telos/main.cpp
     telos/phase_timeline.cpp
+    telos/register_sweep.cpp
     telos/seed_option.cpp
     telos/set_option.cpp
   )

@@ -44,12 +44,12 @@ target_link_libraries(telos_hardware_ros PRIVATE telos::kinova_msgs nlohmann_jso
 add_dependencies(telos_hardware_ros telos_kinova_msgs_gen)
 
 # The rosbag importer (`telos import rosbag`, docs/your-data.md). It reads bags through Debian's
-# python3-rosbag in a child process (tools/rosbag_messages.py): the C++ librosbag of Debian 12
+# python3-rosbag in a child process (scripts/rosbag_messages.py): the C++ librosbag of Debian 12
 # includes pluginlib headers of ROS 2 (ament) that do not build against ROS 1.
 target_sources(telos_hardware_ros PRIVATE src/rosbag_import.cpp)
 set_source_files_properties(src/rosbag_import.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON
   COMPILE_DEFINITIONS
-  "TELOS_ROSBAG_PYTHON=\"${TELOS_ROS_PYTHON}\";TELOS_ROSBAG_MESSAGES=\"${PROJECT_SOURCE_DIR}/tools/rosbag_messages.py\"")
+  "TELOS_ROSBAG_PYTHON=\"${TELOS_ROS_PYTHON}\";TELOS_ROSBAG_MESSAGES=\"${CMAKE_CURRENT_SOURCE_DIR}/scripts/rosbag_messages.py\"")
 execute_process(COMMAND ${TELOS_ROS_PYTHON} -c "import rosbag" RESULT_VARIABLE _telos_rosbag_rc
                 OUTPUT_QUIET ERROR_QUIET)
 if(_telos_rosbag_rc EQUAL 0)

@@ -19,7 +19,9 @@ prefix=$work/prefix
 fail() { echo "install test: $*" >&2; exit 1; }
 
 cmake --install "$build" --prefix "$prefix" > "$work/install.log"
-for f in bin/telos bin/telos-fake-arm lib/libtelos_core.a lib/libtelos_scenarios.a \
+for f in bin/telos bin/telos-fake-arm lib/libtelos_core.a lib/libtelos_scenarios_loading.a \
+         lib/libtelos_scenarios_trial.a lib/libtelos_scenarios_experiments.a \
+         lib/libtelos_scenarios_replay.a \
          lib/cmake/telos/telosConfig.cmake lib/cmake/telos/telosConfigVersion.cmake \
          include/telos/scenarios/trial_runner.hpp share/telos/scenarios/paper/task1-joystick.yaml \
          share/doc/telos/library.md share/telos/tools/study_report.py \

@@ -6,7 +6,11 @@
 // This file builds twice: into `telos`, which links no MPI, so that a plain run, validate or
 // sweep never loads Open MPI (TELOS_SWEEP_MPI_IN_PROCESS=0: under mpirun, the command continues
 // in `telos-mpi-sweep`, which sits beside it), and into `telos-mpi-sweep`, the same command
-// with the MPI backend linked in (TELOS_SWEEP_MPI_IN_PROCESS=1).
+// with the MPI backend linked in (TELOS_SWEEP_MPI_IN_PROCESS=1). The command is registered by
+// register_sweep.cpp with the scenario files' trial runner; a test copy of the CLI registers it
+// with a toy runner instead (add_sweep_command's factory).
+#include "telos/command_sweep.hpp"
+
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -61,6 +65,7 @@ struct SweepArgs {
   std::string summary_csv;
   std::vector<std::string> metrics;
   std::string shard;
+  ts::TrialRunnerFactory make_runner;  // the runner of the scenario file
 };
 
 void print_summary(const SweepArgs& args) {
@@ -179,7 +184,7 @@ void sweep(const SweepArgs& args, int* exit_code, const ts::MpiSession* mpi, boo
   if (!args.shard.empty()) options.shard = ts::parse_shard(args.shard, "--shard");
   const auto overrides = telos::cli::parse_set_options(args.set);
 
-  const auto runner = ts::make_trial_runner(args.scenario, overrides);
+  const auto runner = args.make_runner(args.scenario, overrides);
   spec.scenario_hash = runner->scenario_hash();
   spec.trials = static_cast<std::size_t>(args.trials);
   spec.seed = args.seed;
@@ -230,8 +235,13 @@ void sweep(const SweepArgs& args, int* exit_code, const ts::MpiSession* mpi, boo
   }
 }
 
-void add_sweep_command(CLI::App& app, int* exit_code) {
+}  // namespace
+
+namespace telos::cli {
+
+void add_sweep_command(CLI::App& app, int* exit_code, ts::TrialRunnerFactory make_runner) {
   auto args = std::make_shared<SweepArgs>();
+  args->make_runner = std::move(make_runner);
   auto* cmd = app.add_subcommand(
       "sweep", "Monte Carlo over a grid of scenario values into a resumable SQLite database");
   cmd->add_option("scenario", args->scenario, "scenario file (YAML)");
@@ -267,6 +277,4 @@ void add_sweep_command(CLI::App& app, int* exit_code) {
   cmd->callback([args, exit_code] { run(*args, exit_code); });
 }
 
-const bool sweep_registered = telos::cli::register_command({"sweep", 40, add_sweep_command});
-
-}  // namespace
+}  // namespace telos::cli

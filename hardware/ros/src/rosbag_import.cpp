@@ -45,7 +45,7 @@ std::vector<std::string_view> split(std::string_view s, char sep) {
   return out;
 }
 
-/// One message as tools/rosbag_messages.py prints it: kind, topic, record time, fields.
+/// One message as scripts/rosbag_messages.py prints it: kind, topic, record time, fields.
 struct BagMessage {
   std::string kind;
   std::string topic;
@@ -133,7 +133,7 @@ int run_child(const std::vector<std::string>& argv, std::string* out) {
 
 /// The bag-reading script: the installed copy, or the source tree's.
 std::string messages_script() {
-  return data_file("tools/rosbag_messages.py", TELOS_ROSBAG_MESSAGES).string();
+  return data_file("ros/rosbag_messages.py", TELOS_ROSBAG_MESSAGES).string();
 }
 
 void open_bag(const std::filesystem::path& path, OpenBag* out) {

@@ -31,9 +31,9 @@ add_test(NAME sweep_plots
                  --workdir ${CMAKE_CURRENT_BINARY_DIR}/plots)
 set_tests_properties(sweep_plots PROPERTIES ENVIRONMENT "MPLBACKEND=Agg" TIMEOUT 120)
 
-# The CLI with a toy make_trial_runner (toy_make_trial_runner.cpp), so that resuming, threads
-# and bad arguments are tested on trials that take microseconds; the real runner's sweeps are
-# tested in tests/tools.
+# The CLI with its sweep command given a toy trial runner (toy_sweep_command.cpp registers it in
+# place of register_sweep.cpp), so that resuming, threads and bad arguments are tested on trials
+# that take microseconds; the real runner's sweeps are tested in tests/tools.
 add_executable(telos_sweep_cli
   ${PROJECT_SOURCE_DIR}/tools/telos/main.cpp
   ${PROJECT_SOURCE_DIR}/tools/telos/child_process.cpp
@@ -43,7 +43,7 @@ add_executable(telos_sweep_cli
   ${PROJECT_SOURCE_DIR}/tools/telos/command_sweep.cpp
   ${PROJECT_SOURCE_DIR}/tools/telos/seed_option.cpp
   ${PROJECT_SOURCE_DIR}/tools/telos/set_option.cpp
-  toy_make_trial_runner.cpp
+  toy_sweep_command.cpp
 )
 target_include_directories(telos_sweep_cli PRIVATE ${PROJECT_SOURCE_DIR}/tools
                                                    ${PROJECT_SOURCE_DIR}/tests)

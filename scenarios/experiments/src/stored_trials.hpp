@@ -1,5 +1,5 @@
 // What both sweep drivers (threads: sweep_runner.cpp, MPI ranks: sweep_mpi.cpp) do with a batch
-// of finished trials around storing it (private to telos::scenarios).
+// of finished trials around storing it (private to telos::scenarios_experiments).
 #pragma once
 
 #include <algorithm>
@@ -10,7 +10,7 @@
 #include "telos/scenarios/results_database.hpp"
 #include "telos/scenarios/sweep_grid.hpp"
 #include "telos/scenarios/sweep_progress.hpp"
-#include "telos/scenarios/sweep_runner.hpp"
+#include "telos/scenarios/sweep_report.hpp"
 
 namespace telos::scenarios {
 

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -37,5 +38,10 @@ class TrialRunner {
 /// Throws `telos::InputError` for a bad scenario.
 [[nodiscard]] std::unique_ptr<TrialRunner> make_trial_runner(
     const std::filesystem::path& path, const std::vector<Override>& overrides);
+
+/// Makes the runner of a scenario file with its `--set` overrides: what a sweep command calls
+/// once per sweep. `make_trial_runner` for real scenario files; a test passes its own.
+using TrialRunnerFactory = std::function<std::unique_ptr<TrialRunner>(
+    const std::filesystem::path& path, const std::vector<Override>& overrides)>;
 
 }  // namespace telos::scenarios

@@ -6,6 +6,7 @@
 
 #include "telos/scenarios/results_database.hpp"
 #include "telos/scenarios/sweep_progress.hpp"
+#include "telos/scenarios/sweep_report.hpp"
 #include "telos/scenarios/sweep_shard.hpp"
 #include "telos/scenarios/sweep_spec.hpp"
 #include "telos/scenarios/trial_runner.hpp"
@@ -27,19 +28,6 @@ struct SweepOptions {
   /// Under MPI (`run_sweep_mpi`): trials per assignment to a worker rank; 0 means four per
   /// worker thread.
   std::size_t mpi_chunk = 0;
-};
-
-/// What a sweep run did.
-struct SweepReport {
-  std::string id;                ///< the sweep id
-  std::size_t total = 0;         ///< cells × trials (of the shard, for a shard run)
-  std::size_t already_done = 0;  ///< trials stored before this run (skipped)
-  std::size_t ran = 0;           ///< trials run and stored by this run
-  std::size_t errored = 0;       ///< of `ran`, trials whose runner threw (status "error: …")
-  std::size_t transactions = 0;  ///< commits made by this run
-  /// A `StopSignal` asked to stop: the trials that had started were finished and stored, the
-  /// others were not run (the next run resumes them).
-  bool interrupted = false;
 };
 
 /// Runs every trial of `spec` not yet stored in `db` on a thread pool and stores each, keyed

@@ -14,7 +14,7 @@ namespace telos::scenarios {
 
 namespace {
 
-constexpr const char* kSchema = R"sql(
+constexpr const char* kStudySchema = R"sql(
 CREATE TABLE IF NOT EXISTS subjects (
   subject TEXT NOT NULL PRIMARY KEY,
   position INTEGER NOT NULL,
@@ -96,7 +96,7 @@ std::string text(double v) {
 
 }  // namespace
 
-StudyTables::StudyTables(const ResultsDatabase& db) : db_(&db) { exec(db, kSchema); }
+StudyTables::StudyTables(const ResultsDatabase& db) : db_(&db) { exec(db, kStudySchema); }
 
 void StudyTables::write_subject(const StudyPlan& plan, std::size_t subject,
                                 const SubjectFit& fit) const {

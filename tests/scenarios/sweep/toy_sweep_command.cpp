@@ -1,6 +1,7 @@
-// A stand-in for the scenario loader's make_trial_runner, linked only into the test copy of the
-// CLI (telos_sweep_cli) while the real one is not in the tree: any readable file is a "toy
-// scenario" whose hash is its content's; keys outside inference.* and assistance.* are unknown.
+// `telos sweep` registered with a toy trial runner in place of the scenario files' one, for the
+// test copy of the CLI (telos_sweep_cli), which builds command_sweep.cpp but not its
+// registration (register_sweep.cpp): any readable file is a "toy scenario" whose hash is its
+// content's; keys outside inference.* and assistance.* are unknown.
 // For the MPI tests: TELOS_TOY_DELAY_US sleeps that long per trial, and TELOS_TOY_ABORT_AFTER=n
 // makes MPI rank 1 abort the whole job (MPI_Abort) when it starts its (n+1)-th trial.
 #include <atomic>
@@ -10,6 +11,8 @@
 #include <sstream>
 
 #include "scenarios/sweep/toy_trial_runner.hpp"
+#include "telos/command_registry.hpp"
+#include "telos/command_sweep.hpp"
 #include "telos/core/random_stream.hpp"
 
 #if TELOS_HAVE_MPI
@@ -62,10 +65,8 @@ class CheckedToyRunner final : public TrialRunner {
   testing::ToyTrialRunner toy_;
 };
 
-}  // namespace
-
-std::unique_ptr<TrialRunner> make_trial_runner(const std::filesystem::path& path,
-                                               const std::vector<Override>& overrides) {
+std::unique_ptr<TrialRunner> make_toy_trial_runner(const std::filesystem::path& path,
+                                                   const std::vector<Override>& overrides) {
   std::ifstream in(path);
   if (!in) throw InputError({path.string()}, "cannot open the file for reading");
   std::stringstream text;
@@ -76,5 +77,12 @@ std::unique_ptr<TrialRunner> make_trial_runner(const std::filesystem::path& path
   std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(hash_name(content)));
   return std::make_unique<CheckedToyRunner>(hash);
 }
+
+const bool sweep_registered =
+    cli::register_command({"sweep", 40, [](CLI::App& app, int* code) {
+                             cli::add_sweep_command(app, code, make_toy_trial_runner);
+                           }});
+
+}  // namespace
 
 }  // namespace telos::scenarios
