@@ -18,3 +18,10 @@ add_test(NAME lint.no_global_randomness
 add_test(NAME lint.docs_stand_alone
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint_docs.sh ${PROJECT_SOURCE_DIR})
 
+# The libraries' layering: CMake's DEPS, docs/design.md's dependency table and every telos
+# include agree, with no cycle, no library reaching into tools/ and no OPTIONAL include; and the
+# checker itself on small trees with one fault each.
+add_test(NAME lint.layering
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/lint_layering.py ${PROJECT_SOURCE_DIR})
+add_test(NAME lint.layering_self_test
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/lint_layering.py --self-test)
