@@ -11,6 +11,7 @@ telos_library(scenarios_trial
     src/realism_report.cpp
     src/realism_statistics.cpp
     src/reference_planning.cpp
+    src/shared_references.cpp
     src/simulation.cpp
     src/trial_runner.cpp
     src/trial_summary.cpp

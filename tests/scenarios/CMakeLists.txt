@@ -5,6 +5,7 @@ telos_test(telos_scenarios_tests
     name_rule_test.cpp
     realism_test.cpp
     scenario_test.cpp
+    shared_references_test.cpp
     simulation_test.cpp
     yaml_node_test.cpp
   DEPS telos::scenarios

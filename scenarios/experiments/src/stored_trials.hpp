@@ -4,15 +4,45 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <exception>
+#include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
+#include "telos/core/input_error.hpp"
 #include "telos/scenarios/results_database.hpp"
 #include "telos/scenarios/sweep_grid.hpp"
 #include "telos/scenarios/sweep_progress.hpp"
 #include "telos/scenarios/sweep_report.hpp"
+#include "telos/scenarios/trial_runner.hpp"
 
 namespace telos::scenarios {
+
+/// Runs the trial `record` names (its cell and seed set) with the cell's overrides, as both
+/// drivers do: its status and metrics go into `record`; a runner that throws anything but a
+/// `telos::InputError` gives status "error: <what>" and no metrics. A thrown InputError (the
+/// runner rejects the cell's overrides) is returned instead, naming the cell, and `record` is
+/// left without a status.
+inline std::optional<InputError> run_trial_into(const TrialRunner& runner,
+                                                const std::vector<std::vector<Override>>& cells,
+                                                TrialRecord& record) {
+  try {
+    auto outcome = runner.run(cells[record.cell], record.seed);
+    record.status = std::move(outcome.status);
+    record.metrics = std::move(outcome.metrics);
+  } catch (const InputError& e) {
+    return InputError(e.where(),
+                      e.message() + " (" + describe_cell(record.cell, cells[record.cell]) + ")");
+  } catch (const std::exception& e) {
+    record.status = std::string("error: ") + e.what();
+    record.metrics.clear();
+  } catch (...) {
+    record.status = "error: unknown exception";
+    record.metrics.clear();
+  }
+  return std::nullopt;
+}
 
 /// Puts a batch in (cell, trial) order, so that even the database file's insertion history does
 /// not depend on which worker finished first.

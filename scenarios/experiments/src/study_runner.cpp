@@ -13,10 +13,10 @@
 
 #include "telos/core/input_error.hpp"
 #include "telos/core/random_stream.hpp"
-#include "telos/core/shared_cache.hpp"
 #include "telos/models/inference/beta_fit.hpp"
 #include "telos/models/inference/parameter_fit.hpp"
 #include "telos/scenarios/scenario.hpp"
+#include "telos/scenarios/shared_references.hpp"
 #include "telos/scenarios/stop_signal.hpp"
 #include "telos/scenarios/thread_pool.hpp"
 
@@ -47,31 +47,6 @@ Scenario scenario_of(const StudyPlan& plan, std::size_t trial, const SubjectFit*
                        fit ? plan.scenario_overrides(trial, fit->beta_star, fit->parameters)
                            : plan.scenario_overrides(trial, std::nullopt));
 }
-
-/// The reference providers of the study's scenario files, one per file, shared by every trial
-/// of it: a study overrides only operator, inference and assistance keys, never the world, the
-/// goals, the start, the planner or the clock, so the references from the start are planned
-/// once per file instead of once per trial (plans depend only on their requests: same trials).
-class SharedReferences {
- public:
-  /// The simulation of `trial` of `plan`, with the subject's fitted values (none: the file's).
-  std::unique_ptr<const Simulation> simulation(const StudyPlan& plan, std::size_t trial,
-                                               const SubjectFit* fit) {
-    Scenario scenario = scenario_of(plan, trial, fit);
-    const std::string& key = plan.trials[trial].scenario;
-    if (auto references = providers_.find(key)) {
-      return std::make_unique<const Simulation>(std::move(scenario), SimulationOptions{},
-                                                std::move(references));
-    }
-    // Planned outside the lock; two threads may plan the same file, with identical results.
-    auto sim = std::make_unique<const Simulation>(std::move(scenario));
-    providers_.insert(key, sim->references());
-    return sim;
-  }
-
- private:
-  SharedCache<models::ReferenceProvider> providers_;
-};
 
 void add_trajectory(const CapturedTrial& c, models::BetaObjective* objective) {
   objective->begin_trajectory();
@@ -113,7 +88,7 @@ TrainingResult train(const StudyPlan& plan, std::size_t subject, SharedReference
   std::optional<models::LogLossObjective> logs;  // only when more than β is fitted
   double default_beta = 1.0;
   for (const std::size_t index : plan.training_trials[subject]) {
-    const auto sim_ptr = shared.simulation(plan, index, nullptr);
+    const auto sim_ptr = shared.simulation(scenario_of(plan, index, nullptr));
     const Simulation& sim = *sim_ptr;
     if (!objective) {
       const std::size_t n_goals = sim.scenario().scene.goal_list().size();
@@ -158,7 +133,7 @@ TestResult test(const StudyPlan& plan, std::size_t subject, const std::vector<Su
   std::vector<std::optional<models::LogLossObjective>> per_task(plan.spec.tasks.size());
   for (const std::size_t index : plan.test_trials[subject]) {
     const StudyTrial& t = plan.trials[index];
-    const auto sim_ptr = shared.simulation(plan, index, &fits[subject]);
+    const auto sim_ptr = shared.simulation(scenario_of(plan, index, &fits[subject]));
     const Simulation& sim = *sim_ptr;
     if (t.stage == StudyStage::kTeleop) {
       auto& objective = per_task[*t.task];

@@ -197,23 +197,10 @@ void run_trial(const TrialRunner& runner, const SweepSpec& spec,
                const std::vector<std::vector<Override> >& cells, std::size_t cell,
                std::size_t trial, std::mutex& mutex, WorkerResult& result) {
   TrialRecord record{cell, trial, trial_seed(spec.seed, cell, trial), {}, {}};
-  try {
-    auto outcome = runner.run(cells[cell], record.seed);
-    record.status = std::move(outcome.status);
-    record.metrics = std::move(outcome.metrics);
-  } catch (const InputError& e) {
+  if (auto rejected = run_trial_into(runner, cells, record)) {
     std::lock_guard lock(mutex);
-    if (!result.rejected) {
-      result.rejected.emplace(e.where(),
-                              e.message() + " (" + describe_cell(cell, cells[cell]) + ")");
-    }
+    if (!result.rejected) result.rejected = std::move(rejected);
     return;
-  } catch (const std::exception& e) {
-    record.status = std::string("error: ") + e.what();
-    record.metrics.clear();
-  } catch (...) {
-    record.status = "error: unknown exception";
-    record.metrics.clear();
   }
   std::lock_guard lock(mutex);
   result.records.push_back(std::move(record));

@@ -104,19 +104,7 @@ SweepReport run_sweep(const TrialRunner& runner, const SweepSpec& spec, ResultsD
     bool ran = false;
     if (!mailbox.stop.load() && !StopSignal::requested()) {
       ran = true;
-      try {
-        auto outcome = runner.run(cells[cell], record.seed);
-        record.status = std::move(outcome.status);
-        record.metrics = std::move(outcome.metrics);
-      } catch (const InputError& e) {
-        rejected.emplace(e.where(), e.message() + " (" + describe_cell(cell, cells[cell]) + ")");
-      } catch (const std::exception& e) {
-        record.status = std::string("error: ") + e.what();
-        record.metrics.clear();
-      } catch (...) {
-        record.status = "error: unknown exception";
-        record.metrics.clear();
-      }
+      rejected = run_trial_into(runner, cells, record);
     }
     {
       std::lock_guard lock(mailbox.mutex);
