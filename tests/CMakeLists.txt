@@ -8,9 +8,7 @@ set(TELOS_TEST_PLAN_CACHE ${CMAKE_BINARY_DIR}/test-plan-cache)
 add_subdirectory(core)
 foreach(area models/robot models/world models/operator models/inference models/assist
              models/metrics planners hardware hardware/ros scenarios tools install python)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
-    add_subdirectory(${area})
-  endif()
+  add_subdirectory(${area})
 endforeach()
 
 # No global, implementation-defined or clock-seeded randomness anywhere in our sources.
@@ -28,3 +26,10 @@ add_test(NAME docs.licence_citation_and_lint
 set_tests_properties(docs.licence_citation_and_lint PROPERTIES
                      ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120)
 
+# The libraries' layering: CMake's DEPS, docs/design.md's dependency table and every telos
+# include agree, with no cycle, no library reaching into tools/ and no OPTIONAL include; and the
+# checker itself on small trees with one fault each.
+add_test(NAME lint.layering
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/lint_layering.py ${PROJECT_SOURCE_DIR})
+add_test(NAME lint.layering_self_test
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/lint_layering.py --self-test)
