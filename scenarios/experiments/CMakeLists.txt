@@ -6,7 +6,6 @@ telos_library(scenarios_experiments
   SOURCES
     src/mpi_launch.cpp
     src/results_database.cpp
-    src/stop_signal.cpp
     src/study_plan.cpp
     src/study_robustness.cpp
     src/study_runner.cpp
