@@ -14,7 +14,7 @@ Vec3 capped(const Vec3& v, double limit) {
   return n > limit ? Vec3(v * (limit / n)) : v;
 }
 
-// Repulsion from a repeller at `o` (SPEC §6), zero outside ρ0 or at ρ = 0.
+// Repulsion from a repeller at `o` (docs/model.md, "Autonomy policy"), zero outside ρ0 or at ρ = 0.
 Vec3 repulsion(const Vec3& p, const Vec3& o, const PotentialFieldConfig& c) {
   const Vec3 d = p - o;
   const double rho = d.norm();

@@ -27,7 +27,7 @@ Twist keep_vector(const TwistMask& mask) {
   return keep;
 }
 
-// The action angle (SPEC §4.2) of `user` (already restricted, norm `nu` > kTwistEpsilon) and
+// The action angle (docs/model.md) of `user` (already restricted, norm `nu` > kTwistEpsilon) and
 // `autonomy` (already restricted): π/2 when the autonomy command vanishes.
 double restricted_angle(const Twist& user, double nu, const Twist& autonomy) {
   const double nr = autonomy.norm();

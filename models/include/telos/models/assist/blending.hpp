@@ -5,7 +5,7 @@
 
 namespace telos::models {
 
-/// The blending weight α(C) of SPEC §7 (the continuous reading of Eq. 12): 0 for C <= δ1,
+/// The blending weight α(C) of docs/model.md (the continuous reading of Eq. 12): 0 for C <= δ1,
 /// `δ3 (C − δ1)/(δ2 − δ1)` for δ1 < C <= δ2, δ3 above. Always in [0, δ3], continuous and
 /// non-decreasing in C. @pre 0 <= δ1 < δ2 <= 1, δ3 in [0, 1] (as `InferenceConfig::validate`).
 [[nodiscard]] double blend_alpha(double confidence, double delta1, double delta2, double delta3);

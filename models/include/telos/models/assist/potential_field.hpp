@@ -9,7 +9,7 @@
 
 namespace telos::models {
 
-/// Gains and limits of the potential-field autonomy policy (SPEC §6), with SPEC's defaults.
+/// Gains and limits of the potential-field autonomy policy, with their defaults (docs/model.md).
 struct PotentialFieldConfig {
   double k_attract = 1.0;  ///< k_a (1/s)
   double k_repel = 2e-5;   ///< k_r (m³/s)
@@ -20,7 +20,7 @@ struct PotentialFieldConfig {
   bool rotation = true;    ///< false: the rotational part is zero (logs without orientation)
 };
 
-/// The autonomy command u_r(g) = [v; w] toward goal `goal_index` (SPEC §6): attraction to it,
+/// The autonomy command u_r(g) = [v; w] toward goal `goal_index` (docs/model.md): attraction to it,
 /// repulsion from every other goal and from each of `obstacles` within ρ0, linear part capped at
 /// v_max; rotation k_w·log(R_g R_eeᵀ)^∨ capped at w_max. A repeller exactly at the end effector
 /// (ρ = 0) has no direction and is skipped.

@@ -6,7 +6,7 @@
 
 namespace telos::models {
 
-/// Boltzmann-rational action (SPEC §4.2, Eq. 7): `log P(u_h | g) = −β ā(g)`, ā the mean of the
+/// Boltzmann-rational action (Eq. 7, docs/model.md): `log P(u_h | g) = −β ā(g)`, ā the mean of the
 /// valid angle samples of the last `window_s` seconds. No sample in the window: no observation.
 /// At a step without a sample of its own the observation is weighted by `idle_weight` w:
 /// `−w β ā(g)` (w = 1: the paper's reading; w = 0: an idle step is no action evidence).

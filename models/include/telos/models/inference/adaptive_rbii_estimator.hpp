@@ -13,7 +13,7 @@ namespace telos::models {
 /// RBII-2 with an online rationality index: a joint posterior over (goal, β) with β on a fixed
 /// grid β_1 … β_K (`InferenceConfig::beta_grid`, default 16 log-spaced in [0.05, 20]).
 /// * β is constant within a trial: its prior is uniform over the grid and it never jumps.
-/// * Goals change as in RBII (SPEC §3, Δ or the switch rate), independently of β:
+/// * Goals change as in RBII (Δ or the switch rate, docs/model.md), independently of β:
 ///   `P̄(g, k) = (1 − Δ) P(g, k) + Δ/(n−1) (P(k) − P(g, k))`.
 /// * Evidence: proximity `−κ θ^d(g)` as in RBII-2, and the action's Boltzmann likelihood
 ///   with its normaliser, which does depend on β:

@@ -4,7 +4,7 @@
 
 namespace telos::models {
 
-/// Amnesic inference (SPEC §5, Eq. 13): `c(g) = max(0, 1 − θ^d(g)/D)`, reported normalised as
+/// Amnesic inference (Eq. 13, docs/model.md): `c(g) = max(0, 1 − θ^d(g)/D)`, reported normalised as
 /// `s(g) = c(g)/Σc` (uniform when Σc = 0). It keeps no history.
 class AmnesicEstimator final : public Estimator {
  public:

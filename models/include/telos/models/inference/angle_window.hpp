@@ -8,11 +8,11 @@
 namespace telos::models {
 
 /// Tolerance of the window's boundary (s): a sample whose age `t − t_s` is at least
-/// `W − kWindowToleranceS` has left the window (SPEC §4.2), so membership never depends on how
+/// `W − kWindowToleranceS` has left the window (docs/model.md), so membership never depends on how
 /// the step times round.
 inline constexpr double kWindowToleranceS = 1e-9;
 
-/// The moving average of SPEC §4.2: the per-goal mean of the action samples whose time lies in
+/// The moving average (docs/model.md): the per-goal mean of the action samples whose time lies in
 /// `(t − W, t]` (a sample whose age is within `kWindowToleranceS` of W has left). Samples are kept
 /// in a ring buffer; per-goal sums are held in 64-bit fixed point (2^−40 rad) so adding and
 /// dropping samples is exact and the mean never drifts over a long run. A sample's angle is

@@ -34,8 +34,8 @@ struct SearchResult {
 /// The objective of a search: a value for a point (one coordinate per dimension).
 using SearchObjective = std::function<double(std::span<const double>)>;
 
-/// Simulated annealing in a box (SPEC §8): each proposal moves every coordinate by a Gaussian
-/// step (reflected into its range), the step sizes and the temperature shrink geometrically
+/// Simulated annealing in a box (docs/model.md, `telos fit`): each proposal moves each axis by a
+/// Gaussian step (reflected into its range), the step sizes and temperature shrink geometrically
 /// from their initial to their final values, a worse proposal is accepted with probability
 /// exp(−increase / temperature), and the best point seen is returned. Draws only from `rng`, in
 /// a fixed order (one normal per coordinate, then one uniform, per proposal): the same

@@ -6,7 +6,7 @@
 
 namespace telos::models {
 
-/// A probability vector over goals, held in log space (SPEC §2). Both the normalised logs
+/// A probability vector over goals, held in log space (docs/model.md). Both the normalised logs
 /// `l(g) = log b(g)` and the probabilities `b(g)` are kept, so MAP, confidence and the
 /// transition read them without recomputing. An entry may be `-inf` (probability 0); none is
 /// ever NaN or `+inf`, and at least one is finite.
@@ -41,7 +41,7 @@ class Belief {
   /// Sets the belief from unnormalised logs. @pre as for `normalise`; `logs.size() == size()`.
   void assign_log(std::span<const double> logs);
   /// Sets the belief proportional to non-negative `weights`, or uniform when they sum to 0
-  /// (the amnesic rule of SPEC §5). @pre finite non-negative weights, one per goal.
+  /// (the amnesic rule of docs/model.md). @pre finite non-negative weights, one per goal.
   void assign_weights(std::span<const double> weights);
 
   /// The MAP goal (Eq. 5): the highest probability, ties to the lowest index.

@@ -10,7 +10,7 @@
 
 namespace telos::models {
 
-/// RBII-2's mean log-loss over labelled trajectories as a function of β (SPEC §8, Eq. 8–9),
+/// RBII-2's mean log-loss over labelled trajectories as a function of β (Eq. 8–9, docs/model.md),
 /// made cheap to evaluate: everything that does not depend on β — the proximity
 /// log-likelihoods and the moving-average angles ā(g) — is computed once when steps are added,
 /// so an evaluation only redoes `−β ā`, the fusion and the recursion. An evaluation gives
@@ -59,12 +59,12 @@ struct BetaFitResult {
   int evaluations = 0;         ///< objective evaluations spent
 };
 
-/// Simulated annealing over β (SPEC §8): Gaussian proposals reflected into the range, with
+/// Simulated annealing over β (docs/model.md): Gaussian proposals reflected into the range, with
 /// step size and temperature both shrinking geometrically; the best point seen is returned.
 struct AnnealingOptions {
   double beta_min = 0.0;
   double beta_max = 20.0;
-  double start_beta = 1.0;            ///< SPEC's default β
+  double start_beta = 1.0;            ///< the default β (docs/model.md, "One configuration")
   int iterations = 160;               ///< proposals after the start point
   double initial_step = 4.0;          ///< proposal standard deviation at the start
   double final_step = 0.01;           ///< … and at the end

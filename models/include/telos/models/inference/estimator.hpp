@@ -11,7 +11,7 @@
 
 namespace telos::models {
 
-/// The path memory of the memory-based estimator (SPEC §5).
+/// The path memory of the memory-based estimator (docs/model.md, "Baselines").
 struct PathMemory {
   Vec3 start = Vec3::Zero();           ///< p_s, the position at the first step (m)
   Vec3 previous = Vec3::Zero();        ///< the position at the last step (m)
@@ -42,7 +42,7 @@ struct EstimatorState {
 
   friend bool operator==(const EstimatorState&, const EstimatorState&) = default;
 
-  /// Caches the belief's decision (SPEC §3: MAP, ties to the lowest index, and confidence)
+  /// Caches the belief's decision (docs/model.md: MAP, ties to the lowest index, and confidence)
   /// in `map` and `confidence`; every estimator calls it after changing `belief`.
   void record_decision() {
     const Belief::Decision d = belief.decide();
@@ -60,7 +60,7 @@ class Estimator {
 
   /// The estimator's name as written in outputs: "amnesic", "memory", "rbii-1", "rbii-2".
   [[nodiscard]] virtual std::string_view name() const = 0;
-  /// False for the amnesic baseline, whose scores are not a distribution (no log-loss, SPEC §5).
+  /// False for the amnesic baseline, whose scores are no distribution (no log-loss, docs/model.md).
   [[nodiscard]] virtual bool probabilistic() const { return true; }
   /// Sizes `state` for `n_goals` goals and puts it before the first step (uniform belief).
   /// @pre n_goals >= 1, and the estimator's configuration was validated for n_goals.

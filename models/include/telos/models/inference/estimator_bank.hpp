@@ -18,7 +18,7 @@
 
 namespace telos::models {
 
-/// The four estimators of SPEC §5 and RBII-2 with an online β, in the order they are reported.
+/// The paper's four estimators and RBII-2 with an online β (docs/model.md), in reporting order.
 enum class EstimatorKind : std::uint8_t { kAmnesic, kMemory, kRbii1, kRbii2, kRbii2Adaptive };
 inline constexpr std::size_t kEstimatorCount = 5;
 inline constexpr std::array<EstimatorKind, kEstimatorCount> kAllEstimators = {

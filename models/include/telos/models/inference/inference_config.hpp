@@ -10,7 +10,7 @@
 
 namespace telos::models {
 
-/// Which twist components the action source compares (SPEC §4.2).
+/// Which twist components the action source compares (docs/model.md, "Boltzmann-rational action").
 enum class ActionSubspace : std::uint8_t {
   kActiveMode,  ///< only the components the active control mode commands (the default)
   kFull,        ///< all six components, whatever the mode
@@ -21,13 +21,13 @@ enum class ActionSubspace : std::uint8_t {
 /// The subspace called `name`, or nothing.
 [[nodiscard]] std::optional<ActionSubspace> parse_action_subspace(std::string_view name);
 
-/// Every parameter of intent inference and arbitration (SPEC §2–§7), with SPEC's defaults.
+/// Every parameter of intent inference and arbitration, with its default (docs/model.md).
 /// One value of this struct configures all four estimators, the α schedule and β fitting.
 struct InferenceConfig {
   double delta = 0.1;  ///< Δ: probability of a change of goal per inference step
   /// h: rate of goal changes per second (Hz). When set, each step's Δ is
   /// `(n−1)/n · (1 − exp(−h·Δt·n/(n−1)))` from that step's own Δt and `delta` is not used
-  /// (SPEC §3); file readers refuse a section that sets both.
+  /// (docs/model.md, "Δ per step or a switch rate per second"); a file may not set both.
   std::optional<double> switch_rate_hz;
   double beta = 1.0;                 ///< β: rationality index of the action model (1/rad)
   double kappa = 2.0;                ///< κ: proximity scale (1/m); does not follow max_distance

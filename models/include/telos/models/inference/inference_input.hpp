@@ -17,7 +17,7 @@ struct InferenceInput {
   Twist user_twist = Twist::Zero();        ///< u_h: the user's command as a base-frame twist
   bool user_twist_valid = true;            ///< false when there is no user command this step
   ControlMode mode = ControlMode::kFull;   ///< the active control mode
-  std::span<const Twist> autonomy_twists;  ///< u_r(g), one per goal (SPEC §6)
+  std::span<const Twist> autonomy_twists;  ///< u_r(g), one per goal (docs/model.md)
   std::span<const Goal> goals;             ///< the goal set, in goal-index order
 };
 

@@ -5,7 +5,7 @@
 
 namespace telos::models {
 
-/// Memory-based inference (SPEC §5, Eq. 15, after Dragan & Srinivasa): with the path length L_t
+/// Memory-based inference (Eq. 15, after Dragan & Srinivasa; docs/model.md): with path length L_t
 /// from the first step's position p_s and cost λ·length,
 /// `log score(g) = −λ (L_t + |p_t − p_g|) + λ |p_s − p_g| + log P(g)`, normalised. The term
 /// −λ L_t is the same for every goal and cancels in the normalisation, so it is left out.

@@ -37,7 +37,7 @@ struct FitParameter {
 void set_fit_parameter(InferenceConfig* config, std::string_view key, double value);
 
 /// Labelled logs and RBII-2's mean log-loss over any subset of them for any configuration
-/// (SPEC §8, generalised from β to several parameters). The β-, κ- and Δ-free features of
+/// (docs/model.md, `telos fit`: β fitting generalised). The β-, κ- and Δ-free features of
 /// every step are computed once; an evaluation redoes the moving average only when the window
 /// differs from the one the logs were added with. An evaluation gives bit for bit the log-loss
 /// an `RbiiEstimator` from `make_rbii2` with that configuration gives.

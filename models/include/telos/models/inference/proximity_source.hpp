@@ -4,7 +4,7 @@
 
 namespace telos::models {
 
-/// Proximity (SPEC §4.1): `log P(θ^d | g) = −κ θ^d(g)`, θ^d the end-effector-to-goal distance.
+/// Proximity (docs/model.md): `log P(θ^d | g) = −κ θ^d(g)`, θ^d the end-effector-to-goal distance.
 class ProximitySource final : public ObservationSource {
  public:
   /// @pre kappa >= 0 and finite (1/m).

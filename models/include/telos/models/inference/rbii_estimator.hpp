@@ -9,7 +9,7 @@
 
 namespace telos::models {
 
-/// Recursive Bayesian intent inference (Algorithm 1, SPEC §3) over any number of observation
+/// Recursive Bayesian intent inference (Algorithm 1, docs/model.md) over any number of observation
 /// sources fused by product. `make_rbii1` and `make_rbii2` build the paper's two variants.
 /// A step without an action sample runs the transition at `InferenceConfig::idle_switch_scale`.
 class RbiiEstimator final : public Estimator {

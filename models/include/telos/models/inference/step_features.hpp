@@ -14,8 +14,8 @@ namespace telos::models {
 struct StepFeatures {
   double time_s = 0.0;
   Vec3 position = Vec3::Zero();  ///< end-effector position (m)
-  std::vector<double> distance;  ///< θ^d(g) = |p_ee − p_g| (m), SPEC §4.1
-  bool action_valid = false;     ///< true when this step has an action sample (SPEC §4.2)
+  std::vector<double> distance;  ///< θ^d(g) = |p_ee − p_g| (m), docs/model.md, "Proximity"
+  bool action_valid = false;     ///< true when this step has an action sample (docs/model.md)
   std::vector<double> angle;     ///< a(g) in [0, π] (rad), meaningful when `action_valid`
   int action_dims = 0;           ///< how many twist components the sample compares (1–6)
 
@@ -26,10 +26,10 @@ struct StepFeatures {
   friend bool operator==(const StepFeatures&, const StepFeatures&) = default;
 };
 
-/// Norms below this count as "no command" (SPEC §4.2).
+/// Norms below this count as "no command" (docs/model.md, "Boltzmann-rational action").
 inline constexpr double kTwistEpsilon = 1e-9;
 
-/// The angle sample of SPEC §4.2 between u_h and u_r on the compared components `mask`: arccos
+/// The angle sample (docs/model.md) between u_h and u_r on the compared components `mask`: arccos
 /// of the clamped cosine, or π/2 when |u_r| vanishes there. @pre |u_h| on `mask` > 1e-9.
 [[nodiscard]] double action_angle(const Twist& user, const Twist& autonomy, const TwistMask& mask);
 

@@ -94,8 +94,8 @@ struct TeleopLog {
 /// what needs the labels (e.g. "fitting β").
 void require_goal_column(const TeleopLog& log, const std::string& purpose);
 
-/// The step features of every row of `log` (SPEC §4): the autonomy commands u_r(g) come from
-/// the potential field of SPEC §6 toward `goals` (without rotation when the log has no
+/// The step features of every row of `log` (docs/model.md): the autonomy commands u_r(g) come from
+/// the potential field of docs/model.md toward `goals` (without rotation when the log has no
 /// orientation columns). The features do not depend on β, κ, Δ or λ, so a fit computes them once.
 [[nodiscard]] std::vector<StepFeatures> teleop_log_features(const TeleopLog& log,
                                                             std::span<const Goal> goals,

@@ -8,13 +8,13 @@
 
 namespace telos::models {
 
-/// The goal-change model of Eq. 10 in closed form (SPEC §3): for n >= 2 goals,
+/// The goal-change model of Eq. 10 in closed form (docs/model.md, RBII): for n >= 2 goals,
 /// `b̄(g) = (1 − Δ) b(g) + Δ/(n−1) (1 − b(g))`, and `b̄ = b` for one goal. O(n), in log space:
 /// writes `log b̄(g)` into `log_out` (which may be `belief`'s own log buffer).
 /// @pre `delta` in [0, (n−1)/n], `log_out.size() == belief.size()`.
 void predict_transition(const Belief& belief, double delta, std::span<double> log_out);
 
-/// Δ over a step of `dt_s` seconds for a goal-switch rate `rate_hz` (SPEC §3): the chance that a
+/// Δ over a step of `dt_s` seconds for a goal-switch rate `rate_hz` (docs/model.md): the chance a
 /// continuous-time Markov chain which leaves its goal at rate h and jumps uniformly to one of
 /// the other n − 1 goals is elsewhere after Δt,
 /// `Δ(Δt) = (n−1)/n · (1 − exp(−h·Δt·n/(n−1)))`, 0 for one goal. Always in [0, (n−1)/n];
@@ -36,7 +36,7 @@ bool fuse_log_likelihood(std::span<const double> source, std::span<double> fused
 /// replaced by 0 (no information). @pre no NaN or `+inf`.
 void shift_to_zero_max(std::span<double> values);
 
-/// One step of Algorithm 1 (SPEC §3) on `belief`:
+/// One step of Algorithm 1 (docs/model.md, "Recursive Bayesian intent inference") on `belief`:
 /// * first step: `l(g) = fused(g) + log P(g_0)`;
 /// * later steps: `l(g) = fused(g) + log b̄(g)` with the transition of Eq. 10;
 /// then normalised. When the evidence gives every goal probability 0 (every entry of

@@ -11,7 +11,7 @@
 
 namespace telos::models {
 
-/// One inference step of one estimator, as the metrics need it (SPEC §9).
+/// One inference step of one estimator, as the metrics need it (docs/model.md, "Metrics").
 struct StepRecord {
   std::size_t map = 0;        ///< the MAP goal g*_t
   double confidence = 0.0;    ///< C_t
@@ -34,7 +34,7 @@ struct MetricField {
   double value = 0.0;
 };
 
-/// Every SPEC §9 inference metric of one estimator over one trial.
+/// Every inference metric of one estimator over one trial (docs/model.md, "Metrics").
 struct EstimatorMetrics {
   std::size_t steps = 0;                 ///< M, the number of inference steps
   double correct_confident_pct = 0.0;    ///< % of steps with g* = y and C > δ1

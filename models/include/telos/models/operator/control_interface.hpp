@@ -11,7 +11,7 @@
 
 namespace telos::models {
 
-/// The control interfaces telos simulates (SPEC §10).
+/// The control interfaces telos simulates (docs/operator.md, "Control interfaces").
 enum class InterfaceKind : std::uint8_t { kJoystick, kSipNPuff };
 
 /// "joystick" or "sip-n-puff", as written in scenario files.
@@ -19,7 +19,7 @@ enum class InterfaceKind : std::uint8_t { kJoystick, kSipNPuff };
 /// The kind called `name`, or nothing.
 [[nodiscard]] std::optional<InterfaceKind> parse_interface_kind(std::string_view name);
 
-/// Full-scale speeds of an interface (SPEC §10): a full deflection or a soft puff commands these.
+/// Full-scale speeds of an interface (docs/operator.md): what a full deflection or soft puff gives.
 struct InterfaceSpeeds {
   double max_linear = 0.15;  ///< m/s, `interface.max_linear`
   double max_angular = 0.5;  ///< rad/s, `interface.max_angular`
@@ -36,7 +36,7 @@ struct InterfaceState {
   std::uint8_t mode_index = 0;     ///< index into `ControlInterface::modes()`
   bool button_down = false;        ///< joystick: the button level seen at the last tick
   bool locked = false;             ///< Sip-N-Puff: a hard puff/sip was read; waiting for release
-  std::int64_t mode_switches = 0;  ///< how many times the active mode changed (SPEC §6.1)
+  std::int64_t mode_switches = 0;  ///< how many times the active mode changed (paper §6.1)
 };
 
 /// What an interface issues for one tick of raw signal.
@@ -75,8 +75,8 @@ class ControlInterface {
   [[nodiscard]] InterfaceState initial_state() const { return {}; }
   /// The mode active in `state`.
   [[nodiscard]] ControlMode active_mode(const InterfaceState& state) const;
-  /// The twist components the active mode commands (the subspace the action observation of SPEC
-  /// §4.2 compares on).
+  /// The twist components the active mode commands (the subspace the action observation of
+  /// docs/model.md compares on).
   [[nodiscard]] TwistMask active_subspace(const InterfaceState& state) const;
 
   /// Turns one tick of raw signal into the interface's output and advances `state`.

@@ -9,7 +9,7 @@
 
 namespace telos::models {
 
-/// The control modes of telos's interfaces (SPEC §10), and `kFull` for a 6-D device or a log
+/// The control modes of telos's interfaces (docs/operator.md), and `kFull` for a 6-D device or log
 /// without a mode column. Each mode commands a subset of the twist `[vx vy vz wx wy wz]` in the
 /// base frame (x forward, y left, z up):
 ///

@@ -8,7 +8,7 @@
 
 namespace telos::models {
 
-/// Options of the 3-axis joystick (SPEC §10).
+/// Options of the 3-axis joystick (docs/operator.md, "3-axis joystick").
 struct JoystickOptions {
   InterfaceSpeeds speeds;
   double dead_zone = 0.05;  ///< |axis| below this reads as 0, `interface.dead_zone`

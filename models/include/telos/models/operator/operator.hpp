@@ -46,7 +46,7 @@ enum class OperatorStatus : std::uint8_t {
 /// One tick of an operator.
 struct OperatorOutput {
   DeviceSignal signal;                  ///< the raw device signal to feed the interface
-  std::size_t intended_goal = kNoGoal;  ///< the true goal at this tick (SPEC §9's y_t)
+  std::size_t intended_goal = kNoGoal;  ///< the true goal at this tick (y_t, docs/model.md)
   OperatorStatus status = OperatorStatus::kMoving;
   bool replanned = false;                          ///< the provider was called at this tick
   ReplanStatus replan_status = ReplanStatus::kOk;  ///< its result when `replanned`

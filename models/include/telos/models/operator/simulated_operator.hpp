@@ -32,7 +32,7 @@ struct SimulatedOperatorConfig {
   OperatorModel model = OperatorModel::kBoltzmann;
 };
 
-/// A stochastic human at the interface (SPEC §10, issue "simulated operators").
+/// A stochastic human at the interface (docs/operator.md, "The simulated operator").
 ///
 /// Each tick it (1) takes the intended goal from its schedule and replans from the current
 /// configuration when it changed; (2) looks at the end-effector pose it saw `reaction_delay_s`

@@ -9,11 +9,11 @@
 
 namespace telos::models {
 
-/// How strong a Sip-N-Puff reading is (SPEC §10), by |pressure|.
+/// How strong a Sip-N-Puff reading is (docs/operator.md, "Sip-N-Puff"), by |pressure|.
 enum class PressureLevel : std::uint8_t { kNothing, kSoft, kDeadBand, kHard };
 
 /// Options of the Sip-N-Puff: the pressure thresholds (on |p|, full scale 1) and the speeds.
-/// Defaults are SPEC §10: |p| < 0.002 nothing; [0.002, 0.3) soft; [0.3, 0.5) dead band;
+/// Defaults (docs/operator.md): |p| < 0.002 nothing; [0.002, 0.3) soft; [0.3, 0.5) dead band;
 /// [0.5, 1] hard.
 struct SipNPuffOptions {
   InterfaceSpeeds speeds;

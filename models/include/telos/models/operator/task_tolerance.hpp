@@ -5,7 +5,7 @@
 
 namespace telos::models {
 
-/// How close the end effector must be to a goal pose for the task to count as done (SPEC §9).
+/// How close the end effector must be to a goal pose for the task to be done (docs/model.md).
 struct TaskTolerance {
   double position_m = 0.02;
   double rotation_rad = 0.1;
@@ -15,8 +15,8 @@ struct TaskTolerance {
 [[nodiscard]] bool within_tolerance(const Pose& ee, const Pose& goal,
                                     const TaskTolerance& tolerance = {});
 
-/// SPEC §9's task completion: the gripper is closed (`gripper_closure >= 1`, fraction) while the
-/// end effector is within `tolerance` of the intended goal's pose.
+/// Task completion (docs/model.md): the gripper is closed (`gripper_closure >= 1`, fraction) while
+/// the end effector is within `tolerance` of the intended goal's pose.
 [[nodiscard]] bool task_complete(const Pose& ee, const Pose& intended_goal, double gripper_closure,
                                  const TaskTolerance& tolerance = {});
 

@@ -15,7 +15,7 @@ inline constexpr std::array<bool, 6> kContinuousJoint = {true, false, false, tru
   return degrees * std::numbers::pi / 180.0;
 }
 
-/// The MICO's joint and gripper limits (SPEC §0). Defaults are Kinova's.
+/// The MICO's joint and gripper limits (docs/robot.md, "Joints, limits, gripper"): Kinova's.
 struct JointLimits {
   /// Joint speed limits (rad/s): 36°/s on j1–j3, 48°/s on j4–j6.
   Joints max_speed = (Joints() << deg_to_rad(36), deg_to_rad(36), deg_to_rad(36), deg_to_rad(48),

@@ -23,8 +23,8 @@ using LinkFrames = std::array<Eigen::Isometry3d, 7>;
 /// A 6×6 geometric Jacobian in the base frame: rows `[v; w]`, columns the joints (per rad).
 using Jacobian = Eigen::Matrix<double, 6, 6>;
 
-/// Kinova MICO 6-DoF kinematics from the classic DH table of SPEC §0 (60° wrist), on the physical
-/// actuator angles `q` that the Kinova driver reports. Immutable; safe to share across threads.
+/// Kinova MICO 6-DoF kinematics from the classic DH table of docs/robot.md (60° wrist), on the
+/// physical actuator angles `q` the Kinova driver reports. Immutable; safe to share across threads.
 class MicoKinematics {
  public:
   static constexpr double kD1 = 0.2755;  ///< base to shoulder (m)

@@ -30,7 +30,7 @@ struct JointCommand {
   bool stopped_at_limit = false;  ///< a bounded joint was stopped at its position limit
 };
 
-/// Options of `ResolvedRateController`. Defaults are the MICO's (SPEC §0).
+/// Options of `ResolvedRateController`. Defaults are the MICO's (docs/robot.md).
 struct ResolvedRateOptions {
   JointLimits limits;
   /// Largest end-effector linear speed (m/s).
