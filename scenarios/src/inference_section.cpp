@@ -88,7 +88,7 @@ bool from_override(const YamlNode& node) { return node.location().file.starts_wi
 // Which of the two parametrisations of the transition a section's reader skips.
 enum class Superseded : std::uint8_t { kNone, kDelta, kSwitchRate };
 
-// Δ per step and the switch rate are two parametrisations of one transition (SPEC §3): a
+// Δ per step and the switch rate are two parametrisations of one transition (docs/model.md): a
 // section gives one of them. An override (--set, a sweep's grid) of either replaces the other
 // when the file gives it; both in the file, or both overridden, is an error.
 Superseded superseded_parametrisation(const YamlNode& node) {

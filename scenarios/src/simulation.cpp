@@ -16,7 +16,7 @@
 namespace telos::scenarios {
 
 namespace {
-constexpr double kGoalPositionTolerance = 0.02;  // m (SPEC §9)
+constexpr double kGoalPositionTolerance = 0.02;  // m (docs/model.md, "Metrics")
 constexpr double kGoalRotationTolerance = 0.1;   // rad
 constexpr double kClosedGripper = 0.95;          // closure that counts as "closed"
 }  // namespace
@@ -54,7 +54,7 @@ class Perception final : public Component<SimState> {
   void declare_columns(std::vector<TraceColumn>* c) const override {
     for (int i = 1; i <= 6; ++i) {
       c->push_back({"q" + std::to_string(i), "rad",
-                    "joint " + std::to_string(i) + ", physical actuator angle (SPEC §0)"});
+                    "joint " + std::to_string(i) + ", physical actuator angle (docs/robot.md)"});
     }
     c->push_back({"gripper", "", "gripper closure, 0 open to 1 closed"});
     for (const char* axis : {"x", "y", "z"}) {
@@ -233,7 +233,7 @@ class Arbitration final : public Component<SimState> {
     return UpdateStatus::ok();
   }
   void declare_columns(std::vector<TraceColumn>* c) const override {
-    c->push_back({"alpha", "", "blending weight α (SPEC §7); 0 without assistance"});
+    c->push_back({"alpha", "", "blending weight α (docs/model.md); 0 without assistance"});
     c->push_back({"assist_goal", "", "the goal assistance pulls toward (empty without)"});
     twist_columns("ub_", "u_blend, the twist sent to the controller", c);
   }

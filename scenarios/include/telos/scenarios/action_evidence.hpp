@@ -1,5 +1,5 @@
 #pragma once
-// Whether labelled logs can identify RBII-2's rationality index β (SPEC §4.2, §8). β scales only
+// Whether labelled logs can identify RBII-2's rationality index β (docs/model.md). β scales only
 // the action source's log-likelihood −β ā(g); a step tells β apart from another value only when
 // it has an action sample whose angles differ between goals. Logs of idle input, of finger mode
 // only, or of a single such step leave the fitted β at whatever the search started from.

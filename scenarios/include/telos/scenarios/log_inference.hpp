@@ -34,7 +34,7 @@ struct LogInference {
   models::TeleopLog log;
   /// Each step's beliefs: `t,estimator,map,confidence,p_<goal>…`, one row per step and estimator.
   std::string beliefs_csv;
-  /// Every metric per estimator (SPEC §9) against the log's `goal` column; empty without it.
+  /// Every metric per estimator (docs/model.md) against the log's `goal` column; empty without it.
   std::array<std::optional<models::EstimatorMetrics>, models::kEstimatorCount> metrics;
   /// The log's true goal from its first row, then at each row where it changes.
   std::vector<IntentSpan> intent;

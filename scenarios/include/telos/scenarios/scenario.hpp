@@ -27,7 +27,7 @@ struct TrialSettings {
   std::uint64_t seed = 1;      ///< root seed; `telos run --seed` overrides it
 };
 
-/// The `assistance` section: which estimator, if any, drives blending (SPEC §7). δ1–δ3 live in
+/// `assistance` section: which estimator, if any, drives blending (docs/model.md). δ1–δ3 live in
 /// the inference configuration, where the metrics read δ1 too.
 struct AssistanceSettings {
   std::optional<models::EstimatorKind> estimator;  ///< nothing: teleoperation only ("none")
@@ -83,7 +83,7 @@ struct Scenario {
   PlannerSettings planner;
 };
 
-/// The Kinova home configuration of SPEC §0 (rad).
+/// The Kinova home configuration of docs/robot.md, "Kinematics" (rad).
 [[nodiscard]] Joints kinova_home();
 
 /// Reads and checks the scenario at `path` with `overrides` applied. Every problem throws

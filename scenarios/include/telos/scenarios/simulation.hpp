@@ -1,12 +1,12 @@
 #pragma once
-/// @file One trial of a scenario as a tick simulation (DESIGN.md): the kernel composes the arm,
+/// @file A scenario's trial as a tick simulation (docs/design.md): the kernel composes the arm,
 /// its collision world, the operator and its control interface, the autonomy policy, the four
 /// estimators side by side, the assisting estimator's blending, resolved-rate control and the
 /// recorder. Phases, in the kernel's order:
 ///
 ///     perception   FK of the arm → end-effector pose
 ///     operator     operator → raw device signal → interface → (mode, u_h, gripper rate); y_t
-///     autonomy     u_r(g) for every goal (potential field, SPEC §6)
+///     autonomy     u_r(g) for every goal (potential field, docs/model.md)
 ///     estimation   every k-th tick: all four estimators step; metric records appended
 ///     arbitration  α(C) of the assisting estimator, u_blend = (1 − α) u_h + α u_r(g*)
 ///     controller   resolved-rate control of u_blend → joint velocities within limits
@@ -40,7 +40,7 @@
 
 namespace telos::scenarios {
 
-/// Task metrics of one trial (SPEC §9).
+/// Task metrics of one trial (docs/model.md, "Metrics").
 struct TaskMetrics {
   bool completed = false;  ///< the gripper closed within tolerance of the intended goal
   double time_s = 0.0;     ///< first user input to completion (or to the end of the trial)

@@ -10,7 +10,7 @@
 
 namespace telos::scenarios {
 
-/// A subject's fitted rationality (SPEC §8) and other `training.fit` parameters, from its own
+/// A subject's fitted rationality (docs/model.md) and other `training.fit` parameters, from its own
 /// training trials.
 struct SubjectFit {
   double beta_star = 0.0;         ///< β*

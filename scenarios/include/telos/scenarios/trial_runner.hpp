@@ -15,7 +15,7 @@ namespace telos::scenarios {
 struct TrialOutcome {
   std::string status;  ///< e.g. "goal-reached", "time-limit", "failed: <why>"
   /// Every metric as (name, value), in a fixed order for a given scenario: per estimator
-  /// "<estimator>.<metric>" (SPEC §9) and task metrics ("task.time_s", "task.mode_switches", …).
+  /// "<estimator>.<metric>" (docs/model.md) and task ones ("task.time_s", "task.mode_switches", …).
   std::vector<std::pair<std::string, double>> metrics;
 };
 
