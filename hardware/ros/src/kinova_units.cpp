@@ -9,7 +9,7 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
-// SPEC §0: joints 1, 4, 5, 6 are continuous, 2 and 3 bounded.
+// docs/robot.md, "Joints, limits, gripper": joints 1, 4, 5, 6 are continuous, 2 and 3 bounded.
 constexpr std::array<bool, 6> kContinuous = {true, false, false, true, true, true};
 
 double wrap(double a) {

@@ -57,7 +57,7 @@ struct ArmDriverOptions {
   ArmLimits limits;
   double dt_s = 0.01;      ///< driver tick, s
   int watchdog_ticks = 2;  ///< zero velocity when no valid command arrived for this many ticks
-  /// Start pose, rad: Kinova's home pose (SPEC §0).
+  /// Start pose, rad: Kinova's home pose (docs/robot.md, "Kinematics").
   JointArray initial_joints = models::kHomePose;
   double initial_gripper = 0.0;  ///< 0 open .. 1 closed
   /// The arm model; must outlive the driver. Null: a `KinematicPlant` with `limits` (which

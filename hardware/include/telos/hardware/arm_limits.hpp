@@ -33,7 +33,7 @@ struct SafeCommand {
 /// Makes `velocity` and `gripper_rate` safe for `mode`: any NaN/Inf makes the whole command zero
 /// (flag `kNonFinite`); a command beyond the limits is scaled down uniformly, so that its
 /// direction is kept, until it meets them (flag `kClamped`). In Cartesian mode the linear and
-/// angular parts are scaled separately (like SPEC §6). The gripper rate is clamped on its own.
+/// angular parts are scaled separately (as in docs/model.md). The gripper rate is clamped alone.
 [[nodiscard]] SafeCommand make_safe(CommandMode mode, const std::array<double, 6>& velocity,
                                     double gripper_rate, const ArmLimits& limits);
 

@@ -7,7 +7,7 @@
 
 namespace telos::hardware {
 
-/// Which of SPEC §10's devices the input is.
+/// Which of the devices of docs/operator.md the input is.
 enum class InputDeviceKind : std::uint8_t { kJoystick, kSipAndPuff };
 
 /// One evdev absolute axis mapped to a signal in [−1, 1]: `min` → −1, `center` → 0, `max` → +1,
@@ -22,7 +22,7 @@ struct AxisMapping {
   [[nodiscard]] double normalize(std::int32_t value) const;
 };
 
-/// How a device's axes and buttons become SPEC §10's raw signals. Parsed from a small text file
+/// How a device's axes and buttons become raw signals (docs/operator.md). Parsed from a text file
 /// (format in docs/hardware.md):
 ///
 ///     # comment

@@ -5,7 +5,7 @@
 
 namespace telos::hardware {
 
-/// SPEC §10's raw device signals at one instant. Neutral (all zero, released) means no motion.
+/// Raw device signals (docs/operator.md) at one instant. Neutral (zero, released) means no motion.
 struct InputSample {
   double x = 0.0;            ///< joystick forward/back axis, [−1, 1]
   double y = 0.0;            ///< joystick left/right axis, [−1, 1]

@@ -1,5 +1,5 @@
 #pragma once
-/// @file Real-time pacing, separate from stepping (DESIGN.md): the wall clock decides *when* the
+/// @file Real-time pacing, separate from stepping (docs/design.md): the wall clock picks *when* the
 /// next tick runs; `dt` never changes. Tick k is due at `start + (k + slip) * dt`, where `start`
 /// is when the first tick began and `slip` is the number of whole ticks the loop has lost so far.
 ///
@@ -21,7 +21,7 @@
 namespace telos::hardware {
 
 struct PacerOptions {
-  double dt_s = 0.01;  ///< tick length, s (SPEC §1)
+  double dt_s = 0.01;  ///< tick length, s (docs/design.md, "The kernel")
   /// A tick starting later than this after its deadline is an overrun, s.
   double overrun_threshold_s = 0.001;
   /// Stop once the loop has lost more than this many whole ticks in total.

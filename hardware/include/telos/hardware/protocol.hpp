@@ -67,7 +67,7 @@ struct StatePacket {
   std::uint32_t sequence = 0;              ///< strictly increasing per sender, starts at 1
   std::uint32_t command_sequence = 0;      ///< sequence of the command being applied (0: none yet)
   std::int64_t tick_echo = -1;             ///< tick of that command (-1: none yet)
-  std::array<double, 6> joint_angle{};     ///< rad, physical actuator angles (SPEC §0)
+  std::array<double, 6> joint_angle{};     ///< rad, physical actuator angles (docs/robot.md)
   std::array<double, 6> joint_velocity{};  ///< rad/s, being applied now
   double gripper = 0.0;                    ///< 0 open .. 1 closed
   friend bool operator==(const StatePacket&, const StatePacket&) = default;

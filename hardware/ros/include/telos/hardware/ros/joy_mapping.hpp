@@ -24,7 +24,7 @@ struct JoyAxis {
   [[nodiscard]] double normalize(double value) const;
 };
 
-/// How a `/joy` stream's axes and buttons become SPEC §10's raw signals. Parsed from a small
+/// How a `/joy` stream's axes and buttons become raw signals (docs/operator.md). Parsed from a
 /// text file in the style of the evdev mapping (format in docs/ros.md):
 ///
 ///     # comment

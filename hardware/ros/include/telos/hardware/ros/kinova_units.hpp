@@ -37,7 +37,7 @@ struct JointOrder {
 [[nodiscard]] std::optional<JointOrder> find_arm_joints(std::span<const std::string_view> names,
                                                         std::string* why);
 
-/// SPEC §0's joint angles from the driver's positions (rad, the Kinova actuator angles converted
+/// Joint angles (docs/robot.md) from the driver's positions (rad, Kinova actuator angles converted
 /// by the driver): the continuous joints 1, 4, 5, 6 wrapped into [0, 2π) like telos's own
 /// integration; the bounded joints 2, 3 as they are. Nothing if any value is not finite.
 [[nodiscard]] std::optional<std::array<double, 6>> joint_angles_from_driver(

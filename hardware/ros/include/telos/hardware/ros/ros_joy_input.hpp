@@ -9,7 +9,7 @@
 
 namespace telos::hardware::ros {
 
-/// SPEC §10's raw signals from a `sensor_msgs/Joy` topic (joy_node, or a recorded stream). The
+/// Raw signals (docs/operator.md) from a `sensor_msgs/Joy` topic (joy_node, or a recording). The
 /// newest message is the device's state; button presses (release → press) are counted between
 /// polls so a press shorter than a tick is not missed. When its publisher disconnects, or a
 /// message has too few axes or buttons for the mapping, it reads as neutral from then on and

@@ -39,7 +39,7 @@ struct RosbagImport {
 /// Reads the bag and writes the log: a row every 1/`rate_hz` s from the first joint state (and
 /// the first goal message, with a goal topic) to the last joint state, times from the bag's
 /// record times relative to that start. Position and orientation are the MICO's forward
-/// kinematics (SPEC §0) of the newest joint state at or before the row; with `/joy`, each message
+/// kinematics (docs/robot.md) of the newest joint state not after the row; with `/joy`, a message
 /// goes through the mapping and telos's interface model (joystick or Sip-N-Puff, default
 /// speeds) and the row takes the mode and u_h after the newest one; without, u_h is the end
 /// effector's velocity by forward differences to the next row (the last row: from the previous
