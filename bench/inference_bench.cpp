@@ -1,5 +1,5 @@
 // Hot paths of intent inference. Targets (issue 3): the bank's estimators in one step, n = 4 in
-// <= 1 µs and n = 1024 in <= 50 µs (set for the four of SPEC §5; rbii-2-adaptive, which joined
+// <= 1 µs and n = 1024 in <= 50 µs (set for the paper's four; rbii-2-adaptive, which joined
 // later, is timed on its own too); RBII-2 within 2× of a minimal hand-written loop doing the
 // same arithmetic; fit-beta on 20 logs × 3000 steps in <= 2 s; telos fit with two parameters
 // and 5 folds on the same logs in <= 10 s.

@@ -1,4 +1,4 @@
-// One operator + interface step (SPEC §10 interfaces, the simulated operator), closed around a
+// One operator + interface step (docs/operator.md: interfaces, simulated operator), closed around a
 // kinematic end effector, excluding replanning: the reference is planned once before timing and
 // the loop restarts from that snapshot whenever a trial ends.
 #include <benchmark/benchmark.h>

@@ -9,7 +9,7 @@ DATA_DIR holds one folder per round, named <participant>_rNN, each with goals.ya
 (t,x,y,z,vx,vy,vz,goal) and optionally peer.csv (t,estimator,map,confidence,p_<goal>...: the
 beliefs of the system that assisted during the recording, one row per log row). For each
 participant the parameters are fitted on the training rounds only; every number in the table
-is the mean over all test rounds of all participants of that round's metric (SPEC §9 as in
+is the mean over all test rounds of all participants of that round's metric (as in
 docs/model.md: % correct-confident and % incorrect-confident with δ1 = 0.3, log-loss
 −mean log max(p_true, 1e-15)). Prints one Markdown table.
 """

@@ -1,4 +1,4 @@
-// `telos fit-beta`: a user's rationality index β* from their labelled logs (SPEC §8); the
+// `telos fit-beta`: a user's rationality index β* from their labelled logs (docs/model.md); the
 // one-parameter case of `telos fit`, kept with its own output.
 #include <cstdint>
 #include <cstdio>

@@ -121,7 +121,7 @@ void check_device_kind(bool joystick, const std::string& map,
 }
 #endif
 
-/// SPEC §10's raw signal from one evdev sample. A press shorter than a tick still counts.
+/// Raw signal (docs/operator.md) from one evdev sample. A press shorter than a tick still counts.
 telos::models::DeviceSignal to_signal(const hw::InputSample& sample) {
   telos::models::DeviceSignal s;
   s.axes = {sample.x, sample.y, sample.twist};
