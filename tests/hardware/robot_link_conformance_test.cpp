@@ -1,6 +1,6 @@
-// One conformance suite for every RobotLink (STYLE.md rule 7): the UDP link against a plain
-// socket playing the driver on 127.0.0.1, and the in-process link the HIL-loop tests use. A ROS
-// link joins by adding a harness.
+// One conformance suite for every RobotLink (docs/design.md, "Interfaces and conformance"): the UDP
+// link against a plain socket playing the driver on 127.0.0.1, and the in-process link the HIL-loop
+// tests use. A ROS link joins by adding a harness.
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>

@@ -63,7 +63,7 @@ TEST(InferenceSection, ReadsAndChecksInferenceParameters) {
   EXPECT_EQ(config.beta, 3.0);
   EXPECT_EQ(config.subspace, models::ActionSubspace::kFull);
   EXPECT_EQ(config.prior, (std::vector<double>{1, 3}));
-  EXPECT_EQ(config.kappa, 2.0);  // untouched: SPEC §4.1's default
+  EXPECT_EQ(config.kappa, 2.0);  // untouched: the default of docs/model.md
 
   // With 3 goals Δ may be at most (n-1)/n = 2/3; 0.7 is out of range, reported at its line.
   const auto bad = YamlNode::load_string("inference:\n  delta: 0.7\n", "b.yaml");

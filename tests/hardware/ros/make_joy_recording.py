@@ -3,7 +3,7 @@
 telos-joy-replay, in the layout of hardware/ros/mappings/gamepad.joy (x = axes[1], y = axes[0],
 twist = axes[3], mode = buttons[0]; 8 axes, 11 buttons like an Xbox pad under joy_node).
 
-Each trace row's u_h is turned back into the raw axes that produce it (SPEC §10: speed =
+Each trace row's u_h is turned back into the raw axes that produce it (docs/operator.md: speed =
 full speed · sign(a)(|a| − dead zone)/(1 − dead zone)), and a change of the mode column into a
 press of the mode button in that tick. One message per tick, at t = lead-in + tick · dt, after
 --lead-in-s of neutral messages (the replay may start a little before the trial's first tick;

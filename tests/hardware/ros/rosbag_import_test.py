@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """`telos import rosbag` end to end: a bag written with the real rosbag API (make_session_bag.py)
 becomes a log whose positions and orientations match the MICO's forward kinematics computed here
-independently from SPEC §0's DH table, whose commands are the joystick interface's for the /joy
+independently from docs/robot.md's DH table, whose commands are the joystick interface's for /joy
 axes (mode switching on the button press), whose goal follows the /goal topic, and that
 `telos infer` reads. Without /joy, u_h is the forward difference of the rows' poses. A bad bag, a
 missing topic and an unknown goal each fail with one line and exit code 2.
@@ -29,7 +29,7 @@ GOALS = """goals:
 
 
 def mico_fk(q):
-    """Classic DH of the MICO (SPEC §0): end-effector position and rotation matrix."""
+    """Classic DH of the MICO (docs/robot.md): end-effector position and rotation matrix."""
     d1, d2, d3, d4, d5, d6, e2 = 0.2755, 0.29, 0.1233, 0.0741, 0.0741, 0.160, 0.0070
     aa = math.radians(30.0)
     k = math.sin(aa) / math.sin(2 * aa)
@@ -93,7 +93,7 @@ class RosbagImport(unittest.TestCase):
         self.assertEqual(header, "t,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,mode,goal".split(","))
         self.assertEqual(len(rows), 31)  # 0 .. 3 s at 10 Hz
         x, tw = float(np.float32(0.8)), float(np.float32(0.4))  # Joy axes are float32
-        c = [(x - 0.05) / 0.95, 0.0, -(tw - 0.05) / 0.95]  # dead zone 0.05 (SPEC §10)
+        c = [(x - 0.05) / 0.95, 0.0, -(tw - 0.05) / 0.95]  # dead zone 0.05 (docs/operator.md)
         for k, row in enumerate(rows):
             t = k / 10.0
             self.assertAlmostEqual(float(row["t"]), t, places=12)

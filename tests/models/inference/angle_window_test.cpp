@@ -37,7 +37,7 @@ TEST(AngleWindow, MeansTheSamplesOfTheLastWindow) {
   EXPECT_TRUE(w.empty());
 }
 
-// SPEC §4.2: membership of (t − W, t] is decided with a tolerance of 1e-9 s. With step times
+// docs/model.md: membership of (t − W, t] is decided with a tolerance of 1e-9 s. With step times
 // t = tick · dt at exact multiples of the inference step, t − t_s for a sample W old rounds to
 // either side of W; the window must still hold exactly W · rate samples once full.
 TEST(AngleWindow, HoldsExactlyTwentySamplesAtTenHertzTicks) {

@@ -1,5 +1,5 @@
 // The estimators as one family: a conformance property every estimator must meet, the
-// change-of-intent behaviour of SPEC §5, and the bank's configuration checks.
+// change-of-intent behaviour of docs/model.md's baselines, and the bank's configuration checks.
 #include "telos/models/inference/estimator_bank.hpp"
 
 #include <gtest/gtest.h>
@@ -81,7 +81,7 @@ RC_GTEST_PROP(EstimatorConformance, EveryEstimatorKeepsAValidBelief, ()) {
   }
 }
 
-// The operator heads for A for 4 s, then for B (SPEC §5, the paper's Fig. 6–7 behaviour).
+// The operator heads for A for 4 s, then for B (docs/model.md, "Baselines"; the paper's Fig. 6–7).
 // Memory's score depends on progress from the start, |p_s − p_g| − |p_t − p_g|, and with
 // λ = 100/m it stays sure of A until the end effector is nearer B than A; RBII-2 reads the
 // commands, which now point at B, and recovers within about a second and a half.

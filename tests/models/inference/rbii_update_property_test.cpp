@@ -1,4 +1,4 @@
-// Invariants of the belief, the transition and the RBII update (SPEC §2–§3), for random goal
+// Invariants of the belief, the transition and the RBII update (docs/model.md), for random goal
 // counts, Δ in range and random log-likelihood sequences with extremes.
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>

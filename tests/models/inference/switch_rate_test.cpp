@@ -1,4 +1,4 @@
-// The switch rate of SPEC §3: Δ(Δt) = (n−1)/n · (1 − exp(−h·Δt·n/(n−1))), per step from its own Δt.
+// Switch rate (docs/model.md): Δ(Δt) = (n−1)/n · (1 − exp(−h·Δt·n/(n−1))), per step from its Δt.
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 

@@ -1,5 +1,5 @@
 // Hand-worked logs of a few steps through each estimator. Every expected number is derived in
-// the comments from SPEC §3–§5; the literals are those expressions evaluated in double.
+// the comments from docs/model.md's formulas; the literals are those expressions in double.
 #include <gtest/gtest.h>
 
 #include <cmath>

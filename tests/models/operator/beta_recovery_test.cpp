@@ -1,4 +1,4 @@
-// β recovery: fitting RBII-2's β (SPEC §8) on the simulated operator's own trials. On the joystick
+// β recovery: fitting RBII-2's β (docs/model.md) on the simulated operator's runs. On the joystick
 // β* grows strictly with the operator's β_true; on the Sip-N-Puff a 1-D command carries only a
 // sign, so β* saturates once wrong signs become rare (1 / (1 + e^{2π}) = 0.0019 at β_true = 2).
 // β* / β_true is not 1 (docs/operator.md says why); the tests print it.
@@ -34,7 +34,7 @@ double fitted_beta(const ControlInterface& interface, double beta_true, int tria
   config.intent = intent;
   const SimulatedOperator op(config);
   const StraightLineProvider lines;
-  const InferenceConfig inference;  // SPEC defaults: Δ = 0.1, κ = 2, W = 2 s
+  const InferenceConfig inference;  // the defaults of docs/model.md: Δ = 0.1, κ = 2, W = 2 s
   BetaObjective objective(inference, config.goals.size());
   std::vector<Twist> autonomy(config.goals.size());
   StepFeatures features;
@@ -60,7 +60,7 @@ double fitted_beta(const ControlInterface& interface, double beta_true, int tria
       arm.integrate(rec.outputs[t], 0.01);
     }
   }
-  // A range wider than SPEC's [0, 20] so that no β* sits on the boundary.
+  // A range wider than the default [0, 20] (docs/model.md) so that no β* sits on the boundary.
   return fit_beta_grid(objective, 0.0, 40.0, 0.1).beta;
 }
 

@@ -1,5 +1,5 @@
-// The 3-axis joystick (SPEC §10): dead zone 0.05, speeds 0.15 m/s and 0.5 rad/s, a button that
-// cycles translation → wrist → finger on its rising edge.
+// The 3-axis joystick (docs/operator.md): dead zone 0.05, speeds 0.15 m/s and 0.5 rad/s, a button
+// that cycles translation → wrist → finger on its rising edge.
 #include "telos/models/operator/joystick_interface.hpp"
 
 #include <gmock/gmock.h>

@@ -1,4 +1,4 @@
-// The Sip-N-Puff (SPEC §10): |p| < 0.002 nothing, [0.002, 0.3) soft, [0.3, 0.5) dead band,
+// The Sip-N-Puff (docs/operator.md): |p| < 0.002 nothing, [0.002, 0.3) soft, [0.3, 0.5) dead band,
 // [0.5, 1] hard; soft moves, hard switches and locks until the signal returns to nothing.
 #include "telos/models/operator/sip_n_puff_interface.hpp"
 

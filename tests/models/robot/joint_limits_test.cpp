@@ -14,7 +14,7 @@ namespace {
 using std::numbers::pi;
 
 TEST(JointLimits, DefaultsAreKinovas) {
-  // SPEC §0: 36°/s = 0.628319 rad/s on j1–j3, 48°/s = 0.837758 rad/s on j4–j6;
+  // docs/robot.md: 36°/s = 0.628319 rad/s on j1–j3, 48°/s = 0.837758 rad/s on j4–j6;
   // j2 ∈ [50°, 310°] = [0.872665, 5.410521], j3 ∈ [35°, 325°] = [0.610865, 5.672320].
   const JointLimits l;
   EXPECT_NEAR(l.max_speed[0], 0.628319, 1e-6);

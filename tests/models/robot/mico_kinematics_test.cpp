@@ -14,7 +14,7 @@ namespace {
 using std::numbers::pi;
 
 TEST(MicoKinematics, KinovaHomePoseMatchesSpecToOneMillimetre) {
-  // SPEC §0 check value: home q = (4.80469, 2.92482, 1.002, 4.20319, 1.4458, 1.3233) puts the
+  // docs/robot.md check value: home q = (4.80469, 2.92482, 1.002, 4.20319, 1.4458, 1.3233) puts the
   // end effector at (0.2149, -0.2036, 0.4187) m.
   const MicoKinematics k;
   const Joints q = (Joints() << 4.80469, 2.92482, 1.002, 4.20319, 1.4458, 1.3233).finished();

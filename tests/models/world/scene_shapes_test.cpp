@@ -58,7 +58,7 @@ TEST(SceneShapes, SceneBodiesAreTheTableThenEveryObjectAsTheSceneHoldsThem) {
 }
 
 TEST(SceneShapes, HandBoxSitsATenthOfAMetreBehindTheEndEffectorStraightUp) {
-  // Arm straight up (SPEC §0): the end effector is at (0, 0.0671, 0.9771) m; the hand box spans
+  // Straight up (docs/robot.md): the end effector is at (0, 0.0671, 0.9771) m; the hand box spans
   // 0.12 m from joint 6, which is D6 = 0.16 m behind the end effector, so its centre is
   // 0.16 − 0.06 = 0.10 m behind it along the hand axis.
   const CollisionModel model(Scene{});
