@@ -16,6 +16,15 @@ endforeach()
 # No global, implementation-defined or clock-seeded randomness anywhere in our sources.
 add_test(NAME lint.no_global_randomness
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint_randomness.sh ${PROJECT_SOURCE_DIR})
+# The source tree stands alone too: its comments cite the repository's docs, never a file outside
+# it or a machine path; and the lint fails, naming file:line, on each kind planted in small trees.
+add_test(NAME lint.sources_stand_alone
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint_docs.sh --sources ${PROJECT_SOURCE_DIR})
+add_test(NAME lint.sources_stand_alone_self_check
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/lint_docs_test.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/lint_docs.sh)
+set_tests_properties(lint.sources_stand_alone_self_check PROPERTIES
+                     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120)
 # README.md and docs/ stand alone: no references to files outside the repository, no machine paths.
 add_test(NAME lint.docs_stand_alone
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint_docs.sh ${PROJECT_SOURCE_DIR})
