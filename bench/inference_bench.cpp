@@ -1,5 +1,5 @@
 // Hot paths of intent inference. Targets: the bank's estimators in one step, n = 4 in <= 1 µs
-// and n = 1024 in <= 50 µs (set for the four of SPEC §5; rbii-2-adaptive, which joined later,
+// and n = 1024 in <= 50 µs (set for the paper's four; rbii-2-adaptive, which joined later,
 // is timed on its own too; 25 µs was asked later, see BM_TranscendentalFloor for why the four
 // cannot reach it with bit-identical results); RBII-2 within 2× (later 1.5×) of a minimal
 // hand-written loop doing the same arithmetic; fit-beta on 20 logs × 3000 steps in <= 2 s;
@@ -85,7 +85,7 @@ void BM_BankStepPaperFour(benchmark::State& st) {
 }
 BENCHMARK(BM_BankStepPaperFour)->ArgName("goals")->RangeMultiplier(4)->Range(1, 4096);
 
-// The shared features alone (SPEC §4): a distance and an action angle per goal.
+// The shared features alone (docs/model.md): a distance and an action angle per goal.
 void BM_StepFeatures(benchmark::State& st) {
   const auto n = static_cast<std::size_t>(st.range(0));
   const Workload w = workload(n);

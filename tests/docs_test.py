@@ -57,7 +57,7 @@ class DocsLint(unittest.TestCase):
         # Assembled so that this file's own text holds none of them whole.
         s, d, w, h = "SP" + "EC", "DES" + "IGN", "/wo" + "rk/", "/ho" + "me/"
         cases = [f"as {s} §3 says", f"see {d}.md", f"the {s}.md", "in pap" + "er.md",
-                 "../sha" + "red/DEPENDENCIES.md", f"{w}shared/x", f"cat {h}me/notes",
+                 "../sha" + "red/DEPEND" + "ENCIES.md", f"{w}shared/x", f"cat {h}me/notes",
                  "(/ro" + "ot/x)", "at /mn" + "t/data"]
         for text in cases:
             with self.subTest(text=text):

@@ -239,14 +239,14 @@ def check(root):
 class SelfTest(unittest.TestCase):
     """The checker on a small tree: clean, then with one fault at a time."""
 
-    DESIGN = ("| target | folder | links |\n|---|---|---|\n"
+    DESIGN_TABLE = ("| target | folder | links |\n|---|---|---|\n"
               "| `telos::core` | `core/` | — |\n"
               "| `telos::models` | `models/` | core |\n")
 
     def tree(self, files):
         self.dir = tempfile.TemporaryDirectory()
         base = {
-            "docs/design.md": self.DESIGN,
+            "docs/design.md": self.DESIGN_TABLE,
             "core/CMakeLists.txt": "telos_library(core SOURCES src/a.cpp DEPS Eigen3::Eigen)\n",
             "core/include/telos/core/a.hpp": "#pragma once\n",
             "core/src/a.cpp": '#include "telos/core/a.hpp"\n',
@@ -271,12 +271,12 @@ class SelfTest(unittest.TestCase):
         self.assertEqual(self.tree({}), [])
 
     def test_a_dependency_the_table_lacks(self):
-        p = self.tree({"docs/design.md": self.DESIGN.replace("| core |", "| — |")})
+        p = self.tree({"docs/design.md": self.DESIGN_TABLE.replace("| core |", "| — |")})
         self.assertEqual(len(p), 1)
         self.assertIn("telos::models links ['core'] in CMake but [] in docs/design.md", p[0])
 
     def test_a_library_the_table_lacks_and_a_row_cmake_lacks(self):
-        p = self.tree({"docs/design.md": self.DESIGN.replace("telos::models", "telos::model")})
+        p = self.tree({"docs/design.md": self.DESIGN_TABLE.replace("telos::models", "telos::model")})
         self.assertTrue(any("telos::models is missing" in x for x in p), p)
         self.assertTrue(any("telos::model, which CMake does not define" in x for x in p), p)
 
@@ -300,7 +300,7 @@ class SelfTest(unittest.TestCase):
     def test_a_cycle(self):
         p = self.tree({
             "core/CMakeLists.txt": "telos_library(core SOURCES src/a.cpp DEPS telos::models)\n",
-            "docs/design.md": self.DESIGN.replace("| `core/` | — |", "| `core/` | models |")})
+            "docs/design.md": self.DESIGN_TABLE.replace("| `core/` | — |", "| `core/` | models |")})
         self.assertEqual(p, ["dependency cycle: core -> models -> core"])
 
     def test_an_optional_include(self):

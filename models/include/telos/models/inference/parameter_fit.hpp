@@ -49,8 +49,8 @@ void set_fit_parameter(InferenceConfig* config, std::string_view key, double val
 [[nodiscard]] EstimatorKind default_fit_estimator(std::span<const std::string> keys);
 
 /// Labelled logs and one estimator's mean log-loss over any subset of them for any
-/// configuration (SPEC §8, generalised from β to several parameters and to every probabilistic
-/// estimator; RBII-2 by default). The β-, κ- and Δ-free features of every step are computed
+/// configuration (docs/model.md, `telos fit`: the β fit generalised to several parameters and
+/// to every probabilistic estimator; RBII-2 by default). The β-, κ- and Δ-free features of every step are computed
 /// once. For RBII-2 an evaluation redoes the moving average only when the window differs from
 /// the one the logs were added with; the other estimators are run step by step. An evaluation
 /// gives bit for bit the log-loss the estimator of an `EstimatorBank` with that configuration

@@ -5,7 +5,8 @@
 
 namespace telos::models {
 
-/// How close the end effector must be to a goal pose for the task to count as done (SPEC §9).
+/// How close the end effector must be to a goal pose for the task to count as done
+/// (docs/model.md, "Metrics").
 struct TaskTolerance {
   double position_m = 0.02;
   double rotation_rad = 0.1;
@@ -20,7 +21,7 @@ struct TaskTolerance {
 /// object stops short of fully closed, so "closed" is 95 %, not 100 %.
 inline constexpr double kClosedGripper = 0.95;
 
-/// SPEC §9's task completion, the one definition of "done" (a simulated trial, hardware in the
+/// Task completion (docs/model.md, "Metrics"), the one definition of "done" (a simulated trial, hardware in the
 /// loop and the operator tests all ask this): the gripper is closed (`gripper_closure >=
 /// kClosedGripper`) while the end effector is within `tolerance` of the intended goal's pose.
 [[nodiscard]] bool task_complete(const Pose& ee, const Pose& intended_goal, double gripper_closure,

@@ -35,7 +35,7 @@ struct LogInference {
   /// Each step's beliefs: `t,estimator,map,confidence,p_<goal>…,beta_mean`, one row per step and
   /// estimator; `beta_mean` (rbii-2-adaptive's posterior mean of β) is empty on the other rows.
   std::string beliefs_csv;
-  /// Every metric per estimator (SPEC §9) against the log's `goal` column; empty without it.
+  /// Every metric per estimator (docs/model.md) against the log's `goal` column; empty without it.
   std::array<std::optional<models::EstimatorMetrics>, models::kEstimatorCount> metrics;
   /// The log's true goal from its first row, then at each row where it changes.
   std::vector<IntentSpan> intent;

@@ -9,7 +9,7 @@
 ///     perception   tick         FK of the sensed arm → end-effector pose
 ///     operator     teleop       teleop_step: operator → raw device signal → interface →
 ///                               (mode, u_h, gripper rate); y_t
-///     autonomy     tick         u_r(g) for every goal (potential field, SPEC §6)
+///     autonomy     tick         u_r(g) for every goal (potential field, docs/model.md)
 ///     estimation   estimation   every k-th tick: all four estimators step; metric records
 ///     arbitration  tick         α(C) of the assisting estimator, u_blend = (1 − α) u_h + α u_r(g*)
 ///     controller   tick         resolved-rate control of u_blend → joint velocities within limits
@@ -42,7 +42,7 @@
 
 namespace telos::scenarios {
 
-/// Task metrics of one trial (SPEC §9).
+/// Task metrics of one trial (docs/model.md, "Metrics").
 struct TaskMetrics {
   bool completed = false;  ///< the gripper closed within tolerance of the intended goal
   double time_s = 0.0;     ///< first user input to completion (or to the end of the trial)

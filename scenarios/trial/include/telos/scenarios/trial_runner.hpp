@@ -17,7 +17,7 @@ namespace telos::scenarios {
 struct TrialOutcome {
   TrialStatus status;  ///< how the trial ended (trial_status.hpp)
   /// Every metric as (name, value), in a fixed order for a given scenario: per estimator
-  /// "<estimator>.<metric>" (SPEC §9) and task metrics ("task.time_s", "task.mode_switches", …).
+  /// "<estimator>.<metric>" (docs/model.md) and task ones ("task.time_s", "task.mode_switches", …).
   std::vector<std::pair<std::string, double>> metrics;
 };
 
