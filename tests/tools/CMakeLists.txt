@@ -61,7 +61,7 @@ add_test(NAME cli.hil
 add_test(NAME cli.hil_live_status
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hil_live_status_test.py
                  $<TARGET_FILE:telos> $<TARGET_FILE:telos-fake-arm> ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.hil_live_status PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1"
+set_tests_properties(cli.hil_live_status PROPERTIES RUN_SERIAL ON ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1"
                                                     TIMEOUT 60)
 add_test(NAME cli.hil_move_and_guard
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_start_test.sh $<TARGET_FILE:telos>

@@ -116,7 +116,9 @@ class LiveStatus(unittest.TestCase):
             self.assertEqual(timing["status"], "completed")
             within = "within the 5 % allowed" in closing[0]
             self.assertEqual("overrun" in timing["faults"], not within, closing[0])
-            self.assertEqual("faults: overrun" in closing[0], not within, closing[0])
+            faults = re.search(r"; faults: ([a-z-, ]+);", closing[0])
+            listed = faults.group(1).split(", ") if faults else []
+            self.assertEqual("overrun" in listed, not within, closing[0])
 
 
 if __name__ == "__main__":

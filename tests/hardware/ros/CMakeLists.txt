@@ -47,5 +47,6 @@ foreach(case match silent dead master joy bad)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros_hil_cli_test.sh ${case} $<TARGET_FILE:telos>
                    $<TARGET_FILE:telos-fake-kinova-driver> $<TARGET_FILE:telos-joy-replay>
                    ${PROJECT_SOURCE_DIR})
-  set_tests_properties(ros.hil_cli.${case} PROPERTIES TIMEOUT 90)
+  # Paced in real time: alone, so other tests cannot make them lose ticks.
+  set_tests_properties(ros.hil_cli.${case} PROPERTIES TIMEOUT 90 RUN_SERIAL ON)
 endforeach()
