@@ -32,6 +32,8 @@ BOXES = {
         "idle_rate_per_s": (0.0, 1.5),
         "idle_median_s": (0.2, 4.0),
         "release_angle_rad": (0.0, 1.0),
+        "rim_push": (0.0, 1.0),
+        "rim_gain": (1.0, 1.25),
     },
     "correlated": {
         "correlation_time_s": (0.1, 2.0),
@@ -41,6 +43,8 @@ BOXES = {
         "idle_rate_per_s": (0.0, 1.5),
         "idle_median_s": (0.2, 4.0),
         "release_angle_rad": (0.0, 1.0),
+        "rim_push": (0.0, 1.0),
+        "rim_gain": (1.0, 1.25),
     },
 }
 
@@ -65,8 +69,8 @@ def main():
     parser.add_argument("--model", choices=sorted(BOXES), required=True)
     parser.add_argument("--telos", default="build/default/tools/telos")
     parser.add_argument("--scenario", default="scenarios/realism/cr5-layout.yaml")
-    parser.add_argument("--candidates", type=int, default=24)
-    parser.add_argument("--refine", type=int, default=2)
+    parser.add_argument("--candidates", type=int, default=60)
+    parser.add_argument("--refine", type=int, default=3)
     parser.add_argument("--trials", type=int, default=30)
     parser.add_argument("--seed", type=int, default=7)
     parser.add_argument("--out", required=True)

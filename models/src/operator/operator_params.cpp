@@ -17,7 +17,7 @@ struct Field {
   double OperatorParams::*member;
 };
 
-constexpr std::array<Field, 32> kFields = {{
+constexpr std::array<Field, 34> kFields = {{
     {"operator.beta_true", &OperatorParams::beta_true},
     {"operator.reaction_delay_s", &OperatorParams::reaction_delay_s},
     {"operator.tremor_sd", &OperatorParams::tremor_sd},
@@ -50,6 +50,8 @@ constexpr std::array<Field, 32> kFields = {{
     {"operator.one_axis_at_a_time", &OperatorParams::one_axis_at_a_time},
     {"operator.release_angle_rad", &OperatorParams::release_angle_rad},
     {"operator.square_gate", &OperatorParams::square_gate},
+    {"operator.rim_push", &OperatorParams::rim_push},
+    {"operator.rim_gain", &OperatorParams::rim_gain},
 }};
 
 constexpr std::array<std::string_view, kFields.size()> kKeys = [] {
@@ -189,6 +191,12 @@ void OperatorParams::validate_model_params(std::string_view source) const {
   check(idle_median_s, "operator.idle_median_s", B::kPositive, source);
   check(idle_log_sd, "operator.idle_log_sd", B::kNonNegative, source, 3.0);
   check(release_angle_rad, "operator.release_angle_rad", B::kNonNegative, source, std::numbers::pi);
+  check(rim_push, "operator.rim_push", B::kNonNegative, source, 1.0);
+  if (!(rim_gain >= 1.0 && rim_gain <= std::numbers::sqrt2)) {
+    throw InputError(InputLocation(std::string(source)),
+                     "operator.rim_gain: expected a value in [1, 1.4142], got " +
+                         detail::format_double(rim_gain));
+  }
   if (square_gate != 0.0 && square_gate != 1.0) {
     throw InputError(InputLocation(std::string(source)),
                      "operator.square_gate: expected 0 or 1, got " +

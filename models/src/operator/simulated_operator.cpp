@@ -16,6 +16,14 @@ namespace telos::models {
 
 namespace {
 
+/// A stick pushed to its round rim along the unit `direction`, read by axes that saturate at ±1:
+/// clamp(g · direction) with g uniform in [1, max_gain] per push (1: at full speed; √2: a full
+/// square on diagonals).
+SmallVec rim_command(const SmallVec& direction, double max_gain, RandomStream& rng) {
+  const double gain = max_gain > 1.0 ? rng.uniform(1.0, max_gain) : 1.0;
+  return (gain * direction).cwiseMax(-1.0).cwiseMin(1.0);
+}
+
 Clock make_clock(double dt_s, const std::string& source) {
   if (!std::isfinite(dt_s) || dt_s <= 0.0) {
     throw InputError(InputLocation(source), "dt_s: expected a finite positive tick length, got " +
@@ -273,7 +281,13 @@ DeviceSignal SimulatedOperator::move(const ControlInterface& interface, ControlM
       submovement_.command(active, want, interface.speeds(), hesitation_, &state->model, rng);
   const double deflection = c.norm();
   if (deflection <= 0.0) return {};
-  if (interface.proportional()) return interface.move_signal(active, c);
+  if (interface.proportional()) {
+    const OperatorParams& p = config_.params;
+    if (p.rim_push > 0.0 && rng.bernoulli(p.rim_push)) {
+      return interface.move_signal(active, rim_command(c / deflection, p.rim_gain, rng));
+    }
+    return interface.move_signal(active, c);
+  }
   // On/off input: pulses whose duty is the deflection.
   state->pulse_accumulator += deflection;
   if (state->pulse_accumulator < 1.0) return {};
@@ -315,6 +329,9 @@ DeviceSignal SimulatedOperator::drawn_command(const ControlInterface& interface,
   if (p.magnitude_noise_sd > 0.0) {
     deflection = std::clamp(deflection * (1.0 + p.magnitude_noise_sd * rng.normal()), 0.0, 1.0);
   }
+  // Pushed to the rim, whatever the wanted speed and the magnitude noise.
+  const bool at_rim =
+      interface.proportional() && p.rim_push > 0.0 && rng.bernoulli(p.rim_push);
   if (!interface.proportional()) {
     // On/off input: pulses whose duty is the deflection.
     state->pulse_accumulator += deflection;
@@ -335,6 +352,7 @@ DeviceSignal SimulatedOperator::drawn_command(const ControlInterface& interface,
     direction = SmallVec::Zero(c.size());
     direction[axis] = drawn[0];
   }
+  if (at_rim) return interface.move_signal(active, rim_command(direction, p.rim_gain, rng));
   // A gamepad's axes saturate separately: the push is measured on the largest axis.
   if (p.square_gate != 0.0 && interface.proportional()) {
     const double largest = direction.cwiseAbs().maxCoeff();

@@ -319,6 +319,95 @@ TEST(Hesitation, ASquareGatePushesTheLargestAxisToTheDeflection) {
               ThrowsMessage<InputError>(HasSubstr("operator.square_gate: expected 0 or 1")));
 }
 
+// The share of moving commands at the rim (speed at least full speed, 0.15 m/s), the fastest
+// command, and the outputs.
+struct RimShare {
+  double share = 0.0;
+  double top_speed = 0.0;
+  std::vector<InterfaceOutput> outputs;
+};
+
+RimShare rim_share(OperatorModel model, double rim_push, std::uint64_t seed) {
+  // A goal 20 m ahead with a gain so low that the wanted deflection is ~0.13: without rim pushes
+  // no command reaches the rim.
+  SimulatedOperatorConfig c = quiet_config(model, 20.0);
+  c.params.look_ahead_m = 100.0;
+  c.params.gain_per_s = 0.001;
+  c.params.direction_error_sd_rad = 0.3;
+  c.params.beta_true = 10.0;
+  c.params.square_gate = 1.0;
+  c.params.rim_push = rim_push;
+  c.params.rim_gain = 1.1;
+  const auto rec = testing::run_trial(SimulatedOperator(c), JoystickInterface(),
+                                      StraightLineProvider(), testing::scene_start(), seed, 2000);
+  int moving = 0;
+  int full = 0;
+  double top = 0.0;
+  for (const InterfaceOutput& u : rec.outputs) {
+    const Vec3 v = u.twist.head<3>();
+    if (v.isZero(0.0)) continue;
+    ++moving;
+    if (v.norm() >= 0.15 - 1e-9) ++full;
+    top = std::max(top, v.norm());
+  }
+  return {moving > 0 ? static_cast<double>(full) / moving : -1.0, top, rec.outputs};
+}
+
+TEST(Hesitation, RimPushesMatchTheirConfiguredShare) {
+  // Bernoulli(rim_push) per moving command over ~2000 moving ticks (seed 3): the share at full
+  // speed is within 0.04 (four binomial s.d. at 0.5) of the configured probability, for each
+  // model; 0 keeps every command below the rim and 1 puts every one at it. With rim_gain 1.1 no
+  // command is faster than 1.1 × full speed (an axis at 1, the other at most √(1.1² − 1) = 0.46).
+  for (const OperatorModel model : {OperatorModel::kBoltzmann, OperatorModel::kCorrelated}) {
+    const auto name = operator_model_name(model);
+    EXPECT_EQ(rim_share(model, 0.0, 3).share, 0.0) << name;
+    for (const double q : {0.3, 0.8}) EXPECT_NEAR(rim_share(model, q, 3).share, q, 0.04) << name;
+    const RimShare all = rim_share(model, 1.0, 3);
+    EXPECT_EQ(all.share, 1.0) << name;
+    EXPECT_LE(all.top_speed, 0.165 + 1e-9) << name;
+    EXPECT_GT(all.top_speed, 0.151) << name;
+  }
+  EXPECT_EQ(rim_share(OperatorModel::kSubmovement, 1.0, 3).share, 1.0);
+  SimulatedOperatorConfig c = quiet_config(OperatorModel::kBoltzmann, 20.0);
+  c.params.rim_gain = 0.9;
+  EXPECT_THAT([&] { (void)SimulatedOperator(c); },
+              ThrowsMessage<InputError>(HasSubstr("operator.rim_gain: expected a value in [1")));
+}
+
+TEST(Hesitation, RimPushesAreDeterministicAndKeepTheDirection) {
+  // Same seed: the same outputs bit for bit; another seed: other outputs. A rim push rescales the
+  // command and keeps its direction: the mean angle between the command and the goal's direction
+  // (+x) is within 25 % of the one without rim pushes (correlated model, seeds 5).
+  const RimShare a = rim_share(OperatorModel::kCorrelated, 0.6, 5);
+  const RimShare b = rim_share(OperatorModel::kCorrelated, 0.6, 5);
+  const RimShare other = rim_share(OperatorModel::kCorrelated, 0.6, 6);
+  ASSERT_EQ(a.outputs.size(), b.outputs.size());
+  bool differs = false;
+  for (std::size_t i = 0; i < a.outputs.size(); ++i) {
+    EXPECT_EQ(a.outputs[i].twist, b.outputs[i].twist) << i;
+    differs = differs || a.outputs[i].twist != other.outputs[i].twist;
+  }
+  EXPECT_TRUE(differs);
+  const auto mean_angle = [](const std::vector<InterfaceOutput>& outputs) {
+    double sum = 0.0;
+    int n = 0;
+    for (const InterfaceOutput& u : outputs) {
+      const Vec3 v = u.twist.head<3>();
+      if (v.isZero(0.0)) continue;
+      sum += std::acos(std::clamp(v.x() / v.norm(), -1.0, 1.0));
+      ++n;
+    }
+    return sum / n;
+  };
+  const double without = mean_angle(rim_share(OperatorModel::kCorrelated, 0.0, 5).outputs);
+  EXPECT_GT(without, 0.1);
+  EXPECT_NEAR(mean_angle(a.outputs), without, 0.25 * without);
+  SimulatedOperatorConfig c = quiet_config(OperatorModel::kBoltzmann, 20.0);
+  c.params.rim_push = 1.5;
+  EXPECT_THAT([&] { (void)SimulatedOperator(c); },
+              ThrowsMessage<InputError>(HasSubstr("operator.rim_push")));
+}
+
 TEST(OperatorModelParams, ModelsAreKnownByTheirNames) {
   EXPECT_EQ(parse_operator_model("submovement"), OperatorModel::kSubmovement);
   EXPECT_EQ(parse_operator_model("gaussian"), std::nullopt);

@@ -46,7 +46,7 @@ TEST(OperatorParams, SetOverridesOneValueByKeyWithOrWithoutPrefix) {
   EXPECT_THAT([&] { p.set("reaction_delay", 1.0, InputLocation("s.yaml", 9)); },
               ThrowsMessage<InputError>(HasSubstr(
                   "\"reaction_delay\": expected one of beta_true, reaction_delay_s, tremor_sd")));
-  EXPECT_EQ(OperatorParams::keys().size(), 32u);
+  EXPECT_EQ(OperatorParams::keys().size(), 34u);
   for (const auto key : OperatorParams::keys()) EXPECT_NO_THROW(p.set(key, 0.05, {})) << key;
 }
 

@@ -53,6 +53,14 @@ struct OperatorParams {
   /// 1: the joystick's axes saturate separately (a gamepad): the `boltzmann` and `correlated`
   /// commands push their largest axis to the deflection, so a diagonal is faster than an axis.
   double square_gate = 0.0;
+  /// Probability that a moving joystick command is pushed to the stick's rim (every model):
+  /// whatever the wanted speed and the magnitude noise, the drawn direction u (unit) becomes the
+  /// axes clamp(g · u, −1, 1), g uniform in [1, rim_gain] per push, skipping the square gate
+  /// (0: never, today's behaviour).
+  double rim_push = 0.0;
+  /// How far past an axis's saturation a push reaches at most, in [1, √2]: 1 puts every rim push
+  /// at full speed, √2 lets a diagonal reach both axes' ends (a full square).
+  double rim_gain = 1.0;
 
   /// Fewer errors, little tremor: a person without motor impairment on first use.
   [[nodiscard]] static OperatorParams novice();
