@@ -27,12 +27,14 @@ groups:
       switch_time_joystick_s: {normal: [0.3, 0.05], range: [0.15, 0.6]}
       switch_time_sip_n_puff_s: {normal: [0.6, 0.1], range: [0.3, 1.2]}
       # The calibrated correlated model (docs/realism.md), spread between subjects:
-      correlation_time_s: {lognormal: [1.5, 0.3], range: [0.3, 6.0]}
-      direction_error_sd_rad: {lognormal: [0.58, 0.3], range: [0.15, 1.5]}
-      idle_rate_per_s: {lognormal: [0.25, 0.5], range: [0.02, 2.0]}
-      idle_median_s: {lognormal: [1.7, 0.4], range: [0.3, 6.0]}
+      correlation_time_s: {lognormal: [2.0, 0.3], range: [0.4, 8.0]}
+      direction_error_sd_rad: {lognormal: [0.67, 0.3], range: [0.15, 1.5]}
+      idle_rate_per_s: {lognormal: [0.65, 0.5], range: [0.05, 4.0]}
+      idle_median_s: {lognormal: [0.86, 0.4], range: [0.2, 4.0]}
       idle_log_sd: 0.8
-      release_angle_rad: {normal: [0.3, 0.1], range: [0.0, 0.8]}
+      release_angle_rad: {normal: [0.31, 0.1], range: [0.0, 0.8]}
+      rim_push: {normal: [0.29, 0.1], range: [0.0, 1.0]}
+      rim_gain: 1.15
       square_gate: 1
   - name: end-user
     profile: end-user
@@ -45,12 +47,14 @@ groups:
       switch_time_joystick_s: {normal: [0.45, 0.08], range: [0.2, 0.9]}
       switch_time_sip_n_puff_s: {normal: [0.9, 0.15], range: [0.45, 1.8]}
       # The calibrated correlated model (docs/realism.md), spread between subjects:
-      correlation_time_s: {lognormal: [1.5, 0.3], range: [0.3, 6.0]}
-      direction_error_sd_rad: {lognormal: [0.58, 0.3], range: [0.15, 1.5]}
-      idle_rate_per_s: {lognormal: [0.25, 0.5], range: [0.02, 2.0]}
-      idle_median_s: {lognormal: [1.7, 0.4], range: [0.3, 6.0]}
+      correlation_time_s: {lognormal: [2.0, 0.3], range: [0.4, 8.0]}
+      direction_error_sd_rad: {lognormal: [0.67, 0.3], range: [0.15, 1.5]}
+      idle_rate_per_s: {lognormal: [0.65, 0.5], range: [0.05, 4.0]}
+      idle_median_s: {lognormal: [0.86, 0.4], range: [0.2, 4.0]}
       idle_log_sd: 0.8
-      release_angle_rad: {normal: [0.3, 0.1], range: [0.0, 0.8]}
+      release_angle_rad: {normal: [0.31, 0.1], range: [0.0, 0.8]}
+      rim_push: {normal: [0.29, 0.1], range: [0.0, 1.0]}
+      rim_gain: 1.15
       square_gate: 1
 # Every claim's verdict is also judged at these settings (docs/study.md, "Robustness"): other
 # study seeds, a grid of the memory-based estimator's cost scale λ (1/m) and RBII's proximity
@@ -66,5 +70,6 @@ robustness:
     - correlated
     - name: boltzmann
       set: {operator.model: boltzmann, operator.params.idle_rate_per_s: 0,
-            operator.params.release_angle_rad: 0, operator.params.square_gate: 0}
+            operator.params.release_angle_rad: 0, operator.params.square_gate: 0,
+            operator.params.rim_push: 0}
     - {name: calibrated-submovement, model: submovement, profile: {novice: calibrated-gamepad}}

@@ -100,10 +100,10 @@ OperatorParams OperatorParams::calibrated_gamepad() {
   p.tremor_sd = 0.0;
   p.look_ahead_m = 1.0;
   // correlated
-  p.correlation_time_s = 1.5;
-  p.direction_error_sd_rad = 0.58;
-  p.magnitude_noise_sd = 0.2;
-  p.gain_per_s = 2.9;
+  p.correlation_time_s = 2.0;
+  p.direction_error_sd_rad = 0.67;
+  p.magnitude_noise_sd = 0.0;
+  p.gain_per_s = 0.5;
   // submovement
   p.submovement_count = 2.0;
   p.primary_fraction = 0.91;
@@ -111,11 +111,13 @@ OperatorParams OperatorParams::calibrated_gamepad() {
   p.submovement_per_bit_s = 0.2;
   p.submovement_gap_s = 0.27;
   p.aim_noise_fraction = 0.375;
-  // hesitation and letting go (the submovement fit's)
-  p.idle_rate_per_s = 0.25;
-  p.idle_median_s = 1.7;
+  // hesitation, letting go and rim pushes (the correlated fit's)
+  p.idle_rate_per_s = 0.65;
+  p.idle_median_s = 0.86;
   p.idle_log_sd = 0.8;
-  p.release_angle_rad = 0.3;
+  p.release_angle_rad = 0.31;
+  p.rim_push = 0.29;
+  p.rim_gain = 1.15;
   // The recorded gamepad's axes saturate separately (0.05 m/s each, 0.071 m/s on a diagonal).
   p.square_gate = 1.0;
   return p;
@@ -198,9 +200,9 @@ void OperatorParams::validate_model_params(std::string_view source) const {
                          detail::format_double(rim_gain));
   }
   if (square_gate != 0.0 && square_gate != 1.0) {
-    throw InputError(InputLocation(std::string(source)),
-                     "operator.square_gate: expected 0 or 1, got " +
-                         detail::format_double(square_gate));
+    throw InputError(
+        InputLocation(std::string(source)),
+        "operator.square_gate: expected 0 or 1, got " + detail::format_double(square_gate));
   }
   if (one_axis_at_a_time != 0.0 && one_axis_at_a_time != 1.0) {
     throw InputError(InputLocation(std::string(source)),

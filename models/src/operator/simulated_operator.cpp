@@ -330,8 +330,7 @@ DeviceSignal SimulatedOperator::drawn_command(const ControlInterface& interface,
     deflection = std::clamp(deflection * (1.0 + p.magnitude_noise_sd * rng.normal()), 0.0, 1.0);
   }
   // Pushed to the rim, whatever the wanted speed and the magnitude noise.
-  const bool at_rim =
-      interface.proportional() && p.rim_push > 0.0 && rng.bernoulli(p.rim_push);
+  const bool at_rim = interface.proportional() && p.rim_push > 0.0 && rng.bernoulli(p.rim_push);
   if (!interface.proportional()) {
     // On/off input: pulses whose duty is the deflection.
     state->pulse_accumulator += deflection;
