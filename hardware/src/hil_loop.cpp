@@ -7,92 +7,100 @@
 
 namespace telos::hardware {
 
-namespace {
+HilSession::HilSession(Pacer& pacer, Bridge& bridge, const HilRunOptions& options)
+    : pacer_(&pacer), bridge_(&bridge), options_(&options) {}
 
-/// The paced ticks until the run ends; `kernel_tick` counts the ticks the controller ran.
-void paced_ticks(Pacer& pacer, Bridge& bridge, const HilRunOptions& options, const HilStep& step,
-                 HilResult* result_out, std::int64_t* kernel_tick_out) {
-  HilResult& result = *result_out;
-  std::int64_t& kernel_tick = *kernel_tick_out;
+const HilTickInput* HilSession::begin_tick() {
+  if (held_) {
+    held_ = false;
+    return &input_;
+  }
+  Bridge& bridge = *bridge_;
   const std::array<double, 6> zero{};
-  while (true) {
-    const TickSlot slot = pacer.next();
+  for (;;) {
+    const TickSlot slot = pacer_->next();
     if (slot.stop) {
       bridge.note_fault(HilFault::kFellBehind);
-      bridge.finish(kernel_tick, HilStop::kFellBehind);
-      result.message = "lost " + std::to_string(slot.slip) + " ticks (limit " +
-                       std::to_string(pacer.options().max_ticks_behind) + ")";
-      break;
+      bridge.finish(kernel_tick_, HilStop::kFellBehind);
+      result_.message = "lost " + std::to_string(slot.slip) + " ticks (limit " +
+                        std::to_string(pacer_->options().max_ticks_behind) + ")";
+      return nullptr;
     }
-    if (options.stop_signal != nullptr) {
-      const int signal = options.stop_signal->load(std::memory_order_relaxed);
+    if (options_->stop_signal != nullptr) {
+      const int signal = options_->stop_signal->load(std::memory_order_relaxed);
       if (signal != 0) {
-        result.signal = signal;
-        result.message = "signal " + std::to_string(signal);
-        bridge.finish(kernel_tick, HilStop::kInterrupted);
-        break;
+        result_.signal = signal;
+        result_.message = "signal " + std::to_string(signal);
+        bridge.finish(kernel_tick_, HilStop::kInterrupted);
+        return nullptr;
       }
     }
     const bool handshake = !bridge.latest_state().has_value();
-    const std::optional<StatePacket> fresh = bridge.begin_tick(handshake ? -1 : kernel_tick);
+    const std::optional<StatePacket> fresh = bridge.begin_tick(handshake ? -1 : kernel_tick_);
     if (bridge.stop() != HilStop::kRunning) {
-      bridge.finish(kernel_tick, bridge.stop());
-      break;
+      bridge.finish(kernel_tick_, bridge.stop());
+      return nullptr;
     }
     if (!bridge.latest_state()) {
-      ++result.handshake_ticks;
+      ++result_.handshake_ticks;
       bridge.send(-1, zero, 0.0);
-      continue;
+      continue;  // no state yet: the tick is not due until one came
     }
-    if (kernel_tick >= options.max_ticks) {
-      bridge.finish(kernel_tick, HilStop::kCompleted);
-      break;
+    if (kernel_tick_ >= options_->max_ticks) {
+      bridge.finish(kernel_tick_, HilStop::kCompleted);
+      return nullptr;
     }
-    HilTickInput in;
-    in.tick = kernel_tick;
-    in.state = &*bridge.latest_state();
-    in.fresh = fresh.has_value();
-    in.lateness_s = slot.lateness_s;
-    HilCommand cmd = step(in);
-    if (cmd.verdict == HilCommand::Verdict::kFail) {
-      result.message = std::move(cmd.message);
-      bridge.finish(kernel_tick, HilStop::kControllerFailed);
-      ++kernel_tick;
-      break;
-    }
-    bridge.send(kernel_tick, cmd.velocity, cmd.gripper_rate);
-    ++kernel_tick;
-    if (cmd.verdict == HilCommand::Verdict::kFinish) {
-      result.message = std::move(cmd.message);
-      bridge.finish(kernel_tick, HilStop::kCompleted);
-      break;
-    }
+    input_.tick = kernel_tick_;
+    input_.state = &*bridge.latest_state();
+    input_.fresh = fresh.has_value();
+    input_.lateness_s = slot.lateness_s;
+    in_tick_ = true;
+    return &input_;
   }
 }
 
-}  // namespace
-
-HilResult run_hil(Pacer& pacer, Bridge& bridge, const HilRunOptions& options, const HilStep& step) {
-  HilResult result;
-  std::int64_t kernel_tick = 0;
-  try {
-    paced_ticks(pacer, bridge, options, step, &result, &kernel_tick);
-  } catch (const std::exception& e) {
-    // Whatever failed inside a tick, the arm is stopped before anything else happens.
-    bridge.finish(kernel_tick, HilStop::kControllerFailed);
-    result.message = e.what();
-    ++kernel_tick;  // the tick that threw ran, in part
+MonitorDecision HilSession::end_tick(const HilCommand& command) {
+  in_tick_ = false;
+  const std::int64_t tick = kernel_tick_++;
+  if (command.verdict == HilCommand::Verdict::kFail) {
+    result_.message = command.message;
+    bridge_->finish(tick, HilStop::kControllerFailed);
+    return MonitorDecision::kStop;
   }
+  bridge_->send(tick, command.velocity, command.gripper_rate);
+  if (command.verdict == HilCommand::Verdict::kFinish) {
+    complete(command.message);
+    return MonitorDecision::kStop;
+  }
+  return MonitorDecision::kContinue;
+}
+
+void HilSession::complete(std::string message) {
+  if (!message.empty()) result_.message = std::move(message);
+  bridge_->finish(kernel_tick_, HilStop::kCompleted);
+}
+
+void HilSession::fail(std::string message) {
+  // Whatever failed inside a tick, the arm is stopped before anything else happens.
+  bridge_->finish(kernel_tick_, HilStop::kControllerFailed);
+  result_.message = std::move(message);
+  if (in_tick_) ++kernel_tick_;  // the tick that threw ran, in part
+  in_tick_ = false;
+}
+
+HilResult HilSession::result() {
+  Bridge& bridge = *bridge_;
+  HilResult result = result_;
   result.stop = bridge.stop();
-  result.kernel_ticks = kernel_tick;
-  result.timing = pacer.report();
+  result.kernel_ticks = kernel_tick_;
+  result.timing = pacer_->report();
   result.bridge = bridge.report();
   result.link = bridge.link().counters();
-  result.overrun_fault_fraction = options.overrun_fault_fraction;
+  result.overrun_fault_fraction = options_->overrun_fault_fraction;
   result.overrun_fault =
       result.timing.overruns > 0 &&
       static_cast<double>(result.timing.overruns) >
-          options.overrun_fault_fraction * static_cast<double>(result.timing.ticks);
+          options_->overrun_fault_fraction * static_cast<double>(result.timing.ticks);
   if (result.overrun_fault) bridge.note_fault(HilFault::kOverrun);
   for (int i = 0; i < kHilFaultCount; ++i) {
     if (bridge.has_fault(static_cast<HilFault>(i))) {
@@ -107,6 +115,18 @@ HilResult run_hil(Pacer& pacer, Bridge& bridge, const HilRunOptions& options, co
         "after " + std::to_string(result.bridge.max_ticks_without_state) + " ticks without state";
   }
   return result;
+}
+
+HilResult run_hil(Pacer& pacer, Bridge& bridge, const HilRunOptions& options, const HilStep& step) {
+  HilSession session(pacer, bridge, options);
+  try {
+    while (const HilTickInput* in = session.begin_tick()) {
+      if (session.end_tick(step(*in)) == MonitorDecision::kStop) break;
+    }
+  } catch (const std::exception& e) {
+    session.fail(e.what());
+  }
+  return session.result();
 }
 
 std::optional<StatePacket> await_first_state(Pacer& pacer, Bridge& bridge,

@@ -146,7 +146,10 @@ TEST(KernelRun, TheMonitorAloneEndsTheLoopAndBeforeTickRunsBeforeEveryTick) {
   std::vector<std::int64_t> before;
   std::vector<KernelStatus::Kind> seen;
   RunHooks<ToyState> hooks;
-  hooks.before_tick = [&](const Context<ToyState>& c) { before.push_back(c.tick()); };
+  hooks.before_tick = [&](const Context<ToyState>& c) {
+    before.push_back(c.tick());
+    return MonitorDecision::kContinue;
+  };
   // This monitor ignores the stopper's request and ends the run two ticks after it.
   hooks.monitor = [&](const Context<ToyState>& c, const KernelStatus& s) {
     seen.push_back(s.kind);
@@ -162,6 +165,33 @@ TEST(KernelRun, TheMonitorAloneEndsTheLoopAndBeforeTickRunsBeforeEveryTick) {
   ASSERT_EQ(seen.size(), 42u);
   EXPECT_EQ(seen[40], KernelStatus::Kind::kReachedTermination);
   EXPECT_EQ(seen[39], KernelStatus::Kind::kRunning);
+}
+
+TEST(KernelRun, BeforeTickCanEndTheRunBeforeATickBegins) {
+  const auto kernel = make_walks(1);
+  auto ctx = kernel.make_context({});
+  int monitored = 0;
+  RunHooks<ToyState> hooks;
+  // A pacer that says no at tick 7: tick 7 never runs, and the monitor never sees it.
+  hooks.before_tick = [](const Context<ToyState>& c) {
+    return c.tick() == 7 ? MonitorDecision::kStop : MonitorDecision::kContinue;
+  };
+  hooks.monitor = [&](const Context<ToyState>&, const KernelStatus&) {
+    ++monitored;
+    return MonitorDecision::kContinue;
+  };
+  const KernelStatus last = kernel.run(ctx, hooks);
+  EXPECT_EQ(ctx.tick(), 7);
+  EXPECT_EQ(monitored, 7);
+  EXPECT_EQ(last.tick, 6) << "the status of the last tick that ran";
+  EXPECT_EQ(last.kind, KernelStatus::Kind::kRunning);
+
+  // Stopped before the first tick: nothing ran, and the run says so.
+  auto idle = kernel.make_context({});
+  hooks.before_tick = [](const Context<ToyState>&) { return MonitorDecision::kStop; };
+  const KernelStatus none = kernel.run(idle, hooks);
+  EXPECT_EQ(idle.tick(), 0);
+  EXPECT_EQ(none.kind, KernelStatus::Kind::kStopped);
 }
 
 TEST(KernelRun, RunUntilAndRunGiveTheSameTrace) {

@@ -1,8 +1,9 @@
 #include "telos/scenarios/hil_trial.hpp"
 
 #include <cmath>
-#include <memory>
 #include <cstdio>
+#include <exception>
+#include <memory>
 #include <string>
 #include <utility>
 
@@ -21,8 +22,7 @@ SimulationOptions simulation_options(const ArmMeasurement& measurement,
                                      hardware::InputDevice* device) {
   SimulationOptions o;
   o.plant = [&measurement](const PlantParts& parts) {
-    return std::make_unique<const MeasuredArmPlant>(measurement, parts.controller,
-                                                    parts.collision);
+    return std::make_unique<const MeasuredArmPlant>(measurement, parts.controller, parts.collision);
   };
   if (device != nullptr) {
     o.make_operator = [device](std::unique_ptr<models::Operator> scenario) {
@@ -67,18 +67,21 @@ std::int64_t HilTrial::max_loop_ticks() const {
 }
 
 hardware::HilCommand HilTrial::step(const hardware::HilTickInput& in, TraceSink* trace) {
-  if (in_trial() || !move_) {
-    if (!in_trial()) trial_start_ = in.tick;
-    return trial_step(in, trace);
+  if (!in_trial()) {
+    if (std::optional<hardware::HilCommand> cmd = move_step(in)) return *std::move(cmd);
   }
+  return trial_step(in, trace);
+}
+
+std::optional<hardware::HilCommand> HilTrial::move_step(const hardware::HilTickInput& in) {
   const std::int64_t k = in.tick;  // the move begins at the first paced tick
   const Joints q = joints_of(*in.state);
-  hardware::HilCommand cmd;
-  if (move_->arrived(k, q)) {
+  if (!move_ || move_->arrived(k, q)) {
     trial_start_ = in.tick;
-    return trial_step(in, trace);
+    return std::nullopt;
   }
   ++move_ticks_;
+  hardware::HilCommand cmd;
   if (move_->timed_out(k)) {
     cmd.verdict = hardware::HilCommand::Verdict::kFail;
     cmd.message = "the arm did not reach robot.start within " +
@@ -91,14 +94,19 @@ hardware::HilCommand HilTrial::step(const hardware::HilTickInput& in, TraceSink*
 }
 
 hardware::HilCommand HilTrial::trial_step(const hardware::HilTickInput& in, TraceSink* trace) {
-  hardware::HilCommand cmd;
   if (ctx_.tick() >= options_.trial_ticks) {
+    hardware::HilCommand cmd;
     cmd.verdict = hardware::HilCommand::Verdict::kFinish;  // zero velocity, then the stops
     return cmd;
   }
   measurement_.state = in.state;
   status_ = sim_.kernel().step(ctx_, trace);
   measurement_.state = nullptr;  // the packet is the loop's, valid for this tick only
+  return command_after_tick();
+}
+
+hardware::HilCommand HilTrial::command_after_tick() const {
+  hardware::HilCommand cmd;
   if (status_.kind == KernelStatus::Kind::kFailed) {
     cmd.verdict = hardware::HilCommand::Verdict::kFail;
     cmd.message = status_.message;
@@ -114,6 +122,54 @@ hardware::HilCommand HilTrial::trial_step(const hardware::HilTickInput& in, Trac
   return cmd;
 }
 
+bool HilTrial::approach(hardware::HilSession& session) {
+  if (!move_) return true;
+  while (const hardware::HilTickInput* in = session.begin_tick()) {
+    const std::optional<hardware::HilCommand> cmd = move_step(*in);
+    if (!cmd) {
+      // The tick that arrived is the trial's first: it runs in the trial's loop.
+      session.hold();
+      return true;
+    }
+    if (session.end_tick(*cmd) == MonitorDecision::kStop) return false;
+  }
+  return false;
+}
+
+void HilTrial::run(hardware::HilSession& session, const HilTickHooks& hooks) {
+  if (ctx_.tick() >= options_.trial_ticks) {
+    session.complete();
+    return;
+  }
+  const hardware::HilTickInput* current = nullptr;
+  RunHooks<SimState> loop;
+  loop.sink = hooks.trace;
+  // The pacing hook: the wait, the stop signal and the bridge's poll; the plant reads the state.
+  loop.before_tick = [&](const Context<SimState>&) {
+    current = session.begin_tick();
+    if (current == nullptr) return MonitorDecision::kStop;
+    if (!in_trial()) trial_start_ = current->tick;
+    measurement_.state = current->state;
+    return MonitorDecision::kContinue;
+  };
+  // The monitor: the tick's command out, or the run's end (failure, goal, duration).
+  loop.monitor = [&](const Context<SimState>& c, const KernelStatus& status) {
+    measurement_.state = nullptr;  // the packet is the loop's, valid for this tick only
+    status_ = status;
+    if (hooks.after_tick) hooks.after_tick(status.tick, c, *current);
+    if (session.end_tick(command_after_tick()) == MonitorDecision::kStop) {
+      return MonitorDecision::kStop;
+    }
+    if (c.tick() >= options_.trial_ticks) {
+      session.complete();
+      return MonitorDecision::kStop;
+    }
+    return MonitorDecision::kContinue;
+  };
+  (void)sim_.kernel().run(ctx_, loop);
+  measurement_.state = nullptr;
+}
+
 HilRunOutcome run_hil_trial(HilTrial& trial, hardware::Bridge& bridge,
                             const HilRunRequest& request) {
   // The handshake first: the move to the start is planned from where the arm is.
@@ -121,30 +177,35 @@ HilRunOutcome run_hil_trial(HilTrial& trial, hardware::Bridge& bridge,
   std::int64_t handshake_ticks = 0;
   const auto first = hardware::await_first_state(handshake, bridge, request.loop, &handshake_ticks);
   if (first) {
-    trial.prepare(*first);  // no driver, a bad state or a signal: run_hil ends at once
+    trial.prepare(*first);  // no driver, a bad state or a signal: the session ends at once
     if (request.prepared) request.prepared(trial);
   }
   hardware::HilRunOptions loop = request.loop;
   loop.max_ticks = trial.max_loop_ticks();
   hardware::Pacer pacer(request.pacer);
+  hardware::HilSession session(pacer, bridge, loop);
   TraceSink* trace = request.trace;
   if (trace != nullptr) trial.simulation().kernel().begin_trace(*trace);
   bool input_fault_noted = false;
-  HilRunOutcome out;
-  out.hil = hardware::run_hil(pacer, bridge, loop, [&](const hardware::HilTickInput& in) {
-    const std::int64_t tick = trial.trial_ticks_run();
-    hardware::HilCommand cmd = trial.step(in, trace);
+  HilTickHooks hooks;
+  hooks.trace = trace;
+  hooks.after_tick = [&](std::int64_t tick, const Context<SimState>& ctx,
+                         const hardware::HilTickInput& in) {
     if (request.device != nullptr && request.device->fault() != hardware::InputFault::kNone &&
         !input_fault_noted) {
       bridge.note_fault(hardware::HilFault::kInputDevice);
       input_fault_noted = true;
     }
-    if (request.after_tick && trial.trial_ticks_run() > tick) {
-      request.after_tick(tick, trial.context(), in);
-    }
-    return cmd;
-  });
+    if (request.after_tick) request.after_tick(tick, ctx, in);
+  };
+  try {
+    if (trial.approach(session)) trial.run(session, hooks);
+  } catch (const std::exception& e) {
+    session.fail(e.what());
+  }
   if (trace != nullptr) trace->end();
+  HilRunOutcome out;
+  out.hil = session.result();
   out.hil.handshake_ticks += handshake_ticks;
   out.hil.move_ticks = trial.move_ticks();
   out.hil.kernel_ticks = trial.trial_ticks_run();

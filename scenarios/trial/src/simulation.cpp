@@ -422,7 +422,12 @@ TrialResult Simulation::run(Context<SimState>& ctx, std::uint64_t seed,
   if (ctx.tick() < end) {
     RunHooks<SimState> loop;
     loop.sink = hooks.trace;
-    loop.before_tick = hooks.before_tick;
+    if (hooks.before_tick) {
+      loop.before_tick = [&](const Context<SimState>& c) {
+        hooks.before_tick(c);
+        return MonitorDecision::kContinue;
+      };
+    }
     loop.monitor = [&](const Context<SimState>& c, const KernelStatus& status) {
       if (hooks.after_tick) hooks.after_tick(c);
       return monitor(c, status);

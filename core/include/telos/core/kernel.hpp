@@ -24,12 +24,14 @@
 /// The step loop, `Kernel::run`, in the manner of a simulator with a monitor:
 ///
 ///     loop:
-///       hooks.before_tick(ctx)              // pacing: decides when the tick runs, never what
+///       if hooks.before_tick(ctx) is stop: return the last status   // pacing: when, never what
 ///       status = step(ctx, hooks.sink)
 ///       if hooks.monitor(ctx, status) is stop: return status
 ///
-/// The monitor sees every tick's status and the context after it, and alone decides whether the
-/// run goes on; a caller that needs to know why it stopped keeps that in its monitor. Every run
+/// The monitor sees every tick's status and the context after it, and decides whether the run
+/// goes on; `before_tick` may also end it before a tick begins (a wall-clock pacer that fell too
+/// far behind, a stop signal or a robot-link fault read after the wait: the tick must not run).
+/// A caller that needs to know why the run stopped keeps that in its hooks. Every run
 /// of a trial (a simulation, the study's captured runs, hardware in the loop with a wall-clock
 /// pacer in `before_tick`) is this one loop.
 
@@ -86,9 +88,10 @@ template <class State>
 struct RunHooks {
   /// Receives every tick's row when set (call `Kernel::begin_trace` first).
   TraceSink* sink = nullptr;
-  /// Called before every tick, e.g. a pacer waiting for the wall clock. It may wait; it must not
-  /// change what the tick does.
-  std::function<void(const Context<State>&)> before_tick;
+  /// Called before every tick, e.g. a pacer waiting for the wall clock. It may wait, and it may end
+  /// the run before the tick begins (`kStop`: the tick does not run); it must not change what the
+  /// tick does. Unset: every tick runs at once.
+  std::function<MonitorDecision(const Context<State>&)> before_tick;
   /// Called after every tick with its status; the run ends when it says `kStop`.
   /// Required: a run without one would never end by itself.
   std::function<MonitorDecision(const Context<State>&, const KernelStatus&)> monitor;
@@ -186,13 +189,16 @@ class Kernel {
   void begin_trace(TraceSink& sink) const { sink.begin(columns_); }
 
   /// The step loop (see the file comment): `before_tick`, `step`, `monitor`, until the monitor
-  /// says stop. Returns the status of the last tick stepped. @pre `hooks.monitor` is set.
+  /// or `before_tick` says stop. Returns the status of the last tick stepped (`kStopped` at the
+  /// context's tick when `before_tick` stopped the run before any tick).
+  /// @pre `hooks.monitor` is set.
   KernelStatus run(Context<State>& ctx, const RunHooks<State>& hooks) const {
     TELOS_CHECK(static_cast<bool>(hooks.monitor), "a run needs a monitor to end");
+    KernelStatus last{KernelStatus::Kind::kStopped, "", ctx.tick()};
     for (;;) {
-      if (hooks.before_tick) hooks.before_tick(ctx);
-      const KernelStatus status = step(ctx, hooks.sink);
-      if (hooks.monitor(ctx, status) == MonitorDecision::kStop) return status;
+      if (hooks.before_tick && hooks.before_tick(ctx) == MonitorDecision::kStop) return last;
+      last = step(ctx, hooks.sink);
+      if (hooks.monitor(ctx, last) == MonitorDecision::kStop) return last;
     }
   }
 

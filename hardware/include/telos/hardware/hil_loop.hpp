@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "telos/core/kernel.hpp"
 #include "telos/hardware/bridge.hpp"
 #include "telos/hardware/pacer.hpp"
 
@@ -73,7 +74,53 @@ struct HilResult {
   [[nodiscard]] std::string overrun_text() const;
 };
 
-/// Runs a paced hardware-in-the-loop trial:
+/// The paced, bridged side of one hardware-in-the-loop run, cut into the two hooks of
+/// `Kernel::run` (docs/hardware.md, "One step loop"):
+///
+///     begin_tick()   the pacing hook: wait for the deadline, read the stop signal, poll the
+///                    bridge (zero commands while no state has come: the handshake); null when
+///                    the run must end before this tick (the stop commands are sent)
+///     end_tick(cmd)  the monitor's half: a failed tick ends the run without its command; else
+///                    the command is made safe and sent, and `kFinish` ends the run completed
+///     result()       what the run saw
+///
+/// The wait, the signal and the poll stay before the tick: a tick never runs on a state a fault
+/// already rejected, nor after a signal that came during the wait. Allocates nothing per tick.
+/// `pacer`, `bridge` and `options` must outlive the session.
+class HilSession {
+ public:
+  HilSession(Pacer& pacer, Bridge& bridge, const HilRunOptions& options);
+
+  /// The next tick's input once it is due, or null when the run ended before it.
+  const HilTickInput* begin_tick();
+  /// Gives the current tick's input to the next `begin_tick` again, without a wait or a poll
+  /// (one phase of a run handing its tick to the next, e.g. the move to the start to the trial).
+  void hold() { held_ = true; }
+  /// Sends `command` as the current tick's, or ends the run by its verdict.
+  MonitorDecision end_tick(const HilCommand& command);
+  /// Ends the run as `kCompleted` (the trial's duration or goal): the stop commands go out.
+  void complete(std::string message = {});
+  /// Ends the run as `kControllerFailed` with `message` (an exception inside a tick).
+  void fail(std::string message);
+  /// Ticks whose input went to the controller (the current one included once begun).
+  [[nodiscard]] std::int64_t ticks() const { return kernel_tick_; }
+  /// The run's outcome; call once it ended.
+  [[nodiscard]] HilResult result();
+
+ private:
+  Pacer* pacer_;
+  Bridge* bridge_;
+  const HilRunOptions* options_;
+  HilResult result_;
+  HilTickInput input_;
+  std::int64_t kernel_tick_ = 0;
+  bool in_tick_ = false;
+  bool held_ = false;
+};
+
+/// Runs a paced hardware-in-the-loop loop with a plain step function (the transport-level loop
+/// the link tests drive; a trial runs `Kernel::run` with a `HilSession` instead), through the
+/// same session hooks:
 ///
 ///     repeat:
 ///       slot = pacer.next()                     // sleeps; stop if fell behind

@@ -1,9 +1,10 @@
 #pragma once
 /// @file The trial side of a hardware-in-the-loop run (`telos hil`): the scenario's simulation
 /// with a `MeasuredArmPlant` (the arm as the robot link measured it; the commanded motion guarded
-/// against collisions), stepped once per paced tick, after an optional slow move to
-/// `robot.start`. The transport (robot link, bridge, pacer) stays in telos::hardware; `step` is
-/// the `HilStep` of `hardware::run_hil`.
+/// against collisions), one kernel tick per paced tick, after an optional slow move to
+/// `robot.start`. The transport (robot link, bridge, pacer) stays in telos::hardware: a run steps
+/// the trial through the kernel's one loop, `Kernel::run`, with a `hardware::HilSession`'s hooks
+/// (`run_hil_trial`); `step` is the same paced tick for a caller stepping by hand.
 ///
 ///     prepare(first state)   arm within start_tolerance of robot.start: the trial begins at
 ///                            once; farther: plan the move (or refuse when moving is off)
@@ -20,8 +21,8 @@
 #include "telos/core/kernel.hpp"
 #include "telos/hardware/bridge.hpp"
 #include "telos/hardware/hil_loop.hpp"
-#include "telos/hardware/pacer.hpp"
 #include "telos/hardware/input_device.hpp"
+#include "telos/hardware/pacer.hpp"
 #include "telos/scenarios/measured_arm_plant.hpp"
 #include "telos/scenarios/move_to_start.hpp"
 #include "telos/scenarios/scenario.hpp"
@@ -36,6 +37,15 @@ struct HilTrialOptions {
   /// false (`--no-move-to-start`): refuse instead.
   bool move_to_start = true;
   MoveToStartOptions move;
+};
+
+/// The hooks of `HilTrial::run`.
+struct HilTickHooks {
+  TraceSink* trace = nullptr;  ///< receives the trial's rows (begun by the caller), if set
+  /// Called after every kernel tick, before its command goes out: the tick that ran, the context
+  /// after it and the loop's input of that tick.
+  std::function<void(std::int64_t, const Context<SimState>&, const hardware::HilTickInput&)>
+      after_tick;
 };
 
 /// One hardware-in-the-loop trial of a scenario. Not copyable; one per run.
@@ -56,9 +66,19 @@ class HilTrial {
   /// to finish.
   [[nodiscard]] std::int64_t max_loop_ticks() const;
 
-  /// One paced tick (see the file comment). `trace`, when not null, receives the trial's rows
-  /// (begun by the caller with `simulation().kernel().begin_trace`).
+  /// One paced tick stepped by hand (see the file comment). `trace`, when not null, receives the
+  /// trial's rows (begun by the caller with `simulation().kernel().begin_trace`).
   [[nodiscard]] hardware::HilCommand step(const hardware::HilTickInput& in, TraceSink* trace);
+
+  /// The move to the start through `session`'s paced ticks, if one was planned. True when the
+  /// trial may begin (the tick that arrived is held for the trial's first); false when the
+  /// session ended (a fault, a signal, the move timed out).
+  bool approach(hardware::HilSession& session);
+  /// The trial through the simulation kernel's one step loop, `Kernel::run`: the session's
+  /// `begin_tick` is the pacing hook (the plant then reads its state), the monitor sends the
+  /// plant's applied command and ends the run on a failed tick, the task's completion or the
+  /// trial's ticks (with the stop commands). Exceptions propagate (the caller fails the session).
+  void run(hardware::HilSession& session, const HilTickHooks& hooks);
 
   /// True once the move (if any) arrived and the trial's ticks run.
   [[nodiscard]] bool in_trial() const { return trial_start_ >= 0; }
@@ -80,6 +100,10 @@ class HilTrial {
 
  private:
   hardware::HilCommand trial_step(const hardware::HilTickInput& in, TraceSink* trace);
+  // The move's command of a paced tick, or nothing once the arm arrived (the trial begins).
+  std::optional<hardware::HilCommand> move_step(const hardware::HilTickInput& in);
+  // The command of the tick that just ran, by its status: failed, finished or the applied one.
+  [[nodiscard]] hardware::HilCommand command_after_tick() const;
 
   ArmMeasurement measurement_;  // what the plant reads; before `sim_`, whose plant refers to it
   Simulation sim_;
@@ -117,7 +141,9 @@ struct HilRunOutcome {
 ///
 ///     first = await_first_state(pacer, bridge)     // the handshake (zero commands)
 ///     trial.prepare(first); request.prepared(trial)
-///     run_hil(pacer, bridge, step = trial.step)     // paced; the plant reads the bridge's state
+///     session = HilSession(pacer, bridge)            // the paced, bridged hooks
+///     trial.approach(session)                        // the move to the start, if any
+///     trial.run(session)                             // Kernel::run; the plant reads the bridge
 ///     result = trial.result() with hil_trial_status
 ///
 /// Throws what `prepare` throws (the bridge's destructor then stops the arm).
