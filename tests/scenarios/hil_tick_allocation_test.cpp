@@ -9,6 +9,8 @@
 #include "support/udp_driver_socket.hpp"
 #include "telos/hardware/arm_driver.hpp"
 #include "telos/hardware/bridge.hpp"
+#include "telos/hardware/hil_loop.hpp"
+#include "telos/hardware/pacer.hpp"
 #include "telos/hardware/udp_robot_link.hpp"
 #include "telos/scenarios/hil_trial.hpp"
 
@@ -56,6 +58,50 @@ TEST(HilTickAllocation, AnHilTickAgainstTheUdpLinkAllocatesNothing) {
   EXPECT_EQ(trial.trial_ticks_run(), 320);
   EXPECT_EQ(bridge.stop(), hardware::HilStop::kRunning);
   EXPECT_GT(link.counters().states.accepted, 250U) << "the loop really exchanged packets";
+  EXPECT_GT(driver.counters().ticks_moving, 100) << "the operator moved the arm";
+}
+
+// The same ticks as a run steps them: Kernel::run with a HilSession's hooks (the pacer's wait,
+// the bridge's poll before each tick; the command out in the monitor).
+TEST(HilTickAllocation, ATrialThroughKernelRunAllocatesNothingPerTick) {
+  const Scenario s = load_scenario(test::paper_scenario("task1-joystick.yaml"),
+                                   {parse_override("planner.name=straight-line")});
+  HilTrialOptions options;
+  options.trial_ticks = 320;
+  HilTrial trial(s, options, 1);
+  test::UdpDriverSocket socket;
+  ASSERT_TRUE(socket.bound());
+  hardware::UdpRobotLink link({.driver = {"127.0.0.1", socket.port()}});
+  hardware::Bridge bridge(link, hardware::BridgeOptions{});
+  hardware::ArmDriver driver(hardware::ArmDriverOptions{});
+  const auto driver_tick = [&] { socket.tick(driver, link.local_port()); };
+  for (int i = 0; i < 100 && !bridge.latest_state(); ++i) {
+    (void)bridge.begin_tick(-1);
+    bridge.send(-1, {}, 0.0);
+    driver_tick();
+  }
+  ASSERT_TRUE(bridge.latest_state());
+  trial.prepare(*bridge.latest_state());
+  ASSERT_FALSE(trial.moved());
+  const hardware::HilRunOptions loop{.max_ticks = trial.max_loop_ticks()};
+  hardware::Pacer pacer({.dt_s = 0.001, .max_ticks_behind = 1'000'000});
+  hardware::HilSession session(pacer, bridge, loop);
+  long before = -1;
+  long after = -1;
+  HilTickHooks hooks;
+  hooks.after_tick = [&](std::int64_t k, const Context<SimState>&, const hardware::HilTickInput&) {
+    driver_tick();
+    if (k == 19) before = test::allocation_count();  // warm-up: first plans, first inference
+    if (k == 319) after = test::allocation_count();
+  };
+  trial.run(session, hooks);
+  ASSERT_GE(before, 0);
+  ASSERT_GE(after, 0);
+  EXPECT_EQ(after - before, 0);
+  EXPECT_EQ(trial.trial_ticks_run(), 320);
+  const hardware::HilResult result = session.result();
+  EXPECT_EQ(result.stop, hardware::HilStop::kCompleted) << result.status_text();
+  EXPECT_EQ(result.bridge.stop_commands, 3U) << "the run ended with the stop commands";
   EXPECT_GT(driver.counters().ticks_moving, 100) << "the operator moved the arm";
 }
 
