@@ -17,29 +17,48 @@
 namespace telos::scenarios {
 namespace {
 
-TEST(HilTickAllocation, AnHilTickAgainstTheUdpLinkAllocatesNothing) {
-  const Scenario s = load_scenario(test::paper_scenario("task1-joystick.yaml"),
-                                   {parse_override("planner.name=straight-line")});
-  HilTrialOptions options;
-  options.trial_ticks = 1000;
-  HilTrial trial(s, options, 1);
-
-  // A plain socket plays the driver's transport; the driver core runs in this thread.
-  test::UdpDriverSocket socket;
-  ASSERT_TRUE(socket.bound());
-  hardware::UdpRobotLink link({.driver = {"127.0.0.1", socket.port()}});
-  hardware::Bridge bridge(link, hardware::BridgeOptions{});
-  hardware::ArmDriver driver(hardware::ArmDriverOptions{});
-  const auto driver_tick = [&] { socket.tick(driver, link.local_port()); };
-  // The handshake: zero commands until the first state.
-  for (int i = 0; i < 100 && !bridge.latest_state(); ++i) {
-    (void)bridge.begin_tick(-1);
-    bridge.send(-1, {}, 0.0);
-    driver_tick();
+// A trial of `ticks` ticks, and a plain socket playing the driver's transport (the driver core
+// runs in this thread), after the handshake: zero commands until the first state.
+struct UdpRig {
+  explicit UdpRig(std::int64_t ticks)
+      : scenario(load_scenario(test::paper_scenario("task1-joystick.yaml"),
+                               {parse_override("planner.name=straight-line")})),
+        trial(scenario, options(ticks), 1),
+        link({.driver = {"127.0.0.1", socket.port()}}),
+        bridge(link, hardware::BridgeOptions{}),
+        driver(hardware::ArmDriverOptions{}) {
+    for (int i = 0; i < 100 && !bridge.latest_state(); ++i) {
+      (void)bridge.begin_tick(-1);
+      bridge.send(-1, {}, 0.0);
+      driver_tick();
+    }
+    if (bridge.latest_state()) trial.prepare(*bridge.latest_state());
   }
-  ASSERT_TRUE(bridge.latest_state());
-  trial.prepare(*bridge.latest_state());
-  ASSERT_FALSE(trial.moved());
+  void driver_tick() { socket.tick(driver, link.local_port()); }
+  static HilTrialOptions options(std::int64_t ticks) {
+    HilTrialOptions o;
+    o.trial_ticks = ticks;
+    return o;
+  }
+
+  Scenario scenario;
+  HilTrial trial;
+  test::UdpDriverSocket socket;
+  hardware::UdpRobotLink link;
+  hardware::Bridge bridge;
+  hardware::ArmDriver driver;
+};
+
+TEST(HilTickAllocation, AnHilTickAgainstTheUdpLinkAllocatesNothing) {
+  UdpRig rig(1000);
+  ASSERT_TRUE(rig.socket.bound());
+  ASSERT_TRUE(rig.bridge.latest_state());
+  ASSERT_FALSE(rig.trial.moved());
+  HilTrial& trial = rig.trial;
+  hardware::Bridge& bridge = rig.bridge;
+  hardware::UdpRobotLink& link = rig.link;
+  hardware::ArmDriver& driver = rig.driver;
+  const auto driver_tick = [&] { rig.driver_tick(); };
   const auto tick = [&](std::int64_t k) {
     const std::optional<hardware::StatePacket> fresh = bridge.begin_tick(k);
     hardware::HilTickInput in;
@@ -64,25 +83,13 @@ TEST(HilTickAllocation, AnHilTickAgainstTheUdpLinkAllocatesNothing) {
 // The same ticks as a run steps them: Kernel::run with a HilSession's hooks (the pacer's wait,
 // the bridge's poll before each tick; the command out in the monitor).
 TEST(HilTickAllocation, ATrialThroughKernelRunAllocatesNothingPerTick) {
-  const Scenario s = load_scenario(test::paper_scenario("task1-joystick.yaml"),
-                                   {parse_override("planner.name=straight-line")});
-  HilTrialOptions options;
-  options.trial_ticks = 320;
-  HilTrial trial(s, options, 1);
-  test::UdpDriverSocket socket;
-  ASSERT_TRUE(socket.bound());
-  hardware::UdpRobotLink link({.driver = {"127.0.0.1", socket.port()}});
-  hardware::Bridge bridge(link, hardware::BridgeOptions{});
-  hardware::ArmDriver driver(hardware::ArmDriverOptions{});
-  const auto driver_tick = [&] { socket.tick(driver, link.local_port()); };
-  for (int i = 0; i < 100 && !bridge.latest_state(); ++i) {
-    (void)bridge.begin_tick(-1);
-    bridge.send(-1, {}, 0.0);
-    driver_tick();
-  }
-  ASSERT_TRUE(bridge.latest_state());
-  trial.prepare(*bridge.latest_state());
-  ASSERT_FALSE(trial.moved());
+  UdpRig rig(320);
+  ASSERT_TRUE(rig.bridge.latest_state());
+  ASSERT_FALSE(rig.trial.moved());
+  HilTrial& trial = rig.trial;
+  hardware::Bridge& bridge = rig.bridge;
+  hardware::ArmDriver& driver = rig.driver;
+  const auto driver_tick = [&] { rig.driver_tick(); };
   const hardware::HilRunOptions loop{.max_ticks = trial.max_loop_ticks()};
   hardware::Pacer pacer({.dt_s = 0.001, .max_ticks_behind = 1'000'000});
   hardware::HilSession session(pacer, bridge, loop);
