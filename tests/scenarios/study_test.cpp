@@ -279,7 +279,8 @@ TEST(SubjectPopulation, IdsAreUniqueAndParametersVaryAndStayInRange) {
   std::set<double> betas;
   for (const auto& s : population) {
     ids.insert(s.id);
-    ASSERT_EQ(s.params.size(), 12u);  // 5 of every model, 7 of the calibrated correlated one
+    // 5 of every model, 9 of the calibrated correlated one (with the rim pushes) for the novices
+    ASSERT_EQ(s.params.size(), s.group == 0 ? 14u : spec.groups[s.group].params.size());
     EXPECT_EQ(s.params[0].first, "beta_true");
     betas.insert(s.params[0].second);
     const double lo = spec.groups[s.group].params[0].distribution.min;
