@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "models/inference/synthetic_log.hpp"
@@ -159,6 +160,14 @@ BENCHMARK(BM_AdaptiveStep)->Arg(4)->Arg(1024);
 void BM_Rbii2Step(benchmark::State& st) { step_estimator(st, make_rbii2(InferenceConfig{})); }
 BENCHMARK(BM_Rbii2Step)->Arg(4)->Arg(1024);
 
+// RBII-2 with its progress source as well (β_p > 0: a third source, O(n) more per step).
+void BM_Rbii2ProgressStep(benchmark::State& st) {
+  InferenceConfig c;
+  c.progress_beta = 100.0;
+  step_estimator(st, make_rbii2(c));
+}
+BENCHMARK(BM_Rbii2ProgressStep)->Arg(4)->Arg(1024);
+
 // The practical limit: the same arithmetic as RBII-2 in one hand-written pass over flat arrays
 // (proximity, a 20-sample ring of angles with running sums, −β ā, the closed-form transition,
 // log-sum-exp), with none of the interfaces or checks.
@@ -228,7 +237,7 @@ FitWorkload fit_workload() {
 
 // telos fit's library work: features, then β and the switch rate by 5-fold cross-validation
 // (5 fold fits, the final fit and the diagnosis profiles), timed together.
-void BM_FitTwoParametersFiveFolds(benchmark::State& st) {
+void fit_two_parameters(benchmark::State& st, const std::vector<std::string>& keys) {
   const FitWorkload w = fit_workload();
   CrossValidatedFit fit;
   for (auto _ : st) {
@@ -244,16 +253,26 @@ void BM_FitTwoParametersFiveFolds(benchmark::State& st) {
       objective.add_log(std::move(features), std::move(labels));
     }
     CrossValidationOptions o;
-    o.keys = {"beta", "switch_rate_hz"};
+    o.keys = keys;
     o.folds = 5;
     fit = fit_parameters_cv(objective, o);
     benchmark::DoNotOptimize(fit.fit.loss);
   }
-  st.SetLabel("beta = " + std::to_string(fit.fit.values[0]) +
-              ", switch_rate_hz = " + std::to_string(fit.fit.values[1]) + ", " +
-              std::to_string(fit.evaluations) + " evaluations");
+  st.SetLabel(keys[0] + " = " + std::to_string(fit.fit.values[0]) + ", " + keys[1] + " = " +
+              std::to_string(fit.fit.values[1]) + ", " + std::to_string(fit.evaluations) +
+              " evaluations");
+}
+
+void BM_FitTwoParametersFiveFolds(benchmark::State& st) {
+  fit_two_parameters(st, {"beta", "switch_rate_hz"});
 }
 BENCHMARK(BM_FitTwoParametersFiveFolds)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The same with RBII-2's progress weight instead of β: the objective then runs RBII-2 itself.
+void BM_FitProgressTwoParametersFiveFolds(benchmark::State& st) {
+  fit_two_parameters(st, {"progress_beta", "switch_rate_hz"});
+}
+BENCHMARK(BM_FitProgressTwoParametersFiveFolds)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // fit-beta on the same logs; the objective's precomputation and the annealing are timed together.
 void BM_FitBeta(benchmark::State& st) {

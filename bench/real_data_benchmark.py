@@ -36,6 +36,17 @@ IDLE_OFF = ["--set", "inference.idle_action_weight=0", "--set", "inference.idle_
 # training rounds of all participants (docs/real-data.md), never on the test rounds.
 ADAPTIVE_SETTING = IDLE_OFF + ["--set", "inference.switch_rate_hz=1", "--set", "inference.kappa=0",
                                "--set", "inference.window_s=0.1"]
+# RBII-2 on progress alone (docs/model.md, § Progress): β = κ = 0, idle rows no evidence and no
+# time for a change of goal; the fit or the grid below chooses β_p and the switch rate h.
+PROGRESS_BASE = IDLE_OFF + ["--set", "inference.beta=0", "--set", "inference.kappa=0"]
+FIT_PROGRESS = "progress_beta,switch_rate_hz"
+# The recorded system's own likelihood in RBII form: progress at 0.1 per mm of closing (100 s/m
+# for a command in m/s), no change of goal, idle rows skipped (its published configuration; not
+# fitted to anything).
+RECORDED_MODEL = PROGRESS_BASE + ["--set", "inference.progress_beta=100", "--set",
+                                  "inference.delta=0"]
+# One progress setting for everybody, chosen on the training rounds of all participants pooled.
+PROGRESS_GRID = [(bp, h) for bp in (10, 30, 100, 300) for h in (0, 0.1, 0.3, 1)]
 
 
 class InputError(Exception):
@@ -128,6 +139,24 @@ def fit(telos, folders, params, seed, out, extra=()):
         return json.load(f)
 
 
+def progress_setting(bp, h):
+    return PROGRESS_BASE + ["--set", f"inference.progress_beta={bp!r}", "--set",
+                            f"inference.switch_rate_hz={h!r}"]
+
+
+def choose_progress_setting(telos, groups, train_rounds, tmp):
+    """The grid point with the lowest mean and the one with the lowest median per-round log-loss
+    over every participant's training rounds (never a test round)."""
+    losses = {}
+    for point in PROGRESS_GRID:
+        losses[point] = [infer(telos, by_round[r], progress_setting(*point), tmp)["rbii-2"]
+                         ["log_loss"] for by_round in groups.values() for r in train_rounds
+                         if r in by_round]
+    by_mean = min(PROGRESS_GRID, key=lambda p: mean(losses[p]))
+    by_median = min(PROGRESS_GRID, key=lambda p: median(losses[p]))
+    return by_mean, by_median, losses
+
+
 def evaluate(args):
     groups = participants(args.data_dir)
     train_rounds, test_rounds = rounds_of(args.train), rounds_of(args.test)
@@ -138,6 +167,8 @@ def evaluate(args):
 
     fitted = []
     with tempfile.TemporaryDirectory() as tmp:
+        by_mean, by_median, grid_losses = choose_progress_setting(args.telos, groups,
+                                                                  train_rounds, tmp)
         for who, by_round in groups.items():
             train = [by_round[r] for r in train_rounds if r in by_round]
             test = [by_round[r] for r in test_rounds if r in by_round]
@@ -157,7 +188,14 @@ def evaluate(args):
                       IDLE_OFF + ["--estimator", "rbii-2-adaptive"])
             memory_path = os.path.join(tmp, "fit-memory.json")
             memory = fit(args.telos, train, FIT_MEMORY, args.seed, memory_path)
-            fitted.append((who, beta, small, large, idle_off, idle, own, memory))
+            progress_path = os.path.join(tmp, "fit-progress.json")
+            progress = fit(args.telos, train, FIT_PROGRESS, args.seed, progress_path,
+                           PROGRESS_BASE)
+            median_path = os.path.join(tmp, "fit-progress-median.json")
+            progress_median = fit(args.telos, train, FIT_PROGRESS, args.seed, median_path,
+                                  PROGRESS_BASE + ["--loss", "median"])
+            fitted.append((who, beta, small, large, idle_off, idle, own, memory, progress,
+                           progress_median))
             for folder in test:
                 base = infer(args.telos, folder, [], tmp)
                 for e in ["amnesic", "memory", "rbii-1", "rbii-2", "rbii-2-adaptive"]:
@@ -184,14 +222,32 @@ def evaluate(args):
                           tmp)["rbii-2-adaptive"])
                 add(f"memory, fit {FIT_MEMORY}",
                     infer(args.telos, folder, ["--params", memory_path], tmp)["memory"])
+                add(f"rbii-2 progress, w = s = 0, fit {FIT_PROGRESS}",
+                    infer(args.telos, folder, ["--params", progress_path] + PROGRESS_BASE,
+                          tmp)["rbii-2"])
+                add(f"rbii-2 progress, w = s = 0, fit {FIT_PROGRESS} on the median loss",
+                    infer(args.telos, folder, ["--params", median_path] + PROGRESS_BASE,
+                          tmp)["rbii-2"])
+                add(f"rbii-2 progress, one setting (β_p, h) = {by_mean} by training mean",
+                    infer(args.telos, folder, progress_setting(*by_mean), tmp)["rbii-2"])
+                add(f"rbii-2 progress, one setting (β_p, h) = {by_median} by training median",
+                    infer(args.telos, folder, progress_setting(*by_median), tmp)["rbii-2"])
+                add("rbii-2 progress, the recorded system's constants (β_p = 100 s/m, h = 0)",
+                    infer(args.telos, folder, RECORDED_MODEL, tmp)["rbii-2"])
                 peer = peer_metrics(folder)
                 if peer:
                     add("recorded system (peer.csv)", peer)
-    return rows, fitted
+    return rows, fitted, grid_losses
 
 
 def mean(values):
     return sum(values) / len(values)
+
+
+def median(values):
+    v = sorted(values)
+    m = len(v) // 2
+    return v[m] if len(v) % 2 else 0.5 * (v[m - 1] + v[m])
 
 
 def main():
@@ -204,7 +260,7 @@ def main():
     ap.add_argument("--seed", type=int, default=1)
     args = ap.parse_args()
     try:
-        rows, fitted = evaluate(args)
+        rows, fitted, grid_losses = evaluate(args)
     except (InputError, OSError) as e:
         print(f"real_data_benchmark: {e}", file=sys.stderr)
         return 2
@@ -222,7 +278,7 @@ def main():
     print("| participant | β* (fit-beta) | fit β, h (Hz) | fit β, h, κ (1/m), W (s) "
           "| the same with w = s = 0 | fit β, h, κ, W, w, s |")
     print("|---|---|---|---|---|---|")
-    for who, beta, small, large, idle_off, idle, _, _ in fitted:
+    for who, beta, small, large, idle_off, idle, *_ in fitted:
         sp = small["parameters"]
         print(f"| {who} | {beta:.3g} | {sp['beta']:.3g}, {sp['switch_rate_hz']:.3g} "
               f"| {values(large)} | {values(idle_off)} | {values(idle)} |")
@@ -231,14 +287,28 @@ def main():
     print()
     print("| participant | fit β, h, κ, W | the same with w = s = 0 | fit β, h, κ, W, w, s |")
     print("|---|---|---|---|")
-    for who, _, _, large, idle_off, idle, _, _ in fitted:
+    for who, _, _, large, idle_off, idle, *_ in fitted:
         print(f"| {who} | {flags(large)} | {flags(idle_off)} | {flags(idle)} |")
     print()
     print("| participant | rbii-2-adaptive, w = s = 0: h (Hz), κ (1/m), W (s), β grid max (1/rad) "
           "| its flags | memory: λ (1/m) | its flags |")
     print("|---|---|---|---|---|")
-    for who, _, _, _, _, _, own, memory in fitted:
+    for who, _, _, _, _, _, own, memory, *_ in fitted:
         print(f"| {who} | {values(own)} | {flags(own)} | {values(memory)} | {flags(memory)} |")
+    print()
+    print("| participant | rbii-2 progress: β_p (s/m), h (Hz) | its flags "
+          "| the same on the median loss | its flags |")
+    print("|---|---|---|---|---|")
+    for who, *_, progress, progress_median in fitted:
+        print(f"| {who} | {values(progress)} | {flags(progress)} | {values(progress_median)} "
+              f"| {flags(progress_median)} |")
+    print()
+    print("Training rounds, all participants: RBII-2 progress on the grid (β = κ = 0, w = s = 0)")
+    print()
+    print("| β_p (s/m) | h (Hz) | mean log-loss | median log-loss |")
+    print("|---|---|---|---|")
+    for (bp, h), losses in grid_losses.items():
+        print(f"| {bp} | {h} | {mean(losses):.3f} | {median(losses):.3f} |")
     return 0
 
 

@@ -223,7 +223,7 @@ TEST(StudySpec, TrainingFitDefaultsToBetaAndBadListsAreLocatedErrors) {
               ContainsRegex(at + "training\\.fit\\[1\\]: 'memory_cost_scale' is not a parameter "
                                  "of RBII-2, which a subject's fit scores; expected one or more "
                                  "of: beta, switch_rate_hz, kappa, window_s, idle_action_weight, "
-                                 "idle_switch_scale$"));
+                                 "idle_switch_scale, progress_beta$"));
   EXPECT_THAT(bad(", fit: [beta, kappa, beta]"),
               ContainsRegex(at + "training\\.fit\\[2\\]: parameter listed twice"));
   EXPECT_THAT(bad(", fit: []"), ContainsRegex(at + "training\\.fit: expected a list"));

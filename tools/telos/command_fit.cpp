@@ -28,6 +28,7 @@ struct FitCommandOptions {
   std::vector<std::string> logs;
   std::vector<std::string> params;
   std::string estimator;
+  std::string loss = "mean";
   std::size_t folds = 5;
   std::uint64_t seed = 1;
   std::string out;
@@ -50,6 +51,10 @@ void print_fit(const models::CrossValidatedFit& fit, const models::LogLossObject
               std::string(models::estimator_name(fit.estimator)).c_str(), objective.log_count(),
               objective.step_count(), o.folds, static_cast<unsigned long long>(o.seed),
               fit.evaluations);
+  if (objective.aggregate() != models::LossAggregate::kMean) {
+    std::printf("every loss below is the %s over logs of each log's mean log-loss\n",
+                std::string(models::loss_aggregate_name(objective.aggregate())).c_str());
+  }
   std::printf("%-16s %12s %12s %18s  %s\n", "parameter", "fitted", "default", "range", "flags");
   for (std::size_t i = 0; i < fit.keys.size(); ++i) {
     const auto p = *models::find_fit_parameter(fit.keys[i]);
@@ -104,6 +109,11 @@ void run_fit(const FitCommandOptions& o) {
   cv.keys = split_keys(o.params);
   const models::EstimatorKind estimator = fit_estimator(o.estimator, cv.keys);
   models::LogLossObjective objective(gf.config, gf.goals.size(), estimator);
+  const auto aggregate = models::parse_loss_aggregate(o.loss);
+  if (!aggregate) {
+    throw InputError(InputLocation("--loss"), "expected mean or median, got '" + o.loss + "'");
+  }
+  objective.set_aggregate(*aggregate);
   scenarios::ActionEvidence evidence;
   for (const auto& path : o.logs) {
     auto log = models::read_labelled_log(path, gf.goals, gf.config.subspace, "fitting");
@@ -134,12 +144,14 @@ void add_fit(CLI::App& app, int* /*exit_code*/) {
   cmd->add_option("--params", options->params,
                   "parameters to fit, comma-separated: beta, switch_rate_hz, kappa, window_s, "
                   "idle_action_weight, idle_switch_scale, memory_cost_scale, beta_grid_min, "
-                  "beta_grid_max")
+                  "beta_grid_max, progress_beta")
       ->required()
       ->allow_extra_args(false);
   cmd->add_option("--estimator", options->estimator,
                   "the estimator whose held-out log-loss is minimised: memory, rbii-1, rbii-2 or "
                   "rbii-2-adaptive (default rbii-2; memory when only memory_cost_scale is named)");
+  cmd->add_option("--loss", options->loss,
+                  "how the logs' log-losses combine: mean (default) or median");
   cmd->add_option("--folds", options->folds, "number of cross-validation folds K (default 5)");
   cmd->add_option("--seed", options->seed, "seed of the annealing (default 1)")
       ->check(telos::cli::seed_check());

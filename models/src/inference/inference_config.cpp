@@ -16,7 +16,7 @@ namespace telos::models {
 
 namespace {
 
-constexpr std::array<InferenceParameter, 15> kParameters = {{
+constexpr std::array<InferenceParameter, 16> kParameters = {{
     {"delta", &InferenceConfig::delta},
     {"beta", &InferenceConfig::beta},
     {"kappa", &InferenceConfig::kappa},
@@ -32,6 +32,7 @@ constexpr std::array<InferenceParameter, 15> kParameters = {{
     {"beta_grid_points", &InferenceConfig::beta_grid_points},
     {"idle_action_weight", &InferenceConfig::idle_action_weight},
     {"idle_switch_scale", &InferenceConfig::idle_switch_scale},
+    {"progress_beta", &InferenceConfig::progress_beta},
 }};
 
 // A bound in a message: six significant digits ("0.666667").
@@ -114,6 +115,9 @@ std::optional<InferenceConfig::Problem> InferenceConfig::find_problem(std::size_
   }
   if (!(idle_switch_scale >= 0.0 && idle_switch_scale <= 1.0)) {
     return problem("idle_switch_scale", "a value in [0, 1]", idle_switch_scale);
+  }
+  if (!finite_at_least(progress_beta, 0.0)) {
+    return problem("progress_beta", "a finite value >= 0 (s/m)", progress_beta);
   }
   if (n_goals > 0 && !prior.empty()) {
     if (prior.size() != n_goals) {

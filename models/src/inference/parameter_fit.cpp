@@ -25,7 +25,7 @@ constexpr std::uint8_t kRbii1 = bit(EstimatorKind::kRbii1);
 constexpr std::uint8_t kRbii2 = bit(EstimatorKind::kRbii2);
 constexpr std::uint8_t kAdaptive = bit(EstimatorKind::kRbii2Adaptive);
 
-constexpr std::array<FitParameter, 9> kFitParameters = {{
+constexpr std::array<FitParameter, 10> kFitParameters = {{
     {"beta", 0.0, 20.0, 4.0, 0.01, kRbii2},
     {"switch_rate_hz", 0.0, 2.0, 0.4, 0.001, kRbii1 | kRbii2 | kAdaptive},
     {"kappa", 0.0, 100.0, 20.0, 0.05, kRbii1 | kRbii2 | kAdaptive},
@@ -35,6 +35,7 @@ constexpr std::array<FitParameter, 9> kFitParameters = {{
     {"memory_cost_scale", 0.0, 500.0, 100.0, 0.05, kMemory},
     {"beta_grid_min", 0.01, 1.0, 0.2, 0.001, kAdaptive},
     {"beta_grid_max", 5.0, 200.0, 40.0, 0.05, kAdaptive},
+    {"progress_beta", 0.0, 500.0, 100.0, 0.05, kRbii2},
 }};
 
 std::string known_keys(std::optional<EstimatorKind> reader = std::nullopt) {
@@ -54,6 +55,16 @@ std::size_t grid_points(std::size_t dims) {
 }  // namespace
 
 std::span<const FitParameter> fit_parameters() { return kFitParameters; }
+
+std::string_view loss_aggregate_name(LossAggregate aggregate) {
+  return aggregate == LossAggregate::kMedian ? "median" : "mean";
+}
+
+std::optional<LossAggregate> parse_loss_aggregate(std::string_view name) {
+  if (name == "mean") return LossAggregate::kMean;
+  if (name == "median") return LossAggregate::kMedian;
+  return std::nullopt;
+}
 
 std::optional<FitParameter> find_fit_parameter(std::string_view key) {
   for (const auto& p : kFitParameters) {
@@ -173,15 +184,25 @@ double LogLossObjective::estimator_log_loss(const Log& log, const Estimator& est
 double LogLossObjective::mean_log_loss(const InferenceConfig& config,
                                        std::span<const std::size_t> subset) const {
   TELOS_CHECK(!subset.empty(), "the objective needs a log");
-  // RBII-2 has its own loop over the cached features; the others run as the bank runs them.
+  // RBII-2 has its own loop over the cached features (without the progress source); the others,
+  // and RBII-2 with it, run as the bank runs them.
   std::optional<EstimatorBank> bank;
-  if (estimator_ != EstimatorKind::kRbii2) bank.emplace(config);
-  double total = 0.0;
-  for (const std::size_t k : subset) {
+  if (estimator_ != EstimatorKind::kRbii2 || config.progress_beta > 0.0) bank.emplace(config);
+  const auto one = [&](std::size_t k) {
     TELOS_CHECK(k < logs_.size(), "a log index in range");
-    total += bank ? estimator_log_loss(logs_[k], bank->estimator(estimator_))
-                  : log_loss(logs_[k], config);
+    return bank ? estimator_log_loss(logs_[k], bank->estimator(estimator_))
+                : log_loss(logs_[k], config);
+  };
+  if (aggregate_ == LossAggregate::kMedian) {
+    std::vector<double> losses;
+    losses.reserve(subset.size());
+    for (const std::size_t k : subset) losses.push_back(one(k));
+    std::sort(losses.begin(), losses.end());
+    const std::size_t m = losses.size() / 2;
+    return losses.size() % 2 == 1 ? losses[m] : 0.5 * (losses[m - 1] + losses[m]);
   }
+  double total = 0.0;
+  for (const std::size_t k : subset) total += one(k);
   return total / static_cast<double>(subset.size());
 }
 

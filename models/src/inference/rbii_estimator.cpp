@@ -5,6 +5,7 @@
 
 #include "telos/core/check.hpp"
 #include "telos/models/inference/action_source.hpp"
+#include "telos/models/inference/progress_source.hpp"
 #include "telos/models/inference/proximity_source.hpp"
 #include "telos/models/inference/transition.hpp"
 
@@ -70,6 +71,10 @@ RbiiEstimator make_rbii2(const InferenceConfig& config) {
   sources.push_back(std::make_unique<ActionSource>(
       config.beta, config.window_s, expected_window_samples(config.window_s, config.rate_hz),
       config.idle_action_weight));
+  // Off (no source at all, so the paper's arithmetic) unless β_p is set.
+  if (config.progress_beta > 0.0) {
+    sources.push_back(std::make_unique<ProgressSource>(config.progress_beta));
+  }
   return RbiiEstimator("rbii-2", config, std::move(sources));
 }
 

@@ -11,6 +11,7 @@ target_sources(telos_models PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/log_space.cpp
   ${CMAKE_CURRENT_LIST_DIR}/memory_estimator.cpp
   ${CMAKE_CURRENT_LIST_DIR}/parameter_fit.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/progress_source.cpp
   ${CMAKE_CURRENT_LIST_DIR}/proximity_source.cpp
   ${CMAKE_CURRENT_LIST_DIR}/rbii_estimator.cpp
   ${CMAKE_CURRENT_LIST_DIR}/step_features.cpp

@@ -63,6 +63,7 @@ void compute_step_features(const InferenceInput& input, ActionSubspace subspace,
   const Twist user = input.user_twist.cwiseProduct(keep);
   const double nu = user.norm();
   out->action_valid = input.user_twist_valid && input.user_twist.allFinite() && nu > kTwistEpsilon;
+  out->action_norm = out->action_valid ? nu : 0.0;
   if (!out->action_valid) return;
   for (std::size_t g = 0; g < n; ++g) {
     out->angle[g] = restricted_angle(user, nu, input.autonomy_twists[g].cwiseProduct(keep));

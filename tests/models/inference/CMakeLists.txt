@@ -9,6 +9,7 @@ telos_test(telos_models_inference_tests
     switch_rate_test.cpp
     teleop_log_test.cpp
     parameter_fit_test.cpp
+    progress_source_test.cpp
     worked_examples_test.cpp
   DEPS telos::models
 )

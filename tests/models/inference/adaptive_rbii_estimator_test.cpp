@@ -59,6 +59,7 @@ InferenceConfig random_config(std::size_t n, RandomStream& rng) {
   };
   c.idle_action_weight = idle();
   c.idle_switch_scale = idle();
+  if (rng.bernoulli(0.5)) c.progress_beta = rng.uniform(0.0, 200.0);  // RBII-2's progress source
   return c;
 }
 

@@ -190,6 +190,14 @@ TEST_F(InferCli, FitsTheMemoryCostScaleAndAdaptiveParameters) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("rbii-2-adaptive fitted to 2 logs"));
   EXPECT_THAT(read_text(path("adaptive.json")), HasSubstr("\"estimator\": \"rbii-2-adaptive\""));
+  // RBII-2's progress weight, on the median of the logs' losses.
+  r =
+      run("fit --goals goals.yaml log.csv log.csv log.csv --params progress_beta --folds 3 "
+          "--loss median --out progress.json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("every loss below is the median over logs"));
+  EXPECT_FALSE(
+      json_entry(read_text(path("progress.json")), "\"parameters\"", "progress_beta").empty());
 }
 
 // rbii-2-adaptive's rows carry its posterior mean of β, the others leave the column empty; on a
@@ -231,17 +239,21 @@ TEST_F(InferCli, FitAndParamsRejectBadInput) {
   EXPECT_EQ(r.output,
             "telos: --params: unknown parameter 'gamma'; expected one or more of: beta, "
             "switch_rate_hz, kappa, window_s, idle_action_weight, idle_switch_scale, "
-            "memory_cost_scale, beta_grid_min, beta_grid_max\n");
+            "memory_cost_scale, beta_grid_min, beta_grid_max, progress_beta\n");
   r = run("fit --goals goals.yaml log.csv log.csv --params beta,memory_cost_scale --folds 2");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.output,
             "telos: --params: rbii-2 does not read 'memory_cost_scale'; its fittable parameters: "
-            "beta, switch_rate_hz, kappa, window_s, idle_action_weight, idle_switch_scale\n");
+            "beta, switch_rate_hz, kappa, window_s, idle_action_weight, idle_switch_scale, "
+            "progress_beta\n");
   r = run("fit --goals goals.yaml log.csv log.csv --params kappa --estimator amnesic --folds 2");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.output,
             "telos: --estimator: expected memory, rbii-1, rbii-2 or rbii-2-adaptive, got "
             "'amnesic'\n");
+  r = run("fit --goals goals.yaml log.csv log.csv --params beta --folds 2 --loss max");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.output, "telos: --loss: expected mean or median, got 'max'\n");
   r = run("fit --goals goals.yaml log.csv log.csv --params beta --folds 3");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.output, "telos: --folds: expected at least as many logs as folds (3), got 2 logs\n");

@@ -119,6 +119,32 @@ TEST(LogLossObjective, EqualsTheRbii2EstimatorsMeanLogLoss) {
   EXPECT_NE(idle_obj.mean_log_loss(c, all), idle_obj.mean_log_loss(InferenceConfig{}, all));
   const std::vector<std::size_t> two = {1, 3};
   EXPECT_EQ(obj.mean_log_loss(c, two), estimator_loss({data[1], data[3]}, c));
+  c.progress_beta = 30.0;  // RBII-2 with its progress source
+  EXPECT_EQ(idle_obj.mean_log_loss(c, all), estimator_loss(idle, c));
+  EXPECT_NE(idle_obj.mean_log_loss(c, all), estimator_loss(idle, InferenceConfig{}));
+}
+
+// The median aggregate: the middle log's loss for an odd count, the mean of the two middle
+// ones for an even count; each log's own loss is the estimator's.
+TEST(LogLossObjective, MedianAggregateTakesTheMiddleLogs) {
+  const auto data = logs(4, 0, 0, 20);
+  LogLossObjective obj = objective_of(data, InferenceConfig{});
+  EXPECT_EQ(obj.aggregate(), LossAggregate::kMean);
+  obj.set_aggregate(LossAggregate::kMedian);
+  InferenceConfig c;
+  c.beta = 6.0;
+  std::vector<double> each;
+  for (std::size_t k = 0; k < 4; ++k) each.push_back(estimator_loss({data[k]}, c));
+  std::vector<double> three(each.begin(), each.begin() + 3);
+  std::sort(three.begin(), three.end());
+  EXPECT_EQ(obj.mean_log_loss(c, std::vector<std::size_t>{0, 1, 2}), three[1]);
+  std::vector<double> four = each;
+  std::sort(four.begin(), four.end());
+  EXPECT_EQ(obj.mean_log_loss(c, std::vector<std::size_t>{0, 1, 2, 3}), 0.5 * (four[1] + four[2]));
+  EXPECT_EQ(loss_aggregate_name(LossAggregate::kMedian), "median");
+  EXPECT_EQ(parse_loss_aggregate("mean"), LossAggregate::kMean);
+  EXPECT_EQ(parse_loss_aggregate("median"), LossAggregate::kMedian);
+  EXPECT_FALSE(parse_loss_aggregate("max").has_value());
 }
 
 // The objective of the other probabilistic estimators is theirs, bit for bit, and depends on
@@ -284,12 +310,13 @@ TEST(ParameterFit, BadOptionsAreInputErrors) {
   EXPECT_EQ(message(o),
             "--params: unknown parameter 'gamma'; expected one or more of: beta, switch_rate_hz, "
             "kappa, window_s, idle_action_weight, idle_switch_scale, memory_cost_scale, "
-            "beta_grid_min, beta_grid_max");
+            "beta_grid_min, beta_grid_max, progress_beta");
   o.keys = {"beta", "memory_cost_scale"};
   EXPECT_EQ(default_fit_estimator(o.keys), EstimatorKind::kRbii2);
-  EXPECT_EQ(message(o),
-            "--params: rbii-2 does not read 'memory_cost_scale'; its fittable parameters: beta, "
-            "switch_rate_hz, kappa, window_s, idle_action_weight, idle_switch_scale");
+  EXPECT_EQ(
+      message(o),
+      "--params: rbii-2 does not read 'memory_cost_scale'; its fittable parameters: beta, "
+      "switch_rate_hz, kappa, window_s, idle_action_weight, idle_switch_scale, progress_beta");
   const LogLossObjective memory = objective_of(logs(3), InferenceConfig{}, EstimatorKind::kMemory);
   o.keys = {"kappa"};
   try {

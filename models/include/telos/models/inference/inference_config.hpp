@@ -52,6 +52,10 @@ struct InferenceConfig {
   /// fraction of that step (switch rate: Δ(s·Δt); Δ per step: s·Δ). 1 (the default): always at
   /// full speed; 0: a person who is not commanding does not change goal.
   double idle_switch_scale = 1.0;
+  /// β_p >= 0 (s/m): weight of RBII-2's progress likelihood `β_p |u_h| cos a(g)`, the rate at
+  /// which the step's own command closes in on g along u_r(g) (docs/model.md, "Progress"). 0
+  /// (the default): no progress source, RBII-2 as in the paper.
+  double progress_beta = 0.0;
   /// P(g_0): empty for uniform, else one positive weight per goal (normalised when used).
   std::vector<double> prior;
 

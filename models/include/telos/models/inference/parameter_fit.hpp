@@ -34,7 +34,8 @@ struct FitParameter {
 /// The fittable parameters: beta [0, 20] (rbii-2), switch_rate_hz [0, 2] Hz, kappa [0, 100] 1/m,
 /// window_s [0.1, 5] s, idle_action_weight [0, 1], idle_switch_scale [0, 1] (rbii-2 and
 /// rbii-2-adaptive; all but the window and w also rbii-1), memory_cost_scale [0, 500] 1/m
-/// (memory), beta_grid_min [0.01, 1] and beta_grid_max [5, 200] 1/rad (rbii-2-adaptive).
+/// (memory), beta_grid_min [0.01, 1] and beta_grid_max [5, 200] 1/rad (rbii-2-adaptive),
+/// progress_beta [0, 500] s/m (rbii-2).
 [[nodiscard]] std::span<const FitParameter> fit_parameters();
 /// The fittable parameter called `key`, or nothing.
 [[nodiscard]] std::optional<FitParameter> find_fit_parameter(std::string_view key);
@@ -47,6 +48,19 @@ void set_fit_parameter(InferenceConfig* config, std::string_view key, double val
 /// The estimator a fit of `keys` scores when none is named: memory when every key is read by
 /// memory alone (memory_cost_scale), else rbii-2.
 [[nodiscard]] EstimatorKind default_fit_estimator(std::span<const std::string> keys);
+
+/// How a fit combines the per-log log-losses of a set of logs into one number.
+enum class LossAggregate : std::uint8_t {
+  kMean,    ///< their mean (Eq. 8's objective, the default)
+  kMedian,  ///< their median (the mean of the two middle ones for an even count): a few logs
+            ///< whose labels the commands contradict throughout cannot pull the fit toward timid
+            ///< parameters (docs/model.md, `telos fit`)
+};
+
+/// The name of an aggregate as on the command line: "mean" or "median".
+[[nodiscard]] std::string_view loss_aggregate_name(LossAggregate aggregate);
+/// The aggregate called `name`, or nothing.
+[[nodiscard]] std::optional<LossAggregate> parse_loss_aggregate(std::string_view name);
 
 /// Labelled logs and one estimator's mean log-loss over any subset of them for any
 /// configuration (docs/model.md, `telos fit`: the β fit generalised to several parameters and
@@ -73,9 +87,12 @@ class LogLossObjective {
   [[nodiscard]] const InferenceConfig& base() const { return base_; }
   /// The estimator whose log-loss this objective is.
   [[nodiscard]] EstimatorKind estimator() const { return estimator_; }
+  /// How `mean_log_loss` combines the logs' losses (the mean unless set).
+  [[nodiscard]] LossAggregate aggregate() const { return aggregate_; }
+  void set_aggregate(LossAggregate aggregate) { aggregate_ = aggregate; }
 
-  /// The mean over the logs `subset` (indices) of each log's mean per-step log-loss (Eq. 16) of
-  /// the estimator under `config`.
+  /// The mean (or, with `LossAggregate::kMedian`, the median) over the logs `subset` (indices)
+  /// of each log's mean per-step log-loss (Eq. 16) of the estimator under `config`.
   /// @pre config valid for the goal count; subset non-empty, in range.
   [[nodiscard]] double mean_log_loss(const InferenceConfig& config,
                                      std::span<const std::size_t> subset) const;
@@ -93,6 +110,7 @@ class LogLossObjective {
   InferenceConfig base_;
   std::size_t n_;
   EstimatorKind estimator_;
+  LossAggregate aggregate_ = LossAggregate::kMean;
   std::vector<double> log_prior_;
   std::vector<Log> logs_;
 };

@@ -18,6 +18,7 @@ struct StepFeatures {
   bool action_valid = false;     ///< true when this step has an action sample (docs/model.md)
   std::vector<double> angle;     ///< a(g) in [0, π] (rad), meaningful when `action_valid`
   int action_dims = 0;           ///< how many twist components the sample compares (1–6)
+  double action_norm = 0.0;      ///< |u_h| on the compared components, when `action_valid`
 
   /// Sizes the per-goal vectors. Allocates only when `n_goals` grows.
   void resize(std::size_t n_goals);
