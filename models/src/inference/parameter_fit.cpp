@@ -10,6 +10,7 @@
 #include "telos/core/input_error.hpp"
 #include "telos/models/inference/action_source.hpp"
 #include "telos/models/inference/belief.hpp"
+#include "telos/models/inference/progress_source.hpp"
 #include "telos/models/inference/transition.hpp"
 #include "telos/models/metrics/estimator_metrics.hpp"
 
@@ -136,7 +137,8 @@ void LogLossObjective::add_log(std::vector<StepFeatures> features,
 }
 
 double LogLossObjective::log_loss(const Log& log, const InferenceConfig& config) const {
-  // The same arithmetic as RbiiEstimator over ProximitySource and ActionSource.
+  // The same arithmetic as RbiiEstimator over ProximitySource, ActionSource and, when
+  // β_p > 0, ProgressSource, fused in that order.
   const bool cached_window = config.window_s == base_.window_s;
   AngleWindow window;
   if (!cached_window) window.reset(n_, expected_window_samples(config.window_s, config.rate_hz));
@@ -162,6 +164,9 @@ double LogLossObjective::log_loss(const Log& log, const InferenceConfig& config)
       for (double& a : action) a *= scale;
       fuse_log_likelihood(action, fused);
     }
+    if (config.progress_beta > 0.0 && ProgressSource::values(f, config.progress_beta, action)) {
+      fuse_log_likelihood(action, fused);
+    }
     const double delta =
         i == 0 ? 0.0 : config.step_delta(n_, f.time_s - log.features[i - 1].time_s, f.action_valid);
     rbii_update(fused, delta, log_prior_, i == 0, &belief);
@@ -184,10 +189,9 @@ double LogLossObjective::estimator_log_loss(const Log& log, const Estimator& est
 double LogLossObjective::mean_log_loss(const InferenceConfig& config,
                                        std::span<const std::size_t> subset) const {
   TELOS_CHECK(!subset.empty(), "the objective needs a log");
-  // RBII-2 has its own loop over the cached features (without the progress source); the others,
-  // and RBII-2 with it, run as the bank runs them.
+  // RBII-2 has its own loop over the cached features; the others run as the bank runs them.
   std::optional<EstimatorBank> bank;
-  if (estimator_ != EstimatorKind::kRbii2 || config.progress_beta > 0.0) bank.emplace(config);
+  if (estimator_ != EstimatorKind::kRbii2) bank.emplace(config);
   const auto one = [&](std::size_t k) {
     TELOS_CHECK(k < logs_.size(), "a log index in range");
     return bank ? estimator_log_loss(logs_[k], bank->estimator(estimator_))

@@ -15,9 +15,14 @@ void ProgressSource::reset(std::size_t /*n_goals*/, SourceState* /*state*/) cons
 
 bool ProgressSource::log_likelihood(const StepFeatures& features, SourceState* /*state*/,
                                     std::span<double> out) const {
+  return values(features, beta_, out);
+}
+
+bool ProgressSource::values(const StepFeatures& features, double progress_beta,
+                            std::span<double> out) {
   TELOS_CHECK(out.size() == features.size(), "one output per goal");
   if (!features.action_valid) return false;
-  const double scale = beta_ * features.action_norm;
+  const double scale = progress_beta * features.action_norm;
   for (std::size_t g = 0; g < out.size(); ++g) {
     // π/2 (a vanished u_r) is exactly uninformative: cos rounds it to 6e-17, not 0.
     const double a = features.angle[g];

@@ -54,6 +54,9 @@ TEST(InferenceConfig, EachOutOfRangeParameterIsNamed) {
   c.memory_cost_scale = -1;
   EXPECT_EQ(c.find_problem(3)->key, "inference.memory_cost_scale");
   c = {};
+  c.progress_beta = -2.0;
+  EXPECT_EQ(problem_of(c, 3), "inference.progress_beta: expected a finite value >= 0 (s/m), got -2");
+  c = {};
   c.delta2 = 0.3;
   EXPECT_EQ(problem_of(c, 3),
             "inference.delta2: expected a value in (delta1, 1] = (0.3, 1], got 0.3");
@@ -108,7 +111,8 @@ TEST(InferenceConfig, ParametersByKey) {
   c.*(p->member) = 1.5;
   EXPECT_EQ(c.window_s, 1.5);
   EXPECT_FALSE(find_inference_parameter("gamma"));
-  EXPECT_EQ(inference_parameters().size(), 15u);
+  EXPECT_EQ(inference_parameters().size(), 16u);
+  EXPECT_EQ(c.progress_beta, 0.0);  // RBII-2's progress source is off by default
   EXPECT_EQ(parse_action_subspace("full"), ActionSubspace::kFull);
   EXPECT_EQ(action_subspace_name(ActionSubspace::kActiveMode), "active-mode");
 }

@@ -20,6 +20,12 @@ class ProgressSource final : public ObservationSource {
   [[nodiscard]] bool log_likelihood(const StepFeatures& features, SourceState* state,
                                     std::span<double> out) const override;
 
+  /// The log-likelihoods `β_p |u_h| cos a(g)` of `features` into `out`, or false when the step
+  /// has no action sample. What `log_likelihood` computes; the fit's objective calls it too.
+  /// @pre out.size() == features.size().
+  [[nodiscard]] static bool values(const StepFeatures& features, double progress_beta,
+                                   std::span<double> out);
+
  private:
   double beta_;
 };
