@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <memory>
 #include <tuple>
+#include <type_traits>
+#include <utility>
 
 #include "core/toy_system.hpp"
 #include "telos/core/memory_trace_sink.hpp"
@@ -64,6 +66,27 @@ std::vector<std::vector<std::string>> run_trace(const Kernel<ToyState>& kernel,
   kernel.begin_trace(sink);
   kernel.run_until(ctx, ctx.tick() + ticks, &sink);
   return sink.rows();
+}
+
+// Outside `Kernel::make_context` and the components' `update`, the state can only be read: a
+// context offers no accessor through which a loop, a monitor or a CLI could write it.
+template <class C>
+concept WritableFromOutside = requires(C& c) {
+  c.mutable_state();
+};
+template <class C>
+concept StateReadsMutable =
+    !std::is_const_v<std::remove_reference_t<decltype(std::declval<C&>().state())>>;
+
+TEST(KernelContext, TheStateIsReadOnlyOutsideTheStep) {
+  EXPECT_FALSE(WritableFromOutside<Context<ToyState>>);
+  EXPECT_FALSE(StateReadsMutable<Context<ToyState>>);
+  // The one way in: the initial state handed to make_context.
+  const auto kernel = make_walks(2);
+  ToyState initial;
+  initial.keep_log = true;
+  const auto ctx = kernel.make_context(initial);
+  EXPECT_TRUE(ctx.state().keep_log);
 }
 
 TEST(KernelDeterminism, TwoContextsFromOneSeedGiveIdenticalTraces) {

@@ -23,10 +23,11 @@ class Context {
   [[nodiscard]] std::int64_t tick() const { return tick_; }
   [[nodiscard]] double time() const { return clock_.time(tick_); }
   [[nodiscard]] const Clock& clock() const { return clock_; }
+  /// The state, read-only: a run's state is set once, by `Kernel::make_context(initial)`, and
+  /// afterwards written only by the components, through the `state` that `Component::update`
+  /// is handed. There is no mutable accessor, so nothing outside the step (a CLI, a pacing
+  /// loop, a monitor) can write it behind the components' backs.
   [[nodiscard]] const State& state() const { return state_; }
-  /// For setting up a run and for tests; components write through the `state` that
-  /// `Component::update` is handed instead.
-  [[nodiscard]] State& mutable_state() { return state_; }
   [[nodiscard]] std::uint64_t root_seed() const { return root_seed_; }
   [[nodiscard]] std::uint64_t trial_index() const { return trial_index_; }
   /// The stream of component number `i` (in the kernel's run order).
