@@ -7,6 +7,7 @@ telos_test(telos_scenarios_tests
     scenario_test.cpp
     shared_references_test.cpp
     simulation_test.cpp
+    trial_monitor_test.cpp
     trial_status_test.cpp
     yaml_node_test.cpp
   DEPS telos::scenarios

@@ -393,11 +393,15 @@ std::vector<TrialRecord> ResultsDatabase::read_trials() const {
 }
 
 void ResultsDatabase::for_each_trial(
-    const std::function<void(std::size_t, std::size_t, const std::string&)>& visit) const {
+    const std::function<void(std::size_t, std::size_t, const TrialStatus&)>& visit) const {
   SqliteStatement s(db_, "SELECT cell, trial, status FROM trials ORDER BY cell, trial", path_);
   while (s.step()) {
-    visit(static_cast<std::size_t>(s.int_at(0)), static_cast<std::size_t>(s.int_at(1)),
-          s.text_at(2));
+    const auto cell = static_cast<std::size_t>(s.int_at(0));
+    const auto trial = static_cast<std::size_t>(s.int_at(1));
+    visit(cell, trial,
+          parse_trial_status(s.text_at(2), path_.string() + ": trials row cell " +
+                                               std::to_string(cell) + " trial " +
+                                               std::to_string(trial)));
   }
 }
 

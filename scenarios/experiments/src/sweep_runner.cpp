@@ -40,9 +40,9 @@ void check_stored_trials(const ResultsDatabase& db, std::size_t cell_count, std:
   // Per trial: 0 not stored, 1 stored with an error status, 2 stored and awaiting metrics,
   // 3 stored with metrics.
   std::vector<char> state(cell_count * trials, 0);
-  db.for_each_trial([&](std::size_t cell, std::size_t trial, const std::string& status) {
+  db.for_each_trial([&](std::size_t cell, std::size_t trial, const TrialStatus& status) {
     if (cell >= cell_count || trial >= trials) damaged(cell, trial, "lies outside it");
-    state[cell * trials + trial] = status.starts_with("error: ") ? 1 : 2;
+    state[cell * trials + trial] = status.kind == TrialStatus::Kind::kError ? 1 : 2;
   });
   db.for_each_metric([&](std::size_t cell, std::size_t trial, const std::string& name, double) {
     if (cell >= cell_count || trial >= trials || state[cell * trials + trial] == 0) {

@@ -162,10 +162,10 @@ SweepSummary summarize(const ResultsDatabase& db) {
                        "cell " + std::to_string(cell) + " is beyond the sweep's cell count");
     }
   };
-  db.for_each_trial([&](std::size_t cell, std::size_t, const std::string& status) {
+  db.for_each_trial([&](std::size_t cell, std::size_t, const TrialStatus& status) {
     check_cell(cell);
     ++summary.cells[cell].trials;
-    ++statuses[cell][status];
+    ++statuses[cell][to_string(status)];
   });
   std::vector<std::vector<double>> columns(names.size());
   std::size_t current = 0;

@@ -207,6 +207,32 @@ TEST(SweepRunner, ADatabaseThatDoesNotMatchItsSweepIsRefused) {
   tamper("bare.db", "DELETE FROM metrics WHERE cell = 4 AND trial = 1");
   EXPECT_EQ(message,
             (dir / "bare.db").string() + head + "cell 4 trial 1 is stored without its metric rows");
+  // A stored status is read as a TrialStatus, not tested by its prefix: text that is none of the
+  // documented forms is an error naming the row, ...
+  tamper("status.db", "UPDATE trials SET status = 'errored' WHERE cell = 1 AND trial = 2");
+  EXPECT_EQ(message, (dir / "status.db").string() +
+                         ": trials row cell 1 trial 2: expected a trial status (goal-reached, "
+                         "time-limit, interrupted, stopped: …, failed: … or error: …), got "
+                         "'errored'");
+}
+
+// ... and an error status is the one kind stored without metric rows: the resume keeps it and
+// runs nothing again.
+TEST(SweepRunner, AStoredErrorStatusNeedsNoMetricRows) {
+  const ToyTrialRunner runner;
+  const auto path = scratch_dir() / "errored.db";
+  {
+    auto db = ResultsDatabase::open(path);
+    (void)run_sweep(runner, toy_spec(runner), db, quiet(1));
+    const char* sql =
+        "UPDATE trials SET status = 'error: lost' WHERE cell = 4 AND trial = 1; "
+        "DELETE FROM metrics WHERE cell = 4 AND trial = 1";
+    ASSERT_EQ(sqlite3_exec(db.connection(), sql, nullptr, nullptr, nullptr), SQLITE_OK);
+  }
+  auto db = ResultsDatabase::open(path);
+  const SweepReport again = run_sweep(runner, toy_spec(runner), db, quiet(1));
+  EXPECT_EQ(again.ran, 0u);
+  EXPECT_EQ(db.read_trials()[4 * 6 + 1].status, TrialStatus::error("lost"));
 }
 
 }  // namespace

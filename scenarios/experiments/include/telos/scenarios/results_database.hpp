@@ -85,9 +85,10 @@ class ResultsDatabase {
   /// Every stored trial with its metrics, in (cell, trial) order, metrics in their stored order.
   [[nodiscard]] std::vector<TrialRecord> read_trials() const;
   /// Calls `visit(cell, trial, status)` for every stored trial, in (cell, trial) order, without
-  /// holding them all in memory.
+  /// holding them all in memory. Throws `telos::InputError` naming the row when a stored status
+  /// is none of the documented texts (as `read_trials`).
   void for_each_trial(
-      const std::function<void(std::size_t, std::size_t, const std::string&)>& visit) const;
+      const std::function<void(std::size_t, std::size_t, const TrialStatus&)>& visit) const;
   /// Calls `visit(cell, trial, name, value)` for every stored metric, in (cell, trial, position)
   /// order (a NULL value as NaN), without holding them all in memory.
   void for_each_metric(
