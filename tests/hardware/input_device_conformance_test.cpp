@@ -1,13 +1,12 @@
-// One conformance suite for every InputDevice: the same scripted session (neutral, forward,
-// a press while deflected, a release with twist, another press, then the device goes away) is
-// played through each implementation, which must report it sample by sample, count each press
-// once, and after the loss read neutral and disconnected with a one-line fault, for good.
-// Backends: evdev through a pipe of real `struct input_event` records, evdev on a real kernel
+// The InputDevice conformance suite (input_device_conformance.hpp) on the devices this program
+// can make: evdev through a pipe of real `struct input_event` records, evdev on a real kernel
 // input device made with uinput (skipped, with the reason, where /dev/uinput cannot be used, as
-// in most containers), and a recorded device log written to a file. (The ROS /joy input runs
-// the same script in tests/hardware/ros.)
-#include <gtest/gtest.h>
+// in most containers), and a recorded device log written to a file. The ROS /joy input runs the
+// same suite in tests/hardware/ros/ros_joy_conformance_test.cpp.
+#include "hardware/input_device_conformance.hpp"
+
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <linux/input.h>
 #include <linux/uinput.h>
 #include <sys/ioctl.h>
@@ -33,23 +32,6 @@
 namespace telos::hardware {
 namespace {
 
-constexpr double kDeviceDt = 0.01;
-
-InputSample scripted(double x, double y, double twist, bool button) {
-  InputSample s;
-  s.x = x;
-  s.y = y;
-  s.twist = twist;
-  s.mode_button = button;
-  return s;
-}
-
-/// The session every device plays: one sample per poll, then the loss of the device.
-std::vector<InputSample> device_script() {
-  return {scripted(0, 0, 0, false), scripted(1, 0, 0, false), scripted(1, -1, 0, true),
-          scripted(0, 0, 0.5, false), scripted(0, 0, 0, true)};
-}
-
 // The mapping every evdev backend uses: a joystick, axes in thousandths, the trigger as mode.
 EvdevMapping conformance_mapping() {
   return EvdevMapping::parse(
@@ -74,17 +56,6 @@ void write_frame(int fd, const InputSample& s) {
   event(EV_SYN, SYN_REPORT, 0);
 }
 
-/// A device under test and the means to make it deliver the script.
-class DeviceBackend {
- public:
-  virtual ~DeviceBackend() = default;
-  virtual InputDevice& device() = 0;
-  /// Makes `s` the device's state before the next poll (a no-op for a recording).
-  virtual void deliver(const InputSample& s) = 0;
-  /// The device goes away (a no-op for a recording, which plays out).
-  virtual void disconnect() = 0;
-};
-
 class EvdevPipeBackend final : public DeviceBackend {
  public:
   EvdevPipeBackend() {
@@ -107,9 +78,6 @@ class EvdevPipeBackend final : public DeviceBackend {
   std::unique_ptr<EvdevInput> input_;
 };
 
-// Why a uinput device cannot be made here (empty: it can); the uinput backend is skipped then.
-std::string g_uinput_unavailable;
-
 // A real kernel input device: events written to /dev/uinput come out of /dev/input/eventN, which
 // EvdevInput opens as it would a joystick; destroying the device unplugs it (ENODEV).
 class EvdevUinputBackend final : public DeviceBackend {
@@ -117,7 +85,7 @@ class EvdevUinputBackend final : public DeviceBackend {
   EvdevUinputBackend() {
     ufd_ = ::open("/dev/uinput", O_WRONLY | O_NONBLOCK | O_CLOEXEC);
     if (ufd_ < 0) {
-      g_uinput_unavailable = std::string("cannot open /dev/uinput: ") + std::strerror(errno);
+      unavailable_ = std::string("cannot open /dev/uinput: ") + std::strerror(errno);
       return;
     }
     bool ok = ::ioctl(ufd_, UI_SET_EVBIT, EV_KEY) == 0 &&
@@ -138,14 +106,14 @@ class EvdevUinputBackend final : public DeviceBackend {
     ok = ok && ::ioctl(ufd_, UI_GET_SYSNAME(sizeof sysname), sysname) >= 0;
     const std::string node = ok ? event_node(sysname) : std::string();
     if (node.empty()) {
-      g_uinput_unavailable = "uinput made no /dev/input/event node: " + std::string(std::strerror(errno));
+      unavailable_ = "uinput made no /dev/input/event node: " + std::string(std::strerror(errno));
       return;
     }
     const EvdevMapping m = conformance_mapping();
     input_ = std::make_unique<EvdevInput>(EvdevInput::open(node, m));
   }
   ~EvdevUinputBackend() override { disconnect(); }
-  [[nodiscard]] bool available() const { return input_ != nullptr; }
+  [[nodiscard]] std::string unavailable() const override { return unavailable_; }
   InputDevice& device() override { return *input_; }
   void deliver(const InputSample& s) override {
     write_frame(ufd_, s);
@@ -175,6 +143,7 @@ class EvdevUinputBackend final : public DeviceBackend {
   }
   int ufd_ = -1;
   std::unique_ptr<EvdevInput> input_;
+  std::string unavailable_;  // why no uinput device could be made (empty: it could)
 };
 
 class RecordedLogBackend final : public DeviceBackend {
@@ -200,93 +169,13 @@ class RecordedLogBackend final : public DeviceBackend {
   std::unique_ptr<RecordedInput> input_;
 };
 
-using DeviceFactory = std::function<std::unique_ptr<DeviceBackend>()>;
-struct NamedDevice {
-  const char* name;
-  DeviceFactory make;
-};
-void PrintTo(const NamedDevice& n, std::ostream* os) { *os << n.name; }
-
-class InputDeviceConformance : public ::testing::TestWithParam<NamedDevice> {};
-
-TEST_P(InputDeviceConformance, ReportsTheSessionSampleBySample) {
-  auto backend = GetParam().make();
-  if (!backend) GTEST_SKIP() << g_uinput_unavailable;
-  const auto rows = device_script();
-  const int expected_presses[] = {0, 0, 1, 0, 1};
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    backend->deliver(rows[k]);
-    const InputSample& s = backend->device().poll();
-    EXPECT_TRUE(s.connected) << "poll " << k;
-    EXPECT_NEAR(s.x, rows[k].x, 1e-9) << "poll " << k;
-    EXPECT_NEAR(s.y, rows[k].y, 1e-9) << "poll " << k;
-    EXPECT_NEAR(s.twist, rows[k].twist, 1e-9) << "poll " << k;
-    EXPECT_EQ(s.mode_button, rows[k].mode_button) << "poll " << k;
-    EXPECT_EQ(s.mode_presses, expected_presses[k]) << "each press counts once, poll " << k;
-    EXPECT_EQ(backend->device().fault(), InputFault::kNone);
-    EXPECT_TRUE(backend->device().fault_message().empty());
-  }
-}
-
-TEST_P(InputDeviceConformance, APollWithNothingNewKeepsTheStateAndCountsNoPress) {
-  auto backend = GetParam().make();
-  if (!backend) GTEST_SKIP() << g_uinput_unavailable;
-  const auto rows = device_script();
-  backend->deliver(rows[0]);
-  (void)backend->device().poll();
-  backend->deliver(rows[1]);
-  (void)backend->device().poll();
-  backend->deliver(rows[2]);
-  EXPECT_EQ(backend->device().poll().mode_presses, 1);
-  // The recording moves on by itself; a live device holds its last state.
-  const InputSample& again = backend->device().poll();
-  EXPECT_EQ(again.mode_presses, 0) << "a held button is not pressed again";
-  EXPECT_TRUE(again.connected);
-}
-
-TEST_P(InputDeviceConformance, ALostDeviceReadsNeutralAndDisconnectedForGood) {
-  auto backend = GetParam().make();
-  if (!backend) GTEST_SKIP() << g_uinput_unavailable;
-  for (const InputSample& s : device_script()) {
-    backend->deliver(s);
-    (void)backend->device().poll();
-  }
-  backend->disconnect();
-  // A recording plays out one tick after its last row: within a few polls either way.
-  for (int i = 0; i < 3 && backend->device().fault() == InputFault::kNone; ++i) {
-    (void)backend->device().poll();
-  }
-  ASSERT_NE(backend->device().fault(), InputFault::kNone);
-  const std::string message = backend->device().fault_message();
-  EXPECT_FALSE(message.empty());
-  EXPECT_EQ(message.find('\n'), std::string::npos) << "one line";
-  EXPECT_NE(message.find(std::string(input_fault_name(backend->device().fault()))),
-            std::string::npos)
-      << message;
-  for (int i = 0; i < 5; ++i) {
-    const InputSample& s = backend->device().poll();
-    EXPECT_FALSE(s.connected);
-    EXPECT_EQ(s.x, 0.0);
-    EXPECT_EQ(s.y, 0.0);
-    EXPECT_EQ(s.twist, 0.0);
-    EXPECT_EQ(s.pressure, 0.0);
-    EXPECT_FALSE(s.mode_button);
-    EXPECT_EQ(s.mode_presses, 0);
-  }
-}
-
 INSTANTIATE_TEST_SUITE_P(
     EveryDevice, InputDeviceConformance,
     ::testing::Values(
         NamedDevice{"evdev_pipe", [] { return std::make_unique<EvdevPipeBackend>(); }},
-        NamedDevice{"evdev_uinput",
-                    []() -> std::unique_ptr<DeviceBackend> {
-                      auto b = std::make_unique<EvdevUinputBackend>();
-                      if (!b->available()) return nullptr;
-                      return b;
-                    }},
+        NamedDevice{"evdev_uinput", [] { return std::make_unique<EvdevUinputBackend>(); }},
         NamedDevice{"recorded_log", [] { return std::make_unique<RecordedLogBackend>(); }}),
-    [](const auto& info) { return std::string(info.param.name); });
+    conformance_test_name);
 
 TEST(RecordedInput, BadLogsAreLocatedErrors) {
   const auto dir = std::filesystem::path(::testing::TempDir());

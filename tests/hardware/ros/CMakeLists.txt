@@ -40,6 +40,11 @@ target_compile_definitions(telos_hardware_ros_graph_tests PRIVATE
   TELOS_JOY_REPLAY="$<TARGET_FILE:telos-joy-replay>")
 target_link_libraries(telos_hardware_ros_graph_tests PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(telos_hardware_ros_graph_tests telos-fake-kinova-driver telos-joy-replay)
+# With the master: the /joy input through the InputDevice conformance suite (one test a second).
+telos_test(telos_hardware_ros_joy_conformance_tests
+  SOURCES ros_joy_conformance_test.cpp
+  DEPS telos::hardware_ros telos_ros_deps
+)
 
 # telos hil --robot ros:… end to end (scripts; bounded; they kill their children by PID).
 foreach(case match silent dead master joy bad)
