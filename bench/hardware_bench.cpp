@@ -20,6 +20,7 @@
 #include "telos/hardware/protocol.hpp"
 #include "telos/hardware/realtime.hpp"
 #include "telos/hardware/state_check.hpp"
+#include "telos/models/robot/home_pose.hpp"
 
 namespace {
 
@@ -99,7 +100,7 @@ BENCHMARK(BM_ParseState);
 void BM_CheckState(benchmark::State& state) {
   telos::hardware::StatePacket s;
   s.sequence = 1;
-  s.joint_angle = {4.80469, 2.92482, 1.002, 4.20319, 1.4458, 1.3233};
+  s.joint_angle = telos::models::kHomePose;
   const telos::hardware::StateRanges ranges;
   for (auto _ : state) benchmark::DoNotOptimize(telos::hardware::check_state(s, ranges));
 }

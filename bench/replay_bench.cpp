@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "telos/core/csv_trace_writer.hpp"
+#include "telos/models/robot/home_pose.hpp"
 #include "telos/models/world/scene_shapes.hpp"
 #include "telos/scenarios/replay_data.hpp"
 #include "telos/scenarios/replay_trace.hpp"
@@ -77,7 +78,7 @@ BENCHMARK(BM_ReplayData)->Unit(benchmark::kMillisecond);
 void BM_ArmShapesOneTick(benchmark::State& state) {
   const telos::models::CollisionModel model(telos::models::Scene{});
   telos::models::ArmState arm;
-  arm.q << 4.80469, 2.92482, 1.002, 4.20319, 1.4458, 1.3233;
+  arm.q = telos::models::home_joints();
   for (auto _ : state) {
     benchmark::DoNotOptimize(telos::models::arm_shapes(model, arm).data());
   }

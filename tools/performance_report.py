@@ -507,6 +507,26 @@ def prediction_section(rows, study):
     return lines
 
 
+# Sections measured once by hand (a comparison with an older commit, which this script cannot
+# build): carried over verbatim from the performance.md being replaced, at the end.
+KEPT_SECTIONS = ("## The trial loop redesign",)
+
+
+def kept_sections(path):
+    """The KEPT_SECTIONS of the file at `path` (each up to the next `## ` heading), as lines."""
+    if not os.path.exists(path):
+        return []
+    with open(path, encoding="utf-8") as f:
+        lines = f.read().splitlines()
+    kept, keeping = [], False
+    for line in lines:
+        if line.startswith("## "):
+            keeping = line.strip() in KEPT_SECTIONS
+        if keeping:
+            kept.append(line)
+    return kept + [""] if kept else []
+
+
 def document(build, info, meta, sections, command):
     head = [
         "# Performance: what a tick, a trial, a sweep and a study cost", "",
@@ -561,6 +581,7 @@ def main():
     command = "tools/performance_report.py " + os.path.relpath(args.build, SOURCE) + \
         " --out docs" + (" --skip-study" if args.skip_study else "") + \
         (" --skip-mpi" if args.skip_mpi else "")
+    sections.append(kept_sections(os.path.join(args.out, "performance.md")))
     text = document(args.build, info, meta, sections, command)
     with open(os.path.join(args.out, "performance.md"), "w", encoding="utf-8") as f:
         f.write(text)

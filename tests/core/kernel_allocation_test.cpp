@@ -32,13 +32,5 @@ TEST(KernelAllocation, ATickWithTenComponentsAllocatesNothing) {
   EXPECT_NE(sink.sum_, 0.0);
 }
 
-TEST(KernelAllocation, TheCounterSeesAnAllocation) {
-  const long before = telos::test::allocation_count();
-  int* volatile p = new int(3);  // volatile: the compiler may not elide this allocation
-  const long after = telos::test::allocation_count();
-  delete p;
-  EXPECT_EQ(after - before, 1);
-}
-
 }  // namespace
 }  // namespace telos

@@ -15,6 +15,17 @@ CommandBytes joint_command(std::uint32_t seq, std::array<double, 6> v, std::uint
   return encode_command(p);
 }
 
+// The driver parks the arm where a scenario starts by default: the one home pose of the models
+// (docs/robot.md: q = (4.80469, 2.92482, 1.002, 4.20319, 1.4458, 1.3233)), and its state packet
+// reports it.
+TEST(ArmDriver, StartsAtTheKinovaHomePose) {
+  ArmDriver d({});
+  const JointArray home = {4.80469, 2.92482, 1.002, 4.20319, 1.4458, 1.3233};
+  EXPECT_EQ(d.joints(), home);
+  EXPECT_EQ(d.joints(), models::kHomePose);
+  EXPECT_EQ(d.make_state().joint_angle, home);
+}
+
 TEST(ArmDriver, IntegratesJointVelocityOverDt) {
   ArmDriver d({});
   const double q1 = d.joints()[0];

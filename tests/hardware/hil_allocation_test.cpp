@@ -39,13 +39,5 @@ TEST(HilAllocation, BridgeAndDriverTicksAllocateNothing) {
   EXPECT_GT(driver.counters().applied, 150U);
 }
 
-TEST(HilAllocation, TheCounterSeesAnAllocation) {
-  const long before = telos::test::allocation_count();
-  int* volatile p = new int(3);  // volatile: the compiler may not elide this allocation
-  const long after = telos::test::allocation_count();
-  delete p;
-  EXPECT_EQ(after - before, 1);
-}
-
 }  // namespace
 }  // namespace telos::hardware

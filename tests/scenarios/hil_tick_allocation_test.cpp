@@ -112,13 +112,5 @@ TEST(HilTickAllocation, ATrialThroughKernelRunAllocatesNothingPerTick) {
   EXPECT_GT(driver.counters().ticks_moving, 100) << "the operator moved the arm";
 }
 
-TEST(HilTickAllocation, TheCounterSeesAnAllocation) {
-  const long before = test::allocation_count();
-  int* volatile p = new int(3);  // volatile: the compiler may not elide this allocation
-  const long after = test::allocation_count();
-  delete p;
-  EXPECT_EQ(after - before, 1);
-}
-
 }  // namespace
 }  // namespace telos::scenarios

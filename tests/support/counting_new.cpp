@@ -1,5 +1,9 @@
-// Replaces the global operator new / delete with malloc / free that count each allocation.
+// Replaces the global operator new / delete with malloc / free that count each allocation, and
+// checks, in every binary that links it, that the count sees an allocation (so that a test's
+// "no allocation" cannot come from a counter that counts nothing).
 #include "support/counting_new.hpp"
+
+#include <gtest/gtest.h>
 
 #include <atomic>
 #include <cstdlib>
@@ -38,3 +42,11 @@ void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept {
 }
 void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
 void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+
+TEST(CountingNew, TheCounterSeesAnAllocation) {
+  const long before = telos::test::allocation_count();
+  int* volatile p = new int(3);  // volatile: the compiler may not elide this allocation
+  const long after = telos::test::allocation_count();
+  delete p;
+  EXPECT_EQ(after - before, 1);
+}

@@ -40,13 +40,5 @@ TEST(BankAllocation, AStepOfAllFourEstimatorsAllocatesNothing) {
   EXPECT_TRUE(state.features.action_valid);
 }
 
-TEST(BankAllocation, TheCounterSeesAnAllocation) {
-  const long before = telos::test::allocation_count();
-  int* volatile p = new int(3);  // volatile: the compiler may not elide this allocation
-  const long after = telos::test::allocation_count();
-  delete p;
-  EXPECT_EQ(after - before, 1);
-}
-
 }  // namespace
 }  // namespace telos::models

@@ -1,7 +1,7 @@
 """Unit tests of tools/performance_report.py's reading of benchmark output: families of
 BM_…/goals:N and the bank-step table, the preset from a CMakeCache.txt, the sweep-cost
-prediction worked by hand, and a benchmark target that is not built (named as missing, not an
-error).
+prediction worked by hand, a benchmark target that is not built (named as missing, not an
+error), and the hand-measured section carried over from the file being replaced.
 Run: /usr/bin/python3 -m unittest discover -s tests/tools/python (ctest: python.study_report)."""
 import os
 import sys
@@ -98,6 +98,19 @@ class Prediction(unittest.TestCase):
         text = "\n".join(pr.prediction_section([], None))
         self.assertIn("T ≈ T_start + C · K · t_trial / (W · e)", text)
         self.assertNotIn("Measured here", text)
+
+
+class KeptSections(unittest.TestCase):
+    def test_the_hand_measured_section_is_carried_over_and_nothing_else(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "performance.md")
+            with open(path, "w", encoding="utf-8") as f:
+                f.write("# Performance\n\n## The simulation tick\n\nold numbers\n\n"
+                        "## The trial loop redesign\n\n| a | b |\n\n"
+                        "## The default study\n\nold study\n")
+            self.assertEqual(pr.kept_sections(path),
+                             ["## The trial loop redesign", "", "| a | b |", "", ""])
+            self.assertEqual(pr.kept_sections(os.path.join(d, "missing.md")), [])
 
 
 if __name__ == "__main__":
