@@ -7,7 +7,8 @@ models) it runs `telos realism` on every `*/log.csv` under DATA (goal file: the 
 goals.yaml) against scenarios/realism/cr5-layout.yaml, then writes into OUT:
 
   realism_table.md              KS distance recorded vs simulated per statistic and operator,
-                                with the leave-one-participant-out spread between people
+                                with the leave-one-participant-out spread between people, and
+                                the share of reaches that arrived at their goal
   realism_<statistic>.png       the recorded distribution next to each simulated one
   realism_angle_progress.png    the goal angle along the path
 The command's own CSVs (samples of the recorded data among them) go to a temporary folder, or to
@@ -52,7 +53,8 @@ def run_operator(args, name, sets, logs, goals):
     result = subprocess.run(cmd, capture_output=True, text=True, check=False)
     if result.returncode != 0:
         sys.exit(f"realism_report.py: {name}: {result.stderr.strip()}")
-    print(f"{name}: {result.stdout.strip().splitlines()[-1]}")
+    for line in result.stdout.strip().splitlines()[-2:]:
+        print(f"{name}: {line}")
     return out
 
 
@@ -73,7 +75,23 @@ def table(runs):
             cells.append(f"{ks:.3f}{' *' if good else ''}")
         lines.append(f"| {stat} | {' | '.join(cells)} | {base.loc[stat, 'lopo_ks_mean']:.3f} | "
                      f"{lopo_max:.3f} |")
-    return "\n".join(lines) + "\n"
+    return "\n".join(lines) + "\n\n" + arrivals_table(runs)
+
+
+def arrivals_table(runs):
+    """The share of reaches that arrived at their goal: recorded, and per simulated operator
+    (trials that reached their goal within the layout's time limit)."""
+    shares = {}
+    for n, d in runs:
+        a = pd.read_csv(os.path.join(d, "arrivals.csv")).set_index(["source", "participant"])
+        shares[n] = a.loc[("simulated", "simulated")]
+        recorded = a.loc[("recorded", "all")]
+    cells = [f"{int(s['arrived'])} of {int(s['reaches'])} ({100 * s['share']:.0f} %)"
+             for s in shares.values()]
+    return ("| arrived at the goal | recorded | " + " | ".join(shares) + " |\n" +
+            "|" + "---|" * (len(shares) + 2) + "\n" +
+            f"| reaches | {int(recorded['arrived'])} of {int(recorded['reaches'])} "
+            f"({100 * recorded['share']:.0f} %) | " + " | ".join(cells) + " |\n")
 
 
 def plot_statistics(runs, out, dpi):

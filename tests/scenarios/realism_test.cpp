@@ -56,17 +56,24 @@ TEST(RealismStatistics, AHandMadeReach) {
   EXPECT_EQ(s.angle_count[3], 1u);
 }
 
-TEST(RealismStatistics, AReachEndsAtItsFirstRowWithinTheEndRadiusOfTheGoal) {
-  // Rows 0.1 s apart, 1 cm each along +x toward a goal 4.5 cm ahead, moving at every row: row 3
-  // (1.5 cm from the goal) is the reach's last; rows 4–6 (at the goal and past it) are not part
-  // of it, as a simulated trial that goes on to grasp is cut where the recordings stop.
+// `rows` rows 0.1 s apart, 1 cm each along +x from the origin toward a goal `goal_x` ahead,
+// moving at 0.1 m/s at every row.
+RealismTrajectory straight_reach(double goal_x, int rows) {
   RealismTrajectory r;
-  r.goal = Vec3(0.045, 0.0, 0.0);
-  for (int i = 0; i < 7; ++i) {
+  r.goal = Vec3(goal_x, 0.0, 0.0);
+  for (int i = 0; i < rows; ++i) {
     r.t.push_back(0.1 * i);
     r.position.emplace_back(0.01 * i, 0.0, 0.0);
     r.command.emplace_back(0.1, 0.0, 0.0);
   }
+  return r;
+}
+
+TEST(RealismStatistics, AReachEndsAtItsFirstRowWithinTheEndRadiusOfTheGoal) {
+  // Seven rows toward a goal 4.5 cm ahead: row 3 (1.5 cm from the goal) is the reach's last;
+  // rows 4–6 (at the goal and past it) are not part of it, as a simulated trial that goes on to
+  // grasp is cut where the recordings stop.
+  RealismTrajectory r = straight_reach(0.045, 7);
   RealismSamples s;
   add_realism_samples(r, &s);
   using S = RealismStatistic;
@@ -74,11 +81,27 @@ TEST(RealismStatistics, AReachEndsAtItsFirstRowWithinTheEndRadiusOfTheGoal) {
   ASSERT_EQ(s.of(S::kTimePerDistance).size(), 1u);
   EXPECT_NEAR(s.of(S::kTimePerDistance)[0], 0.3 / 0.045, 1e-12);
   EXPECT_NEAR(s.of(S::kPathRatio)[0], 0.03 / 0.045, 1e-12);
+  EXPECT_EQ(s.reaches, 1u);
+  EXPECT_EQ(s.arrived, 1u);
   // Row 1 already within the end radius: two rows, not a reach.
   r.position[1] = Vec3(0.04, 0.0, 0.0);
   RealismSamples short_reach;
   add_realism_samples(r, &short_reach);
   EXPECT_TRUE(short_reach.of(S::kSpeed).empty());
+}
+
+TEST(RealismStatistics, AReachArrivesWhenARowIsWithinTheArrivalRadius) {
+  // Five rows toward a goal 5.8 cm ahead: the last row (4 cm) is 1.8 cm from the goal, inside
+  // kArrivalRadius (2.5 cm); with the goal 1 cm further (2.8 cm away) it does not arrive, and
+  // still adds its statistics.
+  RealismTrajectory r = straight_reach(0.058, 5);
+  RealismSamples s;
+  add_realism_samples(r, &s);
+  r.goal.x() += 0.01;
+  add_realism_samples(r, &s);
+  EXPECT_EQ(s.reaches, 2u);
+  EXPECT_EQ(s.arrived, 1u);
+  EXPECT_EQ(s.of(RealismStatistic::kTimePerDistance).size(), 2u);
 }
 
 TEST(RealismStatistics, AReachWithoutCommandsAddsNothing) {
@@ -154,6 +177,15 @@ TEST(RealismReport, ComparesSyntheticLogsWithSimulatedTrials) {
   }
   const std::string csv = realism_distances_csv(report);
   EXPECT_THAT(csv, ::testing::StartsWith("statistic,ks,w1,"));
+  // Each synthetic reach covers 80 × 0.055 s at 0.02 or 0.04 m/s (8.8 or 17.6 cm) of the
+  // 38.3 cm to its goal: none arrives; 3 simulated trials of 6 s at most 0.05 m/s do not either.
+  EXPECT_EQ(report.recorded.reaches, 4u);
+  EXPECT_EQ(report.recorded.arrived, 0u);
+  EXPECT_EQ(report.simulated.reaches, 3u);
+  EXPECT_EQ(report.simulated.arrived, 0u);
+  EXPECT_EQ(realism_arrivals_csv(report),
+            "source,participant,reaches,arrived,share\nrecorded,all,4,0,0\nrecorded,P0,2,0,0\n"
+            "recorded,P1,2,0,0\nsimulated,simulated,3,0,0\n");
   // One participant is not enough to measure the spread between people.
   request.logs.resize(2);
   EXPECT_THROW((void)run_realism(request), InputError);

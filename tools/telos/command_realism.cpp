@@ -43,6 +43,7 @@ void run_realism_command(const RealismArgs& args) {
   telos::OutputSet outputs;
   outputs.create_directories(out);
   outputs.write(out / "distances.csv", telos::scenarios::realism_distances_csv(report));
+  outputs.write(out / "arrivals.csv", telos::scenarios::realism_arrivals_csv(report));
   outputs.write(out / "samples.csv", telos::scenarios::realism_samples_csv(report));
   outputs.write(out / "angle_progress.csv", telos::scenarios::realism_progress_csv(report));
   outputs.commit();
@@ -52,9 +53,17 @@ void run_realism_command(const RealismArgs& args) {
                 std::string(telos::scenarios::realism_statistic_name(d.statistic)).c_str(), d.ks,
                 d.w1, d.lopo_ks_mean, d.lopo_ks_max);
   }
-  std::printf("%zu logs of %zu participants, %zu simulated trials (%zu reached the goal), %.1f s\n",
-              args.logs.size(), report.participants.size(), args.trials, report.simulated_reached,
-              seconds);
+  const auto& rec = report.recorded;
+  std::printf(
+      "arrived at the goal: recorded %zu of %zu reaches (%.0f %%, a row within %.3f m), "
+      "simulated %zu of %zu trials (%.0f %%, goal reached within the time limit)\n",
+      rec.arrived, rec.reaches,
+      rec.reaches > 0 ? 100.0 * static_cast<double>(rec.arrived) / static_cast<double>(rec.reaches)
+                      : 0.0,
+      telos::scenarios::kArrivalRadius, report.simulated_reached, args.trials,
+      100.0 * static_cast<double>(report.simulated_reached) / static_cast<double>(args.trials));
+  std::printf("%zu logs of %zu participants, %zu simulated trials, %.1f s\n", args.logs.size(),
+              report.participants.size(), args.trials, seconds);
 }
 
 const bool realism_registered = telos::cli::register_command(

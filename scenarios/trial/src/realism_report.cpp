@@ -98,6 +98,8 @@ void merge(const RealismSamples& from, RealismSamples* into) {
     into->angle_sum[b] += from.angle_sum[b];
     into->angle_count[b] += from.angle_count[b];
   }
+  into->reaches += from.reaches;
+  into->arrived += from.arrived;
 }
 
 }  // namespace
@@ -160,6 +162,25 @@ std::string realism_distances_csv(const RealismReport& report) {
     }
     out += "," + std::to_string(d.recorded_n) + "," + std::to_string(d.simulated_n) + "\n";
   }
+  return out;
+}
+
+std::string realism_arrivals_csv(const RealismReport& report) {
+  std::string out = "source,participant,reaches,arrived,share\n";
+  auto write = [&](const std::string& source, const std::string& who, const RealismSamples& s) {
+    const double share =
+        s.reaches > 0 ? static_cast<double>(s.arrived) / static_cast<double>(s.reaches) : 0.0;
+    out += source + "," + who + "," + std::to_string(s.reaches) + "," + std::to_string(s.arrived) +
+           "," + format_double(share) + "\n";
+  };
+  write("recorded", "all", report.recorded);
+  for (const auto& [who, samples] : report.participants) write("recorded", who, samples);
+  // A simulated trial arrives when it reaches its goal (the scene's tolerance, then the grasp)
+  // within the time limit: coming near the goal and stalling there is not arriving.
+  RealismSamples simulated;
+  simulated.reaches = report.simulated.reaches;
+  simulated.arrived = report.simulated_reached;
+  write("simulated", "simulated", simulated);
   return out;
 }
 

@@ -84,12 +84,17 @@ void add_realism_samples(const RealismTrajectory& r, RealismSamples* s) {
   using S = RealismStatistic;
   if (r.position.size() != r.t.size() || r.command.size() != r.t.size()) return;
   // A reach ends at its first row within kReachEndRadius of the goal, as the recordings do.
+  ++s->reaches;
   std::size_t n = r.t.size();
   for (std::size_t i = 0; i < r.t.size(); ++i) {
     if ((r.goal - r.position[i]).norm() <= kReachEndRadius) {
       n = i + 1;
       break;
     }
+  }
+  if (std::any_of(r.position.begin(), r.position.end(),
+                  [&](const Vec3& p) { return (r.goal - p).norm() <= kArrivalRadius; })) {
+    ++s->arrived;
   }
   if (n < 3) return;
   std::vector<double> speed(n);

@@ -59,6 +59,10 @@ struct RealismReport {
 
 /// `statistic,ks,w1,lopo_ks_mean,lopo_ks_max,lopo_w1_mean,lopo_w1_max,recorded_n,simulated_n`.
 [[nodiscard]] std::string realism_distances_csv(const RealismReport& report);
+/// `source,participant,reaches,arrived,share`: how many reaches arrived at their goal — a
+/// recorded one when a row came within `kArrivalRadius` of it (all participants, then each), a
+/// simulated one when its trial reached the goal within the time limit.
+[[nodiscard]] std::string realism_arrivals_csv(const RealismReport& report);
 /// `source,participant,statistic,value`: every sample (source recorded or simulated).
 [[nodiscard]] std::string realism_samples_csv(const RealismReport& report);
 /// `source,bin_low,bin_high,mean_angle,n`: the goal angle along the path.

@@ -48,6 +48,8 @@ struct RealismSamples {
   std::array<std::vector<double>, kRealismStatisticCount> values;
   std::array<double, kProgressBins> angle_sum{};
   std::array<std::size_t, kProgressBins> angle_count{};
+  std::size_t reaches = 0;  ///< reaches offered to `add_realism_samples`
+  std::size_t arrived = 0;  ///< of them, those with a row within `kArrivalRadius` of the goal
 
   [[nodiscard]] const std::vector<double>& of(RealismStatistic s) const {
     return values[static_cast<std::size_t>(s)];
@@ -61,9 +63,16 @@ inline constexpr double kIdleSpeed = 1e-3;
 /// so a simulated one (which goes on to grasp) is cut the same way.
 inline constexpr double kReachEndRadius = 0.02;
 
+/// A reach has arrived when one of its rows is this close to its goal (m). Every recording stops
+/// once its round's goal is reached, its last row 0.018–0.0225 m from the goal, so each recorded
+/// reach arrives by this measure (a simulated trial is judged by its own end instead: whether it
+/// reached the goal within its time limit).
+inline constexpr double kArrivalRadius = 0.025;
+
 /// Adds the statistics of `trajectory` to `samples` (docs/realism.md gives each definition),
-/// over its rows up to the first one within `kReachEndRadius` of the goal. Reaches with fewer
-/// than three such rows or no moving row add nothing.
+/// over its rows up to the first one within `kReachEndRadius` of the goal. Every reach counts in
+/// `reaches`, and in `arrived` when a row is within `kArrivalRadius`; reaches with fewer than three
+/// rows up to it or no moving row add no statistic.
 void add_realism_samples(const RealismTrajectory& trajectory, RealismSamples* samples);
 
 /// Wasserstein-1 distance between two empirical distributions: ∫ |F_a − F_b| dx.
