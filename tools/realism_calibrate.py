@@ -9,12 +9,19 @@ exceeds the largest leave-one-participant-out KS (0 within the spread between pe
 arrival gap: the share of recorded reaches that arrived at their goal minus the share of
 simulated ones that did (0 when the simulated operator arrives at least as often), so an
 operator that never gets there cannot win on the statistics of its unfinished reaches; then
---refine rounds of a local search around the best candidate, each halving the step. Prints the best parameters and writes every candidate's
-score to OUT/calibration_<model>.csv.
+--refine rounds of a local search around the best candidate, each halving the step; last, the
+--finalists best candidates are scored again on --final-trials reaches (seeds 1 … final-trials)
+and the fit is the best of those whose simulated reaches arrive as the recorded ones do (a
+share at least the one-sided 95 % Clopper–Pearson lower bound of the recorded share: 0.942 for
+50 of 50), or the best of all finalists when none does; so a candidate that was lucky on the
+first seeds (arriving every time on 30 reaches, say) does not win. Prints the fit and writes every candidate's scores
+to OUT/calibration_<model>.csv (`final_score` and `final_arrived` for the finalists, `fit` 1
+on the fit's row); --from such a file skips the
+search and scores its finalists again.
 
 The hesitation, letting-go and rim parameters (SHARED) are one set in the operator profile, so
 they are fitted once, with the `correlated` model; the `submovement` fit searches only its own
-parameters and holds the shared ones at the best row of --shared (a calibration_correlated.csv),
+parameters and holds the shared ones at the fit of --shared (a calibration_correlated.csv),
 or at the calibrated-gamepad profile's values without it.
 
 Example:
@@ -31,6 +38,7 @@ import sys
 
 import numpy as np
 import pandas as pd
+from scipy import stats
 
 # The hesitation, letting-go and rim parameters, one set in the profile: parameter -> box.
 SHARED = {
@@ -59,10 +67,12 @@ BOXES = {
 }
 
 
-def arrival_gap(out):
-    """Recorded share of arrived reaches minus the simulated share, at least 0."""
+def arrivals(out):
+    """(recorded reaches, recorded arrived, simulated share arrived) of a realism run."""
     a = pd.read_csv(os.path.join(out, "arrivals.csv")).set_index(["source", "participant"])
-    return max(0.0, a.loc[("recorded", "all"), "share"] - a.loc[("simulated", "simulated"), "share"])
+    rec = a.loc[("recorded", "all")]
+    return int(rec["reaches"]), int(rec["arrived"]), float(a.loc[("simulated", "simulated"),
+                                                                   "share"])
 
 
 def fixed_shared(args):
@@ -71,15 +81,15 @@ def fixed_shared(args):
     if args.model == "correlated" or args.shared is None:
         return {}
     rows = pd.read_csv(args.shared)
-    best = rows.loc[rows["score"].idxmin()]
+    best = rows.loc[rows["fit"] == 1].iloc[0]
     return {k: float(best[k]) for k in SHARED}
 
 
-def score(args, logs, goals, params, tag):
+def score(args, logs, goals, params, tag, trials):
     """Mean KS, the excess over the spread between people, the arrival gap and their sum."""
     out = os.path.join(args.out, "runs", tag)
     cmd = [args.telos, "realism", "--goals", goals, *logs, "--scenario", args.scenario,
-           "--trials", str(args.trials), "--out", out,
+           "--trials", str(trials), "--out", out,
            "--set", "operator.profile=calibrated-gamepad", "--set", f"operator.model={args.model}"]
     for key, value in {**args.fixed, **params}.items():
         cmd += ["--set", f"operator.params.{key}={value:.4g}"]
@@ -89,9 +99,11 @@ def score(args, logs, goals, params, tag):
     d = pd.read_csv(os.path.join(out, "distances.csv"))
     ks = float(d["ks"].mean())
     excess = float((d["ks"] - d["lopo_ks_max"]).clip(lower=0.0).sum())
-    gap = arrival_gap(out)
+    n, k, simulated = arrivals(out)
+    gap = max(0.0, k / n - simulated)
     return {"mean_ks": ks, "lopo_excess": excess, "arrival_gap": gap,
-            "score": ks + excess + gap}
+            "score": ks + excess + gap, "arrived": simulated,
+            "arrival_bound": float(stats.beta.ppf(0.05, k, n - k + 1)) if k > 0 else 0.0}
 
 
 def main():
@@ -107,6 +119,10 @@ def main():
     parser.add_argument("--seed", type=int, default=7)
     parser.add_argument("--shared", help="calibration_correlated.csv whose best row's shared "
                         "parameters the submovement fit holds (default: the profile's)")
+    parser.add_argument("--finalists", type=int, default=5)
+    parser.add_argument("--final-trials", type=int, default=100)
+    parser.add_argument("--from", help="a calibration_<model>.csv: skip the search, score its "
+                        "finalists again")
     parser.add_argument("--out", required=True)
     args = parser.parse_args()
     args.fixed = fixed_shared(args)
@@ -115,11 +131,32 @@ def main():
         sys.exit(f"realism_calibrate.py: {args.data}: no */log.csv found")
     goals = os.path.join(os.path.dirname(logs[0]), "goals.yaml")
     box = BOXES[args.model]
+    source = getattr(args, "from")
+    rows = (search(args, logs, goals, box) if source is None else
+            pd.read_csv(source).drop(columns=["final_score", "final_arrived", "fit"],
+                                     errors="ignore").to_dict("records"))
+    best = finalists(args, logs, goals, box, rows)
+    os.makedirs(args.out, exist_ok=True)
+    pd.DataFrame([{**args.fixed, **r} for r in rows]).to_csv(
+        os.path.join(args.out, f"calibration_{args.model}.csv"), index=False)
+    print(f"fit: score {best['final_score']:.3f} on {args.final_trials} reaches, "
+          f"{100 * best['final_arrived']:.0f} % arrived (on "
+          f"{args.trials}: {best['score']:.3f}, mean KS {best['mean_ks']:.3f}), "
+          f"{len(rows)} candidates:")
+    for k in box:
+        print(f"  {k}: {best[k]:.3g}")
+    for k, v in args.fixed.items():
+        print(f"  {k}: {v:.3g} (held)")
+
+
+def search(args, logs, goals, box):
+    """The random search and its local refinement: one row per candidate."""
     rng = np.random.default_rng(args.seed)
     rows = []
     for i in range(args.candidates):
         params = {k: float(rng.uniform(lo, hi)) for k, (lo, hi) in box.items()}
-        rows.append({**params, **score(args, logs, goals, params, f"{args.model}-{i}")})
+        rows.append({**params, **score(args, logs, goals, params, f"{args.model}-{i}",
+                                       args.trials)})
     best = min(rows, key=lambda r: r["score"])
     step = 0.25
     for r in range(args.refine):
@@ -127,21 +164,30 @@ def main():
             params = {}
             for k, (lo, hi) in box.items():
                 params[k] = float(np.clip(best[k] + step * (hi - lo) * rng.normal(), lo, hi))
-            row = {**params, **score(args, logs, goals, params, f"{args.model}-r{r}-{i}")}
+            row = {**params, **score(args, logs, goals, params, f"{args.model}-r{r}-{i}",
+                                     args.trials)}
             rows.append(row)
             if row["score"] < best["score"]:
                 best = row
         step /= 2
-    os.makedirs(args.out, exist_ok=True)
-    pd.DataFrame([{**args.fixed, **r} for r in rows]).to_csv(
-        os.path.join(args.out, f"calibration_{args.model}.csv"), index=False)
-    print(f"best score {best['score']:.3f} (mean KS {best['mean_ks']:.3f}, excess over the "
-          f"spread {best['lopo_excess']:.3f}, arrival gap {best['arrival_gap']:.3f}) of "
-          f"{len(rows)} evaluations:")
-    for k in box:
-        print(f"  {k}: {best[k]:.3g}")
-    for k, v in args.fixed.items():
-        print(f"  {k}: {v:.3g} (held)")
+    return rows
+
+
+def finalists(args, logs, goals, box, rows):
+    """Scores the --finalists best rows again on --final-trials reaches (their `final_score`)
+    and returns the best of them."""
+    order = sorted(range(len(rows)), key=lambda i: rows[i]["score"])[:args.finalists]
+    arriving = []
+    for rank, i in enumerate(order):
+        params = {k: rows[i][k] for k in box}
+        final = score(args, logs, goals, params, f"{args.model}-final-{rank}", args.final_trials)
+        rows[i]["final_score"] = final["score"]
+        rows[i]["final_arrived"] = final["arrived"]
+        if final["arrived"] >= final["arrival_bound"]:
+            arriving.append(i)
+    best = min(arriving or order, key=lambda i: rows[i]["final_score"])
+    rows[best]["fit"] = 1
+    return rows[best]
 
 
 if __name__ == "__main__":
