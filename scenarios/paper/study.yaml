@@ -26,15 +26,17 @@ groups:
       reaction_delay_s: {normal: [0.2, 0.04], range: [0.1, 0.4]}
       switch_time_joystick_s: {normal: [0.3, 0.05], range: [0.15, 0.6]}
       switch_time_sip_n_puff_s: {normal: [0.6, 0.1], range: [0.3, 1.2]}
-      # The calibrated correlated model (docs/realism.md), spread between subjects:
-      correlation_time_s: {lognormal: [2.0, 0.3], range: [0.4, 8.0]}
-      direction_error_sd_rad: {lognormal: [0.67, 0.3], range: [0.15, 1.5]}
-      idle_rate_per_s: {lognormal: [0.65, 0.5], range: [0.05, 4.0]}
-      idle_median_s: {lognormal: [0.86, 0.4], range: [0.2, 4.0]}
+      # The calibrated correlated model (docs/realism.md), spread between subjects; no rim
+      # pushes (docs/study.md says why):
+      correlation_time_s: {lognormal: [0.808, 0.3], range: [0.2, 4.0]}
+      direction_error_sd_rad: {lognormal: [0.767, 0.3], range: [0.15, 1.5]}
+      magnitude_noise_sd: 0.138
+      gain_per_s: 2.33
+      idle_rate_per_s: {lognormal: [0.0346, 0.5], range: [0.003, 0.4]}
+      idle_median_s: {lognormal: [4.0, 0.4], range: [0.8, 16.0]}
       idle_log_sd: 0.8
-      release_angle_rad: {normal: [0.31, 0.1], range: [0.0, 0.8]}
-      rim_push: {normal: [0.29, 0.1], range: [0.0, 1.0]}
-      rim_gain: 1.15
+      release_angle_rad: {normal: [0.171, 0.05], range: [0.0, 0.5]}
+      rim_push: 0
       square_gate: 1
   - name: end-user
     profile: end-user
@@ -46,15 +48,15 @@ groups:
       reaction_delay_s: {normal: [0.3, 0.06], range: [0.15, 0.6]}
       switch_time_joystick_s: {normal: [0.45, 0.08], range: [0.2, 0.9]}
       switch_time_sip_n_puff_s: {normal: [0.9, 0.15], range: [0.45, 1.8]}
-      # The calibrated correlated model (docs/realism.md), spread between subjects:
-      correlation_time_s: {lognormal: [2.0, 0.3], range: [0.4, 8.0]}
-      direction_error_sd_rad: {lognormal: [0.67, 0.3], range: [0.15, 1.5]}
-      idle_rate_per_s: {lognormal: [0.65, 0.5], range: [0.05, 4.0]}
-      idle_median_s: {lognormal: [0.86, 0.4], range: [0.2, 4.0]}
+      # The calibrated correlated model (docs/realism.md), spread between subjects, on the
+      # end-user profile's own gain and magnitude noise; no rim pushes (docs/study.md says why):
+      correlation_time_s: {lognormal: [0.808, 0.3], range: [0.2, 4.0]}
+      direction_error_sd_rad: {lognormal: [0.767, 0.3], range: [0.15, 1.5]}
+      idle_rate_per_s: {lognormal: [0.0346, 0.5], range: [0.003, 0.4]}
+      idle_median_s: {lognormal: [4.0, 0.4], range: [0.8, 16.0]}
       idle_log_sd: 0.8
-      release_angle_rad: {normal: [0.31, 0.1], range: [0.0, 0.8]}
-      rim_push: {normal: [0.29, 0.1], range: [0.0, 1.0]}
-      rim_gain: 1.15
+      release_angle_rad: {normal: [0.171, 0.05], range: [0.0, 0.5]}
+      rim_push: 0
       square_gate: 1
 # Every claim's verdict is also judged at these settings (docs/study.md, "Robustness"): other
 # study seeds, a grid of the memory-based estimator's cost scale λ (1/m) and RBII's proximity

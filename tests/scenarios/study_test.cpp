@@ -279,8 +279,9 @@ TEST(SubjectPopulation, IdsAreUniqueAndParametersVaryAndStayInRange) {
   std::set<double> betas;
   for (const auto& s : population) {
     ids.insert(s.id);
-    // 5 of every model, 9 of the calibrated correlated one (with the rim pushes) for the novices
-    ASSERT_EQ(s.params.size(), s.group == 0 ? 14u : spec.groups[s.group].params.size());
+    // 5 of every model and 10 of the calibrated correlated one for the novices (its gain and
+    // magnitude noise among them); the end users keep their profile's gain and magnitude noise
+    ASSERT_EQ(s.params.size(), s.group == 0 ? 15u : 13u);
     EXPECT_EQ(s.params[0].first, "beta_true");
     betas.insert(s.params[0].second);
     const double lo = spec.groups[s.group].params[0].distribution.min;

@@ -100,24 +100,24 @@ OperatorParams OperatorParams::calibrated_gamepad() {
   p.tremor_sd = 0.0;
   p.look_ahead_m = 1.0;
   // correlated
-  p.correlation_time_s = 2.0;
-  p.direction_error_sd_rad = 0.67;
-  p.magnitude_noise_sd = 0.0;
-  p.gain_per_s = 0.5;
-  // submovement
+  p.correlation_time_s = 0.808;
+  p.direction_error_sd_rad = 0.767;
+  p.magnitude_noise_sd = 0.138;
+  p.gain_per_s = 2.33;
+  // submovement (fitted with the hesitation, letting-go and rim values below held)
   p.submovement_count = 2.0;
-  p.primary_fraction = 0.91;
-  p.submovement_base_s = 0.37;
-  p.submovement_per_bit_s = 0.2;
-  p.submovement_gap_s = 0.27;
-  p.aim_noise_fraction = 0.375;
-  // hesitation, letting go and rim pushes (the correlated fit's)
-  p.idle_rate_per_s = 0.65;
-  p.idle_median_s = 0.86;
+  p.primary_fraction = 0.3;
+  p.submovement_base_s = 0.394;
+  p.submovement_per_bit_s = 0.0;
+  p.submovement_gap_s = 0.558;
+  p.aim_noise_fraction = 0.499;
+  // hesitation, letting go and rim pushes (fitted once, with correlated)
+  p.idle_rate_per_s = 0.0346;
+  p.idle_median_s = 4.0;
   p.idle_log_sd = 0.8;
-  p.release_angle_rad = 0.31;
-  p.rim_push = 0.29;
-  p.rim_gain = 1.15;
+  p.release_angle_rad = 0.171;
+  p.rim_push = 0.737;
+  p.rim_gain = 1.08;
   // The recorded gamepad's axes saturate separately (0.05 m/s each, 0.071 m/s on a diagonal).
   p.square_gate = 1.0;
   return p;

@@ -26,13 +26,14 @@ namespace {
 
 constexpr std::array<double, 5> kBetaTrue = {0.5, 1.0, 2.0, 4.0, 8.0};
 
-// Runs `trials` closed-loop trials of a novice operator of `model` whose parameter `key` is
-// `value` and returns RBII-2's β*, with inference steps every 10 ticks (10 Hz at dt = 0.01 s) on
-// the interface's u_h.
-double fitted_beta(const ControlInterface& interface, OperatorModel model, const std::string& key,
-                   double value, int trials) {
+// Runs `trials` closed-loop trials of an operator of `model` with profile `profile` whose
+// parameter `key` is `value` and returns RBII-2's β*, with inference steps every 10 ticks (10 Hz
+// at dt = 0.01 s) on the interface's u_h.
+double fitted_beta(const ControlInterface& interface, OperatorModel model,
+                   const OperatorParams& profile, const std::string& key, double value,
+                   int trials) {
   SimulatedOperatorConfig config;
-  config.params = OperatorParams::novice();
+  config.params = profile;
   config.params.set(key, value, InputLocation("beta recovery"));
   config.model = model;
   config.goals = testing::scene_goals();
@@ -73,7 +74,8 @@ double fitted_beta(const ControlInterface& interface, OperatorModel model, const
 }
 
 double fitted_beta(const ControlInterface& interface, double beta_true, int trials) {
-  return fitted_beta(interface, OperatorModel::kBoltzmann, "beta_true", beta_true, trials);
+  return fitted_beta(interface, OperatorModel::kBoltzmann, OperatorParams::novice(), "beta_true",
+                     beta_true, trials);
 }
 
 std::vector<double> fitted_betas(const ControlInterface& interface, int trials) {
@@ -142,17 +144,26 @@ TEST(BetaRecovery, SpearmanRhoByHand) {
   EXPECT_DOUBLE_EQ(spearman({1, 2, 3}, {5, 4, 6}), 0.5);
 }
 
-// One operator model and its own noise parameter, from less to more rational.
+// One operator model and its own noise parameter, from less to more rational, on top of a
+// profile: `boltzmann` on the novice's, the two models calibrated to recorded people on the
+// calibrated-gamepad profile (their fitted hesitation, letting go and rim pushes included).
 struct NoiseAxis {
   OperatorModel model;
+  OperatorParams profile;
   std::string key;
   std::array<double, 5> values;
 };
 
 const std::array<NoiseAxis, 3> kAxes = {{
-    {OperatorModel::kBoltzmann, "beta_true", {0.5, 1.0, 2.0, 4.0, 8.0}},
-    {OperatorModel::kCorrelated, "direction_error_sd_rad", {1.6, 0.8, 0.4, 0.2, 0.1}},
-    {OperatorModel::kSubmovement, "aim_noise_fraction", {0.4, 0.2, 0.1, 0.05, 0.025}},
+    {OperatorModel::kBoltzmann, OperatorParams::novice(), "beta_true", {0.5, 1.0, 2.0, 4.0, 8.0}},
+    {OperatorModel::kCorrelated,
+     OperatorParams::calibrated_gamepad(),
+     "direction_error_sd_rad",
+     {1.6, 0.8, 0.4, 0.2, 0.1}},
+    {OperatorModel::kSubmovement,
+     OperatorParams::calibrated_gamepad(),
+     "aim_noise_fraction",
+     {0.4, 0.2, 0.1, 0.05, 0.025}},
 }};
 
 // β* of each level of `axis` (30 trials each) and Spearman's ρ between β* and the parameter,
@@ -163,7 +174,7 @@ std::vector<double> recovery_row(const ControlInterface& interface, const NoiseA
   std::string row = "| " + std::string(operator_model_name(axis.model)) + " | " +
                     std::string(interface.device_name()) + " | `" + axis.key + "` |";
   for (const double v : axis.values) {
-    beta_star.push_back(fitted_beta(interface, axis.model, axis.key, v, 30));
+    beta_star.push_back(fitted_beta(interface, axis.model, axis.profile, axis.key, v, 30));
     char cell[64];
     std::snprintf(cell, sizeof cell, " %g: %.1f |", v, beta_star.back());
     row += cell;
