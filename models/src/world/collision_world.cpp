@@ -108,14 +108,13 @@ bool before(BodyRef a, BodyRef b, BodyRef best_a, BodyRef best_b) {
   return b.index < best_b.index;
 }
 
-// One pair the broadphase hands over (their boxes overlap): FCL's collision test, unless a pair
-// already found comes first in the reporting order.
-void consider(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, CollideData* data) {
+bool collide_callback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* cdata) {
+  auto* data = static_cast<CollideData*>(cdata);
   BodyRef a = *static_cast<const BodyRef*>(o1->getUserData());
   BodyRef b = *static_cast<const BodyRef*>(o2->getUserData());
   ordered(a, b);
-  if (skipped(*data->arm, *data->request, a, b)) return;
-  if (data->hit && !before(a, b, data->a, data->b)) return;
+  if (skipped(*data->arm, *data->request, a, b)) return false;
+  if (data->hit && !before(a, b, data->a, data->b)) return false;
   fcl::CollisionRequestd request;
   request.gjk_solver_type = fcl::GST_INDEP;  // FCL's own GJK: no per-call allocation
   fcl::CollisionResultd result;
@@ -125,10 +124,6 @@ void consider(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, CollideData*
     data->a = a;
     data->b = b;
   }
-}
-
-bool collide_callback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* cdata) {
-  consider(o1, o2, static_cast<CollideData*>(cdata));
   return false;  // on to every other pair: a lower one may collide too
 }
 
@@ -296,24 +291,12 @@ void CollisionWorld::sync() const {
   if (synced_) return;
   model_->kinematics().link_frames(state_.q, &frames_);
   model_->arm().poses(frames_, state_.gripper, &poses_);
-  for (std::size_t i = 0; i < poses_.size(); ++i) objects_->arm[i]->setTransform(poses_[i]);
-  synced_ = true;
-  boxes_synced_ = false;
-  broadphase_synced_ = false;
-}
-
-void CollisionWorld::sync_boxes() const {
-  sync();
-  if (boxes_synced_) return;
-  for (auto& o : objects_->arm) o->computeAABB();
-  boxes_synced_ = true;
-}
-
-void CollisionWorld::sync_broadphase() const {
-  sync_boxes();
-  if (broadphase_synced_) return;
+  for (std::size_t i = 0; i < poses_.size(); ++i) {
+    objects_->arm[i]->setTransform(poses_[i]);
+    objects_->arm[i]->computeAABB();
+  }
   objects_->arm_manager.update();
-  broadphase_synced_ = true;
+  synced_ = true;
 }
 
 BodyPair CollisionWorld::make_pair(BodyRef a, BodyRef b) const {
@@ -321,7 +304,7 @@ BodyPair CollisionWorld::make_pair(BodyRef a, BodyRef b) const {
 }
 
 CollisionResult CollisionWorld::collide(const CollisionRequest& request) const {
-  sync_broadphase();
+  sync();
   CollideData data;
   data.arm = &model_->arm();
   data.request = &request;
@@ -341,7 +324,7 @@ CollisionResult CollisionWorld::collide(const ArmState& state, const CollisionRe
 }
 
 DistanceResult CollisionWorld::distance(const CollisionRequest& request) const {
-  sync_broadphase();
+  sync();
   DistanceData data;
   data.arm = &model_->arm();
   data.request = &request;
@@ -471,37 +454,10 @@ MotionCheckResult CollisionWorld::bounded_motion(const ArmState& from, const Joi
       near = near || !(bounds_.lower(p) > kBoundMargin);
     }
     if (!near) continue;
-    // A pair at contact distance: FCL decides, as in the exhaustive check's broadphase query.
-    const CollisionResult c = collide_near(request);
+    // A pair at contact distance: the broadphase decides, as the exhaustive check does.
+    const CollisionResult c = collide(request);
     if (c.in_collision) return collided(result, c, k, steps);
   }
-  return result;
-}
-
-CollisionResult CollisionWorld::collide_near(const CollisionRequest& request) const {
-  // Only a pair whose bound is at most the margin can collide; the others are left out of the
-  // broadphase query without changing its answer. Of the rest, the broadphase asks FCL about
-  // the pairs whose boxes overlap (the scene before the arm itself) and keeps the first in the
-  // reporting order; so does this loop.
-  sync_boxes();
-  const auto& pairs = model_->pairs().pairs();
-  CollideData data;
-  data.arm = &model_->arm();
-  data.request = &request;
-  for (const bool self : {false, true}) {
-    if (data.hit) break;
-    for (std::size_t p = 0; p < pairs.size(); ++p) {
-      const TrackedPair& t = pairs[p];
-      if (t.self != self || bounds_.lower(p) > kBoundMargin) continue;
-      fcl::CollisionObjectd* a = objects_->arm[static_cast<std::size_t>(t.arm)].get();
-      fcl::CollisionObjectd* b =
-          (t.self ? objects_->arm : objects_->scene)[static_cast<std::size_t>(t.other)].get();
-      if (a->getAABB().overlap(b->getAABB())) consider(a, b, &data);
-    }
-  }
-  CollisionResult result;
-  result.in_collision = data.hit;
-  if (data.hit) result.pair = make_pair(data.a, data.b);
   return result;
 }
 

@@ -200,15 +200,8 @@ class CollisionWorld {
  private:
   struct Objects;  // FCL collision objects and managers
   BodyPair make_pair(BodyRef a, BodyRef b) const;
-  // Brings the FCL objects' poses to `state_` when a bounded check moved it without them.
+  // Brings the FCL objects and poses to `state_` when a bounded check moved it without them.
   void sync() const;
-  // `sync`, and the arm objects' bounding boxes.
-  void sync_boxes() const;
-  // `sync_boxes`, and the arm's broadphase tree (only collision and distance queries use it).
-  void sync_broadphase() const;
-  // `collide(request)` at the synced state, asking FCL only about the pairs whose bound is at
-  // contact distance (the others cannot collide): the same answer.
-  [[nodiscard]] CollisionResult collide_near(const CollisionRequest& request) const;
   [[nodiscard]] MotionCheckResult exhaustive_motion(const ArmState& from, const Joints& dq,
                                                     const ArmState& to, int steps,
                                                     const CollisionRequest& request);
@@ -226,8 +219,6 @@ class CollisionWorld {
   mutable LinkFrames frames_;
   mutable ArmBodyPoses poses_;
   mutable bool synced_ = false;
-  mutable bool boxes_synced_ = false;       // the arm objects' boxes are those of `state_`
-  mutable bool broadphase_synced_ = false;  // and so is the arm manager's tree
   CollisionBounds bounds_;
 };
 
