@@ -97,8 +97,7 @@ CollisionPairs::CollisionPairs(const MicoLinkShapes& arm, bool table, std::size_
 
 CollisionBounds::CollisionBounds(std::size_t pairs)
     : lower_(Eigen::VectorXd::Constant(static_cast<Eigen::Index>(pairs), kUnknown)),
-      closing_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(pairs))),
-      hints_(Eigen::Matrix3Xd::Zero(3, static_cast<Eigen::Index>(pairs))) {}
+      closing_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(pairs))) {}
 
 void CollisionBounds::advance_to(const ArmState& state, const PairLevers& levers) {
   if (has_reference_) {
@@ -122,7 +121,6 @@ void CollisionBounds::commit(const ArmState& state) {
 
 void CollisionBounds::clear() {
   lower_.setConstant(kUnknown);
-  hints_.setZero();
   has_reference_ = false;
 }
 

@@ -461,20 +461,11 @@ MotionCheckResult CollisionWorld::bounded_motion(const ArmState& from, const Joi
   return result;
 }
 
-double CollisionWorld::pair_lower_bound(std::size_t p) {
+double CollisionWorld::pair_lower_bound(std::size_t p) const {
   const TrackedPair& t = model_->pairs().pairs()[p];
   const CollisionModel::Geometry& g = model_->geometry();
   const auto arm = static_cast<std::size_t>(t.arm);
   const auto other = static_cast<std::size_t>(t.other);
-  ConvexBody body_a = g.arm_convex[arm];
-  body_a.pose = poses_[arm];
-  ConvexBody body_b = t.self ? g.arm_convex[other] : g.scene_convex[other];
-  if (t.self) body_b.pose = poses_[other];
-  // The direction of the pair's last FCL query first: between two queries the bodies move
-  // little, so the separation along it is nearly the distance, at a tenth of FCL's cost. Any
-  // axis gives a valid bound; FCL is asked only when this one cannot show the pair apart.
-  const double quick = separation_lower_bound(body_a, body_b, bounds_.hint(p));
-  if (quick > kBoundMargin) return quick;
   // FCL's GJK distance can be centimetres too large (box against box) but its nearest points
   // still point the right way: the bound is the bodies' separation along that direction (and
   // a few others), exact for the true direction and never more than the distance.
@@ -484,8 +475,12 @@ double CollisionWorld::pair_lower_bound(std::size_t p) {
   fcl::CollisionObjectd* a = objects_->arm[arm].get();
   fcl::CollisionObjectd* b = (t.self ? objects_->arm : objects_->scene)[other].get();
   fcl::distance(a, b, request, result);
-  bounds_.set_hint(p, result.nearest_points[1] - result.nearest_points[0]);
-  return separation_lower_bound(body_a, body_b, bounds_.hint(p));
+  ConvexBody body_a = g.arm_convex[arm];
+  body_a.pose = poses_[arm];
+  ConvexBody body_b = t.self ? g.arm_convex[other] : g.scene_convex[other];
+  if (t.self) body_b.pose = poses_[other];
+  return separation_lower_bound(body_a, body_b,
+                                result.nearest_points[1] - result.nearest_points[0]);
 }
 
 std::optional<CollisionEvent> CollisionWorld::check_tick(const ArmState& from, const ArmState& to,

@@ -96,14 +96,6 @@ class CollisionBounds {
 
   /// Sets pair `p`'s bound to an exact distance (m) at the reference state.
   void set(std::size_t p, double distance) { lower_[static_cast<Eigen::Index>(p)] = distance; }
-  /// The direction (any length; zero when none) that separated pair `p` at its last exact
-  /// query, from one body towards the other: a good axis for `separation_lower_bound` while the
-  /// bodies have moved little since.
-  [[nodiscard]] Vec3 hint(std::size_t p) const { return hints_.col(static_cast<Eigen::Index>(p)); }
-  /// Keeps `direction` as pair `p`'s hint.
-  void set_hint(std::size_t p, const Vec3& direction) {
-    hints_.col(static_cast<Eigen::Index>(p)) = direction;
-  }
   /// The lower bound (m) of pair `p` at the reference state (−∞ when unknown).
   [[nodiscard]] double lower(std::size_t p) const { return lower_[static_cast<Eigen::Index>(p)]; }
   /// Forgets every bound.
@@ -115,7 +107,6 @@ class CollisionBounds {
  private:
   Eigen::VectorXd lower_;
   Eigen::VectorXd closing_;
-  Eigen::Matrix3Xd hints_;
   ArmState at_;
   bool has_reference_ = false;
 };

@@ -208,9 +208,8 @@ class CollisionWorld {
   [[nodiscard]] MotionCheckResult bounded_motion(const ArmState& from, const Joints& dq,
                                                  const ArmState& to, int steps,
                                                  const CollisionRequest& request);
-  // A lower bound on the distance of pair `p` of the model's pairs at the synced state (m);
-  // keeps the separating direction FCL found in the pair's hint (`CollisionBounds::hint`).
-  [[nodiscard]] double pair_lower_bound(std::size_t p);
+  // A lower bound on the distance of pair `p` of the model's pairs at the synced state (m).
+  [[nodiscard]] double pair_lower_bound(std::size_t p) const;
 
   std::shared_ptr<const CollisionModel> model_;
   std::unique_ptr<Objects> objects_;
