@@ -5,6 +5,7 @@
 telos_library(scenarios_trial
   SOURCES
     src/action_evidence.cpp
+    src/device_log_recorder.cpp
     src/hil_trial.cpp
     src/log_inference.cpp
     src/measured_arm_plant.cpp
@@ -13,6 +14,7 @@ telos_library(scenarios_trial
     src/realism_report.cpp
     src/realism_statistics.cpp
     src/reference_planning.cpp
+    src/scenario_operator.cpp
     src/shared_references.cpp
     src/simulated_plant.cpp
     src/simulation.cpp

@@ -37,14 +37,13 @@ class ScheduleOperator final : public models::Operator {
   }
 };
 
-RecordedSample row(double t_s, double x, double y, double twist, bool button, double pressure) {
-  RecordedSample r;
+models::DeviceLogRow row(double t_s, double x, double y, double twist, bool button,
+                         double pressure) {
+  models::DeviceLogRow r;
   r.t_s = t_s;
-  r.sample.x = x;
-  r.sample.y = y;
-  r.sample.twist = twist;
-  r.sample.mode_button = button;
-  r.sample.pressure = pressure;
+  r.signal.axes = {x, y, twist};
+  r.signal.button = button;
+  r.signal.pressure = pressure;
   return r;
 }
 
@@ -68,9 +67,11 @@ TEST(DeviceSignal, IsTheSampleWithAPressSinceTheLastPollAsTheButton) {
 }
 
 TEST(DeviceOperator, ReplaysTheDeviceWithTheScheduledGoalAndDrawsNothing) {
-  RecordedInput log({row(0.0, 0.0, 0.0, 0.0, false, 0.0), row(kDt, 1.0, 0.0, 0.0, false, 0.0),
-                     row(2 * kDt, 0.0, -0.5, 0.25, true, 0.0)},
-                    kDt, "session.csv");
+  RecordedInput log({{row(0.0, 0.0, 0.0, 0.0, false, 0.0), row(kDt, 1.0, 0.0, 0.0, false, 0.0),
+                      row(2 * kDt, 0.0, -0.5, 0.25, true, 0.0)},
+                     false,
+                     "session.csv"},
+                    kDt);
   const DeviceOperator op(log, std::make_unique<ScheduleOperator>());
   const models::JoystickInterface interface(models::JoystickOptions{});
   const models::StraightLineProvider references;

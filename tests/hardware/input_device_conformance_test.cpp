@@ -308,13 +308,31 @@ TEST(RecordedInput, BadLogsAreLocatedErrors) {
             std::string::npos);
   EXPECT_NE(message(write("r.csv", h + "0,0,0,0,0,0\n0.01,2,0,0,0,0\n")).find("x: expected"),
             std::string::npos);
-  EXPECT_NE(message(write("t.csv", h + "0.1,0,0,0,0,0\n0.1,0,0,0,0,0\n")).find("t.csv:3: t_s"),
+  EXPECT_NE(message(write("t.csv", h + "0.1,0,0,0,0,0\n0.1,0,0,0,0,0\n")).find("t.csv:3:1: t_s"),
             std::string::npos);
   EXPECT_NE(message(write("b.csv", h + "0,0,0,0,0.5,0\n")).find("mode_button"), std::string::npos);
   EXPECT_NE(message(write("n.csv", h + "0,nan,0,0,0,0\n")).find("finite"), std::string::npos);
   EXPECT_NE(message(write("c.csv", h + "0,0,0,0,0\n")).find("expected 6 columns"),
             std::string::npos);
   EXPECT_NE(message(dir / "missing.csv").find("cannot open"), std::string::npos);
+}
+
+// The shared reader's labelled form plays in hardware too (the labels are the scenario's
+// business there), and rows denser than the poll rate lose no press: between poll 0 (t = 0)
+// and poll 1 (t = 0.01) the button goes down, up and down again — two presses.
+TEST(RecordedInput, LabelledLogsPlayAndDenseRowsLoseNoPress) {
+  const auto path = std::filesystem::path(::testing::TempDir()) / "dense_labelled.csv";
+  std::ofstream(path) << "t_s,x,y,twist,mode_button,pressure,goal\n"
+                         "0,0,0,0,0,0,cup\n0.002,0,0,0,1,0,cup\n0.004,0,0,0,0,0,cup\n"
+                         "0.006,0,0,0,1,0,cup\n0.008,0.5,0,0,0,0,cup\n";
+  RecordedInput input = RecordedInput::load(path, kDeviceDt);
+  EXPECT_EQ(input.poll().mode_presses, 0);
+  const InputSample& second = input.poll();
+  EXPECT_EQ(second.mode_presses, 2);
+  EXPECT_FALSE(second.mode_button) << "released again at 0.008 s";
+  EXPECT_EQ(second.x, 0.5);
+  EXPECT_FALSE(input.poll().connected);
+  EXPECT_EQ(input.fault(), InputFault::kEndOfFile) << "0.02 s: more than a tick past 0.008 s";
 }
 
 }  // namespace

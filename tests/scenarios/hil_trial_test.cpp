@@ -71,14 +71,15 @@ TEST(HilTrial, TheCollisionGuardCommandsZeroAndRecordsTheEvent) {
       "    - {name: wall, shape: box, size: [0.02, 0.8, 0.8], position: [0.32, -0.2, 0.4]}"));
   // A recorded session, played through the same operator as a live device: the stick held
   // forward (translation mode: full speed along +x, into the wall) for the whole trial.
-  std::vector<hardware::RecordedSample> rows;
+  models::DeviceLog log;
+  log.source = "forward.csv";
   for (int k = 0; k <= 300; ++k) {
-    hardware::RecordedSample row;
+    models::DeviceLogRow row;
     row.t_s = k * s.trial.dt_s;
-    row.sample.x = 1.0;
-    rows.push_back(row);
+    row.signal.axes[0] = 1.0;
+    log.rows.push_back(row);
   }
-  hardware::RecordedInput forward(std::move(rows), s.trial.dt_s, "forward.csv");
+  hardware::RecordedInput forward(std::move(log), s.trial.dt_s);
   HilTrial trial(s, trial_options(300), 1, &forward);
   models::ArmState arm{s.start, 0.0};
   trial.prepare(measured(arm, 1));

@@ -132,3 +132,9 @@ add_test(NAME cli.signals
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/signal_cli_test.py
                  $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.signals PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 600)
+# telos run --device-log records a session; operator.model: device-log replays it tick for tick.
+add_test(NAME cli.device_log_replay
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/device_log_replay_test.py
+                 $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.device_log_replay PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1"
+                                                      TIMEOUT 120)

@@ -1,8 +1,10 @@
-// `telos run SCENARIO [--seed N] [--out DIR] [--set key=value ...] [--timing]`: one deterministic
-// trial.
+// `telos run SCENARIO [--seed N] [--out DIR] [--set key=value ...] [--device-log] [--timing]`:
+// one deterministic trial.
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +14,7 @@
 #include "telos/core/output_set.hpp"
 #include "telos/phase_timeline.hpp"
 #include "telos/plan_cache_option.hpp"
+#include "telos/scenarios/device_log_recorder.hpp"
 #include "telos/scenarios/scenario.hpp"
 #include "telos/scenarios/simulation.hpp"
 #include "telos/scenarios/trial_summary.hpp"
@@ -27,6 +30,7 @@ struct RunArgs {
   std::vector<std::string> sets;
   bool quiet = false;
   bool timing = false;
+  bool device_log = false;
 };
 
 void run(const RunArgs& args, int* exit_code) {
@@ -47,7 +51,20 @@ void run(const RunArgs& args, int* exit_code) {
   {
     telos::CsvTraceWriter trace(outputs.stage(trace_path));
     telos::cli::TimedTraceSink timed(&trace, &timeline);
-    result = sim.run(scenario.trial.seed, &timed);
+    telos::scenarios::TrialHooks hooks;
+    hooks.trace = &timed;
+    std::ofstream device_log;
+    std::optional<telos::scenarios::DeviceLogRecorder> recorder;
+    if (args.device_log) {
+      device_log.open(outputs.stage(out / "device_log.csv"));
+      recorder.emplace(sim, device_log);
+      hooks.after_tick = [&](const auto& ctx) { recorder->record(ctx); };
+    }
+    auto ctx = sim.make_context(scenario.trial.seed);
+    result = sim.run(ctx, scenario.trial.seed, hooks);
+    if (args.device_log && !device_log.flush()) {
+      throw telos::InputError({(out / "device_log.csv").string()}, "cannot write the device log");
+    }
   }
   telos::scenarios::SummaryProvenance provenance;
   provenance.command = telos::cli::command_line();
@@ -74,6 +91,9 @@ const bool run_registered = telos::cli::register_command(
        cmd->add_option("--out", args->out, "output folder (default: out/<scenario name>)");
        telos::cli::add_set_option(cmd, &args->sets);
        cmd->add_flag("--quiet", args->quiet, "print nothing on success");
+       cmd->add_flag("--device-log", args->device_log,
+                     "also write device_log.csv: the operator's raw device signals per tick, "
+                     "replayable with operator.model: device-log");
        telos::cli::add_plan_cache_option(cmd);
        cmd->add_flag("--timing", args->timing,
                      "print on stderr the monotonic timestamps of exec, main, scenario loaded, "

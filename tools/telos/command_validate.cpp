@@ -9,6 +9,7 @@
 #include "telos/core/input_error.hpp"
 #include "telos/core/input_file.hpp"
 #include "telos/scenarios/scenario.hpp"
+#include "telos/scenarios/scenario_operator.hpp"
 #include "telos/scenarios/simulation.hpp"
 #include "telos/scenarios/study_plan.hpp"
 #include "telos/scenarios/study_spec.hpp"
@@ -41,6 +42,8 @@ void validate(const ValidateArgs& args, int* exit_code) {
           telos::scenarios::YamlNode::load_string(text, file, overrides));
       if (args.plan) {
         const telos::scenarios::Simulation sim(std::move(scenario));
+      } else if (!scenario.operator_log.empty()) {
+        (void)telos::scenarios::make_scenario_operator(scenario);  // reads and checks the log
       }
       std::printf("ok %s\n", file.c_str());
     } catch (const telos::InputError& e) {

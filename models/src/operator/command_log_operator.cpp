@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <utility>
 
-#include "telos/core/check.hpp"
 #include "telos/core/input_error.hpp"
 #include "telos/models/inference/teleop_log.hpp"
 
@@ -59,11 +58,7 @@ OperatorOutput CommandLogOperator::step(const OperatorInput& input,
                                         const InterfaceState& display,
                                         const ReferenceProvider& /*references*/,
                                         OperatorState* state, RandomStream& /*rng*/) const {
-  TELOS_CHECK(state != nullptr, "CommandLogOperator::step needs a state");
-  TELOS_CHECK(input.tick == state->last_tick + 1, "operator steps must come once per tick");
-  state->last_tick = input.tick;
-  OperatorOutput out;
-  out.intended_goal = state->schedule.goal_at(input.tick);
+  OperatorOutput out = begin_scheduled_tick(input, state);
   std::size_t& row = state->model.log_row;
   while (row + 1 < start_ticks_.size() && start_ticks_[row + 1] <= input.tick) ++row;
   if (input.tick > start_ticks_.back()) {

@@ -6,8 +6,8 @@ namespace telos::models {
 
 namespace {
 
-constexpr std::array<std::string_view, 4> kNames = {"boltzmann", "submovement", "correlated",
-                                                    "log"};
+constexpr std::array<std::string_view, 5> kNames = {"boltzmann", "submovement", "correlated", "log",
+                                                    "device-log"};
 
 }  // namespace
 

@@ -76,10 +76,10 @@ SimulatedOperator::SimulatedOperator(SimulatedOperatorConfig config)
       submovement_(config_.params, clock_),
       hesitation_(config_.params, clock_) {
   const std::string& source = config_.source;
-  if (config_.model == OperatorModel::kLog) {
+  if (config_.model == OperatorModel::kLog || config_.model == OperatorModel::kDeviceLog) {
     throw InputError(InputLocation(source),
                      "operator.model: a simulated operator is boltzmann, submovement or "
-                     "correlated; log is replayed by the command-log operator");
+                     "correlated; a log is replayed by a log operator");
   }
   config_.params.validate(source);
   validate_goals(config_.goals, source);

@@ -6,7 +6,8 @@ target_sources(telos_models PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/hesitation.cpp
   ${CMAKE_CURRENT_LIST_DIR}/intent_schedule.cpp
   ${CMAKE_CURRENT_LIST_DIR}/joystick_interface.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/log_operator.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/device_log.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/device_log_operator.cpp
   ${CMAKE_CURRENT_LIST_DIR}/operator.cpp
   ${CMAKE_CURRENT_LIST_DIR}/operator_factory.cpp
   ${CMAKE_CURRENT_LIST_DIR}/operator_model.cpp

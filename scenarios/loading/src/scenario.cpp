@@ -245,13 +245,16 @@ void read_operator(const YamlNode& node, const models::Scene& scene, Scenario* s
   }
   if (auto m = node.find("model")) {
     s->operator_model = *models::parse_operator_model(
-        m->as_choice({"boltzmann", "submovement", "correlated", "log"}));
+        m->as_choice({"boltzmann", "submovement", "correlated", "log", "device-log"}));
   }
+  const bool replay = s->operator_model == models::OperatorModel::kLog ||
+                      s->operator_model == models::OperatorModel::kDeviceLog;
+  const std::string model(models::operator_model_name(s->operator_model));
   if (auto log = node.find("log")) {
-    if (s->operator_model != models::OperatorModel::kLog) log->fail("only with model: log");
+    if (!replay) log->fail("only with model: log or model: device-log");
     s->operator_log = std::filesystem::path(node.file()).parent_path() / log->as_string();
-  } else if (s->operator_model == models::OperatorModel::kLog) {
-    node.fail("operator.log: model log needs a log file");
+  } else if (replay) {
+    node.fail("operator.log: model " + model + " needs a log file");
   }
   s->operator_params = models::OperatorParams::profile(s->operator_profile, node.location());
   if (auto params = node.find("params")) {

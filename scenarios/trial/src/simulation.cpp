@@ -8,13 +8,13 @@
 #include "telos/models/assist/blending.hpp"
 #include "telos/models/assist/potential_field.hpp"
 #include "telos/models/operator/joystick_interface.hpp"
-#include "telos/models/operator/operator_factory.hpp"
 #include "telos/models/operator/simulated_operator.hpp"
 #include "telos/models/operator/sip_n_puff_interface.hpp"
 #include "telos/models/operator/straight_line_reference.hpp"
 #include "telos/models/operator/task_tolerance.hpp"
 #include "telos/models/operator/teleop_step.hpp"
 #include "telos/scenarios/reference_planning.hpp"
+#include "telos/scenarios/scenario_operator.hpp"
 #include "telos/scenarios/simulated_plant.hpp"
 
 namespace telos::scenarios {
@@ -123,6 +123,7 @@ class OperatorStep final : public Component<SimState> {
     const models::TeleopOutput out =
         models::teleop_step(*p_.op, *p_.interface, *p_.references, input, &teleop.state, rng);
     teleop.status = out.op.status;
+    teleop.signal = out.op.signal;
     if (out.op.intended_goal != models::kNoGoal) teleop.true_goal = out.op.intended_goal;
     state.tick.user = out.interface;
     const models::InterfaceOutput& user = state.tick.user;
@@ -348,14 +349,7 @@ Simulation::Simulation(Scenario scenario, SimulationOptions options,
   for (const auto& g : p.goals) p.goal_names.push_back(g.name);
   p.collision = models::CollisionModel::make(s.scene);
   p.interface = make_interface(s);
-  models::SimulatedOperatorConfig op;
-  op.params = s.operator_params;
-  op.goals = p.goals;
-  op.intent = s.intent;
-  op.dt_s = s.trial.dt_s;
-  op.source = s.source;
-  op.model = s.operator_model;
-  p.op = models::make_operator(std::move(op), s.operator_log, s.interface);
+  p.op = make_scenario_operator(s);
   if (options_.make_operator) p.op = options_.make_operator(std::move(p.op));
   if (!p.op) throw InputError({s.name}, "the operator factory made no operator");
   p.references = references ? std::move(references)

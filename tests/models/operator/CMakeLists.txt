@@ -3,7 +3,8 @@ telos_test(telos_operator_tests
     beta_recovery_test.cpp
     intent_schedule_test.cpp
     joystick_interface_test.cpp
-    log_operator_test.cpp
+    device_log_operator_test.cpp
+    device_log_test.cpp
     operator_model_test.cpp
     operator_conformance_test.cpp
     operator_params_test.cpp

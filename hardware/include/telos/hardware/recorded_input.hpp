@@ -3,32 +3,25 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
-#include <vector>
 
 #include "telos/hardware/input_device.hpp"
+#include "telos/models/operator/device_log.hpp"
 
 namespace telos::hardware {
 
-/// One row of a recorded device log.
-struct RecordedSample {
-  double t_s = 0.0;  ///< time from the recording's start, s
-  InputSample sample;
-};
-
-/// A recorded device log played back as an input device, one `poll` per tick of `dt_s`: poll
-/// k (from 0) returns the newest row with `t_s <= k dt` (1e-9 s tolerance), the mode presses of
-/// every row passed since the previous poll, and neutral before the first row. After the last
-/// row's time plus one tick the log has played out: fault `kEndOfFile`, neutral from then on.
-///
-/// The log is CSV with the header `t_s,x,y,twist,mode_button,pressure` (docs/hardware.md): times
-/// strictly increasing from 0, axes and pressure in [−1, 1], `mode_button` 0 or 1.
+/// A recorded device log (`models::DeviceLog`, docs/hardware.md) played back as an input device,
+/// one `poll` per tick of `dt_s`: poll k (from 0) returns what `DeviceLog::at_tick(k, dt_s)`
+/// selects — the newest row with `t_s <= k dt` (1e-9 s tolerance), the mode presses of every row
+/// passed since the previous poll, neutral before the first row. Once the log has played out
+/// (after the last row's time plus one tick): fault `kEndOfFile`, neutral from then on. A `goal`
+/// column is read and ignored (a person's intent is the scenario's in hardware in the loop).
 class RecordedInput final : public InputDevice {
  public:
-  /// @pre rows sorted by strictly increasing `t_s >= 0`, values in range (as `load` checks), and
-  /// `dt_s > 0`. `name` appears in messages.
-  RecordedInput(std::vector<RecordedSample> rows, double dt_s, std::string name);
-  /// Reads a log. Throws `telos::InputError` naming `path:line` and the column for a missing
-  /// file, a wrong header, a malformed or out-of-range value or a time that does not increase.
+  /// @pre `dt_s > 0` (checked). `log.source` names the device in messages.
+  RecordedInput(models::DeviceLog log, double dt_s);
+  /// Reads the log at `path` (`models::read_device_log`). Throws `telos::InputError` naming
+  /// `path:line:column` for a missing file, a wrong header, a malformed or out-of-range value or
+  /// a time that does not increase.
   [[nodiscard]] static RecordedInput load(const std::filesystem::path& path, double dt_s);
 
   const InputSample& poll() override;
@@ -36,12 +29,9 @@ class RecordedInput final : public InputDevice {
   [[nodiscard]] std::string fault_message() const override { return fault_message_; }
 
  private:
-  std::vector<RecordedSample> rows_;
+  models::DeviceLog log_;
   double dt_s_;
-  std::string name_;
-  std::int64_t tick_ = 0;
-  std::size_t next_ = 0;  // first row not yet passed
-  bool held_ = false;     // the button as of the last row passed
+  std::int64_t tick_ = 0;  // the next poll's tick
   InputSample current_;
   InputFault fault_ = InputFault::kNone;
   std::string fault_message_;

@@ -100,4 +100,10 @@ class Operator {
                                             OperatorState* state, RandomStream& rng) const = 0;
 };
 
+/// The start of a replaying operator's tick: checks the once-per-tick contract
+/// (`input.tick == state->last_tick + 1`, aborting otherwise), records the tick in `state` and
+/// returns an output labelled with the schedule's goal at that tick.
+[[nodiscard]] OperatorOutput begin_scheduled_tick(const OperatorInput& input,
+                                                  OperatorState* state);
+
 }  // namespace telos::models

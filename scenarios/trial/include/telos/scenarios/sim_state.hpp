@@ -60,6 +60,7 @@ struct TeleopSlice {
   models::TeleopState state;  ///< the operator's and the interface's own state (teleop_step)
   models::OperatorStatus status = models::OperatorStatus::kMoving;
   std::size_t true_goal = 0;           ///< y_t, the goal the operator wants at this tick
+  models::DeviceSignal signal;         ///< the raw device signal the interface read this tick
   std::int64_t first_input_tick = -1;  ///< the first tick with a user command (-1: none yet)
 };
 
