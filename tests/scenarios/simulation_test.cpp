@@ -9,6 +9,7 @@
 
 #include "support/source_tree.hpp"
 #include "telos/core/memory_trace_sink.hpp"
+#include "telos/scenarios/device_log_recorder.hpp"
 #include "telos/scenarios/measured_arm_plant.hpp"
 #include "telos/scenarios/trial_summary.hpp"
 
@@ -85,6 +86,56 @@ TEST(Simulation, ALogOperatorReplaysItsCommandsAsTheTrialsUserTwist) {
   EXPECT_THROW((void)load_scenario(paper_scenario("task1-joystick.yaml"),
                                    {parse_override("operator.model=log")}),
                InputError);
+}
+
+// A simulated trial recorded as a device log (DeviceLogRecorder) and replayed with
+// operator.model: device-log: every trace column but the operator's status is the same, tick for
+// tick; and a copy of the replay's context mid-trial replays the rest of it.
+TEST(Simulation, ARecordedDeviceLogReplaysTheTrialAndACopiedContextItsRest) {
+  const std::vector<Override> common = {parse_override("trial.time_limit_s=4"),
+                                        parse_override("operator.intent.change_probability=1")};
+  const Simulation original(load_scenario(paper_scenario("task2-sip-n-puff.yaml"), common));
+  const auto log = std::filesystem::path(::testing::TempDir()) / "recorded_session.csv";
+  MemoryTraceSink recorded;
+  {
+    std::ofstream out(log);
+    DeviceLogRecorder recorder(original, out);
+    TrialHooks hooks;
+    hooks.trace = &recorded;
+    hooks.after_tick = [&](const Context<SimState>& c) { recorder.record(c); };
+    auto ctx = original.make_context(9);
+    (void)original.run(ctx, 9, hooks);
+  }
+  std::vector<Override> replaying = common;
+  replaying.push_back(parse_override("operator.model=device-log"));
+  replaying.push_back(parse_override("operator.log=" + log.string()));
+  const Simulation replay(load_scenario(paper_scenario("task2-sip-n-puff.yaml"), replaying));
+  MemoryTraceSink replayed;
+  (void)replay.run(9, &replayed);
+  ASSERT_EQ(recorded.rows().size(), 400u);
+  ASSERT_EQ(replayed.rows().size(), recorded.rows().size());
+  const std::size_t status = recorded.column("operator");
+  int moving_ticks = 0;
+  for (std::size_t k = 0; k < recorded.rows().size(); ++k) {
+    auto a = recorded.rows()[k];
+    auto b = replayed.rows()[k];
+    EXPECT_EQ(b[status], "moving") << k;
+    a[status] = b[status];
+    ASSERT_EQ(a, b) << "tick " << k;
+    moving_ticks += a[recorded.column("uh_vx")] != "0" ? 1 : 0;
+  }
+  EXPECT_GT(moving_ticks, 20) << "the session moves the arm";
+  auto ctx = replay.make_context(9);
+  (void)replay.kernel().run_until(ctx, 150);
+  auto copy = ctx;
+  MemoryTraceSink rest;
+  MemoryTraceSink rest_of_copy;
+  replay.kernel().begin_trace(rest);
+  replay.kernel().begin_trace(rest_of_copy);
+  (void)replay.kernel().run_until(ctx, 300, &rest);
+  (void)replay.kernel().run_until(copy, 300, &rest_of_copy);
+  EXPECT_EQ(rest.rows(), rest_of_copy.rows());
+  EXPECT_EQ(rest.rows().front(), replayed.rows()[150]);
 }
 
 TEST(Simulation, ACopiedContextReplaysTheRestOfTheTrial) {
