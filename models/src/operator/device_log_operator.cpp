@@ -13,7 +13,12 @@ namespace {
 // The first tick that plays a row at `t_s` (DeviceLog::at_tick: k·dt ≥ t_s − 1e-9).
 std::int64_t first_tick_at(double t_s, const Clock& clock) {
   constexpr double kTolerance = 1e-9;
-  auto k = static_cast<std::int64_t>(std::ceil((t_s - kTolerance) / clock.dt()));
+  // No trial reaches 2^53 ticks: a row later than that is played at it (and never), which keeps
+  // the conversion defined for any finite time.
+  constexpr double kLastTick = 9007199254740992.0;
+  const double first = std::ceil((t_s - kTolerance) / clock.dt());
+  if (!(first < kLastTick)) return static_cast<std::int64_t>(kLastTick);
+  auto k = static_cast<std::int64_t>(first);
   while (clock.time(k) + kTolerance < t_s) ++k;
   while (k > 0 && clock.time(k - 1) + kTolerance >= t_s) --k;
   return k;

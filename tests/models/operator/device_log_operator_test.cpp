@@ -169,6 +169,10 @@ TEST(DeviceLogOperator, LabelsBecomeAScheduleOnTheTicksThatPlayTheirRows) {
   EXPECT_EQ(state.schedule.goal_at(5), 1u);
   EXPECT_EQ(state.schedule.goal_at(6), 0u);
   EXPECT_EQ(state.schedule.goal_at(100), 0u);
+  // A row no trial reaches changes nothing it plays (and converts without overflow).
+  const DeviceLogOperator far(read_log(header + "0,0,0,0,0,0,cup\n1e300,0,0,0,0,0,can\n"), goals,
+                              kTick, nullptr);
+  EXPECT_EQ(far.initial_state(rng).schedule.goal_at(1000000), 0u);
   EXPECT_THAT(
       [&] {
         (void)DeviceLogOperator(read_log(header + "0,0,0,0,0,0,cup\n0.5,0,0,0,0,0,mug\n"), goals,

@@ -4,6 +4,7 @@
 
 #include "models/operator/kinematic_harness.hpp"
 #include "support/counting_new.hpp"
+#include "telos/models/operator/device_log_operator.hpp"
 #include "telos/models/operator/joystick_interface.hpp"
 #include "telos/models/operator/sip_n_puff_interface.hpp"
 #include "telos/models/operator/straight_line_reference.hpp"
@@ -53,6 +54,40 @@ TEST(OperatorAllocation, SubmovementAndCorrelatedTicksAllocateNothing) {
   for (const OperatorModel model : {OperatorModel::kSubmovement, OperatorModel::kCorrelated}) {
     EXPECT_EQ(allocations_over_ticks(JoystickInterface(), model), 0);
     EXPECT_EQ(allocations_over_ticks(SipNPuffInterface(), model), 0);
+  }
+}
+
+TEST(OperatorAllocation, DeviceLogReplayTicksAllocateNothing) {
+  DeviceLog log;
+  log.source = "replayed.csv";
+  log.labelled = true;
+  for (int k = 0; k < 500; ++k) {
+    DeviceLogRow row;
+    row.t_s = k * 0.004;  // denser than the ticks
+    row.signal.axes[0] = (k % 7) / 7.0;
+    row.signal.button = k % 40 < 3;
+    row.signal.pressure = (k % 5) / 5.0 - 0.4;
+    row.goal = k < 250 ? "cup" : "bowl";
+    log.rows.push_back(row);
+  }
+  const std::vector<Goal> goals = testing::scene_goals();
+  const DeviceLogOperator op(std::move(log), goals, 0.01, nullptr);
+  const StraightLineProvider lines;
+  for (const bool joystick : {true, false}) {
+    const JoystickInterface stick;
+    const SipNPuffInterface sip_n_puff;
+    const ControlInterface& interface =
+        joystick ? static_cast<const ControlInterface&>(stick) : sip_n_puff;
+    RandomStream rng(3);
+    TeleopState state = make_teleop_state(op, interface, rng);
+    const long before = telos::test::allocation_count();
+    for (std::int64_t t = 0; t < 300; ++t) {
+      OperatorInput in;
+      in.tick = t;
+      (void)teleop_step(op, interface, lines, in, &state, rng);
+    }
+    EXPECT_EQ(telos::test::allocation_count() - before, 0)
+        << (joystick ? "joystick" : "sip-n-puff");
   }
 }
 
