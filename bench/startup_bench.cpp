@@ -6,6 +6,7 @@
 // reference plans) and plans ready → first tick, and give the best iteration and the whole
 // process's wall time (to its exit, after the last tick and the outputs). The same split in the
 // child's CPU time (`cpu_*`, from its --timing lines) is what to compare on a loaded machine.
+// `TELOS_STARTUP_BINARY=PATH` times the telos at PATH instead of this build's.
 #include <benchmark/benchmark.h>
 #include <fcntl.h>
 #include <spawn.h>
@@ -108,8 +109,11 @@ double ms(std::int64_t ns) { return static_cast<double>(ns) / 1e6; }
 void BM_StartupToFirstTick(benchmark::State& state, const char* scenario, bool warm) {
   const auto out_dir =
       std::filesystem::temp_directory_path() / ("telos_startup_bench_" + std::to_string(getpid()));
+  // $TELOS_STARTUP_BINARY times another build's telos (e.g. before and after a change).
+  const char* other = std::getenv("TELOS_STARTUP_BINARY");
+  const std::string binary = other != nullptr && *other != '\0' ? other : TELOS_BINARY;
   std::vector<std::string> argv = {
-      TELOS_BINARY,    "run",     std::string(TELOS_SOURCE_DIR) + "/" + scenario,
+      binary,          "run",     std::string(TELOS_SOURCE_DIR) + "/" + scenario,
       "--timing",      "--quiet", "--out",
       out_dir.string()};
   if (warm) {

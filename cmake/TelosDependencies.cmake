@@ -18,9 +18,8 @@ if(NOT TARGET telos_ompl)
   target_link_libraries(telos_ompl INTERFACE ${OMPL_LIBRARIES} Boost::serialization
                                              Boost::filesystem Boost::system)
   add_library(telos::ompl ALIAS telos_ompl)
-  # Installed with the libraries (telos::ompl), with OMPL's and Boost's paths as found here.
-  set_target_properties(telos_ompl PROPERTIES EXPORT_NAME ompl)
-  install(TARGETS telos_ompl EXPORT telosTargets)
+  # Only the planner module (planners/CMakeLists.txt) links it: not exported, and programs that
+  # link the installed libraries need no OMPL.
 endif()
 
 if(TELOS_BUILD_TESTS)

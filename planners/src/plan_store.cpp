@@ -20,6 +20,7 @@
 
 #include "telos/core/random_stream.hpp"
 #include "telos/planners/plan_cache.hpp"
+#include "telos/planners/planner_module.hpp"
 
 #ifndef TELOS_VERSION
 #error "TELOS_VERSION must be defined by the build"
@@ -32,8 +33,9 @@ namespace {
 constexpr std::string_view kMagic = "telosPLN";
 constexpr std::uint64_t kFormat = 1;
 
-/// The telos version and the identity of the binary this code is in (its size and modification
-/// time): a rebuilt program never reads the plans of an older build, whose planner may differ.
+/// The telos version and the identity of the binary this code is in and of the planner module
+/// (their sizes and modification times): a rebuilt program or module never reads the plans of an
+/// older build, whose planner may differ.
 std::uint64_t build_identity() {
   static const std::uint64_t identity = [] {
     std::uint64_t h = hash_name(TELOS_VERSION);
@@ -48,6 +50,14 @@ std::uint64_t build_identity() {
       h = mix64(h ^ static_cast<std::uint64_t>(st.st_size));
       h = mix64(h ^ static_cast<std::uint64_t>(st.st_mtim.tv_sec));
       h = mix64(h ^ static_cast<std::uint64_t>(st.st_mtim.tv_nsec));
+    }
+    // The planner module that would plan (found, not loaded): a rebuilt module is another
+    // planner even when the program is not relinked.
+    struct stat module {};
+    if (const auto path = PlannerModule::locate(); path && ::stat(path->c_str(), &module) == 0) {
+      h = mix64(h ^ static_cast<std::uint64_t>(module.st_size));
+      h = mix64(h ^ static_cast<std::uint64_t>(module.st_mtim.tv_sec));
+      h = mix64(h ^ static_cast<std::uint64_t>(module.st_mtim.tv_nsec));
     }
     return h;
   }();

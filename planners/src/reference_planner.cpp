@@ -1,36 +1,19 @@
 #include "telos/planners/reference_planner.hpp"
 
-#include <ompl/base/ProblemDefinition.h>
-#include <ompl/base/SpaceInformation.h>
-#include <ompl/base/StateSampler.h>
-#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/base/spaces/SO2StateSpace.h>
-#include <ompl/geometric/PathGeometric.h>
-#include <ompl/geometric/PathSimplifier.h>
-#include <ompl/geometric/planners/est/BiEST.h>
-#include <ompl/geometric/planners/prm/LazyPRM.h>
-#include <ompl/geometric/planners/rrt/RRT.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
-#include <ompl/geometric/planners/rrt/RRTstar.h>
-#include <ompl/util/Console.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
-#include <mutex>
 #include <sstream>
 #include <string_view>
 
 #include "telos/core/check.hpp"
 #include "telos/core/input_error.hpp"
 #include "telos/core/random_stream.hpp"
+#include "telos/planners/joint_space_search.hpp"
+#include "telos/planners/planner_module.hpp"
 
 namespace telos::planners {
-
-namespace ob = ompl::base;
-namespace og = ompl::geometric;
 
 namespace {
 
@@ -40,63 +23,48 @@ using models::kContinuousJoint;
 
 bool continuous(int i) { return kContinuousJoint[static_cast<std::size_t>(i)]; }
 
-// OMPL's SO(2) lives in [-π, π); telos keeps continuous joints in [0, 2π).
-void to_ompl(const Joints& q, ob::State* state) {
-  auto* c = state->as<ob::CompoundState>();
+// The search's coordinates keep continuous joints in [-π, π) (OMPL's SO(2)); telos keeps them in
+// [0, 2π).
+Joints to_search(const Joints& q) {
+  Joints out = q;
   for (int i = 0; i < 6; ++i) {
-    const auto ui = static_cast<unsigned int>(i);
-    if (continuous(i)) {
-      c->as<ob::SO2StateSpace::StateType>(ui)->value = models::wrap_difference(q[i]);
-    } else {
-      c->as<ob::RealVectorStateSpace::StateType>(ui)->values[0] = q[i];
-    }
+    if (continuous(i)) out[i] = models::wrap_difference(q[i]);
   }
+  return out;
 }
 
-Joints from_ompl(const ob::State* state) {
-  const auto* c = state->as<ob::CompoundState>();
-  Joints q;
+Joints from_search(const Joints& q) {
+  Joints out = q;
   for (int i = 0; i < 6; ++i) {
-    const auto ui = static_cast<unsigned int>(i);
-    q[i] = continuous(i) ? models::wrap_angle(c->as<ob::SO2StateSpace::StateType>(ui)->value)
-                         : c->as<ob::RealVectorStateSpace::StateType>(ui)->values[0];
+    if (continuous(i)) out[i] = models::wrap_angle(q[i]);
   }
-  return q;
+  return out;
 }
 
-// Hands out one telos stream per sampler a plan allocates, in allocation order (a plan runs on
-// one thread, so the order is fixed).
-struct SamplerSource {
-  RandomStream root;
-  std::uint64_t count = 0;
-  RandomStream next() { return root.split("sampler " + std::to_string(count++)); }
-};
-
-// Samples joint configurations from a telos stream instead of OMPL's generators.
-class JointSampler final : public ob::StateSampler {
+// Samples joint configurations from a telos stream (the search's own generators are not used).
+class JointSampler final : public JointSearchSampler {
  public:
-  JointSampler(const ob::StateSpace* space, RandomStream stream, const JointLimits& limits)
-      : ob::StateSampler(space), stream_(stream), limits_(limits) {}
+  JointSampler(RandomStream stream, const JointLimits& limits) : stream_(stream), limits_(limits) {}
 
-  void sampleUniform(ob::State* state) override {
+  Joints uniform() override {
     Joints q;
     for (int i = 0; i < 6; ++i) {
       q[i] = continuous(i) ? stream_.uniform(0.0, 2.0 * std::numbers::pi)
                            : stream_.uniform(limits_.lower(i), limits_.upper(i));
     }
-    to_ompl(q, state);
+    return to_search(q);
   }
 
-  void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {
-    Joints q = from_ompl(near);
+  Joints uniform_near(const Joints& near, double distance) override {
+    Joints q = from_search(near);
     for (int i = 0; i < 6; ++i) q[i] += stream_.uniform(-distance, distance);
-    to_ompl(clamp(q), state);
+    return to_search(clamp(q));
   }
 
-  void sampleGaussian(ob::State* state, const ob::State* mean, double stddev) override {
-    Joints q = from_ompl(mean);
+  Joints gaussian(const Joints& mean, double stddev) override {
+    Joints q = from_search(mean);
     for (int i = 0; i < 6; ++i) q[i] += stream_.normal(0.0, stddev);
-    to_ompl(clamp(q), state);
+    return to_search(clamp(q));
   }
 
  private:
@@ -123,97 +91,42 @@ struct PlanWorld {
   }
 };
 
-class ArmValidityChecker final : public ob::StateValidityChecker {
+// The scene as the joint-space search sees it: states and straight motions checked with the
+// collision world's swept-distance sampling (the same interpolation the trajectory uses), and
+// one telos stream per sampler, handed out in allocation order (a plan runs on one thread).
+class SearchWorld final : public JointSearchWorld {
  public:
-  ArmValidityChecker(const ob::SpaceInformationPtr& si, PlanWorld* world)
-      : ob::StateValidityChecker(si), world_(world) {}
-  bool isValid(const ob::State* state) const override { return world_->valid(from_ompl(state)); }
+  SearchWorld(PlanWorld* world, RandomStream sampling) : world_(world), sampling_(sampling) {}
 
- private:
-  PlanWorld* world_;
-};
+  bool valid(const Joints& q) override { return world_->valid(from_search(q)); }
 
-// Checks a straight joint-space motion with the collision world's swept-distance sampling, the
-// same interpolation the trajectory uses.
-class ArmMotionValidator final : public ob::MotionValidator {
- public:
-  ArmMotionValidator(const ob::SpaceInformationPtr& si, PlanWorld* world)
-      : ob::MotionValidator(si), world_(world) {}
-
-  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
-    const Joints q2 = from_ompl(s2);
+  bool motion_free(const Joints& from, const Joints& to) override {
+    const Joints q2 = from_search(to);
     if (!world_->limits.within(q2)) return false;
-    const bool ok =
-        !world_->world
-             .check_motion({from_ompl(s1), world_->gripper}, {q2, world_->gripper}, world_->motion)
-             .in_collision;
-    ok ? ++valid_ : ++invalid_;
-    return ok;
+    return !world_->world
+                .check_motion({from_search(from), world_->gripper}, {q2, world_->gripper},
+                              world_->motion)
+                .in_collision;
   }
 
-  bool checkMotion(const ob::State* s1, const ob::State* s2,
-                   std::pair<ob::State*, double>& last_valid) const override {
+  JointMotionCheck check_motion(const Joints& from, const Joints& to) override {
     const models::MotionCheckResult m = world_->world.check_motion(
-        {from_ompl(s1), world_->gripper}, {from_ompl(s2), world_->gripper}, world_->motion);
-    if (!m.in_collision) {
-      ++valid_;
-      return true;
-    }
+        {from_search(from), world_->gripper}, {from_search(to), world_->gripper}, world_->motion);
+    if (!m.in_collision) return {};
     // The sample before the first colliding one was free: fraction (k−1)/n with k/n = fraction.
-    const double free = m.fraction * (m.samples - 1) / m.samples;
-    if (last_valid.first != nullptr)
-      si_->getStateSpace()->interpolate(s1, s2, free, last_valid.first);
-    last_valid.second = free;
-    ++invalid_;
-    return false;
+    return {false, m.fraction * (m.samples - 1) / m.samples};
+  }
+
+  std::unique_ptr<JointSearchSampler> make_sampler() override {
+    return std::make_unique<JointSampler>(sampling_.split("sampler " + std::to_string(count_++)),
+                                          world_->limits);
   }
 
  private:
   PlanWorld* world_;
+  RandomStream sampling_;
+  std::uint64_t count_ = 0;
 };
-
-// OMPL planners and the simplifier each own an `RNG rng_` seeded from OMPL's process-wide seed
-// sequence, so their numbers depend on every RNG made before them in the process. Reseeding it
-// locally from the plan's seed makes it a function of the request alone.
-template <class P>
-class Reseeded final : public P {
- public:
-  Reseeded(const ob::SpaceInformationPtr& si, std::uint32_t seed) : P(si) {
-    this->rng_.setLocalSeed(seed);
-  }
-};
-
-class ReseededSimplifier final : public og::PathSimplifier {
- public:
-  ReseededSimplifier(const ob::SpaceInformationPtr& si, std::uint32_t seed)
-      : og::PathSimplifier(si) {
-    rng_.setLocalSeed(seed);
-  }
-};
-
-ob::PlannerPtr make_planner(const std::string& name, const ob::SpaceInformationPtr& si,
-                            std::uint32_t seed) {
-  if (name == "RRTConnect") return std::make_shared<Reseeded<og::RRTConnect>>(si, seed);
-  if (name == "RRT") return std::make_shared<Reseeded<og::RRT>>(si, seed);
-  if (name == "RRTstar") return std::make_shared<Reseeded<og::RRTstar>>(si, seed);
-  if (name == "BiEST") return std::make_shared<Reseeded<og::BiEST>>(si, seed);
-  if (name == "LazyPRM") return std::make_shared<og::LazyPRM>(si);  // no generator of its own
-  return nullptr;
-}
-
-std::shared_ptr<ob::CompoundStateSpace> make_space(const JointLimits& limits) {
-  auto space = std::make_shared<ob::CompoundStateSpace>();
-  for (int i = 0; i < 6; ++i) {
-    if (continuous(i)) {
-      space->addSubspace(std::make_shared<ob::SO2StateSpace>(), 1.0);
-    } else {
-      auto r = std::make_shared<ob::RealVectorStateSpace>(1);
-      r->setBounds(limits.lower(i), limits.upper(i));
-      space->addSubspace(r, 1.0);
-    }
-  }
-  return space;
-}
 
 std::uint32_t seed32(RandomStream stream) {
   return static_cast<std::uint32_t>(stream.next_u64() >> 32U);
@@ -299,9 +212,6 @@ PlanResult make_result(PlanStatus status, std::string message) {
 ReferencePlanner::ReferencePlanner(std::shared_ptr<const models::CollisionModel> model)
     : model_(std::move(model)) {
   TELOS_CHECK(model_ != nullptr, "planner needs a collision model");
-  // OMPL logs every plan at info level; keep warnings and errors only (a process-wide setting).
-  static std::once_flag quiet;
-  std::call_once(quiet, [] { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); });
 }
 
 PlanResult ReferencePlanner::plan(const PlanRequest& request) const {
@@ -389,68 +299,39 @@ PlanResult ReferencePlanner::plan(const PlanRequest& request) const {
   result.approach_configuration = target;
 
   // Joint-space plan from the start to the approach configuration.
-  auto space = make_space(limits);
-  auto source = std::make_shared<SamplerSource>(SamplerSource{root.split("sampling")});
-  space->setStateSamplerAllocator([source, limits](const ob::StateSpace* s) {
-    return std::make_shared<JointSampler>(s, source->next(), limits);
-  });
-  auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker(std::make_shared<ArmValidityChecker>(si, &pw));
-  si->setMotionValidator(std::make_shared<ArmMotionValidator>(si, &pw));
-  si->setup();
-
   std::vector<Joints> waypoints;
   bool exact = true;
   if (models::joint_difference(*target, start).cwiseAbs().maxCoeff() < 1e-9) {
     waypoints.push_back(start);
   } else {
-    ob::ScopedState<> s(space);
-    ob::ScopedState<> g(space);
-    to_ompl(start, s.get());
-    to_ompl(*target, g.get());
-    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-    pdef->setStartAndGoalStates(s, g);
-    // The first solution is enough: optimizing planners would otherwise run to their limit.
-    auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
-    objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
-    pdef->setOptimizationObjective(objective);
-    ob::PlannerPtr planner = make_planner(request.planner, si, seed32(root.split("planner")));
-    planner->setProblemDefinition(pdef);
-    planner->setup();
-
-    std::uint32_t evaluations = 0;
-    const std::uint32_t limit = request.max_iterations;
-    ob::PlannerTerminationCondition ptc([&evaluations, limit] { return ++evaluations > limit; });
-    if (request.time_budget_s > 0.0) {
-      ptc = ob::plannerOrTerminationCondition(
-          ptc, ob::timedPlannerTerminationCondition(request.time_budget_s));
+    JointSearchProblem problem;
+    problem.start = to_search(start);
+    problem.goal = to_search(*target);
+    for (int i = 0; i < 6; ++i) {
+      problem.lower[static_cast<std::size_t>(i)] = limits.lower(i);
+      problem.upper[static_cast<std::size_t>(i)] = limits.upper(i);
     }
-    const ob::PlannerStatus status = planner->solve(ptc);
-    // The solution path owns copies of its states. LazyPRM leaks its roadmap's states unless it
-    // is cleared before it is destroyed (seen under LeakSanitizer).
-    planner->clear();
-    result.iterations = std::min(evaluations, limit);
-    if (status != ob::PlannerStatus::EXACT_SOLUTION &&
-        status != ob::PlannerStatus::APPROXIMATE_SOLUTION) {
+    problem.planner = request.planner;
+    problem.max_iterations = request.max_iterations;
+    problem.time_budget_s = request.time_budget_s;
+    problem.simplify = request.simplify;
+    problem.planner_seed = seed32(root.split("planner"));
+    problem.simplifier_seed = seed32(root.split("simplifier"));
+    SearchWorld world(&pw, root.split("sampling"));
+    // The first plan of the process loads the planner module (OMPL); cached plans never do.
+    const JointSearchResult found = PlannerModule::search().search(problem, &world);
+    result.iterations = found.iterations;
+    if (found.outcome == JointSearchOutcome::kNoPath || found.path.empty()) {
       result.status = PlanStatus::kNoPath;
       result.message = "planner " + request.planner + " found no path in " +
                        std::to_string(result.iterations) + " iterations";
       return result;
     }
-    exact = status == ob::PlannerStatus::EXACT_SOLUTION;
-    og::PathGeometric path = *pdef->getSolutionPath()->as<og::PathGeometric>();
-    if (request.simplify) {
-      ReseededSimplifier simplifier(si, seed32(root.split("simplifier")));
-      // Shortcuts only: B-spline smoothing adds many states to check for little gain here.
-      simplifier.reduceVertices(path);
-      simplifier.shortcutPath(path);
-      simplifier.reduceVertices(path);
-    }
-    for (std::size_t i = 0; i < path.getStateCount(); ++i) {
-      waypoints.push_back(from_ompl(path.getState(static_cast<unsigned int>(i))));
-    }
+    exact = found.outcome == JointSearchOutcome::kExact;
+    waypoints.reserve(found.path.size());
+    for (const Joints& q : found.path) waypoints.push_back(from_search(q));
     // The ends are exactly the start and the approach configuration (not their round trip
-    // through OMPL's [-π, π) angles).
+    // through the search's [-π, π) angles).
     waypoints.front() = start;
     if (exact) waypoints.back() = *target;
   }

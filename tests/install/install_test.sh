@@ -21,7 +21,7 @@ fail() { echo "install test: $*" >&2; exit 1; }
 cmake --install "$build" --prefix "$prefix" > "$work/install.log"
 for f in bin/telos bin/telos-fake-arm lib/libtelos_core.a lib/libtelos_scenarios_loading.a \
          lib/libtelos_scenarios_trial.a lib/libtelos_scenarios_experiments.a \
-         lib/libtelos_scenarios_replay.a \
+         lib/libtelos_scenarios_replay.a lib/telos/telos_ompl_planner.so \
          lib/cmake/telos/telosConfig.cmake lib/cmake/telos/telosConfigVersion.cmake \
          include/telos/scenarios/trial_runner.hpp share/telos/scenarios/paper/task1-joystick.yaml \
          share/doc/telos/library.md share/telos/tools/study_report.py \
@@ -51,7 +51,10 @@ if ldd "$work/consumer/consumer" | grep -q libmpi; then
   fail "the consumer links Open MPI, though it runs no MPI sweep"
 fi
 
-out=$("$work/consumer/consumer" "$prefix/share/telos/scenarios/paper/task1-joystick.yaml")
+# The consumer plans (no plan cache) with the installed planner module, named as a program of a
+# relocated prefix does (the configured prefix's lib/telos/ is not this one).
+out=$(TELOS_PLAN_CACHE=off TELOS_PLANNER_MODULE="$prefix/lib/telos/telos_ompl_planner.so" \
+      "$work/consumer/consumer" "$prefix/share/telos/scenarios/paper/task1-joystick.yaml")
 echo "$out"
 echo "$out" | grep -Eq '^status (goal-reached|time-limit)$' || fail "unexpected trial status"
 metrics=$(echo "$out" | sed -n 's/^metrics //p')
@@ -75,6 +78,12 @@ fi
 # aside, replay must fail (it would succeed if it still read the source tree's copy).
 "$prefix/bin/telos" run "$prefix/share/telos/scenarios/paper/task1-joystick.yaml" \
     --set trial.time_limit_s=1 --out "$work/run" > /dev/null || fail "the installed telos run"
+# The installed telos plans with the installed planner module (bin/../lib/telos/), found by itself.
+LD_DEBUG=files "$prefix/bin/telos" run "$prefix/share/telos/scenarios/paper/task1-joystick.yaml" \
+    --set trial.time_limit_s=1 --no-plan-cache --quiet --out "$work/run-planned" \
+    > /dev/null 2> "$work/run-planned.err" || fail "the installed telos run without plan cache"
+grep -q "file=$prefix/lib/telos/telos_ompl_planner.so" "$work/run-planned.err" \
+  || fail "the installed telos did not load the installed planner module"
 # (no --set: replay takes the run's own from its summary's provenance)
 "$prefix/bin/telos" replay "$work/run/trace.csv" --no-references --quiet --out "$work/r.html" \
   || fail "the installed telos replay"

@@ -7,6 +7,7 @@ telos_test(telos_planners_tests
   SOURCES
     inverse_kinematics_test.cpp
     plan_cache_test.cpp
+    planner_module_test.cpp
     plan_store_test.cpp
     reference_planner_test.cpp
     reference_trajectory_test.cpp

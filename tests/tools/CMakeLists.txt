@@ -51,6 +51,23 @@ else()
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_library_in_binary_test.sh "ROS 1 or Open MPI"
                    "${_telos_ros_libraries}|${_telos_mpi_libraries}" $<TARGET_FILE:telos>)
 endif()
+# Nor OMPL, ODE or the Boost libraries OMPL needs: the planner module holds them and is loaded
+# only when a plan is computed (docs/robot.md); the module itself must show them. The second
+# test runs the binary: cached plans map none of them, a missing module is a one-line error.
+set(_telos_ompl_libraries "libompl|libode|libboost_(serialization|filesystem|system)")
+set(_telos_ompl_check ${CMAKE_CURRENT_SOURCE_DIR}/no_library_in_binary_test.sh)
+add_test(NAME cli.no_ompl_in_main_binary
+         COMMAND ${_telos_ompl_check} "OMPL" "${_telos_ompl_libraries}" $<TARGET_FILE:telos>
+                 $<TARGET_FILE:telos_ompl_planner>)
+if(TARGET telos-mpi-sweep)
+  add_test(NAME cli.no_ompl_in_mpi_sweep_binary
+           COMMAND ${_telos_ompl_check} "OMPL" "${_telos_ompl_libraries}"
+                   $<TARGET_FILE:telos-mpi-sweep> $<TARGET_FILE:telos_ompl_planner>)
+endif()
+add_test(NAME cli.planner_module
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/planner_module_cli_test.sh $<TARGET_FILE:telos>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.planner_module PROPERTIES TIMEOUT 120)
 add_test(NAME cli.input_and_output_files
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/files_cli_test.sh $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.input_and_output_files PROPERTIES TIMEOUT 300)

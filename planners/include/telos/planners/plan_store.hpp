@@ -15,7 +15,8 @@ struct PlanKey;
 /// Reference plans kept on disk between processes, one file per plan, so that a process whose
 /// plans are cached does no planning at all. A file is named after its key and holds the key,
 /// the build's identity (the telos version and the size and modification time of the binary
-/// holding this code, so a rebuilt planner never reads an older build's plans) and a checksum of
+/// holding this code and of the planner module it would plan with, `planner_module.hpp`, so a
+/// rebuilt planner never reads an older build's plans) and a checksum of
 /// its contents; a file whose key, build or checksum does not match is never used (it is reported
 /// on stderr in one line and replaced by the next save). A plan read back rebuilds the very
 /// trajectory that was planned: the stored waypoints are timed again with the request's timing
