@@ -11,6 +11,27 @@ find_package(SQLite3 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
+# yaml-cpp and SQLite from their static archives (Debian ships both, position-independent): two
+# shared objects fewer for the dynamic loader to map and relocate at every start of a program
+# (about 1,700 symbol relocations and a tenth of the loader's instructions for `telos`,
+# docs/performance.md). SQLite's archive needs libm, libdl and pthreads. Programs outside the
+# build that link the installed libraries get whatever their own find_package finds.
+option(TELOS_STATIC_YAML_SQLITE "Link yaml-cpp and SQLite from their static archives" ON)
+if(TELOS_STATIC_YAML_SQLITE)
+  find_library(TELOS_YAML_CPP_ARCHIVE libyaml-cpp.a)
+  find_library(TELOS_SQLITE3_ARCHIVE libsqlite3.a)
+  if(TELOS_YAML_CPP_ARCHIVE AND TELOS_SQLITE3_ARCHIVE)
+    get_target_property(_telos_yaml_configs yaml-cpp IMPORTED_CONFIGURATIONS)
+    foreach(config IN LISTS _telos_yaml_configs)
+      set_property(TARGET yaml-cpp PROPERTY IMPORTED_LOCATION_${config} ${TELOS_YAML_CPP_ARCHIVE})
+    endforeach()
+    set_property(TARGET yaml-cpp PROPERTY IMPORTED_LOCATION ${TELOS_YAML_CPP_ARCHIVE})
+    set_property(TARGET SQLite::SQLite3 PROPERTY IMPORTED_LOCATION ${TELOS_SQLITE3_ARCHIVE})
+    set_property(TARGET SQLite::SQLite3 APPEND PROPERTY INTERFACE_LINK_LIBRARIES
+                 m ${CMAKE_DL_LIBS} Threads::Threads)
+  endif()
+endif()
+
 # OMPL ships no imported target: wrap it, with SYSTEM includes (its headers trip -Wpedantic).
 if(NOT TARGET telos_ompl)
   add_library(telos_ompl INTERFACE)
