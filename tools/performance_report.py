@@ -273,8 +273,8 @@ def startup_section(startup, build):
     ldd = subprocess.run(["ldd", telos], capture_output=True, text=True, check=False)
     libs = [ln.split()[0] for ln in ldd.stdout.splitlines() if ln.strip()]
     paths = [ln.split()[2] for ln in ldd.stdout.splitlines() if "=> /" in ln]
-    heavy = [lib for lib in libs if re.match(r"lib(ros|log4cxx|mpi|open-|ompl|fcl|yaml|sqlite)",
-                                             lib)]
+    heavy = [lib for lib in libs
+             if re.match(r"lib(ros|log4cxx|mpi|open-|ompl|ode|boost|fcl|yaml|sqlite)", lib)]
     lines += [f"`ldd {os.path.relpath(telos, SOURCE)}` lists **{len(libs)} shared objects** "
               f"(of them: {', '.join(sorted(heavy)) or 'none of ROS, MPI, OMPL, FCL'}).", ""]
     rows = by_name(startup, "BM_StartupToFirstTick")
@@ -315,24 +315,22 @@ def startup_section(startup, build):
               "`cli.no_mpi_in_main_binary` keeps it so; nor any ROS 1 library (libroscpp, "
               "liblog4cxx through librosconsole): `telos hil` with a ROS robot or input and "
               "`telos import rosbag` run in `telos-ros` (docs/ros.md), which "
-              "`cli.no_ros_in_main_binary` keeps so. OMPL and FCL are needed by every "
-              "trial (reference plans, collision checks); the references are planned once per "
-              "process and shared by every trial of a sweep, so their cost is paid once per "
-              "sweep, not per trial, and kept on disk between processes (docs/robot.md, the "
-              "plan cache), so it is paid once per scenario. OMPL is still linked: its "
-              "library is mapped and relocated even when every plan comes from the cache.", "",
+              "`cli.no_ros_in_main_binary` keeps so. Nor OMPL (with ODE and Boost): the "
+              "OMPL search is the planner module `lib/telos/telos_ompl_planner.so`, opened "
+              "with `dlopen` only when a process computes a plan (a plan-cache miss; "
+              "docs/robot.md), which `cli.no_ompl_in_main_binary` and `cli.planner_module` "
+              "keep so. FCL is needed by every trial (collision checks).", "",
               "What the link options can and cannot change: FCL's relocations are paid by every "
               "process, because Debian 12 ships FCL only as a shared object (libfcl-dev has no "
               "static archive) and every trial checks collisions. `-Wl,-O1` and "
               "`-Wl,-z,pack-relative-relocs` act on relative relocations only (a table entry "
               "each, no lookup), `--hash-style=gnu` is already the toolchain's default, and "
               "`-fvisibility=hidden` does not apply: the project's libraries are static "
-              "archives linked into the executable, which exports no symbols. Linking "
-              "yaml-cpp and SQLite from their static archives removes their two objects, about "
-              "1,800 of 42,600 relocations (`LD_DEBUG=statistics`) and 4 % of the loader's "
-              "instructions under `valgrind --tool=callgrind` (a count the load of the machine "
-              "does not move); "
-              "the remaining large item is OMPL (needed only on a plan-cache miss).", ""]
+              "archives linked into the executable, which exports no symbols. yaml-cpp and "
+              "SQLite are linked from their static archives (`TELOS_STATIC_YAML_SQLITE`): two "
+              "objects fewer, about a tenth of the loader's instructions under "
+              "`valgrind --tool=callgrind` (a count the load of the machine does not move). "
+              "The remaining large item is FCL.", ""]
     return lines
 
 
