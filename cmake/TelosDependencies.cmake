@@ -1,6 +1,41 @@
 # Every third-party dependency, found from Debian's packages (see tools/setup.sh).
 # Third-party include directories are SYSTEM so their warnings never fail our build.
 
+# Programs link yaml-cpp and SQLite from their static archives: two shared objects fewer for the
+# dynamic loader to map and relocate at every start (a tenth of the loader's instructions for
+# `telos`, docs/performance.md). Debian's archives are not position-independent (-fPIE, not
+# -fPIC), so shared objects (the Python module) keep the shared libraries: the two targets are
+# defined here, before their packages' own, choosing by the type of what links them. SQLite's
+# archive needs libm, libdl and pthreads. Programs outside the build that link the installed
+# libraries get what their own find_package finds.
+option(TELOS_STATIC_YAML_SQLITE "Programs link yaml-cpp and SQLite from their static archives" ON)
+if(TELOS_STATIC_YAML_SQLITE AND NOT TARGET yaml-cpp AND NOT TARGET SQLite::SQLite3)
+  find_library(TELOS_YAML_CPP_ARCHIVE libyaml-cpp.a)
+  find_library(TELOS_YAML_CPP_SHARED yaml-cpp)
+  find_path(TELOS_YAML_CPP_INCLUDE_DIR yaml-cpp/yaml.h)
+  find_library(TELOS_SQLITE3_ARCHIVE libsqlite3.a)
+  find_library(TELOS_SQLITE3_SHARED sqlite3)
+  find_path(TELOS_SQLITE3_INCLUDE_DIR sqlite3.h)
+  if(TELOS_YAML_CPP_ARCHIVE AND TELOS_YAML_CPP_SHARED AND TELOS_YAML_CPP_INCLUDE_DIR AND
+     TELOS_SQLITE3_ARCHIVE AND TELOS_SQLITE3_SHARED AND TELOS_SQLITE3_INCLUDE_DIR)
+    find_package(Threads REQUIRED)
+    set(_telos_program "$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>")
+    set(_telos_shared "$<NOT:${_telos_program}>")
+    # yaml-cpp's own package config then finds its target defined and adds nothing.
+    add_library(yaml-cpp INTERFACE IMPORTED)
+    set_target_properties(yaml-cpp PROPERTIES
+      INTERFACE_INCLUDE_DIRECTORIES ${TELOS_YAML_CPP_INCLUDE_DIR}
+      INTERFACE_LINK_LIBRARIES
+        "$<${_telos_program}:${TELOS_YAML_CPP_ARCHIVE}>;$<${_telos_shared}:${TELOS_YAML_CPP_SHARED}>")
+    # FindSQLite3 makes SQLite::SQLite3 only when there is none.
+    add_library(SQLite::SQLite3 INTERFACE IMPORTED)
+    set_target_properties(SQLite::SQLite3 PROPERTIES
+      INTERFACE_INCLUDE_DIRECTORIES ${TELOS_SQLITE3_INCLUDE_DIR}
+      INTERFACE_LINK_LIBRARIES
+        "$<${_telos_program}:${TELOS_SQLITE3_ARCHIVE}>;$<${_telos_program}:m>;$<${_telos_program}:${CMAKE_DL_LIBS}>;$<${_telos_program}:Threads::Threads>;$<${_telos_shared}:${TELOS_SQLITE3_SHARED}>")
+  endif()
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fcl REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS serialization filesystem system)
@@ -10,27 +45,6 @@ find_package(CLI11 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
-
-# yaml-cpp and SQLite from their static archives (Debian ships both, position-independent): two
-# shared objects fewer for the dynamic loader to map and relocate at every start of a program
-# (about 1,700 symbol relocations and a tenth of the loader's instructions for `telos`,
-# docs/performance.md). SQLite's archive needs libm, libdl and pthreads. Programs outside the
-# build that link the installed libraries get whatever their own find_package finds.
-option(TELOS_STATIC_YAML_SQLITE "Link yaml-cpp and SQLite from their static archives" ON)
-if(TELOS_STATIC_YAML_SQLITE)
-  find_library(TELOS_YAML_CPP_ARCHIVE libyaml-cpp.a)
-  find_library(TELOS_SQLITE3_ARCHIVE libsqlite3.a)
-  if(TELOS_YAML_CPP_ARCHIVE AND TELOS_SQLITE3_ARCHIVE)
-    get_target_property(_telos_yaml_configs yaml-cpp IMPORTED_CONFIGURATIONS)
-    foreach(config IN LISTS _telos_yaml_configs)
-      set_property(TARGET yaml-cpp PROPERTY IMPORTED_LOCATION_${config} ${TELOS_YAML_CPP_ARCHIVE})
-    endforeach()
-    set_property(TARGET yaml-cpp PROPERTY IMPORTED_LOCATION ${TELOS_YAML_CPP_ARCHIVE})
-    set_property(TARGET SQLite::SQLite3 PROPERTY IMPORTED_LOCATION ${TELOS_SQLITE3_ARCHIVE})
-    set_property(TARGET SQLite::SQLite3 APPEND PROPERTY INTERFACE_LINK_LIBRARIES
-                 m ${CMAKE_DL_LIBS} Threads::Threads)
-  endif()
-endif()
 
 # OMPL ships no imported target: wrap it, with SYSTEM includes (its headers trip -Wpedantic).
 if(NOT TARGET telos_ompl)

@@ -61,4 +61,17 @@ fi
 module=$(opened "$work/cold.err" | grep 'telos_ompl_planner.so' | head -n 1)
 TELOS_PLANNER_MODULE="$module" run named --no-plan-cache || fail "$(cat "$work/named.err")"
 cmp "$work/cold/trace.csv" "$work/named/trace.csv" || fail "the named module planned another trace"
+
+# Plans filed with one module are never read with a rebuilt one (its size and time are part of
+# the build's identity): a touched copy plans again, with the same trace.
+cp "$module" "$work/copy.so"
+TELOS_PLAN_CACHE="$work/cache2" TELOS_PLANNER_MODULE="$work/copy.so" run first \
+  || fail "$(cat "$work/first.err")"
+touch -d '+1 second' "$work/copy.so"
+touch "$work/marker"
+TELOS_PLAN_CACHE="$work/cache2" TELOS_PLANNER_MODULE="$work/copy.so" run rebuilt \
+  || fail "$(cat "$work/rebuilt.err")"
+[ -n "$(find "$work/cache2" -name '*.plan' -newer "$work/marker")" ] \
+  || fail "plans of another module build were used"
+cmp "$work/cold/trace.csv" "$work/rebuilt/trace.csv" || fail "the rebuilt module's trace differs"
 echo "planner module CLI: ok"

@@ -22,6 +22,9 @@ namespace telos::planners {
 /// from `request.seed` (the state samplers) or from OMPL generators reseeded locally from it
 /// (the planner's and the simplifier's), so plans repeat bit for bit whatever ran before them
 /// and on whichever thread. Immutable; `plan` may run concurrently on many threads.
+///
+/// The joint-space search runs in the planner module (`planner_module.hpp`), loaded by the first
+/// plan that needs a search; `plan` throws `telos::InputError` when no module can be loaded.
 class ReferencePlanner {
  public:
   /// @pre `model` is not null.
@@ -35,7 +38,8 @@ class ReferencePlanner {
   /// Plans `request`. An unreachable goal or a colliding start is a status, never an exception.
   /// Throws `telos::InputError` for malformed input: a non-finite or out-of-limits start, a
   /// non-finite goal or non-unit orientation, an unknown planner name, a goal object out of
-  /// range, non-positive resolutions or timing.
+  /// range, non-positive resolutions or timing; and when the planner module is needed and
+  /// cannot be loaded.
   [[nodiscard]] PlanResult plan(const PlanRequest& request) const;
 
  private:
