@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -268,6 +269,15 @@ TEST(SimulationLoop, TheEndTickGivesTimeLimitAndTheSameTraceAsStepping) {
   EXPECT_EQ(looped.rows(), stepped.rows());
 }
 
+// Options whose plant is a measured arm reading `measurement` (which outlives the simulation).
+SimulationOptions measured_plant(const ArmMeasurement& measurement) {
+  SimulationOptions options;
+  options.plant = [&measurement](const PlantParts& parts) {
+    return std::make_unique<const MeasuredArmPlant>(measurement, parts.controller, parts.collision);
+  };
+  return options;
+}
+
 // The plant seam: a measured arm (as hardware in the loop has) stays where the measurement
 // says, has the same collision columns, and everything between the two plant phases is the same
 // code: the first tick, before anything moved, gives the same cells.
@@ -275,12 +285,7 @@ TEST(SimulationPlant, AMeasuredArmPlantLeavesTheArmToTheRobotAndKeepsTheRestOfTh
   const Scenario scenario = load_scenario(paper_scenario("task1-joystick.yaml"));
   const Simulation simulated(scenario);
   ArmMeasurement measurement;
-  SimulationOptions options;
-  options.plant = [&](const PlantParts& parts) {
-    return std::make_unique<const MeasuredArmPlant>(measurement, parts.controller,
-                                                    parts.collision);
-  };
-  const Simulation measured(scenario, options);
+  const Simulation measured(scenario, measured_plant(measurement));
   ASSERT_EQ(simulated.kernel().columns().size(), measured.kernel().columns().size());
   hardware::StatePacket start;
   for (int j = 0; j < 6; ++j) start.joint_angle[static_cast<std::size_t>(j)] = scenario.start[j];
@@ -303,7 +308,49 @@ TEST(SimulationPlant, AMeasuredArmPlantLeavesTheArmToTheRobotAndKeepsTheRestOfTh
   EXPECT_EQ(ta.rows()[0], tc.rows()[0]);
   EXPECT_TRUE(b.state().plant.arm.q.isApprox(scenario.start));
   EXPECT_FALSE(a.state().plant.arm.q.isApprox(scenario.start));  // the simulated arm moved
-  EXPECT_GT(b.state().plant.applied.qdot.norm(), 0.0);            // the command is there to send
+  EXPECT_GT(b.state().plant.applied.qdot.norm(), 0.0);           // the command is there to send
+}
+
+// The plant's link frames are a derived output computed once per configuration: after every
+// tick they are, bit for bit, the forward kinematics of the arm the plant left, for the
+// simulated arm (which moves) and for a measured one (which follows its measurement).
+TEST(SimulationPlant, ThePlantsLinkFramesAreThoseOfItsArmAfterEveryTick) {
+  const Scenario scenario = load_scenario(paper_scenario("task1-joystick.yaml"));
+  const models::MicoKinematics kinematics;
+  const auto frames_match = [&](const PlantState& plant) {
+    const models::LinkFrames expected = kinematics.link_frames(plant.arm.q);
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      if (std::memcmp(expected[i].matrix().data(), plant.arm_frames[i].matrix().data(),
+                      sizeof(double) * 16) != 0) {
+        return false;
+      }
+    }
+    return true;
+  };
+  const Simulation simulated(scenario);
+  auto a = simulated.make_context(4);
+  ASSERT_TRUE(frames_match(a.state().plant));
+  for (int i = 0; i < 300; ++i) {
+    ASSERT_TRUE(simulated.kernel().step(a).running());
+    ASSERT_TRUE(frames_match(a.state().plant)) << "tick " << i;
+  }
+  EXPECT_FALSE(a.state().plant.arm.q.isApprox(scenario.start));  // the frames followed a motion
+
+  ArmMeasurement measurement;
+  const Simulation measured(scenario, measured_plant(measurement));
+  auto b = measured.make_context(4);
+  hardware::StatePacket packet;
+  measurement.state = &packet;
+  for (int i = 0; i < 50; ++i) {
+    // The measured arm drifts away from the start, one joint after another.
+    for (int j = 0; j < 6; ++j) {
+      packet.joint_angle[static_cast<std::size_t>(j)] = scenario.start[j] + 0.002 * i * (j + 1);
+    }
+    packet.gripper = scenario.start_gripper;
+    ASSERT_TRUE(measured.kernel().step(b).running());
+    ASSERT_TRUE(frames_match(b.state().plant)) << "tick " << i;
+    EXPECT_DOUBLE_EQ(b.state().plant.arm.q[5], scenario.start[5] + 0.012 * i);
+  }
 }
 
 }  // namespace

@@ -57,17 +57,19 @@ LinkFrames MicoKinematics::link_frames(const Joints& q) const {
 }
 
 Eigen::Isometry3d MicoKinematics::end_effector(const Joints& q) const {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  for (int i = 0; i < 6; ++i) {
-    const DhRow& row = dh_[static_cast<std::size_t>(i)];
-    const auto ui = static_cast<std::size_t>(i);
-    t = t * dh_transform(row, cos_alpha_[ui], sin_alpha_[ui], row.sign * q[i] + row.offset);
-  }
-  return t;
+  LinkFrames f;
+  link_frames(q, &f);
+  return f[6];
 }
 
 Pose MicoKinematics::end_effector_pose(const Joints& q) const {
-  const Eigen::Isometry3d t = end_effector(q);
+  LinkFrames f;
+  link_frames(q, &f);
+  return end_effector_pose(f);
+}
+
+Pose MicoKinematics::end_effector_pose(const LinkFrames& frames) {
+  const Eigen::Isometry3d& t = frames[6];
   Pose p;
   p.position = t.translation();
   p.orientation = Quat(t.linear()).normalized();

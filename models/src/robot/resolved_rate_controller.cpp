@@ -48,6 +48,14 @@ ResolvedRateController::ResolvedRateController(ResolvedRateOptions options)
 
 JointCommand ResolvedRateController::command(const ArmState& state, const ArmCommand& command,
                                              double dt_s, std::optional<std::int64_t> tick) const {
+  LinkFrames frames;
+  kinematics_.link_frames(state.q, &frames);
+  return this->command(state, frames, command, dt_s, tick);
+}
+
+JointCommand ResolvedRateController::command(const ArmState& state, const LinkFrames& frames,
+                                             const ArmCommand& command, double dt_s,
+                                             std::optional<std::int64_t> tick) const {
   TELOS_CHECK(std::isfinite(dt_s) && dt_s > 0.0, "dt must be positive");
   TELOS_CHECK(state.q.allFinite() && std::isfinite(state.gripper), "arm state must be finite");
   if (!command.twist.allFinite() || !std::isfinite(command.gripper_rate)) {
@@ -57,8 +65,6 @@ JointCommand ResolvedRateController::command(const ArmState& state, const ArmCom
     throw InputError(command_location(tick), os.str());
   }
 
-  LinkFrames frames;
-  kinematics_.link_frames(state.q, &frames);
   const Jacobian j = kinematics_.jacobian(frames);
 
   // Solve for a unit-size copy of the twist and scale afterwards: the solve is linear, and this

@@ -7,13 +7,17 @@ namespace telos::scenarios {
 MeasuredArmPlant::MeasuredArmPlant(const ArmMeasurement& measurement,
                                    const models::ResolvedRateController& controller,
                                    std::shared_ptr<const models::CollisionModel> collision)
-    : measurement_(measurement), guard_(controller, std::move(collision)) {}
+    : measurement_(measurement),
+      kinematics_(controller.kinematics()),
+      guard_(controller, std::move(collision)) {}
 
 UpdateStatus MeasuredArmPlant::sense(const PlantTick&, PlantState& plant) const {
   const hardware::StatePacket* state = measurement_.state;
   if (state == nullptr) return UpdateStatus::fail("plant: no measured arm state");
-  for (int j = 0; j < 6; ++j) plant.arm.q[j] = state->joint_angle[static_cast<std::size_t>(j)];
-  plant.arm.gripper = state->gripper;
+  models::ArmState arm;
+  for (int j = 0; j < 6; ++j) arm.q[j] = state->joint_angle[static_cast<std::size_t>(j)];
+  arm.gripper = state->gripper;
+  plant.set_arm(arm, kinematics_);
   plant.world.set_state(plant.arm);
   return UpdateStatus::ok();
 }
@@ -29,8 +33,7 @@ void MeasuredArmPlant::declare_columns(std::vector<TraceColumn>* c) const {
   guard_.declare_columns(c);
 }
 
-void MeasuredArmPlant::record(const PlantTick& tick, const PlantState& plant,
-                              TraceRow& row) const {
+void MeasuredArmPlant::record(const PlantTick& tick, const PlantState& plant, TraceRow& row) const {
   guard_.record(tick, plant, row);
 }
 

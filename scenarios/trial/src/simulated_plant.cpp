@@ -6,7 +6,7 @@ namespace telos::scenarios {
 
 SimulatedPlant::SimulatedPlant(const models::ResolvedRateController& controller,
                                std::shared_ptr<const models::CollisionModel> collision)
-    : guard_(controller, std::move(collision)) {}
+    : kinematics_(controller.kinematics()), guard_(controller, std::move(collision)) {}
 
 UpdateStatus SimulatedPlant::sense(const PlantTick&, PlantState&) const {
   return UpdateStatus::ok();  // the arm is what the last actuation left
@@ -16,7 +16,7 @@ UpdateStatus SimulatedPlant::actuate(const PlantTick& tick, const Actuation& act
                                      PlantState& plant) const {
   plant.applied = actuation.command;
   if (const auto to = guard_.check(tick, actuation, plant)) {
-    plant.arm = *to;
+    plant.set_arm(*to, kinematics_);
   } else {
     plant.applied.qdot.setZero();
   }

@@ -73,7 +73,8 @@ class Perception final : public Component<SimState> {
   explicit Perception(const Parts& parts)
       : Component("perception", Phase::kPerception), p_(parts) {}
   UpdateStatus update(const Context<SimState>&, SimState& state, RandomStream&) const override {
-    state.tick.ee_pose = p_.controller.kinematics().end_effector_pose(state.plant.sensed.q);
+    // The plant's frames of the sensed arm: one forward kinematics per configuration.
+    state.tick.ee_pose = models::MicoKinematics::end_effector_pose(state.plant.arm_frames);
     return UpdateStatus::ok();
   }
   void declare_columns(std::vector<TraceColumn>* c) const override {
@@ -272,8 +273,8 @@ class Controller final : public Component<SimState> {
       : Component("controller", Phase::kController), p_(parts) {}
   UpdateStatus update(const Context<SimState>& ctx, SimState& state, RandomStream&) const override {
     const models::ArmCommand command{state.tick.blended, state.tick.user.gripper_rate};
-    state.tick.joint_command =
-        p_.controller.command(state.plant.sensed, command, ctx.clock().dt(), ctx.tick());
+    state.tick.joint_command = p_.controller.command(state.plant.sensed, state.plant.arm_frames,
+                                                     command, ctx.clock().dt(), ctx.tick());
     return UpdateStatus::ok();
   }
 
@@ -306,8 +307,8 @@ class TaskCheck final : public Component<SimState> {
   explicit TaskCheck(const Parts& parts) : Component("task", Phase::kRecord), p_(parts) {}
   UpdateStatus update(const Context<SimState>& ctx, SimState& state, RandomStream&) const override {
     const models::ArmState& arm = state.plant.arm;
-    if (arm.gripper < models::kClosedGripper) return UpdateStatus::ok();  // no FK needed
-    const Pose ee = p_.controller.kinematics().end_effector_pose(arm.q);
+    if (arm.gripper < models::kClosedGripper) return UpdateStatus::ok();
+    const Pose ee = models::MicoKinematics::end_effector_pose(state.plant.arm_frames);
     if (!models::task_complete(ee, p_.goals[state.teleop.true_goal].pose, arm.gripper)) {
       return UpdateStatus::ok();
     }
@@ -387,7 +388,7 @@ std::shared_ptr<const models::ReferenceProvider> Simulation::references() const 
 Context<SimState> Simulation::make_context(std::uint64_t seed) const {
   const Parts& p = *parts_;
   SimState state{models::CollisionWorld(p.collision)};
-  state.plant.arm = {scenario_.start, scenario_.start_gripper};
+  state.plant.set_arm({scenario_.start, scenario_.start_gripper}, p.controller.kinematics());
   state.plant.sensed = state.plant.arm;
   state.plant.world.set_state(state.plant.arm);
   state.tick.autonomy.assign(p.goals.size(), Twist::Zero());

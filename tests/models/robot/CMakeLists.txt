@@ -1,6 +1,7 @@
 telos_test(telos_models_robot_tests
   SOURCES
     joint_limits_test.cpp
+    link_frames_sharing_test.cpp
     mico_kinematics_test.cpp
     mico_link_shapes_test.cpp
     resolved_rate_controller_test.cpp

@@ -46,10 +46,15 @@ class MicoKinematics {
   void link_frames(const Joints& q, LinkFrames* frames) const;
   /// Every link frame for configuration `q` (rad).
   [[nodiscard]] LinkFrames link_frames(const Joints& q) const;
-  /// The end-effector frame for `q` (rad), in the base frame.
+  /// The end-effector frame for `q` (rad), in the base frame: `link_frames(q)[6]`, the same
+  /// arithmetic bit for bit.
   [[nodiscard]] Eigen::Isometry3d end_effector(const Joints& q) const;
-  /// The end-effector pose for `q` (rad), in the base frame.
+  /// The end-effector pose for `q` (rad), in the base frame: `end_effector_pose(link_frames(q))`.
   [[nodiscard]] Pose end_effector_pose(const Joints& q) const;
+  /// The end-effector pose of link frames already computed (`frames[6]`: its origin, and its
+  /// rotation as a normalised quaternion), bit for bit what `end_effector_pose(q)` gives for the
+  /// `q` the frames were computed at.
+  [[nodiscard]] static Pose end_effector_pose(const LinkFrames& frames);
 
   /// The geometric Jacobian (twist `[v; w]` of the end effector per joint rate) from link frames.
   [[nodiscard]] Jacobian jacobian(const LinkFrames& frames) const;

@@ -59,6 +59,12 @@ class ResolvedRateController {
   /// @pre `state` is finite and within limits, `dt_s > 0` (aborts otherwise).
   [[nodiscard]] JointCommand command(const ArmState& state, const ArmCommand& command, double dt_s,
                                      std::optional<std::int64_t> tick = std::nullopt) const;
+  /// `command(state, command, dt_s, tick)` with the link frames of `state.q` already computed
+  /// (`MicoKinematics::link_frames`), for a caller that has them: the same result bit for bit.
+  /// @pre `frames` are the link frames of `state.q` (not checked).
+  [[nodiscard]] JointCommand command(const ArmState& state, const LinkFrames& frames,
+                                     const ArmCommand& command, double dt_s,
+                                     std::optional<std::int64_t> tick = std::nullopt) const;
 
   /// Applies the joint limits to raw joint velocities (rad/s) and a gripper rate, as `command`
   /// does after its solve: for callers that command joints directly (a fake arm driver).

@@ -19,10 +19,11 @@ struct ArmMeasurement {
 };
 
 /// A real arm: `sense` writes the measured joints and gripper of `measurement` into
-/// `plant.arm` (and the collision world); `actuate` does not move the arm — the robot does — but
-/// guards it: the command whose motion over the tick would collide (`MotionGuard`) becomes zero
-/// joint velocities (the gripper rate stays) and counts as a collision event, as in simulation.
-/// What goes to the robot is `PlantState::applied`. Same trace columns as `SimulatedPlant`.
+/// `plant.arm` (with its link frames, `PlantState::arm_frames`, and the collision world); `actuate`
+/// does not move the arm — the robot does — but guards it: the command whose motion over the tick
+/// would collide (`MotionGuard`) becomes zero joint velocities (the gripper rate stays) and counts
+/// as a collision event, as in simulation. What goes to the robot is `PlantState::applied`. Same
+/// trace columns as `SimulatedPlant`.
 class MeasuredArmPlant final : public Plant {
  public:
   /// A plant reading `measurement` (which outlives it), guarding with `controller` in
@@ -40,6 +41,7 @@ class MeasuredArmPlant final : public Plant {
 
  private:
   const ArmMeasurement& measurement_;
+  const models::MicoKinematics& kinematics_;
   MotionGuard guard_;
 };
 

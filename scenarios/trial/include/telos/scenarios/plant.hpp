@@ -7,10 +7,11 @@
 ///     plant       Phase::kPlant (first)     plant.sense(tick, state.plant)
 ///                                           then state.plant.sensed = state.plant.arm
 ///                                           (trace: q1…q6, gripper)
-///     …           perception … controller   read state.plant.sensed, write state.tick
+///     …           perception … controller   read state.plant.sensed and its link frames
+///                                           state.plant.arm_frames, write state.tick
 ///     integrate   Phase::kIntegrate         plant.actuate(tick, {joint command, y_t}, state.plant)
 ///                                           (trace: the plant's own columns)
-///     task        Phase::kRecord            task_complete at state.plant.arm
+///     task        Phase::kRecord            task_complete at state.plant.arm (its frames)
 ///
 /// How to plug in another plant: `SimulationOptions::plant` is a factory called once when the
 /// simulation is assembled, with the simulation's immutable models (`PlantParts`); the plant
@@ -56,10 +57,11 @@ class Plant {
  public:
   virtual ~Plant() = default;
 
-  /// The plant phase, first of the tick: bring `plant.arm` (and `plant.world`) to the arm as it
-  /// is now. A failure ends the trial ("failed: plant: <why>").
+  /// The plant phase, first of the tick: bring `plant.arm` (with `plant.arm_frames`, and
+  /// `plant.world`) to the arm as it is now. A failure ends the trial ("failed: plant: <why>").
   virtual UpdateStatus sense(const PlantTick& tick, PlantState& plant) const = 0;
-  /// The integrate phase: apply this tick's command to the arm. A failure ends the trial.
+  /// The integrate phase: apply this tick's command to the arm (a plant that moves `plant.arm`
+  /// writes its `plant.arm_frames` too: `PlantState::set_arm`). A failure ends the trial.
   virtual UpdateStatus actuate(const PlantTick& tick, const Actuation& actuation,
                                PlantState& plant) const = 0;
 

@@ -35,6 +35,13 @@ struct PlantState {
   explicit PlantState(models::CollisionWorld w) : world(std::move(w)) {}
 
   models::ArmState arm;
+  /// A derived output of the plant, computed once per configuration: the link frames of `arm.q`
+  /// (`models::MicoKinematics::link_frames`), written by whoever writes `arm` (the plant phase of
+  /// a measured arm, the integrate phase when the simulated arm moves, the trial's set-up).
+  /// Perception (the end-effector pose), the controller (the Jacobian) and the task phase read
+  /// them instead of running the forward kinematics again; from the plant phase to the integrate
+  /// phase they are also the frames of `sensed`. The identity until the first write.
+  models::LinkFrames arm_frames = identity_frames();
   /// The arm as the plant phase read it at the start of this tick (what the trace shows, and
   /// what perception looks at); `arm` may move on during the tick.
   models::ArmState sensed;
@@ -53,6 +60,19 @@ struct PlantState {
   std::int64_t collisions = 0;  ///< ticks whose motion was rejected as colliding
   /// The last rejected motion (`models::CollisionWorld::check_tick`), with its tick.
   std::optional<models::CollisionEvent> last_collision;
+
+  /// Sets `arm` to `state` and `arm_frames` to its link frames under `kinematics`.
+  void set_arm(const models::ArmState& state, const models::MicoKinematics& kinematics) {
+    arm = state;
+    kinematics.link_frames(arm.q, &arm_frames);
+  }
+
+ private:
+  static models::LinkFrames identity_frames() {
+    models::LinkFrames f;
+    for (auto& frame : f) frame.setIdentity();
+    return f;
+  }
 };
 
 /// The operator phase's slice: the operator and its control interface, and what they reveal.

@@ -12,7 +12,8 @@ namespace telos::scenarios {
 /// The simulated arm: `actuate` integrates the command over dt (`ResolvedRateController::
 /// integrate`) unless the motion collides (`MotionGuard`); then the motion is rejected, the arm
 /// stays where it was, and the tick counts a collision. `sense` has nothing to read: the arm is
-/// what the last `actuate` left. Trace columns: the guard's `collision`, `collision_a`,
+/// what the last `actuate` left, and so are its link frames (`PlantState::arm_frames`, computed
+/// once per new configuration). Trace columns: the guard's `collision`, `collision_a`,
 /// `collision_b`.
 class SimulatedPlant final : public Plant {
  public:
@@ -27,6 +28,7 @@ class SimulatedPlant final : public Plant {
   void record(const PlantTick& tick, const PlantState& plant, TraceRow& row) const override;
 
  private:
+  const models::MicoKinematics& kinematics_;
   MotionGuard guard_;
 };
 
