@@ -20,6 +20,9 @@ target_link_libraries(telos PRIVATE telos::scenarios telos::hardware telos::plan
 target_link_options(telos PRIVATE LINKER:--as-needed)
 target_compile_definitions(telos PRIVATE TELOS_VERSION="${PROJECT_VERSION}")
 telos_warnings(telos)
+# The OMPL planner module is opened at run time on a plan-cache miss (docs/robot.md); building
+# the tool builds it, so that a first run on a new machine can plan.
+add_dependencies(telos telos_ompl_planner)
 
 # telos-mpi-sweep: `telos sweep` with the MPI backend (telos::sweep_mpi, Open MPI) linked in.
 # `telos` links no MPI, so that no other command loads it; under mpirun its sweep command
