@@ -70,8 +70,7 @@ class PlantSense final : public Component<SimState> {
 
 class Perception final : public Component<SimState> {
  public:
-  explicit Perception(const Parts& parts)
-      : Component("perception", Phase::kPerception), p_(parts) {}
+  Perception() : Component("perception", Phase::kPerception) {}
   UpdateStatus update(const Context<SimState>&, SimState& state, RandomStream&) const override {
     // The plant's frames of the sensed arm: one forward kinematics per configuration.
     state.tick.ee_pose = models::MicoKinematics::end_effector_pose(state.plant.arm_frames);
@@ -93,9 +92,6 @@ class Perception final : public Component<SimState> {
     row.add(ee.orientation.y());
     row.add(ee.orientation.z());
   }
-
- private:
-  const Parts& p_;
 };
 
 void twist_columns(const std::string& prefix, const std::string& what,
@@ -369,7 +365,7 @@ Simulation::Simulation(Scenario scenario, SimulationOptions options,
 
   kernel_ = std::make_unique<Kernel<SimState>>(Clock(s.trial.dt_s));
   kernel_->add(std::make_unique<PlantSense>(*plant_));
-  kernel_->add(std::make_unique<Perception>(p));
+  kernel_->add(std::make_unique<Perception>());
   kernel_->add(std::make_unique<OperatorStep>(p));
   kernel_->add(std::make_unique<Autonomy>(p));
   kernel_->add(std::make_unique<Estimation>(p));
