@@ -28,6 +28,23 @@ std::vector<Override> careful(std::vector<Override> more = {}) {
   return o;
 }
 
+// Runs a trial of `sim` (seed `seed`) to tick `copy_at`, copies its context, and runs the trial
+// and the copy on to tick `end`: the traces of the two continuations.
+std::pair<MemoryTraceSink, MemoryTraceSink> rest_of_trial_and_of_its_copy(const Simulation& sim,
+                                                                          std::uint64_t seed,
+                                                                          std::int64_t copy_at,
+                                                                          std::int64_t end) {
+  auto ctx = sim.make_context(seed);
+  (void)sim.kernel().run_until(ctx, copy_at);
+  auto copy = ctx;
+  std::pair<MemoryTraceSink, MemoryTraceSink> out;
+  sim.kernel().begin_trace(out.first);
+  sim.kernel().begin_trace(out.second);
+  (void)sim.kernel().run_until(ctx, end, &out.first);
+  (void)sim.kernel().run_until(copy, end, &out.second);
+  return out;
+}
+
 TEST(Simulation, SameSeedGivesTheSameTraceAndSummaryBytes) {
   const Simulation sim(load_scenario(paper_scenario("task2-joystick.yaml"),
                                      {parse_override("trial.time_limit_s=5")}));
@@ -126,15 +143,7 @@ TEST(Simulation, ARecordedDeviceLogReplaysTheTrialAndACopiedContextItsRest) {
     moving_ticks += a[recorded.column("uh_vx")] != "0" ? 1 : 0;
   }
   EXPECT_GT(moving_ticks, 20) << "the session moves the arm";
-  auto ctx = replay.make_context(9);
-  (void)replay.kernel().run_until(ctx, 150);
-  auto copy = ctx;
-  MemoryTraceSink rest;
-  MemoryTraceSink rest_of_copy;
-  replay.kernel().begin_trace(rest);
-  replay.kernel().begin_trace(rest_of_copy);
-  (void)replay.kernel().run_until(ctx, 300, &rest);
-  (void)replay.kernel().run_until(copy, 300, &rest_of_copy);
+  const auto [rest, rest_of_copy] = rest_of_trial_and_of_its_copy(replay, 9, 150, 300);
   EXPECT_EQ(rest.rows(), rest_of_copy.rows());
   EXPECT_EQ(rest.rows().front(), replayed.rows()[150]);
 }
@@ -142,15 +151,7 @@ TEST(Simulation, ARecordedDeviceLogReplaysTheTrialAndACopiedContextItsRest) {
 TEST(Simulation, ACopiedContextReplaysTheRestOfTheTrial) {
   const Simulation sim(load_scenario(paper_scenario("task1-joystick.yaml"),
                                      {parse_override("trial.time_limit_s=6")}));
-  auto ctx = sim.make_context(11);
-  (void)sim.kernel().run_until(ctx, 200);
-  auto copy = ctx;
-  MemoryTraceSink a;
-  MemoryTraceSink b;
-  sim.kernel().begin_trace(a);
-  sim.kernel().begin_trace(b);
-  (void)sim.kernel().run_until(ctx, 400, &a);
-  (void)sim.kernel().run_until(copy, 400, &b);
+  const auto [a, b] = rest_of_trial_and_of_its_copy(sim, 11, 200, 400);
   EXPECT_EQ(a.rows(), b.rows());
 }
 
