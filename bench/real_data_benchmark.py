@@ -47,6 +47,15 @@ RECORDED_MODEL = PROGRESS_BASE + ["--set", "inference.progress_beta=100", "--set
                                   "inference.delta=0"]
 # One progress setting for everybody, chosen on the training rounds of all participants pooled.
 PROGRESS_GRID = [(bp, h) for bp in (10, 30, 100, 300) for h in (0, 0.1, 0.3, 1)]
+# Progress with a floor: Δ per commanded row (s = 0: idle rows have no transition), tiny values
+# that cap the log-odds at about ln(1/Δ) nats so a belief can come back when the commands turn,
+# as the recorded system's 1e-100 floor lets it (Δ = 0 is the recorded constants' point).
+FLOOR_GRID = [(bp, d) for bp in (30, 50, 100, 200, 300) for d in (0, 1e-12, 1e-8, 1e-6, 1e-4)]
+# Training-round diagnosis (docs/real-data.md): parts of a round, by time and distance.
+EARLY_S = 1.0
+MIDDLE_S = 3.0
+NEAR_GOAL_M = 0.05
+PARTS = ["first 1 s", "1–3 s", "later, > 5 cm from the goal", "later, within 5 cm"]
 
 
 class InputError(Exception):
@@ -144,6 +153,112 @@ def progress_setting(bp, h):
                             f"inference.switch_rate_hz={h!r}"]
 
 
+def floor_setting(bp, d):
+    return PROGRESS_BASE + ["--set", f"inference.progress_beta={bp!r}", "--set",
+                            f"inference.delta={d!r}"]
+
+
+def training_scores(telos, groups, train_rounds, setting, tmp):
+    """RBII-2's per-round metrics on every participant's training rounds under `setting`."""
+    return [infer(telos, by_round[r], setting, tmp)["rbii-2"] for by_round in groups.values()
+            for r in train_rounds if r in by_round]
+
+
+def choose_floor_setting(telos, groups, train_rounds, tmp):
+    """Two choices on the floor grid, both on the training rounds of all participants pooled:
+    the lowest mean per-round log-loss (Eq. 8's criterion), and the goal's own terms — the
+    highest mean % correct-confident among the points whose mean % incorrect-confident is no
+    higher than the recorded constants' (β_p = 100 s/m, Δ = 0), ties to the lower log-loss."""
+    scores = {p: training_scores(telos, groups, train_rounds, floor_setting(*p), tmp)
+              for p in FLOOR_GRID}
+    summary = {p: {k: mean([m[k] for m in ms]) for k in
+                   ("correct_confident_pct", "incorrect_confident_pct", "log_loss")}
+               for p, ms in scores.items()}
+    for p, ms in scores.items():
+        summary[p]["median_log_loss"] = median([m["log_loss"] for m in ms])
+    by_mean = min(FLOOR_GRID, key=lambda p: summary[p]["log_loss"])
+    ceiling = summary[(100, 0)]["incorrect_confident_pct"]
+    allowed = [p for p in FLOOR_GRID if summary[p]["incorrect_confident_pct"] <= ceiling]
+    by_goal = max(allowed, key=lambda p: (summary[p]["correct_confident_pct"],
+                                          -summary[p]["log_loss"]))
+    return by_mean, by_goal, summary
+
+
+def goal_positions(folder):
+    """The goals of a round's goals.yaml as {name: (x, y, z)} (the data's own simple layout)."""
+    path = os.path.join(folder, "goals.yaml")
+    with open(path) as f:
+        text = f.read()
+    found = re.findall(r"name:\s*(\S+)\s*\n\s*position:\s*\[([^\]]*)\]", text)
+    if not found:
+        raise InputError(f"{path}: expected goals with name: and position: [x, y, z]")
+    return {name: tuple(float(v) for v in pos.split(",")) for name, pos in found}
+
+
+def favoured_goal(row, goals):
+    """The goal the row's command closes in on fastest along the straight line to it, or None
+    for an idle row."""
+    u = [float(row[k]) for k in ("vx", "vy", "vz")]
+    if math.sqrt(sum(c * c for c in u)) <= 1e-9:
+        return None
+    p = [float(row[k]) for k in ("x", "y", "z")]
+
+    def progress(g):
+        d = [a - b for a, b in zip(g, p)]
+        n = math.sqrt(sum(c * c for c in d))
+        return sum(a * b for a, b in zip(u, d)) / n if n > 0 else 0.0
+    return max(goals, key=lambda name: progress(goals[name]))
+
+
+def diagnose(telos, groups, train_rounds, tmp):
+    """Where RBII-2 at the recorded constants is right, wrong or unsure on the training rounds:
+    rows by part of the round (first second, to 3 s, later and farther than 5 cm from the true
+    goal, later and within 5 cm) and by whether the round's commands favour its labelled goal
+    on most commanded rows (`clean`) or the other (`contradicting`). Returns
+    {(kind, part): [rows, correct-confident, incorrect-confident, summed log-loss]} and, for
+    clean rounds, how many incorrect-confident rows follow a last command for the wrong goal and
+    how they spread over the rounds."""
+    table = {}
+    # Incorrect-confident rows in clean rounds: after a wrong last command, all, per round.
+    wrong_last = [0, 0, {}]
+    beliefs = os.path.join(tmp, "beliefs.csv")
+    for by_round in groups.values():
+        for r in train_rounds:
+            if r not in by_round:
+                continue
+            folder = by_round[r]
+            goals = goal_positions(folder)
+            run([telos, "infer", "--goals", os.path.join(folder, "goals.yaml"),
+                 os.path.join(folder, "log.csv"), "--out", beliefs] + RECORDED_MODEL)
+            with open(os.path.join(folder, "log.csv")) as f:
+                log = list(csv.DictReader(f))
+            with open(beliefs) as f:
+                rows = [b for b in csv.DictReader(f) if b["estimator"] == "rbii-2"]
+            favoured = [favoured_goal(row, goals) for row in log]
+            commanded = [(fav, row["goal"]) for fav, row in zip(favoured, log) if fav]
+            agree = sum(fav == goal for fav, goal in commanded)
+            kind = "clean" if 2 * agree >= len(commanded) else "contradicting"
+            last = None
+            for row, b, fav in zip(log, rows, favoured):
+                last = fav or last
+                goal, t = row["goal"], float(row["t"])
+                dist = math.dist([float(row[k]) for k in ("x", "y", "z")], goals[goal])
+                part = PARTS[0 if t < EARLY_S else 1 if t < MIDDLE_S else
+                             2 if dist > NEAR_GOAL_M else 3]
+                cell = table.setdefault((kind, part), [0, 0, 0, 0.0])
+                confident = float(b["confidence"]) > DELTA1
+                cell[0] += 1
+                cell[1] += confident and b["map"] == goal
+                cell[2] += confident and b["map"] != goal
+                cell[3] -= math.log(max(float(b["p_" + goal]), 1e-15))
+                if kind == "clean" and confident and b["map"] != goal:
+                    wrong_last[1] += 1
+                    name = os.path.basename(folder)
+                    wrong_last[2][name] = wrong_last[2].get(name, 0) + 1
+                    wrong_last[0] += last is not None and last != goal
+    return table, wrong_last
+
+
 def choose_progress_setting(telos, groups, train_rounds, tmp):
     """The grid point with the lowest mean and the one with the lowest median per-round log-loss
     over every participant's training rounds (never a test round)."""
@@ -169,6 +284,9 @@ def evaluate(args):
     with tempfile.TemporaryDirectory() as tmp:
         by_mean, by_median, grid_losses = choose_progress_setting(args.telos, groups,
                                                                   train_rounds, tmp)
+        floor_by_mean, floor_by_goal, floor_summary = choose_floor_setting(
+            args.telos, groups, train_rounds, tmp)
+        diagnosis = diagnose(args.telos, groups, train_rounds, tmp)
         for who, by_round in groups.items():
             train = [by_round[r] for r in train_rounds if r in by_round]
             test = [by_round[r] for r in test_rounds if r in by_round]
@@ -234,10 +352,16 @@ def evaluate(args):
                     infer(args.telos, folder, progress_setting(*by_median), tmp)["rbii-2"])
                 add("rbii-2 progress, the recorded system's constants (β_p = 100 s/m, h = 0)",
                     infer(args.telos, folder, RECORDED_MODEL, tmp)["rbii-2"])
+                add(f"rbii-2 progress with a floor, (β_p, Δ per commanded row) = "
+                    f"{floor_by_mean} by training mean",
+                    infer(args.telos, folder, floor_setting(*floor_by_mean), tmp)["rbii-2"])
+                add(f"rbii-2 progress with a floor, (β_p, Δ per commanded row) = "
+                    f"{floor_by_goal} by the goal's terms on training",
+                    infer(args.telos, folder, floor_setting(*floor_by_goal), tmp)["rbii-2"])
                 peer = peer_metrics(folder)
                 if peer:
                     add("recorded system (peer.csv)", peer)
-    return rows, fitted, grid_losses
+    return rows, fitted, grid_losses, floor_summary, diagnosis
 
 
 def mean(values):
@@ -260,7 +384,7 @@ def main():
     ap.add_argument("--seed", type=int, default=1)
     args = ap.parse_args()
     try:
-        rows, fitted, grid_losses = evaluate(args)
+        rows, fitted, grid_losses, floor_summary, diagnosis = evaluate(args)
     except (InputError, OSError) as e:
         print(f"real_data_benchmark: {e}", file=sys.stderr)
         return 2
@@ -309,7 +433,40 @@ def main():
     print("|---|---|---|---|")
     for (bp, h), losses in grid_losses.items():
         print(f"| {bp} | {h} | {mean(losses):.3f} | {median(losses):.3f} |")
+    print()
+    print("Training rounds, all participants: RBII-2 progress with a floor (β = κ = 0, "
+          "w = s = 0, Δ per commanded row)")
+    print()
+    print("| β_p (s/m) | Δ | % correct-confident | % incorrect-confident | mean log-loss "
+          "| median log-loss |")
+    print("|---|---|---|---|---|---|")
+    for (bp, d), m in floor_summary.items():
+        print(f"| {bp} | {d:g} | {m['correct_confident_pct']:.1f} "
+              f"| {m['incorrect_confident_pct']:.2f} | {m['log_loss']:.3f} "
+              f"| {m['median_log_loss']:.3f} |")
+    print()
+    print_diagnosis(*diagnosis)
     return 0
+
+
+def print_diagnosis(table, wrong_last):
+    print("Training rounds, all participants: where RBII-2 at the recorded constants "
+          "(β_p = 100 s/m, Δ = 0) is right, wrong or unsure")
+    print()
+    print("| rounds | part of the round | rows | % correct-confident | % incorrect-confident "
+          "| % uncertain | share of the summed log-loss |")
+    print("|---|---|---|---|---|---|---|")
+    total = sum(cell[3] for cell in table.values())
+    order = {part: i for i, part in enumerate(PARTS)}
+    for (kind, part), (n, cc, ic, loss) in sorted(table.items(),
+                                                  key=lambda kv: (kv[0][0], order[kv[0][1]])):
+        print(f"| {kind} | {part} | {n} | {100.0 * cc / n:.1f} | {100.0 * ic / n:.1f} "
+              f"| {100.0 * (n - cc - ic) / n:.1f} | {100.0 * loss / total:.1f} % |")
+    print()
+    print(f"Incorrect-confident rows of the clean training rounds: {wrong_last[1]}, of which "
+          f"{wrong_last[0]} follow a last command that favours the other goal; by round: "
+          + ", ".join(f"{name} {n}" for name, n in sorted(wrong_last[2].items(),
+                                                          key=lambda kv: -kv[1])) + ".")
 
 
 def values(fit_json):
