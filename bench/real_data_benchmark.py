@@ -158,30 +158,38 @@ def floor_setting(bp, d):
                             f"inference.delta={d!r}"]
 
 
-def training_scores(telos, groups, train_rounds, setting, tmp):
-    """RBII-2's per-round metrics on every participant's training rounds under `setting`."""
-    return [infer(telos, by_round[r], setting, tmp)["rbii-2"] for by_round in groups.values()
-            for r in train_rounds if r in by_round]
+def summarise(scores):
+    """Mean % correct-confident, % incorrect-confident and log-loss of per-round metrics, and
+    the median log-loss."""
+    out = {k: mean([m[k] for m in scores]) for k in
+           ("correct_confident_pct", "incorrect_confident_pct", "log_loss")}
+    out["median_log_loss"] = median([m["log_loss"] for m in scores])
+    return out
 
 
 def choose_floor_setting(telos, groups, train_rounds, tmp):
-    """Two choices on the floor grid, both on the training rounds of all participants pooled:
-    the lowest mean per-round log-loss (Eq. 8's criterion), and the goal's own terms — the
-    highest mean % correct-confident among the points whose mean % incorrect-confident is no
-    higher than the recorded constants' (β_p = 100 s/m, Δ = 0), ties to the lower log-loss."""
-    scores = {p: training_scores(telos, groups, train_rounds, floor_setting(*p), tmp)
+    """Three choices on the floor grid, all on the training rounds of all participants pooled:
+    the lowest mean per-round log-loss (Eq. 8's criterion); the goal's own terms — the highest
+    mean % correct-confident among the points whose mean % incorrect-confident is no higher
+    than the recorded constants' (β_p = 100 s/m, Δ = 0), ties to the lower log-loss; and the
+    lowest mean log-loss over the clean training rounds only (those whose commands favour
+    their labelled goal on most commanded rows, `round_contradicts_label`). Returns the three
+    points and the summaries over all and over the clean training rounds."""
+    folders = [by_round[r] for by_round in groups.values() for r in train_rounds
+               if r in by_round]
+    clean = [not round_contradicts_label(f) for f in folders]
+    scores = {p: [infer(telos, f, floor_setting(*p), tmp)["rbii-2"] for f in folders]
               for p in FLOOR_GRID}
-    summary = {p: {k: mean([m[k] for m in ms]) for k in
-                   ("correct_confident_pct", "incorrect_confident_pct", "log_loss")}
-               for p, ms in scores.items()}
-    for p, ms in scores.items():
-        summary[p]["median_log_loss"] = median([m["log_loss"] for m in ms])
+    summary = {p: summarise(ms) for p, ms in scores.items()}
+    clean_summary = {p: summarise([m for m, c in zip(ms, clean) if c])
+                     for p, ms in scores.items()}
     by_mean = min(FLOOR_GRID, key=lambda p: summary[p]["log_loss"])
     ceiling = summary[(100, 0)]["incorrect_confident_pct"]
     allowed = [p for p in FLOOR_GRID if summary[p]["incorrect_confident_pct"] <= ceiling]
     by_goal = max(allowed, key=lambda p: (summary[p]["correct_confident_pct"],
                                           -summary[p]["log_loss"]))
-    return by_mean, by_goal, summary
+    by_clean = min(FLOOR_GRID, key=lambda p: clean_summary[p]["log_loss"])
+    return (by_mean, by_goal, by_clean), summary, clean_summary
 
 
 def goal_positions(folder):
@@ -210,6 +218,18 @@ def favoured_goal(row, goals):
     return max(goals, key=lambda name: progress(goals[name]))
 
 
+def round_contradicts_label(folder):
+    """True when the round's commands favour another goal than its label on most commanded
+    rows (`favoured_goal`)."""
+    goals = goal_positions(folder)
+    with open(os.path.join(folder, "log.csv")) as f:
+        log = list(csv.DictReader(f))
+    commanded = [(fav, row["goal"]) for fav, row in
+                 ((favoured_goal(row, goals), row) for row in log) if fav]
+    agree = sum(fav == goal for fav, goal in commanded)
+    return 2 * agree < len(commanded)
+
+
 def diagnose(telos, groups, train_rounds, tmp):
     """Where RBII-2 at the recorded constants is right, wrong or unsure on the training rounds:
     rows by part of the round (first second, to 3 s, later and farther than 5 cm from the true
@@ -235,9 +255,7 @@ def diagnose(telos, groups, train_rounds, tmp):
             with open(beliefs) as f:
                 rows = [b for b in csv.DictReader(f) if b["estimator"] == "rbii-2"]
             favoured = [favoured_goal(row, goals) for row in log]
-            commanded = [(fav, row["goal"]) for fav, row in zip(favoured, log) if fav]
-            agree = sum(fav == goal for fav, goal in commanded)
-            kind = "clean" if 2 * agree >= len(commanded) else "contradicting"
+            kind = "contradicting" if round_contradicts_label(folder) else "clean"
             last = None
             for row, b, fav in zip(log, rows, favoured):
                 last = fav or last
@@ -284,8 +302,9 @@ def evaluate(args):
     with tempfile.TemporaryDirectory() as tmp:
         by_mean, by_median, grid_losses = choose_progress_setting(args.telos, groups,
                                                                   train_rounds, tmp)
-        floor_by_mean, floor_by_goal, floor_summary = choose_floor_setting(
-            args.telos, groups, train_rounds, tmp)
+        floor_choice, floor_summary, floor_clean = choose_floor_setting(args.telos, groups,
+                                                                        train_rounds, tmp)
+        floor_by_mean, floor_by_goal, floor_by_clean = floor_choice
         diagnosis = diagnose(args.telos, groups, train_rounds, tmp)
         for who, by_round in groups.items():
             train = [by_round[r] for r in train_rounds if r in by_round]
@@ -358,10 +377,13 @@ def evaluate(args):
                 add(f"rbii-2 progress with a floor, (β_p, Δ per commanded row) = "
                     f"{floor_by_goal} by the goal's terms on training",
                     infer(args.telos, folder, floor_setting(*floor_by_goal), tmp)["rbii-2"])
+                add(f"rbii-2 progress with a floor, (β_p, Δ per commanded row) = "
+                    f"{floor_by_clean} by the clean training rounds' mean",
+                    infer(args.telos, folder, floor_setting(*floor_by_clean), tmp)["rbii-2"])
                 peer = peer_metrics(folder)
                 if peer:
                     add("recorded system (peer.csv)", peer)
-    return rows, fitted, grid_losses, floor_summary, diagnosis
+    return rows, fitted, grid_losses, (floor_summary, floor_clean), diagnosis
 
 
 def mean(values):
@@ -384,7 +406,7 @@ def main():
     ap.add_argument("--seed", type=int, default=1)
     args = ap.parse_args()
     try:
-        rows, fitted, grid_losses, floor_summary, diagnosis = evaluate(args)
+        rows, fitted, grid_losses, floor_summaries, diagnosis = evaluate(args)
     except (InputError, OSError) as e:
         print(f"real_data_benchmark: {e}", file=sys.stderr)
         return 2
@@ -435,15 +457,18 @@ def main():
         print(f"| {bp} | {h} | {mean(losses):.3f} | {median(losses):.3f} |")
     print()
     print("Training rounds, all participants: RBII-2 progress with a floor (β = κ = 0, "
-          "w = s = 0, Δ per commanded row)")
+          "w = s = 0, Δ per commanded row); all rounds, then the clean ones")
     print()
-    print("| β_p (s/m) | Δ | % correct-confident | % incorrect-confident | mean log-loss "
-          "| median log-loss |")
-    print("|---|---|---|---|---|---|")
+    print("| β_p (s/m) | Δ | % cc | % ic | mean log-loss | median log-loss "
+          "| clean: % cc | % ic | mean log-loss |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    floor_summary, floor_clean = floor_summaries
     for (bp, d), m in floor_summary.items():
+        c = floor_clean[(bp, d)]
         print(f"| {bp} | {d:g} | {m['correct_confident_pct']:.1f} "
               f"| {m['incorrect_confident_pct']:.2f} | {m['log_loss']:.3f} "
-              f"| {m['median_log_loss']:.3f} |")
+              f"| {m['median_log_loss']:.3f} | {c['correct_confident_pct']:.1f} "
+              f"| {c['incorrect_confident_pct']:.2f} | {c['log_loss']:.3f} |")
     print()
     print_diagnosis(*diagnosis)
     return 0
