@@ -11,7 +11,9 @@ beliefs of the system that assisted during the recording, one row per log row). 
 participant the parameters are fitted on the training rounds only; every number in the table
 is the mean over all test rounds of all participants of that round's metric (as in
 docs/model.md: % correct-confident and % incorrect-confident with δ1 = 0.3, log-loss
-−mean log max(p_true, 1e-15)). Prints one Markdown table.
+−mean log max(p_true, 1e-15)). Prints Markdown: the test-round table, the fitted values and
+their flags, the training rounds' grids from which the settings for everybody are chosen, and
+a diagnosis of the training rounds (where the belief is right, wrong or unsure).
 """
 import argparse
 import csv
@@ -203,13 +205,29 @@ def goal_positions(folder):
     return {name: tuple(float(v) for v in pos.split(",")) for name, pos in found}
 
 
+def labelled_rows(folder):
+    """The rows of a round's log.csv with t, x, y, z, vx, vy, vz as numbers and its goal label."""
+    path = os.path.join(folder, "log.csv")
+    keys = ("t", "x", "y", "z", "vx", "vy", "vz")
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    for line, row in enumerate(rows, start=2):
+        try:
+            for k in keys:
+                row[k] = float(row[k])
+            row["goal"] = row["goal"].strip()
+        except (KeyError, TypeError, ValueError, AttributeError):
+            raise InputError(f"{path}:{line}: expected numbers in {','.join(keys)} and a goal")
+    return rows
+
+
 def favoured_goal(row, goals):
     """The goal the row's command closes in on fastest along the straight line to it, or None
     for an idle row."""
-    u = [float(row[k]) for k in ("vx", "vy", "vz")]
+    u = [row[k] for k in ("vx", "vy", "vz")]
     if math.sqrt(sum(c * c for c in u)) <= 1e-9:
         return None
-    p = [float(row[k]) for k in ("x", "y", "z")]
+    p = [row[k] for k in ("x", "y", "z")]
 
     def progress(g):
         d = [a - b for a, b in zip(g, p)]
@@ -222,8 +240,7 @@ def round_contradicts_label(folder):
     """True when the round's commands favour another goal than its label on most commanded
     rows (`favoured_goal`)."""
     goals = goal_positions(folder)
-    with open(os.path.join(folder, "log.csv")) as f:
-        log = list(csv.DictReader(f))
+    log = labelled_rows(folder)
     commanded = [(fav, row["goal"]) for fav, row in
                  ((favoured_goal(row, goals), row) for row in log) if fav]
     agree = sum(fav == goal for fav, goal in commanded)
@@ -250,8 +267,7 @@ def diagnose(telos, groups, train_rounds, tmp):
             goals = goal_positions(folder)
             run([telos, "infer", "--goals", os.path.join(folder, "goals.yaml"),
                  os.path.join(folder, "log.csv"), "--out", beliefs] + RECORDED_MODEL)
-            with open(os.path.join(folder, "log.csv")) as f:
-                log = list(csv.DictReader(f))
+            log = labelled_rows(folder)
             with open(beliefs) as f:
                 rows = [b for b in csv.DictReader(f) if b["estimator"] == "rbii-2"]
             favoured = [favoured_goal(row, goals) for row in log]
@@ -259,8 +275,10 @@ def diagnose(telos, groups, train_rounds, tmp):
             last = None
             for row, b, fav in zip(log, rows, favoured):
                 last = fav or last
-                goal, t = row["goal"], float(row["t"])
-                dist = math.dist([float(row[k]) for k in ("x", "y", "z")], goals[goal])
+                goal, t = row["goal"], row["t"]
+                if goal not in goals:
+                    raise InputError(f"{folder}: goal '{goal}' is not in goals.yaml")
+                dist = math.dist([row[k] for k in ("x", "y", "z")], goals[goal])
                 part = PARTS[0 if t < EARLY_S else 1 if t < MIDDLE_S else
                              2 if dist > NEAR_GOAL_M else 3]
                 cell = table.setdefault((kind, part), [0, 0, 0, 0.0])
