@@ -12,8 +12,11 @@ participant the parameters are fitted on the training rounds only; every number 
 is the mean over all test rounds of all participants of that round's metric (as in
 docs/model.md: % correct-confident and % incorrect-confident with δ1 = 0.3, log-loss
 −mean log max(p_true, 1e-15)). Prints Markdown: the test-round table, the fitted values and
-their flags, the training rounds' grids from which the settings for everybody are chosen, and
-a diagnosis of the training rounds (where the belief is right, wrong or unsure).
+their flags, the training rounds' grids from which the settings for everybody are chosen, a
+diagnosis of the training rounds (where the belief is right, wrong or unsure), a lapse
+(ε-contaminated) likelihood's grid on the training rounds by a replay of RBII-2 that is checked
+against `telos infer` on every round it uses, and an oracle analysis of the progress family on
+the test rounds (points chosen with the test labels: the ceiling of the family, not a result).
 """
 import argparse
 import csv
@@ -58,6 +61,25 @@ EARLY_S = 1.0
 MIDDLE_S = 3.0
 NEAR_GOAL_M = 0.05
 PARTS = ["first 1 s", "1–3 s", "later, > 5 cm from the goal", "later, within 5 cm"]
+# A lapse (ε-contaminated) likelihood, screened on the training rounds by a replay of RBII-2
+# (docs/real-data.md): P(u | g) = (1 − ε) P_β(u | g) + ε P_uniform(u), the directions of u on the
+# sphere, on progress (von Mises–Fisher, concentration β_p |u|) and on the angle of the row's own
+# command; with Δ per commanded row as in the floor grid.
+LAPSE_EPS = (0, 1e-3, 1e-2, 0.1, 0.5)
+LAPSE_FLOORS = (0, 1e-12, 1e-8, 1e-4)
+LAPSE_BETAS = {"progress": (30, 50, 100, 200, 300), "angle": (2, 5, 10, 20, 50)}
+# The angle likelihood on the row's own command: a window shorter than one row.
+ANGLE_OWN_ROW = IDLE_OFF + ["--set", "inference.kappa=0", "--set", "inference.delta=0",
+                            "--set", "inference.window_s=0.001"]
+# The potential field's repulsion (docs/model.md, § Autonomy policy): k_r (m³/s) and ρ0 (m).
+REPULSION_K = 2e-5
+REPULSION_RANGE_M = 0.15
+REPLAY_TOLERANCE = 1e-9
+# Oracle analysis on the test rounds (chosen with the test labels; not a result): the progress
+# family's β_p × Δ grid, finer where the trade-off crosses the goal's bound on % ic.
+ORACLE_GRID = [(bp, d) for bp in (20, 30, 40, 44, 48, 50, 52, 60, 100, 200, 300)
+               for d in (0, 1e-12, 1e-8, 1e-4, 1e-3, 3e-3, 1e-2)]
+GOAL_LOG_LOSS = 0.1
 
 
 class InputError(Exception):
@@ -404,6 +426,190 @@ def evaluate(args):
     return rows, fitted, grid_losses, (floor_summary, floor_clean), diagnosis
 
 
+def autonomy_directions(p, goals):
+    """The translation part of u_r(g) for every goal (docs/model.md, § Autonomy policy: attraction
+    k_a = 1/s, repulsion from the other goals within ρ0; the scaling to v_max keeps the direction
+    and is left out)."""
+    out = []
+    for g, pg in enumerate(goals):
+        v = [a - b for a, b in zip(pg, p)]
+        for o, po in enumerate(goals):
+            d = [a - b for a, b in zip(p, po)]
+            rho = math.sqrt(sum(c * c for c in d))
+            if o != g and 0.0 < rho < REPULSION_RANGE_M:
+                s = REPULSION_K * (1.0 / rho - 1.0 / REPULSION_RANGE_M) / rho ** 3
+                v = [a + s * b for a, b in zip(v, d)]
+        out.append(v)
+    return out
+
+
+def replay_rows(folder):
+    """A round as the replay needs it: the goal index of each row's label, and per row None (no
+    command) or (|u_h|, cos a(g) per goal, a(g) per goal), a(g) = π/2 where u_r(g) vanishes."""
+    goals = goal_positions(folder)
+    names, positions = list(goals), list(goals.values())
+    labels, rows = [], []
+    for row in labelled_rows(folder):
+        if row["goal"] not in goals:
+            raise InputError(f"{folder}: goal '{row['goal']}' is not in goals.yaml")
+        labels.append(names.index(row["goal"]))
+        u = [row[k] for k in ("vx", "vy", "vz")]
+        speed = math.sqrt(sum(c * c for c in u))
+        if speed <= 1e-9:
+            rows.append(None)
+            continue
+        cosines = []
+        for v in autonomy_directions([row[k] for k in ("x", "y", "z")], positions):
+            norm = math.sqrt(sum(c * c for c in v))
+            cosines.append(max(-1.0, min(1.0, sum(a * b for a, b in zip(u, v)) / (speed * norm)))
+                           if norm > 1e-9 else None)
+        rows.append((speed, [0.0 if c is None else c for c in cosines],
+                     [math.pi / 2 if c is None else math.acos(c) for c in cosines]))
+    return labels, rows
+
+
+def log_sinh(k):
+    return k + math.log1p(-math.exp(-2.0 * k)) - math.log(2.0)
+
+
+def lapse_evidence(row, family, beta, eps):
+    """log((1 − ε) P_β(u | g) / P_uniform(u) + ε) per goal, directions of u on the sphere:
+    progress is von Mises–Fisher with concentration κ = β_p |u_h|, ratio κ e^{κ cos a} / sinh κ;
+    the angle likelihood e^{−β a} has ratio 2 (1 + β²) e^{−β a} / (1 + e^{−β π}). At ε = 0 the
+    normalisers are the same for every goal and the evidence is telos's."""
+    speed, cosines, angles = row
+    if family == "progress":
+        k = beta * speed
+        ratios = ([0.0] * len(cosines) if k < 1e-12 else
+                  [math.log(k) + k * c - log_sinh(k) for c in cosines])
+    else:
+        norm = math.log(2.0 * (1.0 + beta * beta)) - math.log1p(math.exp(-beta * math.pi))
+        ratios = [norm - beta * a for a in angles]
+    if eps == 0:
+        return ratios
+    return [log_add(math.log1p(-eps) + r, math.log(eps)) for r in ratios]
+
+
+def log_add(a, b):
+    return max(a, b) + math.log1p(math.exp(-abs(a - b)))
+
+
+def replay(rows, n, family, beta, eps, delta):
+    """RBII-2 on one source with w = s = 0 (idle rows leave the belief alone) and Δ per commanded
+    row after the first row, in log space as `telos infer` computes it; the beliefs per row."""
+    log_b = [-math.log(n)] * n
+    out = []
+    for i, row in enumerate(rows):
+        if row is not None:
+            if i > 0 and delta > 0 and n > 1:
+                log_b = [log_add(math.log1p(-delta) + log_b[g], math.log(delta / (n - 1)) +
+                                 log_sum_exp(log_b[:g] + log_b[g + 1:])) for g in range(n)]
+            log_b = [a + e for a, e in zip(log_b, lapse_evidence(row, family, beta, eps))]
+            total = log_sum_exp(log_b)
+            log_b = [x - total for x in log_b]
+        out.append([math.exp(x) for x in log_b])
+    return out
+
+
+def log_sum_exp(values):
+    top = max(values)
+    return top + math.log(sum(math.exp(x - top) for x in values))
+
+
+def belief_metrics(beliefs, labels):
+    """% correct-confident, % incorrect-confident (δ1) and log-loss of per-row beliefs."""
+    cc = ic = 0
+    loss = 0.0
+    for b, y in zip(beliefs, labels):
+        top = max(range(len(b)), key=lambda g: (b[g], -g))
+        conf = b[top] - max((x for g, x in enumerate(b) if g != top), default=0.0)
+        cc += conf > DELTA1 and top == y
+        ic += conf > DELTA1 and top != y
+        loss -= math.log(max(b[y], 1e-15))
+    n = len(labels)
+    return {"correct_confident_pct": 100.0 * cc / n, "incorrect_confident_pct": 100.0 * ic / n,
+            "log_loss": loss / n}
+
+
+def check_replay(telos, folder, rows, tmp, checks):
+    """The replay at ε = 0 against `telos infer`'s RBII-2 beliefs on the round, for progress
+    (β_p = 100 s/m, Δ = 1e-8) and the row's own angle (β = 2 /rad, Δ = 0); appends the largest
+    belief difference of each to `checks`."""
+    beliefs = os.path.join(tmp, "replay-check.csv")
+    names = list(goal_positions(folder))
+    for family, beta, delta, setting in (
+            ("progress", 100, 1e-8, floor_setting(100, 1e-8)),
+            ("angle", 2, 0, ANGLE_OWN_ROW + ["--set", "inference.beta=2"])):
+        run([telos, "infer", "--goals", os.path.join(folder, "goals.yaml"),
+             os.path.join(folder, "log.csv"), "--out", beliefs] + setting)
+        with open(beliefs) as f:
+            told = [[float(b["p_" + g]) for g in names] for b in csv.DictReader(f)
+                    if b["estimator"] == "rbii-2"]
+        mine = replay(rows, len(names), family, beta, 0, delta)
+        worst = max(abs(a - b) for x, y in zip(told, mine) for a, b in zip(x, y))
+        if len(told) != len(mine) or worst > REPLAY_TOLERANCE:
+            raise InputError(f"{folder}: the {family} replay differs from telos infer by {worst:g}")
+        checks.append(worst)
+
+
+def lapse_screen(telos, groups, train_rounds, tmp, checks):
+    """Both families' lapse grids (β × Δ × ε) on the training rounds pooled, by the replay
+    (checked against `telos infer` on every round first); returns {(family, β, Δ, ε): (summary
+    over all rounds, summary over the clean ones)}."""
+    rounds = []
+    for by_round in groups.values():
+        for r in train_rounds:
+            if r in by_round:
+                labels, rows = replay_rows(by_round[r])
+                check_replay(telos, by_round[r], rows, tmp, checks)
+                rounds.append((labels, rows, len(goal_positions(by_round[r])),
+                               not round_contradicts_label(by_round[r])))
+    out = {}
+    for family, betas in LAPSE_BETAS.items():
+        for beta in betas:
+            for delta in LAPSE_FLOORS:
+                for eps in LAPSE_EPS:
+                    ms = [(belief_metrics(replay(rows, n, family, beta, eps, delta), labels), c)
+                          for labels, rows, n, c in rounds]
+                    out[(family, beta, delta, eps)] = (summarise([m for m, _ in ms]),
+                                                       summarise([m for m, c in ms if c]))
+    return out
+
+
+def choose_three(points, summary, ceiling):
+    """The floor grid's three rules on `points`: the lowest mean log-loss over all training rounds,
+    the highest % cc among the points with % ic <= ceiling (ties to the lower log-loss), the lowest
+    mean log-loss over the clean training rounds. `summary[p]` is (all, clean)."""
+    by_mean = min(points, key=lambda p: summary[p][0]["log_loss"])
+    allowed = [p for p in points if summary[p][0]["incorrect_confident_pct"] <= ceiling]
+    by_goal = max(allowed, key=lambda p: (summary[p][0]["correct_confident_pct"],
+                                          -summary[p][0]["log_loss"])) if allowed else None
+    by_clean = min(points, key=lambda p: summary[p][1]["log_loss"])
+    return by_mean, by_goal, by_clean
+
+
+def oracle(telos, groups, test_rounds, tmp, checks):
+    """The progress family on the test rounds (β = κ = 0, w = s = 0, β_p × Δ per commanded row)
+    by `telos infer`, the same with a lapse ε by the replay (checked on every test round), and the
+    recorded system's metrics: what each family can reach at best when chosen with the test
+    labels. An oracle analysis, not a result."""
+    folders = [by_round[r] for by_round in groups.values() for r in test_rounds
+               if r in by_round]
+    grid = {p: summarise([infer(telos, f, floor_setting(*p), tmp)["rbii-2"] for f in folders])
+            for p in ORACLE_GRID}
+    rounds = []
+    for folder in folders:
+        labels, rows = replay_rows(folder)
+        check_replay(telos, folder, rows, tmp, checks)
+        rounds.append((labels, rows, len(goal_positions(folder))))
+    lapse = {(bp, d, eps): summarise([belief_metrics(replay(rows, n, "progress", bp, eps, d),
+                                                     labels) for labels, rows, n in rounds])
+             for bp, d in ORACLE_GRID for eps in LAPSE_EPS}
+    peers = [peer_metrics(f) for f in folders]
+    return {"progress": grid, "progress with a lapse": lapse}, (summarise(peers) if all(peers)
+                                                                  else None)
+
+
 def mean(values):
     return sum(values) / len(values)
 
@@ -425,6 +631,7 @@ def main():
     args = ap.parse_args()
     try:
         rows, fitted, grid_losses, floor_summaries, diagnosis = evaluate(args)
+        lapse, (oracle_families, oracle_peer), checks = run_screens(args)
     except (InputError, OSError) as e:
         print(f"real_data_benchmark: {e}", file=sys.stderr)
         return 2
@@ -489,6 +696,13 @@ def main():
               f"| {c['incorrect_confident_pct']:.2f} | {c['log_loss']:.3f} |")
     print()
     print_diagnosis(*diagnosis)
+    print()
+    print_lapse(lapse)
+    print_oracle(oracle_families, oracle_peer)
+    print()
+    print(f"The replay was checked against telos infer {len(checks)} times (each training and "
+          f"test round, progress and angle at ε = 0): largest belief difference "
+          f"{max(checks, default=0.0):.1e}.")
     return 0
 
 
@@ -510,6 +724,119 @@ def print_diagnosis(table, wrong_last):
           f"{wrong_last[0]} follow a last command that favours the other goal; by round: "
           + ", ".join(f"{name} {n}" for name, n in sorted(wrong_last[2].items(),
                                                           key=lambda kv: -kv[1])) + ".")
+
+
+def run_screens(args):
+    """The lapse screen on the training rounds, the oracle analysis on the test rounds, and the
+    largest belief difference of each check of the replay against `telos infer`."""
+    groups = participants(args.data_dir)
+    checks = []
+    with tempfile.TemporaryDirectory() as tmp:
+        lapse = lapse_screen(args.telos, groups, rounds_of(args.train), tmp, checks)
+        return lapse, oracle(args.telos, groups, rounds_of(args.test), tmp, checks), checks
+
+
+def print_lapse(screen):
+    print("Training rounds, all participants: a lapse likelihood by the replay (w = s = 0, "
+          "Δ = 0, κ = 0; the angle of the row's own command); all rounds, then the clean ones")
+    print()
+    print("| likelihood | β_p (s/m) or β (1/rad) | ε | % cc | % ic | mean log-loss "
+          "| median log-loss | clean: % cc | % ic | mean log-loss |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for (family, beta, delta, eps), (a, c) in screen.items():
+        if delta == 0:
+            print(f"| {family} | {beta} | {eps:g} | {a['correct_confident_pct']:.1f} "
+                  f"| {a['incorrect_confident_pct']:.2f} | {a['log_loss']:.3f} "
+                  f"| {a['median_log_loss']:.3f} | {c['correct_confident_pct']:.1f} "
+                  f"| {c['incorrect_confident_pct']:.2f} | {c['log_loss']:.3f} |")
+    print()
+    print("Training rounds: the floor grid's three rules over β × Δ (Δ ∈ "
+          + ", ".join(f"{d:g}" for d in LAPSE_FLOORS) + ") without a lapse (ε = 0) and with one "
+          "(any ε of the grid); the % ic ceiling is progress at the recorded constants'")
+    print()
+    print("| likelihood | rule | ε = 0: (β, Δ) | % cc | % ic | mean | clean mean "
+          "| with a lapse: (β, Δ, ε) | % cc | % ic | mean | clean mean |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    ceiling = screen[("progress", 100, 0, 0)][0]["incorrect_confident_pct"]
+    rules = ("training mean", "the goal's terms", "clean training mean")
+    for family in LAPSE_BETAS:
+        points = [p for p in screen if p[0] == family]
+        plain = choose_three([p for p in points if p[3] == 0], screen, ceiling)
+        lapse = choose_three(points, screen, ceiling)
+        for rule, p, q in zip(rules, plain, lapse):
+            print(f"| {family} | {rule} | {lapse_cells(p, screen, False)} "
+                  f"| {lapse_cells(q, screen, True)} |")
+    print()
+
+
+def lapse_cells(point, screen, with_eps):
+    """A choice's point, (β, Δ) or (β, Δ, ε), and its training metrics, as table cells."""
+    if point is None:
+        return " | ".join(["none"] + ["–"] * 4)
+    a, c = screen[point]
+    label = "(" + ", ".join(f"{v:g}" for v in point[1:4 if with_eps else 3]) + ")"
+    return (f"{label} | {a['correct_confident_pct']:.1f} | {a['incorrect_confident_pct']:.2f} "
+            f"| {a['log_loss']:.3f} | {c['log_loss']:.3f}")
+
+
+def print_oracle(families, peer):
+    print("ORACLE ANALYSIS, NOT A RESULT: the progress family (β = κ = 0, w = s = 0, β_p × Δ per "
+          "commanded row; by telos infer) and the same with a lapse ε (by the replay) on the "
+          "test rounds, each point chosen with the test rounds' labels")
+    print()
+    if peer is None:
+        print("(no peer.csv on every test round: no bounds to compare with)")
+        return
+    cc_min, ic_max = peer["correct_confident_pct"], peer["incorrect_confident_pct"] / 2
+    print(f"Bounds: % cc ≥ {cc_min:.2f} (the recorded system's), % ic ≤ {ic_max:.3f} (half "
+          f"its), log-loss ≤ {GOAL_LOG_LOSS}; " + ", ".join(
+              f"{name}: {len(grid)} points" for name, grid in families.items()) + ".")
+    print()
+    print("| family | question (test rounds, oracle) | (β_p, Δ[, ε]) | % cc | % ic | log-loss |")
+    print("|---|---|---|---|---|---|")
+    for name, grid in families.items():
+        ic_ok = [p for p in grid if grid[p]["incorrect_confident_pct"] <= ic_max]
+        cc_ok = [p for p in grid if grid[p]["correct_confident_pct"] >= cc_min]
+        both = [p for p in ic_ok if p in cc_ok]
+        for text, points, key, pick in (
+                ("the highest % cc with % ic within its bound", ic_ok, "correct_confident_pct",
+                 max),
+                ("the lowest log-loss with % ic within its bound", ic_ok, "log_loss", min),
+                ("the lowest log-loss with % cc and % ic within their bounds", both, "log_loss",
+                 min),
+                ("the lowest % ic with % cc within its bound", cc_ok, "incorrect_confident_pct",
+                 min)):
+            best = pick(points, key=lambda p: grid[p][key]) if points else None
+            print(f"| {name} | {text} | "
+                  + (oracle_cells(best, grid) if best else "no grid point | – | – | –") + " |")
+    print()
+    print_front(families["progress"])
+
+
+def print_front(grid):
+    """The points no other point beats on both % cc and % ic, one per distinct pair (the lowest
+    log-loss of those that share it)."""
+    print("The progress grid's points that no other point beats on both % cc and % ic (oracle; "
+          "of points with the same pair, the one with the lowest log-loss):")
+    print()
+    print("| (β_p, Δ) | % cc | % ic | log-loss |")
+    print("|---|---|---|---|")
+    pair = {p: (grid[p]["correct_confident_pct"], grid[p]["incorrect_confident_pct"])
+            for p in grid}
+    best = {}
+    for p in grid:
+        if pair[p] not in best or grid[p]["log_loss"] < grid[best[pair[p]]]["log_loss"]:
+            best[pair[p]] = p
+    front = [p for key, p in best.items() if not any(
+        o != key and o[0] >= key[0] and o[1] <= key[1] for o in best)]
+    for p in sorted(front, key=lambda p: pair[p][1]):
+        print(f"| {oracle_cells(p, grid)} |")
+
+
+def oracle_cells(point, grid):
+    m = grid[point]
+    return ("(" + ", ".join(f"{v:g}" for v in point) + f") | {m['correct_confident_pct']:.1f} "
+            f"| {m['incorrect_confident_pct']:.2f} | {m['log_loss']:.3f}")
 
 
 def values(fit_json):
