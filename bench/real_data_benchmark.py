@@ -185,6 +185,8 @@ def floor_setting(bp, d):
 def summarise(scores):
     """Mean % correct-confident, % incorrect-confident and log-loss of per-round metrics, and
     the median log-loss."""
+    if not scores:
+        raise InputError("no rounds to summarise (e.g. no clean training round)")
     out = {k: mean([m[k] for m in scores]) for k in
            ("correct_confident_pct", "incorrect_confident_pct", "log_loss")}
     out["median_log_loss"] = median([m["log_loss"] for m in scores])
