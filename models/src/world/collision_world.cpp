@@ -1,54 +1,23 @@
 #include "telos/models/world/collision_world.hpp"
 
-#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
-#include <fcl/geometry/shape/box.h>
-#include <fcl/geometry/shape/capsule.h>
-#include <fcl/geometry/shape/cylinder.h>
-#include <fcl/narrowphase/collision.h>
-#include <fcl/narrowphase/collision_object.h>
-#include <fcl/narrowphase/distance.h>
-
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "telos/core/check.hpp"
 #include "telos/models/robot/joint_limits.hpp"
+#include "telos/models/world/collision_narrowphase.hpp"
+
+extern "C" const telos::models::CollisionNarrowphase* telos_collision_narrowphase_v1();
 
 namespace telos::models {
 
-using GeometryPtr = std::shared_ptr<fcl::CollisionGeometryd>;
-
-struct CollisionModel::Geometry {
-  std::array<GeometryPtr, kArmBodyCount> arm;
-  GeometryPtr table;
-  std::vector<GeometryPtr> objects;
-  std::vector<Eigen::Isometry3d> object_poses;
-  Eigen::Isometry3d table_pose = Eigen::Isometry3d::Identity();
-  // The same shapes for distance bounds: the arm's at identity (posed per query), the scene's
-  // in its slot order (table first when there is one) at their poses.
-  std::array<ConvexBody, kArmBodyCount> arm_convex;
-  std::vector<ConvexBody> scene_convex;
-};
-
 namespace {
 
-GeometryPtr make_shape(ShapeKind kind, double radius, double length, const Vec3& box) {
-  switch (kind) {
-    case ShapeKind::kBox:
-      return std::make_shared<fcl::Boxd>(box.x(), box.y(), box.z());
-    case ShapeKind::kCylinder:
-      return std::make_shared<fcl::Cylinderd>(radius, length);
-    case ShapeKind::kCapsule:
-      return std::make_shared<fcl::Capsuled>(radius, length);
-  }
-  TELOS_CHECK(false, "unknown shape kind");
-  return nullptr;
-}
+// A bound above this (m) shows a pair free for FCL's collision test (`provably_apart`).
+constexpr double kBoundMargin = 1e-3;
 
-GeometryPtr make_object_shape(const SceneObject& o) {
-  return make_shape(o.kind, o.radius, o.height, o.size);
-}
+const CollisionNarrowphase& narrowphase() { return *telos_collision_narrowphase_v1(); }
 
 ConvexBody convex(ShapeKind kind, double radius, double length, const Vec3& box,
                   const Eigen::Isometry3d& pose) {
@@ -68,6 +37,30 @@ Eigen::Isometry3d to_isometry(const Pose& p) {
   return t;
 }
 
+// The axis-aligned box of `b`: its centre ± its extent along each base axis.
+BodyBox box_of(const ConvexBody& b) {
+  const Mat3& r = b.pose.linear();
+  Vec3 half;
+  if (b.kind == ShapeKind::kBox) {
+    half = r.cwiseAbs() * b.half;
+  } else {
+    const Vec3 z = r.col(2);
+    for (int i = 0; i < 3; ++i) {
+      const double across = b.kind == ShapeKind::kCylinder
+                                ? b.radius * std::sqrt(std::max(0.0, 1.0 - z[i] * z[i]))
+                                : b.radius;
+      half[i] = b.half_length * std::abs(z[i]) + across;
+    }
+  }
+  return {b.pose.translation() - half, b.pose.translation() + half};
+}
+
+// The gap between two boxes: a lower bound on the distance of what they hold (−∞ never; 0 or
+// less when they overlap).
+double gap(const BodyBox& a, const BodyBox& b) {
+  return ((a.lo - b.hi).cwiseMax(b.lo - a.hi)).maxCoeff();
+}
+
 // Which pairs a query looks at. The base stands on the table, so that pair never counts.
 bool skipped(const MicoLinkShapes& arm, const CollisionRequest& request, BodyRef a, BodyRef b) {
   if (b.kind == BodyRef::Kind::kArm) return !request.self || arm.adjacent(a.index, b.index);
@@ -76,115 +69,46 @@ bool skipped(const MicoLinkShapes& arm, const CollisionRequest& request, BodyRef
   return request.ignore_object && static_cast<std::size_t>(b.index) == *request.ignore_object;
 }
 
-// Orders a pair arm-first (the arm manager's objects are always arm bodies; a self pair keeps
-// the lower index first).
-bool ordered(BodyRef& a, BodyRef& b) {
-  if (a.kind != BodyRef::Kind::kArm || (b.kind == BodyRef::Kind::kArm && b.index < a.index)) {
-    std::swap(a, b);
-    return true;
-  }
-  return false;
-}
-
-struct CollideData {
-  const MicoLinkShapes* arm = nullptr;
-  const CollisionRequest* request = nullptr;
-  bool hit = false;
-  BodyRef a;
-  BodyRef b;
-};
-
-// The order in which colliding pairs are reported: the arm body farthest out first (for a self
-// pair its outer body, then its inner one, farther out first), then the table before the objects,
-// objects by index. The broadphase visits pairs in an order that depends on its trees' history,
-// so the first pair it finds is not a function of the configuration; the first in this order is.
-bool before(BodyRef a, BodyRef b, BodyRef best_a, BodyRef best_b) {
+// The order in which colliding pairs are reported (`CollisionResult::pair`): a scene pair before
+// a self pair; the arm body farthest out first (for a self pair its outer body, then its inner
+// one, farther out first), then the table before the objects, objects by index.
+bool reported_before(BodyRef a, BodyRef b, BodyRef other_a, BodyRef other_b) {
   const bool self = b.kind == BodyRef::Kind::kArm;
+  const bool other_self = other_b.kind == BodyRef::Kind::kArm;
+  if (self != other_self) return !self;
   const int outer = self ? b.index : a.index;
-  const int best_outer = self ? best_b.index : best_a.index;
-  if (outer != best_outer) return outer > best_outer;
-  if (self) return a.index > best_a.index;
-  if (b.kind != best_b.kind) return b.kind < best_b.kind;
-  return b.index < best_b.index;
-}
-
-bool collide_callback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* cdata) {
-  auto* data = static_cast<CollideData*>(cdata);
-  BodyRef a = *static_cast<const BodyRef*>(o1->getUserData());
-  BodyRef b = *static_cast<const BodyRef*>(o2->getUserData());
-  ordered(a, b);
-  if (skipped(*data->arm, *data->request, a, b)) return false;
-  if (data->hit && !before(a, b, data->a, data->b)) return false;
-  fcl::CollisionRequestd request;
-  request.gjk_solver_type = fcl::GST_INDEP;  // FCL's own GJK: no per-call allocation
-  fcl::CollisionResultd result;
-  fcl::collide(o1, o2, request, result);
-  if (result.isCollision()) {
-    data->hit = true;
-    data->a = a;
-    data->b = b;
-  }
-  return false;  // on to every other pair: a lower one may collide too
-}
-
-struct DistanceData {
-  const MicoLinkShapes* arm = nullptr;
-  const CollisionRequest* request = nullptr;
-  double best = std::numeric_limits<double>::infinity();
-  BodyRef a;
-  BodyRef b;
-  Vec3 point_a = Vec3::Zero();
-  Vec3 point_b = Vec3::Zero();
-};
-
-bool distance_callback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* cdata,
-                       double& dist) {
-  auto* data = static_cast<DistanceData*>(cdata);
-  BodyRef a = *static_cast<const BodyRef*>(o1->getUserData());
-  BodyRef b = *static_cast<const BodyRef*>(o2->getUserData());
-  const bool swapped = ordered(a, b);
-  if (!skipped(*data->arm, *data->request, a, b)) {
-    const fcl::DistanceRequestd request(true, true);
-    fcl::DistanceResultd result;  // fresh per pair: a reused result can report a stale distance
-    fcl::distance(o1, o2, request, result);
-    if (result.min_distance < data->best) {
-      data->best = result.min_distance;
-      data->a = a;
-      data->b = b;
-      data->point_a = result.nearest_points[swapped ? 1 : 0];
-      data->point_b = result.nearest_points[swapped ? 0 : 1];
-    }
-  }
-  dist = data->best;
-  return false;
+  const int other_outer = self ? other_b.index : other_a.index;
+  if (outer != other_outer) return outer > other_outer;
+  if (self) return a.index > other_a.index;
+  if (b.kind != other_b.kind) return b.kind < other_b.kind;
+  return b.index < other_b.index;
 }
 
 }  // namespace
 
+bool provably_apart(double bound) { return bound > kBoundMargin; }
+
 CollisionModel::CollisionModel(Scene scene)
-    : scene_(std::move(scene)),
-      pairs_(arm_, scene_.table().has_value(), scene_.objects().size()),
-      geometry_(std::make_unique<Geometry>()) {
+    : scene_(std::move(scene)), pairs_(arm_, scene_.table().has_value(), scene_.objects().size()) {
   for (int i = 0; i < kArmBodyCount; ++i) {
     const LinkShape& s = arm_.shapes()[static_cast<std::size_t>(i)];
-    geometry_->arm[static_cast<std::size_t>(i)] =
-        make_shape(s.kind, s.radius, s.length, s.box_size);
-    geometry_->arm_convex[static_cast<std::size_t>(i)] =
+    arm_bodies_[static_cast<std::size_t>(i)] =
         convex(s.kind, s.radius, s.length, s.box_size, Eigen::Isometry3d::Identity());
   }
-  const auto add_scene_convex = [&](const SceneObject& o, const Eigen::Isometry3d& pose) {
-    geometry_->scene_convex.push_back(convex(o.kind, o.radius, o.height, o.size, pose));
+  const auto add = [&](const SceneObject& o) {
+    scene_bodies_.push_back(convex(o.kind, o.radius, o.height, o.size, to_isometry(o.pose)));
+    scene_boxes_.push_back(box_of(scene_bodies_.back()));
   };
-  if (scene_.table()) {
-    geometry_->table = make_object_shape(*scene_.table());
-    geometry_->table_pose = to_isometry(scene_.table()->pose);
-    add_scene_convex(*scene_.table(), geometry_->table_pose);
-  }
-  for (const SceneObject& o : scene_.objects()) {
-    geometry_->objects.push_back(make_object_shape(o));
-    geometry_->object_poses.push_back(to_isometry(o.pose));
-    add_scene_convex(o, geometry_->object_poses.back());
-  }
+  if (scene_.table()) add(*scene_.table());
+  for (const SceneObject& o : scene_.objects()) add(o);
+  report_order_.resize(pairs_.size());
+  for (std::size_t p = 0; p < pairs_.size(); ++p) report_order_[p] = p;
+  const auto& pairs = pairs_.pairs();
+  std::stable_sort(report_order_.begin(), report_order_.end(), [&](std::size_t x, std::size_t y) {
+    const BodyRef xa{BodyRef::Kind::kArm, pairs[x].arm};
+    const BodyRef ya{BodyRef::Kind::kArm, pairs[y].arm};
+    return reported_before(xa, other(pairs[x]), ya, other(pairs[y]));
+  });
 }
 
 CollisionModel::~CollisionModel() = default;
@@ -207,50 +131,19 @@ std::string_view CollisionModel::name(BodyRef body) const {
   return {};
 }
 
-struct CollisionWorld::Objects {
-  // Tags first: collision objects point at them through their user data.
-  std::vector<BodyRef> tags;
-  std::vector<std::unique_ptr<fcl::CollisionObjectd>> arm;
-  std::vector<std::unique_ptr<fcl::CollisionObjectd>> scene;
-  fcl::DynamicAABBTreeCollisionManagerd arm_manager;
-  fcl::DynamicAABBTreeCollisionManagerd scene_manager;
-
-  // The body on the far side of a tracked pair.
-  [[nodiscard]] BodyRef tag_of(const TrackedPair& t) const {
-    return t.self ? BodyRef{BodyRef::Kind::kArm, t.other}
-                  : *static_cast<const BodyRef*>(
-                        scene[static_cast<std::size_t>(t.other)]->getUserData());
+BodyRef CollisionModel::other(const TrackedPair& pair) const {
+  if (pair.self) return {BodyRef::Kind::kArm, pair.other};
+  if (scene_.table()) {
+    return pair.other == 0 ? BodyRef{BodyRef::Kind::kTable, 0}
+                           : BodyRef{BodyRef::Kind::kObject, pair.other - 1};
   }
-
-  explicit Objects(const CollisionModel& model) {
-    const CollisionModel::Geometry& g = model.geometry();
-    tags.reserve(static_cast<std::size_t>(kArmBodyCount) + 1 + g.objects.size());
-    for (int i = 0; i < kArmBodyCount; ++i) {
-      tags.push_back({BodyRef::Kind::kArm, i});
-      arm.push_back(std::make_unique<fcl::CollisionObjectd>(g.arm[static_cast<std::size_t>(i)]));
-      arm.back()->setUserData(&tags.back());
-    }
-    if (g.table) {
-      tags.push_back({BodyRef::Kind::kTable, 0});
-      scene.push_back(std::make_unique<fcl::CollisionObjectd>(g.table, g.table_pose));
-      scene.back()->setUserData(&tags.back());
-    }
-    for (std::size_t i = 0; i < g.objects.size(); ++i) {
-      tags.push_back({BodyRef::Kind::kObject, static_cast<int>(i)});
-      scene.push_back(std::make_unique<fcl::CollisionObjectd>(g.objects[i], g.object_poses[i]));
-      scene.back()->setUserData(&tags.back());
-    }
-    for (auto& o : arm) arm_manager.registerObject(o.get());
-    for (auto& o : scene) scene_manager.registerObject(o.get());
-    arm_manager.setup();
-    scene_manager.setup();
-  }
-};
+  return {BodyRef::Kind::kObject, pair.other};
+}
 
 CollisionWorld::CollisionWorld(std::shared_ptr<const CollisionModel> model)
     : model_(std::move(model)) {
   TELOS_CHECK(model_ != nullptr, "collision world needs a model");
-  objects_ = std::make_unique<Objects>(*model_);
+  bodies_ = model_->arm_bodies();
   bounds_ = CollisionBounds(model_->pairs().size());
   set_state(ArmState{});
 }
@@ -259,24 +152,8 @@ CollisionWorld::CollisionWorld(Scene scene)
     : CollisionWorld(CollisionModel::make(std::move(scene))) {}
 
 CollisionWorld::~CollisionWorld() = default;
-
-CollisionWorld::CollisionWorld(const CollisionWorld& other)
-    : model_(other.model_),
-      objects_(std::make_unique<Objects>(*other.model_)),
-      bounds_(other.bounds_) {
-  set_state(other.state_);
-}
-
-CollisionWorld& CollisionWorld::operator=(const CollisionWorld& other) {
-  if (this != &other) {
-    model_ = other.model_;
-    objects_ = std::make_unique<Objects>(*model_);
-    bounds_ = other.bounds_;
-    set_state(other.state_);
-  }
-  return *this;
-}
-
+CollisionWorld::CollisionWorld(const CollisionWorld& other) = default;
+CollisionWorld& CollisionWorld::operator=(const CollisionWorld& other) = default;
 CollisionWorld::CollisionWorld(CollisionWorld&& other) noexcept = default;
 CollisionWorld& CollisionWorld::operator=(CollisionWorld&& other) noexcept = default;
 
@@ -292,10 +169,9 @@ void CollisionWorld::sync() const {
   model_->kinematics().link_frames(state_.q, &frames_);
   model_->arm().poses(frames_, state_.gripper, &poses_);
   for (std::size_t i = 0; i < poses_.size(); ++i) {
-    objects_->arm[i]->setTransform(poses_[i]);
-    objects_->arm[i]->computeAABB();
+    bodies_[i].pose = poses_[i];
+    boxes_[i] = box_of(bodies_[i]);
   }
-  objects_->arm_manager.update();
   synced_ = true;
 }
 
@@ -303,19 +179,40 @@ BodyPair CollisionWorld::make_pair(BodyRef a, BodyRef b) const {
   return {a, b, model_->name(a), model_->name(b)};
 }
 
+bool CollisionWorld::requested(const CollisionRequest& request, std::size_t p) const {
+  const TrackedPair& t = model_->pairs().pairs()[p];
+  return !skipped(model_->arm(), request, {BodyRef::Kind::kArm, t.arm}, model_->other(t));
+}
+
+const ConvexBody& CollisionWorld::far_body(const TrackedPair& t) const {
+  const auto other = static_cast<std::size_t>(t.other);
+  return t.self ? bodies_[other] : model_->scene_bodies()[other];
+}
+
+double CollisionWorld::box_gap(std::size_t p) const {
+  const TrackedPair& t = model_->pairs().pairs()[p];
+  const auto other = static_cast<std::size_t>(t.other);
+  return gap(boxes_[static_cast<std::size_t>(t.arm)],
+             t.self ? boxes_[other] : model_->scene_boxes()[other]);
+}
+
+bool CollisionWorld::pair_collides(std::size_t p) const {
+  const TrackedPair& t = model_->pairs().pairs()[p];
+  return narrowphase().collide(bodies_[static_cast<std::size_t>(t.arm)], far_body(t));
+}
+
 CollisionResult CollisionWorld::collide(const CollisionRequest& request) const {
   sync();
-  CollideData data;
-  data.arm = &model_->arm();
-  data.request = &request;
-  if (request.scene && !objects_->scene.empty()) {
-    objects_->arm_manager.collide(&objects_->scene_manager, &data, collide_callback);
+  const auto& pairs = model_->pairs().pairs();
+  for (const std::size_t p : model_->report_order()) {
+    if (!requested(request, p) || provably_apart(box_gap(p))) continue;
+    const TrackedPair& t = pairs[p];
+    const ConvexBody& a = bodies_[static_cast<std::size_t>(t.arm)];
+    if (provably_apart(separation_lower_bound(a, far_body(t), Vec3::Zero()))) continue;
+    if (!pair_collides(p)) continue;
+    return {true, make_pair({BodyRef::Kind::kArm, t.arm}, model_->other(t))};
   }
-  if (!data.hit && request.self) objects_->arm_manager.collide(&data, collide_callback);
-  CollisionResult result;
-  result.in_collision = data.hit;
-  if (data.hit) result.pair = make_pair(data.a, data.b);
-  return result;
+  return {};
 }
 
 CollisionResult CollisionWorld::collide(const ArmState& state, const CollisionRequest& request) {
@@ -325,33 +222,44 @@ CollisionResult CollisionWorld::collide(const ArmState& state, const CollisionRe
 
 DistanceResult CollisionWorld::distance(const CollisionRequest& request) const {
   sync();
-  DistanceData data;
-  data.arm = &model_->arm();
-  data.request = &request;
-  if (request.scene && !objects_->scene.empty()) {
-    objects_->arm_manager.distance(&objects_->scene_manager, &data, distance_callback);
+  const auto& pairs = model_->pairs().pairs();
+  double best = std::numeric_limits<double>::infinity();
+  std::size_t closest = pairs.size();
+  NarrowphaseDistance nearest;
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    if (!requested(request, p) || !(box_gap(p) < best)) continue;
+    const TrackedPair& t = pairs[p];
+    const NarrowphaseDistance d =
+        narrowphase().distance(bodies_[static_cast<std::size_t>(t.arm)], far_body(t));
+    if (d.distance < best) {
+      best = d.distance;
+      closest = p;
+      nearest = d;
+    }
   }
-  if (request.self) objects_->arm_manager.distance(&data, distance_callback);
-
   DistanceResult result;
   const CollisionResult hit = collide(request);
   result.in_collision = hit.in_collision;
+  const auto closest_pair = [&] {
+    const TrackedPair& t = pairs[closest];
+    return make_pair({BodyRef::Kind::kArm, t.arm}, model_->other(t));
+  };
   if (hit.in_collision) {
     // FCL's distance and collision tests can disagree at contact; the collision test decides.
-    if (data.best < 0.0) {
-      result.distance = data.best;
-      result.pair = make_pair(data.a, data.b);
+    if (best < 0.0) {
+      result.distance = best;
+      result.pair = closest_pair();
     } else {
       result.distance = -1e-9;
       result.pair = hit.pair;
     }
     return result;
   }
-  if (data.a.kind == BodyRef::Kind::kNone) return result;
-  result.distance = std::max(data.best, 0.0);
-  result.pair = make_pair(data.a, data.b);
-  result.point_a = data.point_a;
-  result.point_b = data.point_b;
+  if (closest == pairs.size()) return result;
+  result.distance = std::max(best, 0.0);
+  result.pair = closest_pair();
+  result.point_a = nearest.point_a;
+  result.point_b = nearest.point_b;
   return result;
 }
 
@@ -395,10 +303,6 @@ MotionCheckResult collided(MotionCheckResult result, const CollisionResult& c, i
   return result;
 }
 
-// A bound at or below this (m) is left to FCL's collision test: far above rounding and FCL's
-// tolerances (~1e-6 m), so a pair whose bound is above it is free for that test too.
-constexpr double kBoundMargin = 1e-3;
-
 }  // namespace
 
 MotionCheckResult CollisionWorld::exhaustive_motion(const ArmState& from, const Joints& dq,
@@ -419,18 +323,14 @@ MotionCheckResult CollisionWorld::bounded_motion(const ArmState& from, const Joi
   const CollisionModel& m = *model_;
   const auto& pairs = m.pairs().pairs();
   const PairLevers& levers = m.pairs().levers();
-  const auto requested = [&](std::size_t p) {
-    const TrackedPair& t = pairs[p];
-    return !skipped(m.arm(), request, {BodyRef::Kind::kArm, t.arm}, objects_->tag_of(t));
-  };
   bounds_.advance_to(from, levers);
   // The whole motion at once: when no requested pair can close to contact over it, no sample
   // can collide.
   bounds_.measure(to, levers);
   bool clear = true;
   for (std::size_t p = 0; p < pairs.size() && clear; ++p) {
-    clear = !(bounds_.lower(p) - bounds_.closing()[static_cast<Eigen::Index>(p)] <= kBoundMargin) ||
-            !requested(p);
+    clear = provably_apart(bounds_.lower(p) - bounds_.closing()[static_cast<Eigen::Index>(p)]) ||
+            !requested(request, p);
   }
   MotionCheckResult result;
   if (clear) {
@@ -448,39 +348,33 @@ MotionCheckResult CollisionWorld::bounded_motion(const ArmState& from, const Joi
     ++result.samples;
     bool near = false;
     for (std::size_t p = 0; p < pairs.size(); ++p) {
-      if (bounds_.lower(p) > kBoundMargin || !requested(p)) continue;
+      if (provably_apart(bounds_.lower(p)) || !requested(request, p)) continue;
       sync();
       bounds_.set(p, pair_lower_bound(p));
-      near = near || !(bounds_.lower(p) > kBoundMargin);
+      near = near || !provably_apart(bounds_.lower(p));
     }
     if (!near) continue;
-    // A pair at contact distance: the broadphase decides, as the exhaustive check does.
-    const CollisionResult c = collide(request);
-    if (c.in_collision) return collided(result, c, k, steps);
+    // FCL's collision test of every pair still within the margin, in the order `collide` asks
+    // it: the pairs it skips are provably apart, so the first colliding pair is `collide`'s.
+    for (const std::size_t p : m.report_order()) {
+      if (provably_apart(bounds_.lower(p)) || !requested(request, p) || !pair_collides(p)) continue;
+      const TrackedPair& t = pairs[p];
+      CollisionResult c{true, make_pair({BodyRef::Kind::kArm, t.arm}, m.other(t))};
+      return collided(result, c, k, steps);
+    }
   }
   return result;
 }
 
 double CollisionWorld::pair_lower_bound(std::size_t p) const {
   const TrackedPair& t = model_->pairs().pairs()[p];
-  const CollisionModel::Geometry& g = model_->geometry();
-  const auto arm = static_cast<std::size_t>(t.arm);
-  const auto other = static_cast<std::size_t>(t.other);
+  const ConvexBody& a = bodies_[static_cast<std::size_t>(t.arm)];
+  const ConvexBody& b = far_body(t);
   // FCL's GJK distance can be centimetres too large (box against box) but its nearest points
   // still point the right way: the bound is the bodies' separation along that direction (and
   // a few others), exact for the true direction and never more than the distance.
-  fcl::DistanceRequestd request(true);
-  request.gjk_solver_type = fcl::GST_INDEP;  // FCL's own GJK: no per-call allocation
-  fcl::DistanceResultd result;
-  fcl::CollisionObjectd* a = objects_->arm[arm].get();
-  fcl::CollisionObjectd* b = (t.self ? objects_->arm : objects_->scene)[other].get();
-  fcl::distance(a, b, request, result);
-  ConvexBody body_a = g.arm_convex[arm];
-  body_a.pose = poses_[arm];
-  ConvexBody body_b = t.self ? g.arm_convex[other] : g.scene_convex[other];
-  if (t.self) body_b.pose = poses_[other];
-  return separation_lower_bound(body_a, body_b,
-                                result.nearest_points[1] - result.nearest_points[0]);
+  const NarrowphaseDistance d = narrowphase().separation_hint(a, b);
+  return separation_lower_bound(a, b, d.point_b - d.point_a);
 }
 
 std::optional<CollisionEvent> CollisionWorld::check_tick(const ArmState& from, const ArmState& to,

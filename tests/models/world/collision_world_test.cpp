@@ -3,11 +3,15 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <algorithm>
+#include <limits>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "models/robot/arm_test_support.hpp"
 #include "models/world/scene_test_support.hpp"
+#include "telos/models/robot/joint_limits.hpp"
 
 namespace telos::models {
 namespace {
@@ -177,6 +181,147 @@ TEST(CollisionWorld, CopiesShareGeometryAndAreIndependent) {
   EXPECT_FALSE(c.collide().in_collision);
   c = a;
   EXPECT_TRUE(c.collide().in_collision);
+}
+
+// The report order, worked out from the rule of `CollisionResult::pair` for a table and two
+// objects: the scene pairs first, the outermost arm body (finger 2's distal phalanx, index 10)
+// against the table, then against object 0 and object 1, then finger 2's proximal phalanx (9);
+// the self pairs last, the outermost outer body first and, for the same one, the outer inner
+// body first.
+TEST(CollisionModel, ReportOrderFollowsThePairRule) {
+  const CollisionModel m(telos::testing::tabletop_scene(2));
+  const auto& pairs = m.pairs().pairs();
+  const auto& order = m.report_order();
+  ASSERT_EQ(order.size(), pairs.size());
+  const auto at = [&](std::size_t k) { return pairs[order[k]]; };
+  const auto other = [&](std::size_t k) { return m.other(at(k)); };
+  EXPECT_EQ(at(0).arm, MicoLinkShapes::kFinger2Distal);
+  EXPECT_EQ(other(0).kind, BodyRef::Kind::kTable);
+  EXPECT_EQ(other(1), (BodyRef{BodyRef::Kind::kObject, 0}));
+  EXPECT_EQ(other(2), (BodyRef{BodyRef::Kind::kObject, 1}));
+  EXPECT_EQ(at(3).arm, MicoLinkShapes::kFinger2Proximal);
+  // 10 arm bodies against the table, 11 against each object: then the self pairs.
+  const std::size_t scene = 10 + 2 * 11;
+  for (std::size_t k = 0; k < scene; ++k) EXPECT_FALSE(at(k).self) << k;
+  for (std::size_t k = scene; k < order.size(); ++k) {
+    ASSERT_TRUE(at(k).self) << k;
+    if (k + 1 < order.size()) {
+      EXPECT_TRUE(at(k).other > at(k + 1).other ||
+                  (at(k).other == at(k + 1).other && at(k).arm > at(k + 1).arm))
+          << k;
+    }
+  }
+  // Every pair once.
+  std::vector<std::size_t> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t p = 0; p < sorted.size(); ++p) EXPECT_EQ(sorted[p], p);
+}
+
+// The margin that lets a pair be skipped: above 1 mm, a thousand times FCL's tolerance.
+TEST(CollisionModel, PairsMoreThanAMillimetreApartAreProvablyApart) {
+  EXPECT_FALSE(provably_apart(1e-3));
+  EXPECT_TRUE(provably_apart(1.0001e-3));
+  EXPECT_FALSE(provably_apart(-std::numeric_limits<double>::infinity()));
+  EXPECT_FALSE(provably_apart(std::numeric_limits<double>::quiet_NaN()));
+}
+
+// A configuration at contact, to a few 1e−12 rad: the last free and the first colliding point
+// of the straight motion from `free` to `hit` (bisected), both returned. These are the
+// configurations at which an answer could depend on the order FCL is asked in.
+std::pair<ArmState, ArmState> contact_between(CollisionWorld& w, ArmState free, ArmState hit,
+                                              const CollisionRequest& request) {
+  for (int i = 0; i < 45; ++i) {
+    const ArmState mid{interpolate_joints(free.q, hit.q, 0.5), 0.5 * (free.gripper + hit.gripper)};
+    (w.collide(mid, request).in_collision ? hit : free) = mid;
+  }
+  return {free, hit};
+}
+
+// Queries of every kind at random configurations and short motions: a history for a world.
+void random_history(CollisionWorld& w, RandomStream& rng, int queries) {
+  for (int i = 0; i < queries; ++i) {
+    const ArmState s{telos::testing::random_configuration(rng), rng.uniform()};
+    ArmState t = s;
+    for (int j = 0; j < 6; ++j) t.q[j] += rng.uniform(-0.05, 0.05);
+    t.q = wrap_joints(t.q);
+    CollisionRequest request;
+    request.self = rng.uniform() < 0.8;
+    request.scene = rng.uniform() < 0.8;
+    MotionCheckOptions options;
+    options.request = request;
+    switch (rng.below(4)) {
+      case 0:
+        (void)w.collide(s, request);
+        break;
+      case 1:
+        (void)w.distance(s, request);
+        break;
+      case 2:
+        options.method = MotionCheckMethod::kExhaustive;
+        (void)w.check_motion(s, t, options);
+        break;
+      default:
+        (void)w.check_motion(s, t, options);
+        break;
+    }
+  }
+}
+
+// The verdict and the pair of a configuration are the same whatever the world was asked
+// before: a fresh world, one with a random history, a copy of it taken halfway and then used
+// differently, all agree, also at configurations bisected to contact — and so do bounded motion
+// checks that end there after different histories.
+RC_GTEST_PROP(CollisionWorld, VerdictsDoNotDependOnWhatWasAskedBefore, (std::uint64_t seed)) {
+  static const auto model = CollisionModel::make(telos::testing::tabletop_scene(6));
+  RandomStream rng(seed);
+  CollisionWorld used(model);
+  random_history(used, rng, static_cast<int>(rng.below(40)));
+  CollisionWorld copy = used;
+  random_history(used, rng, static_cast<int>(rng.below(40)));
+  random_history(copy, rng, static_cast<int>(rng.below(40)));
+  CollisionWorld probe(model);
+  std::vector<ArmState> probes;
+  for (int i = 0; i < 4; ++i) {
+    const ArmState a{telos::testing::random_configuration(rng), rng.uniform()};
+    const ArmState b{telos::testing::random_configuration(rng), rng.uniform()};
+    probes.push_back(a);
+    const bool ha = probe.collide(a).in_collision;
+    if (ha != probe.collide(b).in_collision) {
+      const auto [free, hit] =
+          ha ? contact_between(probe, b, a, {}) : contact_between(probe, a, b, {});
+      probes.push_back(free);
+      probes.push_back(hit);
+    }
+  }
+  int contacts = 0;
+  for (const ArmState& s : probes) {
+    CollisionWorld fresh(model);
+    const CollisionResult f = fresh.collide(s);
+    for (CollisionWorld* w : {&used, &copy}) {
+      const CollisionResult c = w->collide(s);
+      RC_ASSERT(c.in_collision == f.in_collision);
+      RC_ASSERT(c.pair.a == f.pair.a);
+      RC_ASSERT(c.pair.b == f.pair.b);
+    }
+    // A bounded motion check that ends at `s` (its one sample), after different histories: a
+    // step too short for a second sample, from a free point next to it.
+    ArmState before = s;
+    before.q[0] += 1e-7;
+    before.q = wrap_joints(before.q);
+    if (fresh.collide(before).in_collision) continue;
+    const MotionCheckResult m_fresh = CollisionWorld(model).check_motion(before, s);
+    RC_ASSERT(m_fresh.samples == 1);
+    RC_ASSERT(m_fresh.in_collision == f.in_collision);
+    for (CollisionWorld* w : {&used, &copy}) {
+      const MotionCheckResult m = w->check_motion(before, s);
+      RC_ASSERT(m.in_collision == f.in_collision);
+      RC_ASSERT(m.pair.a == f.pair.a);
+      RC_ASSERT(m.pair.b == f.pair.b);
+    }
+    contacts += f.in_collision ? 1 : 0;
+  }
+  RC_CLASSIFY(probes.size() > 4, "with contact configurations");
+  RC_CLASSIFY(contacts > 0, "with motions ending in collision");
 }
 
 TEST(CollisionWorld, CopiesOnManyThreadsAgreeWithOneThread) {

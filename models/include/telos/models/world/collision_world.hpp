@@ -1,10 +1,12 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <memory>
 #include <optional>
 #include <string_view>
+#include <vector>
 
 #include "telos/core/eigen.hpp"
 #include "telos/models/robot/mico_kinematics.hpp"
@@ -63,15 +65,18 @@ struct DistanceResult {
 };
 
 /// How `CollisionWorld::check_motion` decides its samples. Both give the same answer for every
-/// motion (a property test runs them side by side); they differ only in cost.
+/// motion by construction (each asks FCL's collision test about the same pairs that are not
+/// `provably_apart`, in the same order; a property test runs them side by side); they differ
+/// only in cost.
 enum class MotionCheckMethod : std::uint8_t {
   /// Conservative advancement: the world keeps, per pair of bodies, a lower bound on their
   /// distance from its last exact query, lowered by the most the pair can close over each motion
-  /// (`BodyMotionRadii`); FCL is asked only about pairs whose bound can reach zero. Cheap for a
-  /// sequence of short motions, as the ticks of a trial.
+  /// (`BodyMotionRadii`); FCL's distance query is asked only about pairs whose bound can reach
+  /// the margin, and its collision test only about pairs still within it. Cheap for a sequence
+  /// of short motions, as the ticks of a trial.
   kBounded,
-  /// Every sample through FCL's broadphase. Cheaper for unrelated queries (motion planning),
-  /// where no bound from the last query helps.
+  /// Every sample through `CollisionWorld::collide`. Cheaper for unrelated queries (motion
+  /// planning), where no bound from the last query helps.
   kExhaustive,
 };
 
@@ -98,12 +103,25 @@ struct CollisionEvent {
   BodyPair pair;
 };
 
-/// The immutable part of a collision world: the scene, the arm's shapes and the FCL geometry
-/// built from them. Built once per scene and shared (`shared_ptr<const CollisionModel>`) by
-/// every `CollisionWorld`, on any number of threads.
+/// An axis-aligned box (base frame, m) holding a body.
+struct BodyBox {
+  Vec3 lo = Vec3::Zero();
+  Vec3 hi = Vec3::Zero();
+};
+
+/// Whether a pair whose distance is bounded below by `bound` (m) is provably apart for FCL's
+/// collision test. The margin, 1 mm, is a thousand times FCL's own contact tolerance (its GJK
+/// and EPA tolerances, 1e−6 m) and far above the rounding of the bounds, so a pair skipped here
+/// is one FCL's test would find free: skipping it changes no verdict.
+[[nodiscard]] bool provably_apart(double bound);
+
+/// The immutable part of a collision world: the scene, the arm's shapes, the bodies as the
+/// narrowphase and the distance bounds see them, and the order in which colliding pairs are
+/// reported. Built once per scene and shared (`shared_ptr<const CollisionModel>`) by every
+/// `CollisionWorld`, on any number of threads. Building one needs no FCL.
 class CollisionModel {
  public:
-  /// Builds the FCL geometry of `scene` and of the MICO.
+  /// The bodies and pairs of `scene` and of the MICO.
   explicit CollisionModel(Scene scene);
   ~CollisionModel();
   CollisionModel(const CollisionModel&) = delete;
@@ -121,28 +139,45 @@ class CollisionModel {
   /// Every pair of bodies a query can look at (arm–scene and non-adjacent arm–arm, the base–
   /// table pair excepted), in a fixed order, with how fast each can close.
   [[nodiscard]] const CollisionPairs& pairs() const { return pairs_; }
-
-  struct Geometry;  ///< FCL shapes; defined in the implementation
-  [[nodiscard]] const Geometry& geometry() const { return *geometry_; }
+  /// The pairs (indices into `pairs()`) in the order `CollisionResult::pair` chooses among
+  /// colliding ones: the scene pairs, then the self pairs, each by that rule.
+  [[nodiscard]] const std::vector<std::size_t>& report_order() const { return report_order_; }
+  /// The arm's bodies in their local frames (pose identity), by `MicoLinkShapes` index.
+  [[nodiscard]] const std::array<ConvexBody, kArmBodyCount>& arm_bodies() const {
+    return arm_bodies_;
+  }
+  /// The scene's bodies at their poses, by scene slot (the table first when there is one).
+  [[nodiscard]] const std::vector<ConvexBody>& scene_bodies() const { return scene_bodies_; }
+  /// Their axis-aligned boxes, by scene slot.
+  [[nodiscard]] const std::vector<BodyBox>& scene_boxes() const { return scene_boxes_; }
+  /// The body on the far side of `pair` (an arm body, the table or an object).
+  [[nodiscard]] BodyRef other(const TrackedPair& pair) const;
 
  private:
   Scene scene_;
   MicoLinkShapes arm_;
   MicoKinematics kinematics_;
   CollisionPairs pairs_;
-  std::unique_ptr<Geometry> geometry_;
+  std::vector<std::size_t> report_order_;
+  std::array<ConvexBody, kArmBodyCount> arm_bodies_;
+  std::vector<ConvexBody> scene_bodies_;
+  std::vector<BodyBox> scene_boxes_;
 };
 
-/// The arm in its scene, for collision and distance queries at a configuration. It holds one
-/// FCL collision object per body (sharing the model's immutable geometry) and two broadphase
-/// managers (arm, scene); a new configuration updates poses, never rebuilds. It also keeps the
-/// `CollisionBounds` of its bounded motion checks: per-world data, like the poses. A bounded
-/// check that needs no exact query moves the world's state without touching FCL; the bodies'
-/// poses follow on the next query that reads them.
+/// The arm in its scene, for collision and distance queries at a configuration. It holds the arm
+/// bodies' poses for its state and the `CollisionBounds` of its bounded motion checks (per-world
+/// data); the exact tests go through `CollisionNarrowphase`, one pair at a time.
+///
+/// Every verdict is a function of the configuration alone: a query decides each pair on its own,
+/// in the fixed order of `CollisionModel::report_order()`, with the arm body as FCL's first
+/// argument and a fixed request, and skips a pair only when a conservative lower bound on its
+/// distance (its bodies' axis-aligned boxes, `separation_lower_bound`, or the world's
+/// `CollisionBounds`) shows it `provably_apart`. No broadphase tree, no cached solver state: what
+/// the world was asked before changes which pairs are skipped, never an answer.
 ///
 /// Threads: a world is mutable (its arm poses) and must be used by one thread at a time; make
-/// one per trial or thread. Copying is cheap (a few dozen small allocations, no geometry is
-/// rebuilt) and gives an independent world over the same shared model.
+/// one per trial or thread. Copying is cheap (no allocation beyond the bounds) and gives an
+/// independent world over the same shared model.
 class CollisionWorld {
  public:
   /// A world over `model`, with the arm at q = 0, gripper open. @pre `model` is not null.
@@ -177,7 +212,10 @@ class CollisionWorld {
   [[nodiscard]] CollisionResult collide(const ArmState& state,
                                         const CollisionRequest& request = {});
 
-  /// The minimum distance over the requested pairs at the current state, with the pair named.
+  /// The minimum distance over the requested pairs at the current state, with the pair named:
+  /// FCL's distance query of each pair in the order of `CollisionModel::pairs()`, skipping a pair
+  /// whose boxes are already at least the best distance apart; the first of equal pairs wins. The
+  /// collision verdict is `collide`'s.
   [[nodiscard]] DistanceResult distance(const CollisionRequest& request = {}) const;
   /// `set_state(state)`, then `distance(request)`.
   [[nodiscard]] DistanceResult distance(const ArmState& state,
@@ -185,8 +223,8 @@ class CollisionWorld {
 
   /// Checks the straight joint-space motion `from` → `to` (continuous joints the short way, the
   /// gripper linearly) at samples no more than `options.resolution_m` apart for any arm point,
-  /// excluding `from` itself: the first sample in collision and its pair are those of a
-  /// broadphase query at each sample, whichever `options.method` decides them. Leaves the world
+  /// excluding `from` itself: the first sample in collision and its pair are those of `collide`
+  /// at each sample, whichever `options.method` decides them. Leaves the world
   /// at the last sample checked. Allocation-free for a collision-free motion.
   [[nodiscard]] MotionCheckResult check_motion(const ArmState& from, const ArmState& to,
                                                const MotionCheckOptions& options = {});
@@ -198,25 +236,33 @@ class CollisionWorld {
                                                          const MotionCheckOptions& options = {});
 
  private:
-  struct Objects;  // FCL collision objects and managers
   BodyPair make_pair(BodyRef a, BodyRef b) const;
-  // Brings the FCL objects and poses to `state_` when a bounded check moved it without them.
+  // Brings the poses to `state_` when a bounded check moved it without them.
   void sync() const;
+  [[nodiscard]] bool requested(const CollisionRequest& request, std::size_t p) const;
+  // The pair's second body at the synced state.
+  [[nodiscard]] const ConvexBody& far_body(const TrackedPair& t) const;
+  // A lower bound (m) on pair `p`'s distance from the bodies' boxes alone.
+  [[nodiscard]] double box_gap(std::size_t p) const;
+  // FCL's collision test of pair `p` at the synced state.
+  [[nodiscard]] bool pair_collides(std::size_t p) const;
   [[nodiscard]] MotionCheckResult exhaustive_motion(const ArmState& from, const Joints& dq,
                                                     const ArmState& to, int steps,
                                                     const CollisionRequest& request);
   [[nodiscard]] MotionCheckResult bounded_motion(const ArmState& from, const Joints& dq,
                                                  const ArmState& to, int steps,
                                                  const CollisionRequest& request);
-  // A lower bound on the distance of pair `p` of the model's pairs at the synced state (m).
+  // A lower bound on the distance of pair `p` of the model's pairs at the synced state (m),
+  // from an FCL distance query's direction.
   [[nodiscard]] double pair_lower_bound(std::size_t p) const;
 
   std::shared_ptr<const CollisionModel> model_;
-  std::unique_ptr<Objects> objects_;
   ArmState state_;
   // Poses of `state_`, brought up to date lazily (one thread at a time, as the whole world).
   mutable LinkFrames frames_;
   mutable ArmBodyPoses poses_;
+  mutable std::array<ConvexBody, kArmBodyCount> bodies_;
+  mutable std::array<BodyBox, kArmBodyCount> boxes_;
   mutable bool synced_ = false;
   CollisionBounds bounds_;
 };
