@@ -60,6 +60,36 @@ function(telos_library name)
   endif()
 endfunction()
 
+# telos_module(name LOADED_BY library MACRO PREFIX SOURCES ... LINKS ...): a shared object that
+# `library` opens with dlopen on first use (telos/core/shared_module.hpp), so that no program maps
+# what it LINKS before it needs it. It links no telos code (its interface is header-only: the
+# include directories of the folder and of telos::core), exports only its C entry point (hidden
+# visibility otherwise), is built into <build>/<libdir>/telos/ and installed into
+# <prefix>/<libdir>/telos/ (the same path relative to the program's directory: tools/ in the
+# build tree, bin/ installed). `library` gets PREFIX_RELATIVE_DIR, PREFIX_INSTALL_PATH and
+# PREFIX_BUILD_PATH, where it looks for the module, and building it builds the module.
+function(telos_module name)
+  cmake_parse_arguments(ARG "" "LOADED_BY;MACRO" "SOURCES;LINKS" ${ARGN})
+  add_library(${name} MODULE ${ARG_SOURCES})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
+                             $<TARGET_PROPERTY:telos_core,INTERFACE_INCLUDE_DIRECTORIES>)
+  target_link_libraries(${name} PRIVATE ${ARG_LINKS})
+  set_target_properties(${name} PROPERTIES
+    PREFIX ""
+    OUTPUT_NAME ${name}
+    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/telos
+    CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON)
+  telos_warnings(${name})
+  install(TARGETS ${name} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/telos)
+  add_dependencies(${ARG_LOADED_BY} ${name})
+  file(RELATIVE_PATH relative ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR}/telos)
+  target_compile_definitions(${ARG_LOADED_BY} PRIVATE
+    ${ARG_MACRO}_RELATIVE_DIR="${relative}"
+    ${ARG_MACRO}_INSTALL_PATH="${CMAKE_INSTALL_FULL_LIBDIR}/telos/${name}.so"
+    ${ARG_MACRO}_BUILD_PATH="$<TARGET_FILE:${name}>")
+endfunction()
+
 # telos_test(name SOURCES ... DEPS ...): one GoogleTest binary, discovered by ctest.
 function(telos_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})

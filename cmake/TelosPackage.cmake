@@ -28,11 +28,12 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/telosConfig.cmake
         DESTINATION ${TELOS_CMAKE_INSTALL_DIR} COMPONENT development)
 
 install(TARGETS telos telos-fake-arm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# The planner module (planners/CMakeLists.txt installs it under lib/telos/) once more beside the
-# Python extension, which looks for it beside itself.
+# The planner and collision modules (planners/ and models/CMakeLists.txt install them under
+# lib/telos/) once more beside the Python extension, which looks for them beside itself.
 if(TARGET telos_python)
   get_property(_telos_python_dir CACHE TELOS_PYTHON_INSTALL_DIR PROPERTY VALUE)
-  install(FILES $<TARGET_FILE:telos_ompl_planner> DESTINATION ${_telos_python_dir}/telos
+  install(FILES $<TARGET_FILE:telos_ompl_planner> $<TARGET_FILE:telos_collision_fcl>
+          DESTINATION ${_telos_python_dir}/telos
           COMPONENT python)
 endif()
 # Beside telos: `telos sweep` under mpirun continues in the program next to its own executable.

@@ -13,7 +13,9 @@ telos_library(core
     src/output_set.cpp
     src/random_stream.cpp
     src/rate.cpp
+    src/shared_module.cpp
     src/stop_signal.cpp
   DEPS
     Eigen3::Eigen
+    ${CMAKE_DL_LIBS}
 )

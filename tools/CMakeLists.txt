@@ -20,9 +20,10 @@ target_link_libraries(telos PRIVATE telos::scenarios telos::hardware telos::plan
 target_link_options(telos PRIVATE LINKER:--as-needed)
 target_compile_definitions(telos PRIVATE TELOS_VERSION="${PROJECT_VERSION}")
 telos_warnings(telos)
-# The OMPL planner module is opened at run time on a plan-cache miss (docs/robot.md); building
-# the tool builds it, so that a first run on a new machine can plan.
-add_dependencies(telos telos_ompl_planner)
+# The OMPL planner module is opened at run time on a plan-cache miss (docs/robot.md), the
+# collision module (FCL) by every command that simulates; building the tool builds both, so
+# that a first run on a new machine can plan and check collisions.
+add_dependencies(telos telos_ompl_planner telos_collision_fcl)
 
 # telos-mpi-sweep: `telos sweep` with the MPI backend (telos::sweep_mpi, Open MPI) linked in.
 # `telos` links no MPI, so that no other command loads it; under mpirun its sweep command

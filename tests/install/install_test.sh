@@ -22,6 +22,7 @@ cmake --install "$build" --prefix "$prefix" > "$work/install.log"
 for f in bin/telos bin/telos-fake-arm lib/libtelos_core.a lib/libtelos_scenarios_loading.a \
          lib/libtelos_scenarios_trial.a lib/libtelos_scenarios_experiments.a \
          lib/libtelos_scenarios_replay.a lib/telos/telos_ompl_planner.so \
+         lib/telos/telos_collision_fcl.so \
          lib/cmake/telos/telosConfig.cmake lib/cmake/telos/telosConfigVersion.cmake \
          include/telos/scenarios/trial_runner.hpp share/telos/scenarios/paper/task1-joystick.yaml \
          share/doc/telos/library.md share/telos/tools/study_report.py \
@@ -51,9 +52,10 @@ if ldd "$work/consumer/consumer" | grep -q libmpi; then
   fail "the consumer links Open MPI, though it runs no MPI sweep"
 fi
 
-# The consumer plans (no plan cache) with the installed planner module, named as a program of a
-# relocated prefix does (the configured prefix's lib/telos/ is not this one).
+# The consumer plans (no plan cache) with the installed planner and collision modules, named as a
+# program of a relocated prefix does (the configured prefix's lib/telos/ is not this one).
 out=$(TELOS_PLAN_CACHE=off TELOS_PLANNER_MODULE="$prefix/lib/telos/telos_ompl_planner.so" \
+      TELOS_COLLISION_MODULE="$prefix/lib/telos/telos_collision_fcl.so" \
       "$work/consumer/consumer" "$prefix/share/telos/scenarios/paper/task1-joystick.yaml")
 echo "$out"
 echo "$out" | grep -Eq '^status (goal-reached|time-limit)$' || fail "unexpected trial status"
@@ -84,6 +86,8 @@ LD_DEBUG=files "$prefix/bin/telos" run "$prefix/share/telos/scenarios/paper/task
     > /dev/null 2> "$work/run-planned.err" || fail "the installed telos run without plan cache"
 grep -q "file=$prefix/lib/telos/telos_ompl_planner.so" "$work/run-planned.err" \
   || fail "the installed telos did not load the installed planner module"
+grep -q "file=$prefix/lib/telos/telos_collision_fcl.so" "$work/run-planned.err" \
+  || fail "the installed telos did not load the installed collision module"
 # (no --set: replay takes the run's own from its summary's provenance)
 "$prefix/bin/telos" replay "$work/run/trace.csv" --no-references --quiet --out "$work/r.html" \
   || fail "the installed telos replay"

@@ -68,6 +68,21 @@ add_test(NAME cli.planner_module
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/planner_module_cli_test.sh $<TARGET_FILE:telos>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.planner_module PROPERTIES TIMEOUT 120)
+# Nor FCL with libccd and octomap: the collision module holds them (docs/robot.md); the module
+# itself must show them. The second test runs the binary: validate never maps them, a run does.
+set(_telos_fcl_libraries "libfcl|libccd|liboctomap|liboctomath")
+add_test(NAME cli.no_fcl_in_main_binary
+         COMMAND ${_telos_ompl_check} "FCL" "${_telos_fcl_libraries}" $<TARGET_FILE:telos>
+                 $<TARGET_FILE:telos_collision_fcl>)
+add_test(NAME cli.collision_module
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/collision_module_cli_test.sh $<TARGET_FILE:telos>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.collision_module PROPERTIES TIMEOUT 120)
+if(TARGET telos-mpi-sweep)
+  add_test(NAME cli.no_fcl_in_mpi_sweep_binary
+           COMMAND ${_telos_ompl_check} "FCL" "${_telos_fcl_libraries}"
+                   $<TARGET_FILE:telos-mpi-sweep> $<TARGET_FILE:telos_collision_fcl>)
+endif()
 add_test(NAME cli.input_and_output_files
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/files_cli_test.sh $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.input_and_output_files PROPERTIES TIMEOUT 300)

@@ -28,6 +28,8 @@ commands=$("$make_program" -C "$build" -t commands telos) || fail "ninja -t comm
 echo "$commands" | grep -q -- '-o tools/telos$\|-o tools/telos ' || fail "no link of tools/telos"
 echo "$commands" | grep -q -- '-o lib/telos/telos_ompl_planner.so' ||
   fail "building telos does not build the planner module a first run opens to plan"
+echo "$commands" | grep -q -- '-o lib/telos/telos_collision_fcl.so' ||
+  fail "building telos does not build the collision module every simulating run opens"
 bad=$(echo "$commands" | grep -E "$src/(tests|bench)/|gtest|gmock|benchmark|rapidcheck")
 [ -z "$bad" ] || fail "building telos also builds tests or benchmarks: $(echo "$bad" | head -3)"
 echo "default build: telos alone ($(echo "$commands" | wc -l) commands)"

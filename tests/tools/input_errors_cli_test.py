@@ -109,11 +109,11 @@ class Aborts(Base):
             binary = os.path.join(self.dir, "telos")
             shutil.copy(TELOS, binary)
             os.chmod(binary, 0o755)
-            # and of the planner module it opens to plan (searched beside the binary)
-            module = os.path.join(os.path.dirname(TELOS), "..", "lib", "telos",
-                                  "telos_ompl_planner.so")
-            shutil.copy(module, os.path.join(self.dir, "telos_ompl_planner.so"))
-            os.chmod(os.path.join(self.dir, "telos_ompl_planner.so"), 0o755)
+            # and of the planner and collision modules it opens (searched beside the binary)
+            for name in ("telos_ompl_planner.so", "telos_collision_fcl.so"):
+                module = os.path.join(os.path.dirname(TELOS), "..", "lib", "telos", name)
+                shutil.copy(module, os.path.join(self.dir, name))
+                os.chmod(os.path.join(self.dir, name), 0o755)
 
             def limit():  # noqa: F811
                 import resource

@@ -29,6 +29,7 @@
 #include "telos/hardware/hil_rig.hpp"
 #include "telos/hardware/hil_status_line.hpp"
 #include "telos/hardware/realtime.hpp"
+#include "telos/models/world/collision_module.hpp"
 #include "telos/scenarios/hil_trial.hpp"
 #include "telos/scenarios/scenario.hpp"
 #include "telos/scenarios/simulation.hpp"
@@ -142,6 +143,7 @@ void write_outputs(const HilArgs& args, const sc::Scenario& scenario, const sc::
 }
 
 void hil(const HilArgs& args, int* exit_code) {
+  telos::models::CollisionModule::preload();  // it will simulate: FCL loads meanwhile
   {
     hw::HilRigRequest names;
     names.robot = args.robot;

@@ -1,4 +1,5 @@
-// FCL's narrowphase behind `CollisionNarrowphase`: the only file that includes FCL.
+// FCL's narrowphase behind `CollisionNarrowphase`: the collision module (telos_collision_fcl.so)
+// and the only file that includes FCL.
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/cylinder.h>
@@ -69,8 +70,10 @@ class FclNarrowphase final : public CollisionNarrowphase {
 }  // namespace
 }  // namespace telos::models
 
-/// The collision module's entry point (`kCollisionModuleEntryPoint`).
-extern "C" const telos::models::CollisionNarrowphase* telos_collision_narrowphase_v1() {
+/// The collision module's entry point (`kCollisionModuleEntryPoint`), the module's one exported
+/// symbol.
+extern "C" __attribute__((visibility("default"))) const telos::models::CollisionNarrowphase*
+telos_collision_narrowphase_v1() {
   static const telos::models::FclNarrowphase narrowphase;
   return &narrowphase;
 }

@@ -6,9 +6,7 @@
 
 #include "telos/core/check.hpp"
 #include "telos/models/robot/joint_limits.hpp"
-#include "telos/models/world/collision_narrowphase.hpp"
-
-extern "C" const telos::models::CollisionNarrowphase* telos_collision_narrowphase_v1();
+#include "telos/models/world/collision_module.hpp"
 
 namespace telos::models {
 
@@ -17,7 +15,7 @@ namespace {
 // A bound above this (m) shows a pair free for FCL's collision test (`provably_apart`).
 constexpr double kBoundMargin = 1e-3;
 
-const CollisionNarrowphase& narrowphase() { return *telos_collision_narrowphase_v1(); }
+const CollisionNarrowphase& narrowphase() { return CollisionModule::narrowphase(); }
 
 ConvexBody convex(ShapeKind kind, double radius, double length, const Vec3& box,
                   const Eigen::Isometry3d& pose) {
@@ -370,10 +368,18 @@ double CollisionWorld::pair_lower_bound(std::size_t p) const {
   const TrackedPair& t = model_->pairs().pairs()[p];
   const ConvexBody& a = bodies_[static_cast<std::size_t>(t.arm)];
   const ConvexBody& b = far_body(t);
+  const CollisionNarrowphase* n = CollisionModule::ready();
+  if (n == nullptr) {
+    // The module is still loading: a bound without FCL serves when it shows the pair apart
+    // (a looser one, so later ticks may ask again; no answer changes).
+    const double bound = separation_lower_bound(a, b, Vec3::Zero());
+    if (provably_apart(bound)) return bound;
+    n = &CollisionModule::narrowphase();
+  }
   // FCL's GJK distance can be centimetres too large (box against box) but its nearest points
   // still point the right way: the bound is the bodies' separation along that direction (and
   // a few others), exact for the true direction and never more than the distance.
-  const NarrowphaseDistance d = narrowphase().separation_hint(a, b);
+  const NarrowphaseDistance d = n->separation_hint(a, b);
   return separation_lower_bound(a, b, d.point_b - d.point_a);
 }
 

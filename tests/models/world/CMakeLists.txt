@@ -12,3 +12,8 @@ telos_test(telos_models_world_allocation_tests
   SOURCES collision_allocation_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/counting_new.cpp
   DEPS telos::models
 )
+# Its own binary: it sees the collision module loaded only by the exact answers it asks for.
+telos_test(telos_models_world_module_tests
+  SOURCES collision_module_test.cpp
+  DEPS telos::models
+)
