@@ -14,16 +14,23 @@ namespace {
 
 // The directory of the binary holding this code: the program, or a shared object that links the
 // telos libraries (the Python module); the program itself when that does not resolve.
-fs::path binary_directory() {
+fs::path find_binary_directory() {
   Dl_info info{};
   std::error_code ec;
-  if (::dladdr(reinterpret_cast<void*>(&binary_directory), &info) != 0 &&
+  if (::dladdr(reinterpret_cast<void*>(&find_binary_directory), &info) != 0 &&
       info.dli_fname != nullptr && *info.dli_fname != '\0') {
     const fs::path object = fs::weakly_canonical(info.dli_fname, ec);
     if (!ec && object.has_parent_path()) return object.parent_path();
   }
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   return ec ? fs::path() : exe.parent_path();
+}
+
+// Found once per process: `dladdr` takes the dynamic loader's lock, which a module being loaded
+// on another thread holds for as long as its relocation takes.
+const fs::path& binary_directory() {
+  static const fs::path directory = find_binary_directory();
+  return directory;
 }
 
 std::string tried(const std::vector<fs::path>& paths) {
@@ -44,7 +51,7 @@ const char* environment_value(const SharedModuleSpec& spec) {
 
 std::vector<fs::path> shared_module_candidates(const SharedModuleSpec& spec) {
   if (const char* env = environment_value(spec)) return {fs::path(env)};
-  const fs::path here = binary_directory();
+  const fs::path& here = binary_directory();
   std::vector<fs::path> out;
   const auto add = [&out](const fs::path& p) {
     if (!p.empty() && std::find(out.begin(), out.end(), p) == out.end()) out.push_back(p);
