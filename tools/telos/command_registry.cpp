@@ -37,4 +37,12 @@ std::vector<CommandEntry> registered_commands() {
   return entries;
 }
 
+std::vector<CommandEntry> commands_for(std::string_view first) {
+  auto entries = registered_commands();
+  for (auto& entry : entries) {
+    if (entry.name == first) return {std::move(entry)};
+  }
+  return entries;
+}
+
 }  // namespace telos::cli

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace telos::cli {
@@ -24,6 +25,12 @@ struct CommandEntry {
 bool register_command(CommandEntry entry);
 /// Every registered subcommand, sorted by rank then name.
 std::vector<CommandEntry> registered_commands();
+/// The subcommands `main` adds for a command line whose first argument is `first`: the one it
+/// names, alone, when it names one (its options are all that parsing it needs, and building
+/// every command's options costs more than the rest of a short run's start-up); else every
+/// subcommand, in the order of `registered_commands` (for `telos --help`, `--version` and the
+/// one-line error naming an unknown command).
+std::vector<CommandEntry> commands_for(std::string_view first);
 
 /// Records the command line `main` received (the program as `telos`, then `argv[1..]`), for the
 /// provenance of the summaries commands write.

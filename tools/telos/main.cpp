@@ -61,7 +61,10 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", TELOS_VERSION);
   int exit_code = 0;
   telos::cli::set_command_line(argc, argv);
-  for (const auto& command : telos::cli::registered_commands()) command.add(app, &exit_code);
+  // Only the command named is built: its options are all that parsing it needs.
+  for (const auto& command : telos::cli::commands_for(argc >= 2 ? argv[1] : "")) {
+    command.add(app, &exit_code);
+  }
   if (unknown_command(app, argc, argv)) return 2;
 
   try {
