@@ -1,11 +1,10 @@
 #include "telos/planners/plan_store.hpp"
 
 #include <dlfcn.h>
-#include <fcntl.h>
-#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <bit>
 #include <cmath>
@@ -257,52 +256,6 @@ std::optional<std::filesystem::path> env_path(const char* name, const char* suff
   return std::filesystem::path(value) / suffix;
 }
 
-/// A file mapped read-only with its pages populated up front: a plan file is about 100 kB, and
-/// copying it into fresh heap memory costs a page fault for every 4 kB, each dearer at start-up
-/// than the reading.
-class MappedFile {
- public:
-  explicit MappedFile(const std::filesystem::path& path) {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) {
-      missing_ = true;  // absent or unreadable: a miss, as for any file that cannot be opened
-      return;
-    }
-    struct stat st {};
-    if (::fstat(fd, &st) == 0 && st.st_size >= 0) {
-      size_ = static_cast<std::size_t>(st.st_size);
-      if (size_ == 0) {
-        ok_ = true;
-      } else {
-        void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
-        if (p != MAP_FAILED) {
-          data_ = p;
-          ok_ = true;
-        }
-      }
-    }
-    ::close(fd);
-  }
-  ~MappedFile() {
-    if (data_ != nullptr) ::munmap(data_, size_);
-  }
-  MappedFile(const MappedFile&) = delete;
-  MappedFile& operator=(const MappedFile&) = delete;
-
-  [[nodiscard]] bool missing() const { return missing_; }
-  [[nodiscard]] bool ok() const { return ok_; }
-  [[nodiscard]] std::string_view bytes() const {
-    return data_ == nullptr ? std::string_view()
-                            : std::string_view(static_cast<char*>(data_), size_);
-  }
-
- private:
-  void* data_ = nullptr;
-  std::size_t size_ = 0;
-  bool missing_ = false;
-  bool ok_ = false;
-};
-
 void warn(const std::filesystem::path& file, std::string_view what) {
   std::cerr << "telos: warning: plan cache file " << file.string() << ": " << what
             << " (ignored; it is planned again and replaced)\n";
@@ -339,13 +292,16 @@ std::filesystem::path PlanStore::path(const PlanKey& key) const {
 
 std::optional<PlanResult> PlanStore::load(const PlanKey& key, const PlanRequest& request) const {
   const auto file = path(key);
-  const MappedFile mapped(file);
-  if (mapped.missing()) return std::nullopt;  // a miss
-  if (!mapped.ok()) {
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
+  if (!in) return std::nullopt;  // a miss
+  // Read whole (a plan file holds every tick's sample: tens of kilobytes).
+  const std::streamoff size_bytes = in.tellg();
+  std::string bytes(static_cast<std::size_t>(std::max<std::streamoff>(size_bytes, 0)), '\0');
+  in.seekg(0);
+  if (size_bytes < 0 || !in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()))) {
     warn(file, "cannot be read");
     return std::nullopt;
   }
-  const std::string_view bytes = mapped.bytes();
   Reader r(bytes);
   if (r.raw(kMagic.size()) != kMagic) {
     warn(file, "not a plan file of this format");
@@ -367,7 +323,7 @@ std::optional<PlanResult> PlanStore::load(const PlanKey& key, const PlanRequest&
     warn(file, "truncated");
     return std::nullopt;
   }
-  if (sum != checksum(bytes.substr(0, bytes.size() - 8))) {
+  if (sum != checksum(std::string_view(bytes).substr(0, bytes.size() - 8))) {
     warn(file, "checksum mismatch");
     return std::nullopt;
   }
