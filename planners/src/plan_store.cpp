@@ -66,15 +66,13 @@ std::uint64_t build_identity() {
   return identity;
 }
 
-// Eight bytes a step, each step a bijection of the running value (xor, rotate, multiply by an
-// odd number), so a file that differs in any one eight-byte word always sums differently.
 std::uint64_t checksum(std::string_view bytes) {
   std::uint64_t h = 0x51ed27c9a3f4b680ULL;
   std::size_t i = 0;
   for (; i + 8 <= bytes.size(); i += 8) {
     std::uint64_t word = 0;
     std::memcpy(&word, bytes.data() + i, 8);
-    h = std::rotl(h ^ word, 27) * 0x9e3779b97f4a7c15ULL;
+    h = mix64(h ^ word);
   }
   for (; i < bytes.size(); ++i) h = mix64(h ^ static_cast<unsigned char>(bytes[i]));
   return mix64(h ^ bytes.size());
@@ -133,18 +131,13 @@ class Reader {
     for (int i = 0; i < q.size(); ++i) q[i] = f64();
     return q;
   }
-  /// A trajectory point, read whole; `ReferenceTrajectory::restore` checks that it is finite.
   TrajectoryPoint point() {
     TrajectoryPoint p;
-    const std::string_view bytes = raw(kPointBytes);
-    if (bytes.size() != kPointBytes) return p;
-    double v[kPointBytes / 8];
-    std::memcpy(v, bytes.data(), kPointBytes);
-    p.time_s = v[0];
-    for (int i = 0; i < 6; ++i) p.q[i] = v[1 + i];
-    for (int i = 0; i < 3; ++i) p.end_effector.position[i] = v[7 + i];
-    for (int i = 0; i < 4; ++i) p.end_effector.orientation.coeffs()[i] = v[10 + i];
-    p.arc_length_m = v[14];
+    p.time_s = f64();
+    p.q = joints();
+    for (int i = 0; i < 3; ++i) p.end_effector.position[i] = f64();
+    for (int i = 0; i < 4; ++i) p.end_effector.orientation.coeffs()[i] = f64();
+    p.arc_length_m = f64();
     return p;
   }
   std::string text() {
