@@ -4,7 +4,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <atomic>
 #include <bit>
 #include <cmath>
@@ -13,6 +12,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 #include <string_view>
 #include <system_error>
@@ -31,9 +31,7 @@ namespace telos::planners {
 namespace {
 
 constexpr std::string_view kMagic = "telosPLN";
-// 2: the trajectory's waypoint times and per-tick samples are stored, so reading a plan does no
-// forward kinematics; the checksum takes eight bytes a step.
-constexpr std::uint64_t kFormat = 2;
+constexpr std::uint64_t kFormat = 1;
 
 /// The telos version and the identity of the binary this code is in and of the planner module
 /// (their sizes and modification times): a rebuilt program or module never reads the plans of an
@@ -68,18 +66,9 @@ std::uint64_t build_identity() {
 
 std::uint64_t checksum(std::string_view bytes) {
   std::uint64_t h = 0x51ed27c9a3f4b680ULL;
-  std::size_t i = 0;
-  for (; i + 8 <= bytes.size(); i += 8) {
-    std::uint64_t word = 0;
-    std::memcpy(&word, bytes.data() + i, 8);
-    h = mix64(h ^ word);
-  }
-  for (; i < bytes.size(); ++i) h = mix64(h ^ static_cast<unsigned char>(bytes[i]));
+  for (const char c : bytes) h = mix64(h ^ static_cast<unsigned char>(c));
   return mix64(h ^ bytes.size());
 }
-
-// A stored trajectory point: time, six joints, position, quaternion and arc length.
-constexpr std::size_t kPointBytes = 15 * 8;
 
 class Writer {
  public:
@@ -91,13 +80,6 @@ class Writer {
   void f64(double x) { u64(std::bit_cast<std::uint64_t>(x)); }
   void joints(const Joints& q) {
     for (int i = 0; i < q.size(); ++i) f64(q[i]);
-  }
-  void point(const TrajectoryPoint& p) {
-    f64(p.time_s);
-    joints(p.q);
-    for (int i = 0; i < 3; ++i) f64(p.end_effector.position[i]);
-    for (int i = 0; i < 4; ++i) f64(p.end_effector.orientation.coeffs()[i]);
-    f64(p.arc_length_m);
   }
   void text(std::string_view s) {
     u64(s.size());
@@ -130,15 +112,6 @@ class Reader {
     Joints q;
     for (int i = 0; i < q.size(); ++i) q[i] = f64();
     return q;
-  }
-  TrajectoryPoint point() {
-    TrajectoryPoint p;
-    p.time_s = f64();
-    p.q = joints();
-    for (int i = 0; i < 3; ++i) p.end_effector.position[i] = f64();
-    for (int i = 0; i < 4; ++i) p.end_effector.orientation.coeffs()[i] = f64();
-    p.arc_length_m = f64();
-    return p;
   }
   std::string text() {
     const std::uint64_t n = u64();
@@ -179,12 +152,8 @@ std::string encode_payload(const PlanResult& result) {
   w.u64(trajectory ? 1 : 0);
   if (trajectory) {
     w.u64(trajectory->approach_start());
-    w.f64(trajectory->dt());
     w.u64(trajectory->waypoints().size());
     for (const auto& q : trajectory->waypoints()) w.joints(q);
-    for (const double t : trajectory->waypoint_times()) w.f64(t);
-    w.u64(trajectory->samples().size());
-    for (const auto& p : trajectory->samples()) w.point(p);
   }
   return w.bytes();
 }
@@ -208,33 +177,19 @@ std::optional<PlanResult> decode_payload(std::string_view payload, const PlanReq
   result.message = r.text();
   if (r.u64() == 1) {
     const std::uint64_t approach_start = r.u64();
-    const double dt_s = r.f64();
     const std::uint64_t count = r.u64();
-    if (count == 0 || approach_start >= count || count > payload.size() / 56) {
+    if (count == 0 || approach_start >= count || count > payload.size() / 48) {
       why = "bad waypoint count";
       return std::nullopt;
     }
     std::vector<Joints> waypoints(count);
     for (auto& q : waypoints) q = r.joints();
-    std::vector<double> times(count);
-    for (auto& t : times) t = r.f64();
-    const std::uint64_t samples = r.u64();
-    if (r.failed() || samples == 0 || samples > payload.size() / kPointBytes) {
+    if (r.failed()) {
       why = "truncated or non-finite waypoints";
       return std::nullopt;
     }
-    std::vector<TrajectoryPoint> points(samples);
-    for (auto& p : points) p = r.point();
-    // The samples were made for the request's tick; a file of another tick is not this plan.
-    auto trajectory = r.failed() || dt_s != request.timing.dt_s
-                          ? std::nullopt
-                          : ReferenceTrajectory::restore(std::move(waypoints), std::move(times),
-                                                         approach_start, dt_s, std::move(points));
-    if (!trajectory) {
-      why = "truncated, non-finite or inconsistent samples";
-      return std::nullopt;
-    }
-    result.trajectory = std::make_shared<const ReferenceTrajectory>(std::move(*trajectory));
+    result.trajectory = std::make_shared<const ReferenceTrajectory>(std::move(waypoints),
+                                                                    request.timing, approach_start);
   }
   if (r.failed() || !r.at_end()) {
     why = "malformed contents";
@@ -285,25 +240,12 @@ std::filesystem::path PlanStore::path(const PlanKey& key) const {
 
 std::optional<PlanResult> PlanStore::load(const PlanKey& key, const PlanRequest& request) const {
   const auto file = path(key);
-  std::ifstream in(file, std::ios::binary | std::ios::ate);
+  std::ifstream in(file, std::ios::binary);
   if (!in) return std::nullopt;  // a miss
-  // Read whole (a plan file holds every tick's sample: tens of kilobytes).
-  const std::streamoff size_bytes = in.tellg();
-  std::string bytes(static_cast<std::size_t>(std::max<std::streamoff>(size_bytes, 0)), '\0');
-  in.seekg(0);
-  if (size_bytes < 0 || !in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()))) {
-    warn(file, "cannot be read");
-    return std::nullopt;
-  }
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   Reader r(bytes);
-  if (r.raw(kMagic.size()) != kMagic) {
+  if (r.raw(kMagic.size()) != kMagic || r.u64() != kFormat) {
     warn(file, "not a plan file of this format");
-    return std::nullopt;
-  }
-  const std::uint64_t format = r.u64();
-  // An older format is an older build's file: stale, as another build's is (replaced silently).
-  if (format != kFormat) {
-    if (format == 0 || format > kFormat) warn(file, "not a plan file of this format");
     return std::nullopt;
   }
   const std::uint64_t version = r.u64();
@@ -316,7 +258,7 @@ std::optional<PlanResult> PlanStore::load(const PlanKey& key, const PlanRequest&
     warn(file, "truncated");
     return std::nullopt;
   }
-  if (sum != checksum(std::string_view(bytes).substr(0, bytes.size() - 8))) {
+  if (sum != checksum(bytes.substr(0, bytes.size() - 8))) {
     warn(file, "checksum mismatch");
     return std::nullopt;
   }

@@ -12,11 +12,6 @@ namespace {
 // Sub-samples per segment used to measure its end-effector length for the speed cap.
 constexpr int kLengthSamples = 16;
 
-// The number of ticks of `dt_s` a trajectory of `total_s` spans (its samples are one more).
-std::size_t tick_count(double total_s, double dt_s) {
-  return static_cast<std::size_t>(std::ceil(total_s / dt_s - 1e-9));
-}
-
 Pose pose_of(const Eigen::Isometry3d& t) {
   Pose p;
   p.position = t.translation();
@@ -60,7 +55,7 @@ ReferenceTrajectory::ReferenceTrajectory(std::vector<Joints> waypoints, const Ti
   }
 
   const double total = waypoint_times_.back();
-  const auto ticks = tick_count(total, dt_);
+  const auto ticks = static_cast<std::size_t>(std::ceil(total / dt_ - 1e-9));
   samples_.reserve(ticks + 1);
   std::size_t segment = 0;
   for (std::size_t k = 0; k <= ticks; ++k) {
@@ -84,43 +79,6 @@ ReferenceTrajectory::ReferenceTrajectory(std::vector<Joints> waypoints, const Ti
                      (p.end_effector.position - samples_.back().end_effector.position).norm();
     samples_.push_back(p);
   }
-}
-
-std::optional<ReferenceTrajectory> ReferenceTrajectory::restore(
-    std::vector<Joints> waypoints, std::vector<double> waypoint_times, std::size_t approach_start,
-    double dt_s, std::vector<TrajectoryPoint> samples) {
-  if (waypoints.empty() || approach_start >= waypoints.size() || !std::isfinite(dt_s) ||
-      !(dt_s > 0.0) || waypoint_times.size() != waypoints.size() || waypoint_times[0] != 0.0) {
-    return std::nullopt;
-  }
-  for (std::size_t i = 0; i < waypoints.size(); ++i) {
-    if (!waypoints[i].allFinite() || !std::isfinite(waypoint_times[i])) return std::nullopt;
-    if (i > 0 && waypoint_times[i] < waypoint_times[i - 1]) return std::nullopt;
-  }
-  const double total = waypoint_times.back();
-  // Bounded first: the tick count of an absurd total would not fit a count.
-  if (total / dt_s > static_cast<double>(samples.size()) ||
-      samples.size() != tick_count(total, dt_s) + 1) {
-    return std::nullopt;
-  }
-  for (std::size_t k = 0; k < samples.size(); ++k) {
-    const TrajectoryPoint& p = samples[k];
-    const bool finite = p.q.allFinite() && p.end_effector.position.allFinite() &&
-                        p.end_effector.orientation.coeffs().allFinite() &&
-                        std::isfinite(p.arc_length_m);
-    const double previous_arc = k == 0 ? 0.0 : samples[k - 1].arc_length_m;
-    if (!finite || p.time_s != std::min(static_cast<double>(k) * dt_s, total) ||
-        p.arc_length_m < previous_arc || (k == 0 && p.arc_length_m != 0.0)) {
-      return std::nullopt;
-    }
-  }
-  ReferenceTrajectory t;
-  t.waypoints_ = std::move(waypoints);
-  t.waypoint_times_ = std::move(waypoint_times);
-  t.approach_start_ = approach_start;
-  t.dt_ = dt_s;
-  t.samples_ = std::move(samples);
-  return t;
 }
 
 const TrajectoryPoint& ReferenceTrajectory::at_tick(std::int64_t tick) const {

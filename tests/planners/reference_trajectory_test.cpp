@@ -4,7 +4,6 @@
 #include <rapidcheck/gtest.h>
 
 #include <cmath>
-#include <cstring>
 #include <numbers>
 
 #include "models/robot/arm_test_support.hpp"
@@ -95,82 +94,6 @@ RC_GTEST_PROP(ReferenceTrajectory, SamplesNeverExceedTheJointSpeedLimits, (std::
   }
   RC_ASSERT(s.front().q == models::wrap_joints(waypoints.front()));
   RC_ASSERT(s.back().q == models::wrap_joints(waypoints.back()));
-}
-
-// The parts of `t`, put back together.
-std::optional<ReferenceTrajectory> restore_parts(const ReferenceTrajectory& t,
-                                                 std::vector<TrajectoryPoint> samples) {
-  return ReferenceTrajectory::restore(t.waypoints(), t.waypoint_times(), t.approach_start(), t.dt(),
-                                      std::move(samples));
-}
-
-std::vector<TrajectoryPoint> samples_of(const ReferenceTrajectory& t) {
-  return {t.samples().begin(), t.samples().end()};
-}
-
-RC_GTEST_PROP(ReferenceTrajectory, RestoringItsPartsGivesTheSameTrajectoryBitForBit,
-              (std::uint64_t seed)) {
-  RandomStream rng(seed);
-  std::vector<Joints> waypoints;
-  const int n = 1 + static_cast<int>(rng.below(4));
-  for (int i = 0; i < n; ++i) waypoints.push_back(telos::testing::random_configuration(rng));
-  TimingOptions timing;
-  timing.dt_s = rng.uniform(0.005, 0.05);
-  const ReferenceTrajectory t(waypoints, timing, rng.below(static_cast<std::uint64_t>(n)));
-  const auto r = restore_parts(t, samples_of(t));
-  RC_ASSERT(r.has_value());
-  RC_ASSERT(r->waypoints() == t.waypoints());
-  RC_ASSERT(r->waypoint_times() == t.waypoint_times());
-  RC_ASSERT(r->approach_start() == t.approach_start());
-  RC_ASSERT(r->samples().size() == t.samples().size());
-  for (std::size_t k = 0; k < t.samples().size(); ++k) {
-    const auto& a = t.samples()[k];
-    const auto& b = r->samples()[k];
-    RC_ASSERT(std::memcmp(&a.time_s, &b.time_s, sizeof(double)) == 0);
-    RC_ASSERT(std::memcmp(a.q.data(), b.q.data(), 6 * sizeof(double)) == 0);
-    RC_ASSERT(std::memcmp(a.end_effector.position.data(), b.end_effector.position.data(),
-                          3 * sizeof(double)) == 0);
-    RC_ASSERT(std::memcmp(a.end_effector.orientation.coeffs().data(),
-                          b.end_effector.orientation.coeffs().data(), 4 * sizeof(double)) == 0);
-    RC_ASSERT(std::memcmp(&a.arc_length_m, &b.arc_length_m, sizeof(double)) == 0);
-  }
-  // The same queries, answered from the same samples.
-  const double s = rng.uniform(0.0, 1.0) * t.arc_length();
-  RC_ASSERT(r->at_arc_length(s).q == t.at_arc_length(s).q);
-}
-
-TEST(ReferenceTrajectory, RestoreRefusesPartsThatDoNotFitTogether) {
-  // j1 turns 0.2 rad at half speed: 0.636620 s, 64 ticks, 65 samples (as above).
-  const Joints a = testing::home_configuration();
-  Joints b = a;
-  b[0] += 0.2;
-  const ReferenceTrajectory t({a, b}, TimingOptions{}, 1);
-  ASSERT_EQ(t.samples().size(), 65U);
-  ASSERT_TRUE(restore_parts(t, samples_of(t)).has_value());
-
-  auto one_short = samples_of(t);
-  one_short.pop_back();  // 64 samples for 65 ticks' worth
-  EXPECT_FALSE(restore_parts(t, one_short).has_value());
-  auto shifted = samples_of(t);
-  shifted[10].time_s += 1e-12;  // not tick 10's time, 0.1 s
-  EXPECT_FALSE(restore_parts(t, shifted).has_value());
-  auto falling = samples_of(t);
-  falling[20].arc_length_m = falling[19].arc_length_m - 1e-6;
-  EXPECT_FALSE(restore_parts(t, falling).has_value());
-  auto not_finite = samples_of(t);
-  not_finite[30].end_effector.orientation.w() = std::nan("");
-  EXPECT_FALSE(restore_parts(t, not_finite).has_value());
-
-  const auto times = t.waypoint_times();
-  EXPECT_FALSE(ReferenceTrajectory::restore(t.waypoints(), {times[0]}, 1, t.dt(), samples_of(t)));
-  EXPECT_FALSE(ReferenceTrajectory::restore(t.waypoints(), {0.0, -1.0}, 1, t.dt(), samples_of(t)));
-  EXPECT_FALSE(ReferenceTrajectory::restore(t.waypoints(), times, 2, t.dt(), samples_of(t)));
-  EXPECT_FALSE(ReferenceTrajectory::restore(t.waypoints(), times, 1, 0.0, samples_of(t)));
-  // A tick of 20 ms would need 33 samples, not 65.
-  EXPECT_FALSE(ReferenceTrajectory::restore(t.waypoints(), times, 1, 0.02, samples_of(t)));
-  EXPECT_FALSE(ReferenceTrajectory::restore({}, {}, 0, t.dt(), samples_of(t)));
-  // An absurd duration is refused, not counted.
-  EXPECT_FALSE(ReferenceTrajectory::restore(t.waypoints(), {0.0, 1e300}, 1, t.dt(), samples_of(t)));
 }
 
 }  // namespace

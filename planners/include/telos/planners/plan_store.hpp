@@ -18,11 +18,9 @@ struct PlanKey;
 /// holding this code and of the planner module it would plan with, `planner_module.hpp`, so a
 /// rebuilt planner never reads an older build's plans) and a checksum of
 /// its contents; a file whose key, build or checksum does not match is never used (it is reported
-/// on stderr in one line and replaced by the next save). A plan read back is the very
-/// trajectory that was planned, bit for bit: the file holds its waypoints, their times and its
-/// sample at every tick (`ReferenceTrajectory::restore`), so reading it does no forward
-/// kinematics (about 100 kB for a plan of 8 s at 10 ms ticks). A file of an older format is an
-/// older build's and is ignored without a word, like any other build's.
+/// on stderr in one line and replaced by the next save). A plan read back rebuilds the very
+/// trajectory that was planned: the stored waypoints are timed again with the request's timing
+/// options, which is how the planner made it.
 ///
 /// Where: `$TELOS_PLAN_CACHE` when set (the value `off` disables the store), else
 /// `$XDG_CACHE_HOME/telos/plans`, else `$HOME/.cache/telos/plans`; nothing when none is set.

@@ -2,7 +2,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <optional>
 #include <span>
 #include <vector>
 
@@ -43,17 +42,6 @@ class ReferenceTrajectory {
   ReferenceTrajectory(std::vector<Joints> waypoints, const TimingOptions& timing,
                       std::size_t approach_start);
 
-  /// A trajectory put back together from the parts another one was made of (its `waypoints()`,
-  /// `waypoint_times()`, `approach_start()`, `dt()` and `samples()`), without timing or sampling
-  /// it again: the plan store rebuilds a stored plan this way, bit for bit and without a forward
-  /// kinematics per tick. Nothing when the parts do not fit together: no waypoint, an approach
-  /// start out of range, a non-positive or non-finite dt, not one time per waypoint, times that
-  /// do not start at 0 or fall, not one sample per tick `k dt` up to the last time (the last one
-  /// clamped to it), a non-finite value, or arc lengths that fall.
-  [[nodiscard]] static std::optional<ReferenceTrajectory> restore(
-      std::vector<Joints> waypoints, std::vector<double> waypoint_times, std::size_t approach_start,
-      double dt_s, std::vector<TrajectoryPoint> samples);
-
   /// The waypoints the trajectory passes through, first to last.
   [[nodiscard]] const std::vector<Joints>& waypoints() const { return waypoints_; }
   /// The time (s) at which each waypoint is reached.
@@ -90,7 +78,6 @@ class ReferenceTrajectory {
   [[nodiscard]] TrajectoryPoint look_ahead(const Vec3& position, double distance_m) const;
 
  private:
-  ReferenceTrajectory() = default;  // for `restore`
   TrajectoryPoint interpolate(std::size_t i, double fraction) const;
 
   std::vector<Joints> waypoints_;
