@@ -89,6 +89,7 @@ JointCommand ResolvedRateController::command(const ArmState& state, const LinkFr
   // well as they can instead of moving as if it still turned.
   Jacobian jl = j;
   Joints direction = Joints::Zero();
+  bool any_locked = false;
   const JointLimits& limits = options_.limits;
   for (int pass = 0; pass < 3; ++pass) {
     const Eigen::Matrix<double, 6, 6> a =
@@ -105,11 +106,14 @@ JointCommand ResolvedRateController::command(const ArmState& state, const LinkFr
       }
     }
     if (!locked) break;
+    any_locked = true;
   }
 
   out = finish(state, direction, cap, command.gripper_rate, dt_s);
   out.scale /= magnitude;  // relative to the commanded twist, not to its unit-size copy
   out.damping = lambda;
+  // A locked joint is a limit changing the twist as much as a clamped one: say so.
+  out.stopped_at_limit = out.stopped_at_limit || any_locked;
   // Damped least squares can still ask for a faster linear motion than allowed (when the twist
   // also rotates); and stopping a joint at its limit changes the achieved twist. Scale down.
   for (int pass = 0; pass < 2; ++pass) {

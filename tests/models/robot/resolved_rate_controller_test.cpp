@@ -95,6 +95,31 @@ TEST(ResolvedRateController, BoundedJointStopsExactlyAtItsLimit) {
   EXPECT_NEAR(c.limit(s, qdot, 0.0, kDt).qdot[1], -0.5, 1e-12);
 }
 
+TEST(ResolvedRateController, AJointLockedNearItsLimitIsReportedAsStopped) {
+  // j2 0.003 rad below 310°, within one tick at full speed (0.628 rad/s · 0.01 s = 0.0063 rad).
+  // The twist that j2 alone makes at 0.01 rad/s is solved by j2 moving up: toward the limit, so
+  // j2 is locked, the others do what they can, and the achieved twist differs from the command:
+  // a limit changed it, and the command says so (the property of achieved twists relies on it).
+  const ResolvedRateController c;
+  const JointLimits l;
+  ArmState s{kHome, 0.0};
+  s.q[1] = l.j2_max - 0.003;
+  Joints up = Joints::Zero();
+  up[1] = 0.01;
+  const Twist t = c.kinematics().jacobian(s.q) * up;
+  const JointCommand cmd = c.command(s, {t, 0.0}, kDt);
+  EXPECT_EQ(cmd.qdot[1], 0.0);
+  EXPECT_TRUE(cmd.stopped_at_limit);
+  EXPECT_EQ(cmd.scale, 1.0);
+  EXPECT_GT((c.kinematics().jacobian(s.q) * cmd.qdot - t).norm(), 0.01 * t.norm());
+  // Away from the limit the same twist is realised exactly, and nothing is reported.
+  s.q[1] = l.j2_max - 0.1;
+  const Twist far = c.kinematics().jacobian(s.q) * up;
+  const JointCommand free = c.command(s, {far, 0.0}, kDt);
+  EXPECT_FALSE(free.stopped_at_limit);
+  EXPECT_LT((c.kinematics().jacobian(s.q) * free.qdot - far).norm(), 1e-9);
+}
+
 TEST(ResolvedRateController, ContinuousJointsWrapIntoZeroToTwoPi) {
   const ResolvedRateController c;
   ArmState s{kHome, 0.0};

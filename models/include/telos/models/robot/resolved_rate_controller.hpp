@@ -27,7 +27,9 @@ struct JointCommand {
   double gripper_rate = 0.0;      ///< closure per second, within the finger speed
   double damping = 0.0;           ///< λ of the damped least squares (0 away from singularities)
   double scale = 1.0;             ///< factor applied to keep speed limits (1: none was hit)
-  bool stopped_at_limit = false;  ///< a bounded joint was stopped at its position limit
+  /// A bounded joint was stopped at its position limit, or (`command`) locked within one tick
+  /// of it: either way a limit changed the twist.
+  bool stopped_at_limit = false;
 };
 
 /// Options of `ResolvedRateController`. Defaults are the MICO's (docs/robot.md).
