@@ -12,6 +12,7 @@
 
 #include "sqlite_statement.hpp"
 #include "telos/core/check.hpp"
+#include "telos/core/format_double.hpp"
 #include "telos/core/input_error.hpp"
 
 namespace telos::scenarios {
@@ -72,13 +73,9 @@ std::string describe(const SweepSpec& spec, const std::string& id) {
          std::to_string(spec.seed) + ")";
 }
 
-// A REAL as SQL text for a dump: 17 significant digits, NULL for NaN.
-std::string sql_real(double v) {
-  if (std::isnan(v)) return "NULL";
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+// A REAL as text for a dump: its shortest round-trip text (SQLite stores the 8 bytes, so the
+// text reads back to the stored bits), NULL for NaN.
+std::string sql_real(double v) { return std::isnan(v) ? "NULL" : format_double(v); }
 
 }  // namespace
 

@@ -4,11 +4,17 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "scenarios/sweep/test_files.hpp"
+#include "telos/core/format_double.hpp"
 #include "support/input_error_text.hpp"
 
 namespace telos::scenarios {
@@ -83,6 +89,50 @@ TEST(ResultsDatabase, TrialsRoundTripInKeyOrderWithNaNAsNull) {
   EXPECT_THAT(db.dump(), HasSubstr("trials|0|2|2|goal-reached\n"));
   EXPECT_THAT(db.dump(), HasSubstr("metrics|0|0|0|b.metric|NULL\n"));
   EXPECT_THAT(db.dump(), HasSubstr("metrics|3|1|0|b.metric|0.25\n"));
+}
+
+// SQLite stores a REAL as its 8 bytes: every double comes back bit for bit, and the dump writes
+// it with the project's one shortest round-trip formatter (format_double), whose text reads back
+// to those same bits. -0 is stored as the integer 0 (SQLite keeps integral REALs as integers)
+// and comes back +0, which is what format_double writes for it too.
+TEST(ResultsDatabase, RealsReadBackBitForBitAndTheDumpWritesTheirShortestText) {
+  const std::vector<double> values = {0.1,
+                                      1.0 / 3.0,
+                                      -1.5,
+                                      1e300,
+                                      std::numeric_limits<double>::max(),
+                                      std::numeric_limits<double>::min(),
+                                      std::numeric_limits<double>::denorm_min(),
+                                      123456789.123,
+                                      std::nextafter(1.0, 2.0),
+                                      -0.0};
+  const auto path = scratch_dir() / "reals.db";
+  {
+    auto db = ResultsDatabase::open(path);
+    db.begin_sweep(spec_with_seed(5), "v");
+    std::vector<TrialRecord> records;
+    for (std::size_t i = 0; i < values.size(); ++i) records.push_back(record(0, i, values[i]));
+    db.write_trials(records);
+  }
+  const auto db = ResultsDatabase::open_existing(path);
+  const auto trials = db.read_trials();
+  ASSERT_EQ(trials.size(), values.size());
+  const std::string dump = db.dump();
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const double back = trials[i].metrics[0].second;
+    const double expected = values[i] == 0.0 ? 0.0 : values[i];  // -0 reads back as +0
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(back), std::bit_cast<std::uint64_t>(expected)) << i;
+    const std::string line = "metrics|0|" + std::to_string(i) + "|0|b.metric|";
+    const auto at = dump.find(line);
+    ASSERT_NE(at, std::string::npos) << i;
+    const std::string text = dump.substr(at + line.size(), dump.find('\n', at) - at - line.size());
+    EXPECT_EQ(text, format_double(back)) << i;
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(std::strtod(text.c_str(), nullptr)),
+              std::bit_cast<std::uint64_t>(back))
+        << i << ": " << text;
+  }
+  EXPECT_THAT(dump, HasSubstr("metrics|0|0|0|b.metric|0.1\n"));  // %.17g: 0.10000000000000001
+  EXPECT_THAT(dump, HasSubstr("metrics|0|9|0|b.metric|0\n"));
 }
 
 TEST(ResultsDatabase, ABatchWithADuplicateStoresNothing) {
