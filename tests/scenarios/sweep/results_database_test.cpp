@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "scenarios/sweep/test_files.hpp"
-#include "telos/core/format_double.hpp"
 #include "support/input_error_text.hpp"
+#include "telos/core/format_double.hpp"
 
 namespace telos::scenarios {
 namespace {
