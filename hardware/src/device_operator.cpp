@@ -10,6 +10,7 @@ models::DeviceSignal device_signal(const InputSample& sample) {
   models::DeviceSignal s;
   s.axes = {sample.x, sample.y, sample.twist};
   s.button = sample.mode_button || sample.mode_presses > 0;
+  s.presses = sample.mode_presses;
   s.pressure = sample.pressure;
   return s;
 }

@@ -60,6 +60,9 @@ TEST(DeviceSignal, IsTheSampleWithAPressSinceTheLastPollAsTheButton) {
   EXPECT_EQ(d.axes[2], 1.0);
   EXPECT_EQ(d.pressure, 0.3);
   EXPECT_TRUE(d.button);
+  EXPECT_EQ(d.presses, 1);
+  s.mode_presses = 2;  // two presses between two polls: two mode switches at the interface
+  EXPECT_EQ(device_signal(s).presses, 2);
   s.mode_presses = 0;
   EXPECT_FALSE(device_signal(s).button);
   s.mode_button = true;  // held

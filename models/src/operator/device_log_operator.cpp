@@ -88,9 +88,10 @@ OperatorOutput DeviceLogOperator::step(const OperatorInput& input,
     return out;
   }
   out.signal = played.signal;
-  // The interface counts a press at the button's rising edge: a press released again within
-  // this tick is passed on as the button down for this tick.
+  // Every press among the rows passed since the last tick is one mode switch; a press released
+  // again within this tick also shows as the button down for this tick.
   out.signal.button = played.signal.button || played.presses > 0;
+  out.signal.presses = played.presses;
   return out;
 }
 

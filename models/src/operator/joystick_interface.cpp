@@ -1,5 +1,6 @@
 #include "telos/models/operator/joystick_interface.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -33,10 +34,14 @@ InterfaceOutput JoystickInterface::step(const DeviceSignal& signal, std::int64_t
     detail::check_raw_channel(signal.axes[i], device_name(), kAxisNames[i], tick);
   }
   InterfaceOutput out;
-  // A press is the button's rising edge; holding it does nothing more.
-  if (signal.button && !state->button_down) {
-    state->mode_index = static_cast<std::uint8_t>((state->mode_index + 1) % kModes.size());
-    ++state->mode_switches;
+  // Every press the device counted since the last tick switches, however short; without a
+  // count, a press is the button's rising edge (holding it does nothing more).
+  const bool rising = signal.button && !state->button_down;
+  const int presses = std::max(signal.presses, rising ? 1 : 0);
+  if (presses > 0) {
+    const auto n = static_cast<std::size_t>(presses) % kModes.size();
+    state->mode_index = static_cast<std::uint8_t>((state->mode_index + n) % kModes.size());
+    state->mode_switches += presses;
     out.mode_switched = true;
   }
   state->button_down = signal.button;

@@ -58,7 +58,12 @@ TEST(DeviceLogOperator, ReplayingARecordedTrialReproducesTheInterfaceOutputs) {
       OperatorInput in;
       in.tick = static_cast<std::int64_t>(t);
       const auto out = teleop_step(replay, *iface, lines, in, &state, rng);
-      ASSERT_EQ(out.op.signal, rec.signals[t]) << t;
+      // The log's raw channels, and its press count: one at each press the operator held.
+      DeviceSignal played = out.op.signal;
+      const bool pressed = rec.signals[t].button && (t == 0 || !rec.signals[t - 1].button);
+      ASSERT_EQ(played.presses, pressed ? 1 : 0) << t;
+      played.presses = 0;
+      ASSERT_EQ(played, rec.signals[t]) << t;
       ASSERT_EQ(out.op.intended_goal, rec.labels[t]) << t;
       ASSERT_EQ(out.op.status, OperatorStatus::kMoving) << t;
       ASSERT_EQ(out.interface.mode, rec.outputs[t].mode) << t;
@@ -81,41 +86,45 @@ TEST(DeviceLogOperator, ReplayingARecordedTrialReproducesTheInterfaceOutputs) {
   }
 }
 
+// A device log replayed through the joystick, over the scene's goals, with a simulated
+// operator's intent schedule (the log has no labels); `step` runs the next tick.
+struct JoystickReplay {
+  static SimulatedOperatorConfig schedule_of(const std::vector<Goal>& goals) {
+    SimulatedOperatorConfig config;
+    config.goals = goals;
+    return config;
+  }
+  explicit JoystickReplay(DeviceLog log)
+      : op(std::move(log), goals, kTick, std::make_unique<SimulatedOperator>(schedule_of(goals))),
+        state(make_teleop_state(op, joystick, rng)) {}
+  TeleopOutput step(std::int64_t tick, TeleopState* s, RandomStream* r) const {
+    OperatorInput in;
+    in.tick = tick;
+    return teleop_step(op, joystick, lines, in, s, *r);
+  }
+  TeleopOutput step(std::int64_t tick) { return step(tick, &state, &rng); }
+
+  const std::vector<Goal> goals = testing::scene_goals();
+  const JoystickInterface joystick;
+  const StraightLineProvider lines;
+  RandomStream rng{3};
+  const DeviceLogOperator op;
+  TeleopState state;
+};
+
 // The kernel's contract: a copied context is a snapshot. Copy the operator's state mid-log, step
 // both: the same samples, presses included, however far each has gone.
 TEST(DeviceLogOperator, ACopiedStateReplaysTheSameSamples) {
-  const DeviceLog log = read_log(
+  JoystickReplay replay(read_log(
       "t_s,x,y,twist,mode_button,pressure\n0,0,0,0,0,0\n0.021,0.5,0,0,0,0\n0.024,0.5,0,0,1,0\n"
-      "0.027,0.5,0,0,0,0\n0.05,-0.25,0,0,1,0\n0.08,0,0,0,0,0\n");
-  const std::vector<Goal> goals = testing::scene_goals();
-  SimulatedOperatorConfig config;
-  config.goals = goals;
-  const DeviceLogOperator op(log, goals, kTick, std::make_unique<SimulatedOperator>(config));
-  const JoystickInterface joystick;
-  const StraightLineProvider lines;
-  RandomStream rng(3);
-  TeleopState state = make_teleop_state(op, joystick, rng);
-  std::vector<TeleopOutput> first;
-  for (std::int64_t t = 0; t < 3; ++t) {
-    OperatorInput in;
-    in.tick = t;
-    first.push_back(teleop_step(op, joystick, lines, in, &state, rng));
-  }
-  const TeleopState snapshot = state;
-  RandomStream rng_copy = rng;
-  TeleopState copy = snapshot;
+      "0.027,0.5,0,0,0,0\n0.05,-0.25,0,0,1,0\n0.08,0,0,0,0,0\n"));
+  for (std::int64_t t = 0; t < 3; ++t) (void)replay.step(t);
+  RandomStream rng_copy = replay.rng;
+  TeleopState copy = replay.state;
   std::vector<TeleopOutput> a;
   std::vector<TeleopOutput> b;
-  for (std::int64_t t = 3; t < 11; ++t) {
-    OperatorInput in;
-    in.tick = t;
-    a.push_back(teleop_step(op, joystick, lines, in, &state, rng));
-  }
-  for (std::int64_t t = 3; t < 11; ++t) {
-    OperatorInput in;
-    in.tick = t;
-    b.push_back(teleop_step(op, joystick, lines, in, &copy, rng_copy));
-  }
+  for (std::int64_t t = 3; t < 11; ++t) a.push_back(replay.step(t));
+  for (std::int64_t t = 3; t < 11; ++t) b.push_back(replay.step(t, &copy, &rng_copy));
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i].op.signal, b[i].op.signal) << i;
     EXPECT_EQ(a[i].op.status, b[i].op.status) << i;
@@ -131,7 +140,32 @@ TEST(DeviceLogOperator, ACopiedStateReplaysTheSameSamples) {
   EXPECT_EQ(a[5].op.status, OperatorStatus::kMoving) << "tick 8 plays the last row";
   EXPECT_EQ(a[6].op.status, OperatorStatus::kMoving) << "tick 9: one tick after it";
   EXPECT_EQ(a[7].op.status, OperatorStatus::kLogEnded) << "tick 10: played out";
-  EXPECT_EQ(state.interface.mode_switches, 2);
+  EXPECT_EQ(replay.state.interface.mode_switches, 2);
+}
+
+// docs/hardware.md: each press counts once, even one shorter than a tick, so two presses between
+// two ticks are two mode switches at the interface, and a release and press between two ticks
+// with the button held at both is one.
+TEST(DeviceLogOperator, TwoPressesWithinOneTickAreTwoModeSwitches) {
+  JoystickReplay replay(read_log(
+      "t_s,x,y,twist,mode_button,pressure\n0,0,0,0,0,0\n0.012,0,0,0,1,0\n0.014,0,0,0,0,0\n"
+      "0.016,0,0,0,1,0\n0.018,0,0,0,0,0\n0.03,0,0,0,1,0\n0.035,0,0,0,0,0\n0.038,0,0,0,1,0\n"
+      "0.05,0,0,0,1,0\n"));
+  std::vector<ControlMode> modes;
+  std::vector<std::int64_t> switches;
+  for (std::int64_t t = 0; t <= 5; ++t) {
+    modes.push_back(replay.step(t).interface.mode);
+    switches.push_back(replay.state.interface.mode_switches);
+  }
+  // Tick 2 (0.02 s) passes both presses of 0.012–0.018: translation → wrist → finger. Tick 3
+  // holds the press of 0.03; tick 4 passes its release and a new press (held at ticks 3 and 4).
+  EXPECT_EQ(modes[1], ControlMode::kTranslation);
+  EXPECT_EQ(modes[2], ControlMode::kFinger);
+  EXPECT_EQ(switches[2], 2);
+  EXPECT_EQ(modes[3], ControlMode::kTranslation);
+  EXPECT_EQ(modes[4], ControlMode::kWrist);
+  EXPECT_EQ(modes[5], ControlMode::kWrist) << "held: no new press";
+  EXPECT_EQ(switches[5], 4);
 }
 
 TEST(DeviceLogOperator, WithoutLabelsTheScenariosScheduleIsTheTruth) {

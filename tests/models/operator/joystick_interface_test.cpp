@@ -51,6 +51,39 @@ TEST(JoystickInterface, ButtonCyclesModesOnItsRisingEdgeOnly) {
   EXPECT_EQ(st.mode_switches, 3);
 }
 
+TEST(JoystickInterface, EveryPressADeviceCountedSwitchesEvenWithinOneTick) {
+  // docs/hardware.md: no press between two ticks is lost. A device's count is the number of
+  // switches whatever the level did: two presses between ticks 0 and 1 go from translation past
+  // wrist to finger; a release and a press between two ticks with the button held at both (no
+  // rising edge) still switch once; three presses come round to the mode they left, counted 3.
+  const JoystickInterface joystick;
+  InterfaceState st = joystick.initial_state();
+  DeviceSignal s = axes(0, 0, 0, true);
+  s.presses = 2;
+  auto out = joystick.step(s, 1, &st);
+  EXPECT_EQ(out.mode, ControlMode::kFinger);
+  EXPECT_TRUE(out.mode_switched);
+  EXPECT_EQ(st.mode_switches, 2);
+  s.presses = 0;  // held: nothing more
+  out = joystick.step(s, 2, &st);
+  EXPECT_EQ(out.mode, ControlMode::kFinger);
+  EXPECT_FALSE(out.mode_switched);
+  s.presses = 1;  // released and pressed again between ticks 2 and 3, held at both
+  out = joystick.step(s, 3, &st);
+  EXPECT_EQ(out.mode, ControlMode::kTranslation);
+  EXPECT_EQ(st.mode_switches, 3);
+  s.presses = 3;
+  out = joystick.step(s, 4, &st);
+  EXPECT_EQ(out.mode, ControlMode::kTranslation);
+  EXPECT_TRUE(out.mode_switched);
+  EXPECT_EQ(st.mode_switches, 6);
+  // A count of one at the rising edge is that one press, not two.
+  InterfaceState fresh = joystick.initial_state();
+  s.presses = 1;
+  EXPECT_EQ(joystick.step(s, 0, &fresh).mode, ControlMode::kWrist);
+  EXPECT_EQ(fresh.mode_switches, 1);
+}
+
 TEST(JoystickInterface, WristAndFingerModesMapTheSameAxes) {
   const JoystickInterface joystick;
   InterfaceState st = joystick.initial_state();

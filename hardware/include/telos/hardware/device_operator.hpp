@@ -11,7 +11,8 @@ namespace telos::hardware {
 
 /// The raw device signal of one sample (docs/operator.md, "Control interfaces"): the three
 /// joystick axes, the mode button (held, or pressed since the previous poll: a press shorter
-/// than a tick still counts) and the Sip-N-Puff pressure.
+/// than a tick still counts), the number of presses since the previous poll (each one a mode
+/// switch) and the Sip-N-Puff pressure.
 [[nodiscard]] models::DeviceSignal device_signal(const InputSample& sample);
 
 /// A person at a real input device (evdev, ROS /joy, a recorded device log) as an operator of

@@ -44,7 +44,7 @@ struct InterfaceOutput {
   ControlMode mode = ControlMode::kFull;  ///< the active mode after this tick's signal
   Twist twist = Twist::Zero();            ///< u_h in the base frame ([v; w], m/s and rad/s)
   double gripper_rate = 0.0;              ///< closure fraction per second, > 0 closes
-  bool mode_switched = false;             ///< the active mode changed at this tick
+  bool mode_switched = false;             ///< at least one mode switch at this tick
 };
 
 /// How to get from one mode to another on an interface: `presses` switch actions, each in

@@ -15,8 +15,9 @@ namespace telos::models {
 /// An operator that replays a recorded raw device log (`operator.model: device-log`,
 /// docs/operator.md): the signals a real device gave, fed through the scenario's control
 /// interface, whichever it is. Tick k plays `DeviceLog::at_tick(k, dt)`: the newest row with
-/// t ≤ k·dt, its button held or pressed (a press among the rows passed since the previous tick
-/// counts even when released again by this tick); neutral before the first row; once the log has
+/// t ≤ k·dt, its button held or pressed, and the presses among the rows passed since the
+/// previous tick (each one a mode switch, even when released again by this tick, so two presses
+/// within one tick switch twice); neutral before the first row; once the log has
 /// played out a neutral signal with status `kLogEnded`.
 ///
 /// The true goal y_t: with a `goal` column, the label of the row tick k plays (before the first

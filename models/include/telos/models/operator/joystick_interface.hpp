@@ -19,7 +19,9 @@ struct JoystickOptions {
 };
 
 /// The Kinova 3-axis joystick: axes `(x, y, twist)` in [−1, 1], a button that cycles the modes
-/// translation → wrist → finger → translation on each press (rising edge).
+/// translation → wrist → finger → translation on each press: each of the presses a device
+/// counted since the previous tick (`DeviceSignal::presses`, so two presses between two ticks
+/// switch twice), or, from a signal without a count, the button's rising edge.
 ///
 /// After the dead zone an axis reads `sign(a) (|a| − dz) / (1 − dz)`, continuous at the dead zone
 /// and ±1 at full deflection. Translation mode: x → vx (forward), y → vy (left), twist → vz (up),
