@@ -96,6 +96,10 @@ add_test(NAME cli.replay_browser
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/replay_browser_test.sh $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR}
                  $<TARGET_FILE:telos-fake-arm>)
 set_tests_properties(cli.replay_browser PROPERTIES TIMEOUT 900)
+# A stored study trial replayed with --set: a what-if whose --set wins, naming what it replaced.
+add_test(NAME cli.replay_what_if
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/replay_what_if_test.sh $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.replay_what_if PROPERTIES TIMEOUT 300)
 # Every scenario key docs/scenario.md and docs/operator.md name is accepted, and every accepted
 # key is documented (the loader is asked through telos validate).
 add_test(NAME cli.scenario_keys_documented

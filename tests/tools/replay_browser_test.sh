@@ -256,8 +256,7 @@ expect_error "the sweep's scenario hash is" --db "$work/sweep.db" --cell 1 --tri
 expect_error "no stored trial at cell 1, trial 5" --db "$work/sweep.db" --cell 1 --trial 5 \
   --scenario "$scenario" --set trial.time_limit_s=2
 # A stored study trial (stage two, RBII-2 at the subject's β*): its scenario is found beside the
-# study file; a value the study did not use (a shorter time limit) makes it end otherwise, which
-# is an error.
+# study file (what-if re-runs with --set: replay_what_if_test.sh).
 study="$src/scenarios/paper/study.yaml"
 "$telos" study "$study" --subjects 1 --tasks 1 --threads 2 --progress none --no-report \
   --out "$work/study" > /dev/null || fail "study"
@@ -269,8 +268,6 @@ seed=$(sqlite3 "$work/study/study.db" "SELECT seed FROM trials WHERE cell = $cel
 title=$(grep -o '<title>[^<]*</title>' "$work/study.html")
 echo "$title" | grep -q "^<title>study [0-9a-f]* · cell $cell (.*inference.beta=.*) · trial 0 · seed $seed<" \
   || fail "study title: $title"
-expect_error "cell $cell trial 0 re-ran to" --db "$work/study/study.db" --cell "$cell" --trial 0 \
-  --scenario "$study" --set trial.time_limit_s=2
 
 # A HIL trace (telos hil against telos-fake-arm for 2 s, both bounded): the measured joints drive
 # the arm, and the page loads as for a simulated trial.

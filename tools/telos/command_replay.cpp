@@ -143,6 +143,10 @@ void run(const ReplayArgs& a, int* exit_code) {
                          : a.db.empty() ? source.trace.parent_path() / "replay.html"
                                         : fs::path("replay.html");
     ts::write_file_atomically(out, ts::replay_html(assets, data));
+    for (const auto& v : source.replaced) {
+      std::fprintf(stderr, "telos replay: --set %s=%s replaces the stored trial's %s=%s\n",
+                   v.key.c_str(), v.given.c_str(), v.key.c_str(), v.stored.c_str());
+    }
     if (!a.quiet) std::printf("wrote %s (%s)\n", out.c_str(), source.title.c_str());
     if (!a.frames.empty()) write_frames(a, data, exit_code);
   } catch (...) {
@@ -161,7 +165,8 @@ const bool replay_registered = telos::cli::register_command(
        cmd->add_option("--scenario", a->scenario,
                        "the scenario (default: summary.json's source); with --db the sweep's "
                        "scenario or the study file");
-       telos::cli::add_set_option(cmd, &a->sets, "the run's overrides");
+       telos::cli::add_set_option(cmd, &a->sets,
+                                  "the run's overrides; with a study's --db, what-if values");
        cmd->add_option("--db", a->db, "a sweep or study database: re-run one of its trials");
        cmd->add_option("--cell", a->cell, "with --db: the cell");
        cmd->add_option("--trial", a->trial, "with --db: the trial within the cell");

@@ -131,6 +131,28 @@ ReplaySource locate_replay(const fs::path& trace, const std::optional<fs::path>&
   return out;
 }
 
+namespace {
+
+// The what-if values of a study re-run, and the cell's values each one replaces.
+std::vector<ReplacedValue> replaced_values(const std::vector<Override>& cell,
+                                           const std::vector<Override>& what_if) {
+  std::vector<ReplacedValue> out;
+  for (const auto& w : what_if) {
+    for (const auto& o : cell) {
+      if (o.path == w.path) out.push_back({w.path, o.value, w.value});
+    }
+  }
+  return out;
+}
+
+std::string what_if_text(const std::vector<Override>& what_if) {
+  std::string out;
+  for (const auto& o : what_if) out += (out.empty() ? "" : ", ") + o.path + "=" + o.value;
+  return out;
+}
+
+}  // namespace
+
 ReplaySource rerun_stored_trial(const StoredTrialRequest& r) {
   const ResultsDatabase db = ResultsDatabase::open_existing(r.db);
   const StoredSweep sweep = *db.sweep();
@@ -144,13 +166,15 @@ ReplaySource rerun_stored_trial(const StoredTrialRequest& r) {
   const std::vector<Override>& cell = cells[r.cell];
   bool study = false;
   fs::path file = r.scenario;
-  std::vector<Override> overrides = r.overrides;
   for (const auto& o : cell) {
     if (o.path == kStudyScenarioKey) {
       study = true;
       file = (fs::is_directory(r.scenario) ? r.scenario : r.scenario.parent_path()) / o.value;
     }
   }
+  // A sweep's --set values lie beneath its cells; a study has none, so they are what-ifs on top.
+  std::vector<Override> overrides = study ? std::vector<Override>{} : r.overrides;
+  const std::vector<Override> what_if = study ? r.overrides : std::vector<Override>{};
   for (const auto& o : cell) {
     // A study's design keys describe the trial; its interface is the scenario file's own.
     if (o.path.starts_with("study.") || (study && o.path == "interface.type")) continue;
@@ -170,6 +194,15 @@ ReplaySource rerun_stored_trial(const StoredTrialRequest& r) {
   out.scenario.trial.seed = stored.seed;
   fs::create_directories(r.out);
   out.trace = r.out / "trace.csv";
+  if (!what_if.empty()) {
+    // The stored trial first, unrecorded: it must end as stored, whatever the what-if does.
+    check_outcome(stored, Simulation(out.scenario).run(stored.seed), r);
+    out.replaced = replaced_values(overrides, what_if);
+    out.what_if = what_if;
+    overrides.insert(overrides.end(), what_if.begin(), what_if.end());
+    out.scenario = load_scenario(file, overrides);
+    out.scenario.trial.seed = stored.seed;
+  }
   const Simulation sim(out.scenario);
   TrialResult result;
   {
@@ -177,10 +210,11 @@ ReplaySource rerun_stored_trial(const StoredTrialRequest& r) {
     result = sim.run(stored.seed, &trace);
   }
   write_file_atomically(r.out / "summary.json", summary_json(out.scenario, result, r.version));
-  check_outcome(stored, result, r);
+  if (what_if.empty()) check_outcome(stored, result, r);
   out.title = std::string(study ? "study " : "sweep ") + sweep.id + " · cell " +
               std::to_string(r.cell) + " (" + cell_text(cell) + ") · trial " +
               std::to_string(r.trial) + " · seed " + std::to_string(stored.seed);
+  if (!what_if.empty()) out.title += " · what if " + what_if_text(what_if);
   return out;
 }
 
