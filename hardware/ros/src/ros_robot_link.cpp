@@ -117,6 +117,8 @@ struct RosRobotLink::Impl {
     }
     received_q = *angles;
     received_ns = t;
+    if (received_count == 0) shared_report.first_state_stamp_s = msg->header.stamp.toSec();
+    shared_report.last_state_stamp_s = msg->header.stamp.toSec();
     ++received_count;
   }
 

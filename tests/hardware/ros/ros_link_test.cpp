@@ -73,7 +73,9 @@ struct LinkRun {
   RosLinkReport report;
 };
 
-/// A paced run of `ticks` with joint velocity `qdot` on every tick.
+/// A paced run of `ticks` with joint velocity `qdot` on every tick. These tests are of the link,
+/// not of the machine's timing: the pacer catches up on up to 1,000 lost ticks (a loaded
+/// machine) instead of ending the run after 10.
 LinkRun run_against(const std::string& prefix, std::int64_t ticks,
                     const std::array<double, 6>& qdot) {
   RosLinkOptions options;
@@ -81,7 +83,7 @@ LinkRun run_against(const std::string& prefix, std::int64_t ticks,
   RosRobotLink link(options);
   EXPECT_TRUE(link.wait_for_driver(10.0)) << "the fake driver did not connect";
   Bridge bridge(link, BridgeOptions{});
-  Pacer pacer;
+  Pacer pacer(PacerOptions{.max_ticks_behind = 1'000});
   LinkRun run;
   run.result = run_hil(pacer, bridge, HilRunOptions{.max_ticks = ticks}, [&](const HilTickInput&) {
     HilCommand c;
@@ -104,26 +106,52 @@ void expect_ready(ChildProcess& driver) {
   EXPECT_NE(line->find("\"ready\""), std::string::npos) << *line;
 }
 
+// The link under test, not the machine: a loaded machine delays messages and ticks (the pacer may
+// catch up, the driver's watchdog may hold the arm for a tick), so the rate is judged from the
+// driver's own stamps of the states received and the motion from the driver's own count of the
+// ticks it moved; the bounds still fail for a wrong rate, a link that loses messages or does not
+// predict, or velocities in the wrong unit.
 TEST(RosLink, TenHertzFeedbackIsPredictedBetweenMessages) {
   REQUIRE_MASTER();
   const std::string prefix = unique_prefix("predict");
   ChildProcess driver = start_driver(prefix, {"--rate-hz", "10"});
   expect_ready(driver);
-  // 1.5 s at 0.2 rad/s on j1 and −0.1 rad/s on j3: the driver's arm moves j1 by 0.3 rad and j3
-  // by −0.15 rad (150 commands; the watchdog stops it 2 ticks after the last one).
-  const LinkRun run = run_against(prefix, 150, {0.2, 0, -0.1, 0, 0, 0});
+  // 3 s at 0.2 rad/s on j1 and −0.1 rad/s on j3 (300 commands; the watchdog stops the arm 2
+  // ticks after the last one).
+  constexpr std::int64_t kTicks = 300;
+  const LinkRun run = run_against(prefix, kTicks, {0.2, 0, -0.1, 0, 0, 0});
   EXPECT_EQ(run.result.stop, HilStop::kCompleted) << run.result.status_text();
-  // 10 Hz: about 15 messages; every other tick of the 150 was a prediction.
-  EXPECT_GE(run.report.joint_states, 10U);
-  EXPECT_GE(run.report.predicted_states, 100U);
-  EXPECT_EQ(run.result.bridge.max_ticks_without_state, 0);
+  // 10 Hz by the stamps: about 30 states over 2.9 s. 5 Hz (every other message lost) or 20 Hz
+  // and more (a driver publishing faster) fall outside.
+  const RosLinkReport& r = run.report;
+  const std::uint64_t states = r.joint_states - r.malformed_joint_states;
+  ASSERT_GE(states, 20U) << "3 s of a 10 Hz driver";
+  const double span_s = r.last_state_stamp_s - r.first_state_stamp_s;
+  ASSERT_GT(span_s, 0.0);
+  const double rate_hz = static_cast<double>(states - 1) / span_s;
+  EXPECT_GE(rate_hz, 8.5) << states << " states in " << span_s << " s";
+  EXPECT_LE(rate_hz, 11.5) << states << " states in " << span_s << " s";
+  // Every tick without a new message was predicted: 9 of 10 at 10 Hz.
+  EXPECT_GE(r.predicted_states, static_cast<std::uint64_t>(kTicks * 8 / 10));
+  // A tick without state only once the feedback really was late (a gap past the timeout).
+  if (run.result.bridge.max_ticks_without_state > 0) {
+    EXPECT_GT(r.max_feedback_gap_s, RosLinkOptions{}.feedback_timeout_s)
+        << run.result.status_text();
+  }
   const nlohmann::json j = exit_line(driver);
   ASSERT_TRUE(j.is_object()) << "no exit line from the fake driver";
   EXPECT_TRUE(j["last_command_zero"].get<bool>()) << j.dump();
-  EXPECT_GE(j["joint_commands"].get<int>(), 150);
-  // Home pose j1 = 4.80469, j3 = 1.002. A few ticks of pipeline slack either way (±0.01 rad).
-  EXPECT_NEAR(j["q"][0].get<double>(), 4.80469 + 0.3, 0.01) << j.dump();
-  EXPECT_NEAR(j["q"][2].get<double>(), 1.002 - 0.15, 0.005) << j.dump();
+  const int commands = j["joint_commands"].get<int>();
+  EXPECT_GE(commands, kTicks / 2) << j.dump();
+  // The arm moved at the commanded velocities (deg/s on the wire, rad/s here) for every tick it
+  // moved: home j1 = 4.80469, j3 = 1.002, plus 0.2 and −0.1 rad/s times those ticks' 10 ms. It
+  // moves on a tick with a command at most 2 ticks old (its watchdog), so at most 2 ticks a
+  // command when they come late.
+  const int moving = j["ticks_moving"].get<int>();
+  EXPECT_GE(moving, kTicks / 2) << j.dump();
+  EXPECT_LE(moving, 2 * commands) << j.dump();
+  EXPECT_NEAR(j["q"][0].get<double>(), 4.80469 + 0.2 * 0.01 * moving, 1e-6) << j.dump();
+  EXPECT_NEAR(j["q"][2].get<double>(), 1.002 - 0.1 * 0.01 * moving, 1e-6) << j.dump();
 }
 
 TEST(RosLink, SilentDriverEndsTheRunWithMissingState) {

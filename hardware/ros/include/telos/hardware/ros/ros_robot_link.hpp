@@ -46,6 +46,11 @@ struct RosLinkReport {
   std::uint64_t predicted_states = 0;        ///< states the link predicted between messages
   std::uint64_t zeroed_commands = 0;         ///< commands replaced by zero once unreachable
   double max_feedback_gap_s = 0.0;           ///< longest wait between two joint states, s
+  /// Header stamps (s, the driver's clock) of the first and the newest well-formed joint state:
+  /// with their count, `joint_states - malformed_joint_states`, the rate the driver published
+  /// at, whatever transport and scheduling delayed (0 before the first).
+  double first_state_stamp_s = 0.0;
+  double last_state_stamp_s = 0.0;
   bool driver_gone = false;                  ///< the joint_state publisher disconnected
   bool master_lost = false;                  ///< the master stopped answering
 };
