@@ -127,23 +127,14 @@ std::optional<std::uint16_t> evdev_code(std::string_view name) {
 EvdevMapping EvdevMapping::parse(std::string_view text, const std::string& source) {
   EvdevMapping m;
   bool have_device = false;
+  const auto parse_button = [](const MappingLine& p) {
+    const auto code = parse_code(p, 2, "BTN_");
+    p.expect_end(2, "the button code");
+    return code;
+  };
   const int last_line = for_each_mapping_line(text, source, [&](const MappingLine& p) {
-    const std::string_view keyword = p.text(0);
-    if (keyword == "device") {
-      if (have_device) p.error(0, "a second 'device' line");
-      m.kind = parse_device_line(p);
-      have_device = true;
-    } else if (keyword == "axis") {
-      axis_slot(m, p) = parse_axis(p);
-    } else if (keyword == "button") {
-      if (p.text(1) != "mode") {
-        p.error(1, "expected button mode, got '" + std::string(p.text(1)) + "'");
-      }
-      if (m.mode_button) p.error(1, "button 'mode' mapped twice");
-      m.mode_button = parse_code(p, 2, "BTN_");
-      p.expect_end(2, "the button code");
-    } else {
-      p.error(0, "expected 'device', 'axis' or 'button', got '" + std::string(keyword) + "'");
+    if (!parse_mapping_statement(m, p, &have_device, parse_axis, parse_button)) {
+      p.error(0, "expected 'device', 'axis' or 'button', got '" + std::string(p.text(0)) + "'");
     }
   });
   check_mapped_signals(m, have_device, InputLocation(source, last_line));

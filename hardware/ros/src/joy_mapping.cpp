@@ -67,22 +67,15 @@ JoyMapping JoyMapping::parse(std::string_view text, const std::string& source) {
   JoyMapping m;
   bool have_device = false;
   bool have_timeout = false;
+  const auto parse_button = [](const MappingLine& p) {
+    const int index = parse_index(p, 2, "a button");
+    p.expect_end(2, "the button index");
+    return index;
+  };
   const int last_line = for_each_mapping_line(text, source, [&](const MappingLine& p) {
+    if (parse_mapping_statement(m, p, &have_device, parse_axis, parse_button)) return;
     const std::string_view keyword = p.text(0);
-    if (keyword == "device") {
-      if (have_device) p.error(0, "a second 'device' line");
-      m.kind = parse_device_line(p);
-      have_device = true;
-    } else if (keyword == "axis") {
-      axis_slot(m, p) = parse_axis(p);
-    } else if (keyword == "button") {
-      if (p.text(1) != "mode") {
-        p.error(1, "expected button mode, got '" + std::string(p.text(1)) + "'");
-      }
-      if (m.mode_button) p.error(1, "button 'mode' mapped twice");
-      m.mode_button = parse_index(p, 2, "a button");
-      p.expect_end(2, "the button index");
-    } else if (keyword == "timeout") {
+    if (keyword == "timeout") {
       if (have_timeout) p.error(0, "a second 'timeout' line");
       m.timeout_s = p.number(1);
       if (!(m.timeout_s > 0.0)) p.error(1, "expected a timeout > 0 s");

@@ -84,6 +84,34 @@ auto& axis_slot(Mapping& m, const MappingLine& line) {
   return *slot;
 }
 
+/// Parses the statements every mapping file has into `m` (with optional members kind, x, y,
+/// twist, pressure and mode_button): `device joystick|sip-n-puff` (once: `*have_device`),
+/// `axis SIGNAL …` (its slot by `axis_slot`, its value by `parse_axis(line)`) and
+/// `button mode CODE` (once; `parse_button(line)` reads the code at word 2 and the line's end).
+/// Returns false, reading nothing, for a line that starts with another keyword: the caller's own
+/// statements. Throws at the offending word as `MappingLine` does.
+template <class Mapping, class ParseAxis, class ParseButton>
+bool parse_mapping_statement(Mapping& m, const MappingLine& line, bool* have_device,
+                             ParseAxis&& parse_axis, ParseButton&& parse_button) {
+  const std::string_view keyword = line.text(0);
+  if (keyword == "device") {
+    if (*have_device) line.error(0, "a second 'device' line");
+    m.kind = parse_device_line(line);
+    *have_device = true;
+  } else if (keyword == "axis") {
+    axis_slot(m, line) = parse_axis(line);
+  } else if (keyword == "button") {
+    if (line.text(1) != "mode") {
+      line.error(1, "expected button mode, got '" + std::string(line.text(1)) + "'");
+    }
+    if (m.mode_button) line.error(1, "button 'mode' mapped twice");
+    m.mode_button = parse_button(line);
+  } else {
+    return false;
+  }
+  return true;
+}
+
 /// Checks that a parsed mapping maps what its device needs: a joystick x, y, twist and the mode
 /// button and no pressure; a sip-n-puff the pressure axis only. Throws at `end` (the file's
 /// last line) otherwise, or when the file had no device line.
