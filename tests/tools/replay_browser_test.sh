@@ -257,8 +257,11 @@ expect_error "no stored trial at cell 1, trial 5" --db "$work/sweep.db" --cell 1
   --scenario "$scenario" --set trial.time_limit_s=2
 # A stored study trial (stage two, RBII-2 at the subject's β*): its scenario is found beside the
 # study file (what-if re-runs with --set: replay_what_if_test.sh).
-study="$src/scenarios/paper/study.yaml"
-"$telos" study "$study" --subjects 1 --tasks 1 --threads 2 --progress none --no-report \
+# (A study of one novice, few trials: cheap under ASan too.)
+cp -r "$src/scenarios/paper" "$work/paper"
+cp "$src/tests/tools/one_novice_study.yaml" "$work/paper/"
+study="$work/paper/one_novice_study.yaml"
+"$telos" study "$study" --threads 2 --progress none --no-report --no-robustness \
   --out "$work/study" > /dev/null || fail "study"
 cell=$(sqlite3 "$work/study/study.db" \
   "SELECT cell FROM cells WHERE key = 'assistance.estimator' AND value = 'rbii-2' LIMIT 1")

@@ -12,29 +12,11 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
-# A copy of the paper's scenario files (one of them is changed below) and a study of one novice
-# on the joystick: training, task 1 unassisted and with RBII-1 (few trials: cheap under ASan).
+# A copy of the paper's scenario files (one of them is changed below) and beside them a study of
+# one novice on the joystick (few trials).
 cp -r "$src/scenarios/paper" "$work/paper"
-study="$work/paper/what-if-study.yaml"
-cat > "$study" << 'EOF'
-name: what-if
-seed: 7
-interfaces: [joystick]
-training:
-  scenario: "training-{interface}.yaml"
-  repetitions: 1
-tasks:
-  - {name: task1, scenario: "task1-{interface}.yaml"}
-assistance: [rbii-1]
-groups:
-  - name: novice
-    profile: novice
-    model: boltzmann
-    subjects: {joystick: 1}
-    params:
-      beta_true: {lognormal: [4.0, 0.35], range: [1.0, 12.0]}
-      magnitude_noise_sd: {normal: [0.14, 0.03], range: [0.05, 0.3]}
-EOF
+cp "$src/tests/tools/one_novice_study.yaml" "$work/paper/"
+study="$work/paper/one_novice_study.yaml"
 "$telos" study "$study" --threads 2 --progress none --no-report --no-robustness \
   --out "$work/study" > /dev/null || fail "study"
 db="$work/study/study.db"
