@@ -1,8 +1,9 @@
 # Fuzz properties of the scenario loader and the teleoperation-log reader: over their corpora in
 # every build (the paper scenarios, and the small hand-written logs beside this file), and with
 # libFuzzer in the `fuzz` preset (clang; TELOS_FUZZ=ON), bounded runs in .ci/run.
-# The log reader needs the models library only (so its fuzz build compiles less).
-set(scenario_loader_deps telos::scenarios)
+# The loader needs the loading library only and the log reader the models library only, so the
+# fuzz build compiles neither trials, experiments, replays, the hardware bridge nor the planners.
+set(scenario_loader_deps telos::scenarios_loading)
 set(teleop_log_deps telos::models)
 foreach(target scenario_loader teleop_log)
   add_executable(telos_${target}_corpus_runner ${target}_fuzz.cpp fuzz_corpus_main.cpp)
