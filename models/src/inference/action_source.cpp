@@ -1,5 +1,6 @@
 #include "telos/models/inference/action_source.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "telos/core/check.hpp"
@@ -28,11 +29,12 @@ void ActionSource::reset(std::size_t n_goals, SourceState* state) const {
 }
 
 bool ActionSource::update_mean(const StepFeatures& features, double window_s, AngleWindow* window,
-                               std::span<double> mean_out) {
-  window->evict(features.time_s, window_s);
-  if (features.action_valid) window->push(features.time_s, features.angle);
-  if (window->empty()) return false;
-  window->mean(mean_out);
+                               std::span<double> mean_out, double* min_out) {
+  double lowest = 0.0;
+  const std::span<const double> sample =
+      features.action_valid ? std::span<const double>(features.angle) : std::span<const double>();
+  if (!window->advance(features.time_s, window_s, sample, mean_out, &lowest)) return false;
+  if (min_out != nullptr) *min_out = lowest;
   return true;
 }
 
@@ -42,8 +44,24 @@ bool ActionSource::log_likelihood(const StepFeatures& features, SourceState* sta
   if (!update_mean(features, window_s_, &state->window, out)) return false;
   const double w = features.action_valid ? 1.0 : idle_weight_;
   if (w == 0.0) return false;
-  const double scale = w == 1.0 ? -beta_ : -w * beta_;
+  const double scale = action_scale(w, beta_);
   for (double& v : out) v *= scale;
+  return true;
+}
+
+bool ActionSource::fuse(const StepFeatures& features, SourceState* state, std::span<double> scratch,
+                        std::span<double> fused, bool first) const {
+  TELOS_CHECK(scratch.size() == features.size() && fused.size() == features.size(),
+              "one output per goal");
+  double lowest = 0.0;
+  const bool has = update_mean(features, window_s_, &state->window, scratch, &lowest);
+  const double w = features.action_valid ? 1.0 : idle_weight_;
+  if (!has || w == 0.0) {
+    if (first) std::fill(fused.begin(), fused.end(), 0.0);
+    return false;
+  }
+  // The means are finite and in [0, π], the scale finite and <= 0 (β >= 0).
+  fuse_scaled(scratch, lowest, action_scale(w, beta_), fused, first);
   return true;
 }
 

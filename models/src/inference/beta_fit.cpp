@@ -50,8 +50,11 @@ void BetaObjective::add_step(const StepFeatures& features, std::size_t true_goal
     m = std::max(m, proximity_[base + g]);
   }
   for (std::size_t g = 0; g < n_; ++g) proximity_[base + g] -= m;
-  const bool has = ActionSource::update_mean(features, config_.window_s, &window_, mean_scratch_);
+  double lowest = 0.0;
+  const bool has =
+      ActionSource::update_mean(features, config_.window_s, &window_, mean_scratch_, &lowest);
   mean_angle_.insert(mean_angle_.end(), mean_scratch_.begin(), mean_scratch_.end());
+  lowest_mean_.push_back(lowest);
   // An idle step's stale window counts with weight w, as in ActionSource (0: not at all).
   const double w = features.action_valid ? 1.0 : config_.idle_action_weight;
   has_action_.push_back(has && w > 0.0 ? 1 : 0);
@@ -67,7 +70,6 @@ double BetaObjective::mean_log_loss(double beta) const {
   TELOS_CHECK(std::isfinite(beta) && beta >= 0.0, "beta >= 0");
   Belief belief(n_);
   std::vector<double> fused(n_);
-  std::vector<double> action(n_);
   double total = 0.0;
   std::size_t trajectories = 0;
   for (std::size_t t = 0; t < starts_.size(); ++t) {
@@ -76,15 +78,17 @@ double BetaObjective::mean_log_loss(double beta) const {
     if (end == begin) continue;
     double loss = 0.0;
     for (std::size_t i = begin; i < end; ++i) {
-      const double* prox = &proximity_[i * n_];
-      std::copy_n(prox, n_, fused.begin());
+      const std::span<const double> prox(&proximity_[i * n_], n_);
+      std::span<const double> evidence = prox;  // without an action: the proximity alone
       if (has_action_[i] != 0) {
-        const double* mean = &mean_angle_[i * n_];
-        const double scale = action_weight_[i] == 1.0 ? -beta : -action_weight_[i] * beta;
-        for (std::size_t g = 0; g < n_; ++g) action[g] = mean[g] * scale;
-        fuse_log_likelihood(action, fused);
+        // As ActionSource::fuse: the largest of scale · ā is scale · min ā (scale <= 0).
+        const double scale = ActionSource::action_scale(action_weight_[i], beta);
+        std::copy(prox.begin(), prox.end(), fused.begin());
+        fuse_scaled(std::span<const double>(&mean_angle_[i * n_], n_), lowest_mean_[i], scale,
+                    fused, false);
+        evidence = fused;
       }
-      rbii_update(fused, step_delta_[i], log_prior_, i == begin, &belief);
+      rbii_update(evidence, step_delta_[i], log_prior_, i == begin, &belief);
       loss += step_log_loss(belief.probability(true_goal_[i]));
     }
     total += loss / static_cast<double>(end - begin);

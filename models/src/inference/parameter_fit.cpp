@@ -129,8 +129,12 @@ void LogLossObjective::add_log(std::vector<StepFeatures> features,
   for (std::size_t i = 0; i < log.features.size(); ++i) {
     TELOS_CHECK(log.features[i].size() == n_ && log.true_goal[i] < n_,
                 "one feature per goal, goal in range");
-    const bool has = ActionSource::update_mean(log.features[i], base_.window_s, &window, mean);
+    double lowest = 0.0;
+    const bool has =
+        ActionSource::update_mean(log.features[i], base_.window_s, &window, mean, &lowest);
     log.mean_angle.insert(log.mean_angle.end(), mean.begin(), mean.end());
+    log.lowest_mean.push_back(lowest);
+    log.lowest_distance.push_back(lowest_if_finite(log.features[i].distance));
     log.has_action.push_back(has ? 1 : 0);
   }
   logs_.push_back(std::move(log));
@@ -148,21 +152,29 @@ double LogLossObjective::log_loss(const Log& log, const InferenceConfig& config)
   double loss = 0.0;
   for (std::size_t i = 0; i < log.features.size(); ++i) {
     const StepFeatures& f = log.features[i];
-    for (std::size_t g = 0; g < n_; ++g) fused[g] = -config.kappa * f.distance[g];
-    shift_to_zero_max(fused);
+    // As ProximitySource::fuse and ActionSource::fuse (the largest of scale · x is
+    // scale · min x for scale <= 0), with the minima cached per step.
+    const double proximity_scale = -config.kappa;
+    if (std::isfinite(log.lowest_distance[i] * proximity_scale)) {
+      fuse_scaled(f.distance, log.lowest_distance[i], proximity_scale, fused, true);
+    } else {
+      for (std::size_t g = 0; g < n_; ++g) fused[g] = -config.kappa * f.distance[g];
+      shift_to_zero_max(fused);
+    }
     bool has = false;
+    double lowest = 0.0;
+    std::span<const double> mean = action;
     if (cached_window) {
       has = log.has_action[i] != 0;
-      if (has) std::copy_n(&log.mean_angle[i * n_], n_, action.begin());
+      mean = std::span<const double>(&log.mean_angle[i * n_], n_);
+      lowest = log.lowest_mean[i];
     } else {
-      has = ActionSource::update_mean(f, config.window_s, &window, action);
+      has = ActionSource::update_mean(f, config.window_s, &window, action, &lowest);
     }
     // As ActionSource: an idle step's stale window counts with weight w (0: not at all).
     const double w = f.action_valid ? 1.0 : config.idle_action_weight;
     if (has && w > 0.0) {
-      const double scale = w == 1.0 ? -config.beta : -w * config.beta;
-      for (double& a : action) a *= scale;
-      fuse_log_likelihood(action, fused);
+      fuse_scaled(mean, lowest, ActionSource::action_scale(w, config.beta), fused, false);
     }
     if (config.progress_beta > 0.0 && ProgressSource::values(f, config.progress_beta, action)) {
       fuse_log_likelihood(action, fused);

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "telos/core/check.hpp"
+#include "telos/models/inference/transition.hpp"
 
 namespace telos::models {
 
@@ -16,6 +17,19 @@ bool ProximitySource::log_likelihood(const StepFeatures& features, SourceState* 
                                      std::span<double> out) const {
   TELOS_CHECK(out.size() == features.size(), "one output per goal");
   for (std::size_t g = 0; g < out.size(); ++g) out[g] = -kappa_ * features.distance[g];
+  return true;
+}
+
+bool ProximitySource::fuse(const StepFeatures& features, SourceState* state,
+                           std::span<double> scratch, std::span<double> fused, bool first) const {
+  TELOS_CHECK(fused.size() == features.size(), "one output per goal");
+  const std::span<const double> d = features.distance;
+  const double lowest = lowest_if_finite(d);
+  const double scale = -kappa_;
+  if (!std::isfinite(lowest * scale)) {
+    return ObservationSource::fuse(features, state, scratch, fused, first);  // checks and -inf
+  }
+  fuse_scaled(d, lowest, scale, fused, first);
   return true;
 }
 

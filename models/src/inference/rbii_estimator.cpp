@@ -34,21 +34,12 @@ void RbiiEstimator::reset(std::size_t n_goals, EstimatorState* state) const {
 void RbiiEstimator::step(const StepFeatures& features, EstimatorState* state) const {
   const std::size_t n = features.size();
   TELOS_CHECK(state->belief.size() == n && state->fused.size() == n &&
-                  state->sources.size() == sources_.size(),
+                  state->source_out.size() == n && state->sources.size() == sources_.size(),
               "state reset for this estimator and goal count");
   if (sources_.empty()) std::fill(state->fused.begin(), state->fused.end(), 0.0);
   for (std::size_t i = 0; i < sources_.size(); ++i) {
-    // The first source may write the fused vector directly: 0 + x is x.
-    const std::span<double> out = i == 0 ? std::span<double>(state->fused) : state->source_out;
-    if (!sources_[i]->log_likelihood(features, &state->sources[i], out)) {
-      if (i == 0) std::fill(state->fused.begin(), state->fused.end(), 0.0);
-      continue;
-    }
-    if (i == 0) {
-      shift_to_zero_max(state->fused);
-    } else {
-      fuse_log_likelihood(state->source_out, state->fused);
-    }
+    // The first source writes the fused vector directly: 0 + x is x.
+    sources_[i]->fuse(features, &state->sources[i], state->source_out, state->fused, i == 0);
   }
   const double delta = state->started ? config_.step_delta(n, features.time_s - state->last_time_s,
                                                            features.action_valid)

@@ -91,11 +91,43 @@ void rbii_update(std::span<const double> fused, double delta, std::span<const do
   const std::size_t n = belief->size();
   TELOS_CHECK(fused.size() == n && log_prior.size() == n, "one entry per goal");
   const auto l = belief->mutable_log_values();
-  if (first) {
-    std::copy(log_prior.begin(), log_prior.end(), l.begin());
-  } else {
-    predict_transition(*belief, delta, l);
+  const double nd = static_cast<double>(n);
+  const double c = n > 1 ? delta / (nd - 1.0) : 0.0;
+  // The usual steps in one pass: the prediction (or the prior) plus the evidence, and their
+  // maximum. The same arithmetic, element by element, as predict_transition and the sum below;
+  // the probabilities it reads are not changed before `normalise_with_max`.
+  if (first || (n > 1 && delta > 0.0 && c >= kSmallestLinearFloor)) {
+    double m = kNegInf;
+    if (first) {
+      for (std::size_t i = 0; i < n; ++i) {
+        const double v = log_prior[i] + fused[i];
+        l[i] = v;
+        m = v > m ? v : m;
+      }
+    } else {
+      TELOS_CHECK(delta <= (nd - 1.0) / nd * (1.0 + 1e-15), "delta out of range");
+      const double a = std::max(0.0, 1.0 - delta * nd / (nd - 1.0));
+      const auto probs = belief->probabilities();
+      for (std::size_t i = 0; i < n; ++i) {
+        const double v = std::log(a * probs[i] + c) + fused[i];
+        l[i] = v;
+        m = v > m ? v : m;
+      }
+    }
+    if (m != kNegInf) {
+      belief->normalise_with_max(m);  // m is the maximum of the sums just stored
+      return;
+    }
+    // Evidence that rules out every goal the prediction allows is ignored for this step.
+    if (first) {
+      std::copy(log_prior.begin(), log_prior.end(), l.begin());
+    } else {
+      predict_transition(*belief, delta, l);  // the linear form reads only the probabilities
+    }
+    belief->normalise();
+    return;
   }
+  predict_transition(*belief, delta, l);
   double m = kNegInf;
   for (std::size_t i = 0; i < n; ++i) {
     const double v = l[i] + fused[i];

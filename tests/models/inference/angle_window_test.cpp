@@ -1,16 +1,47 @@
 #include "telos/models/inference/angle_window.hpp"
 
 #include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
 
 #include <algorithm>
 #include <cstdint>
 #include <numbers>
 #include <vector>
 
+#include "models/inference/reference_rbii.hpp"
 #include "telos/models/inference/step_features.hpp"
 
 namespace telos::models {
 namespace {
+
+// One `advance` is `evict`, `push` (with a sample) and `mean`: the same window, bit for bit the
+// same means and the smallest of them, whether no sample, one or several leave, at idle steps,
+// and when the ring must grow.
+RC_GTEST_PROP(AngleWindow, AdvanceIsEvictPushAndMean, ()) {
+  const auto n = *rc::gen::inRange<std::size_t>(1, 9);
+  const auto capacity = *rc::gen::inRange<std::size_t>(1, 24);
+  AngleWindow fast;
+  AngleWindow slow;
+  fast.reset(n, capacity);
+  slow.reset(n, capacity);
+  std::vector<double> fast_mean(n), slow_mean(n);
+  for (const StepFeatures& f :
+       testing::gen_step_features(n, *rc::gen::inRange<std::size_t>(1, 80))) {
+    const std::span<const double> sample =
+        f.action_valid ? std::span<const double>(f.angle) : std::span<const double>();
+    double lowest = -1.0;
+    const bool has = fast.advance(f.time_s, 2.0, sample, fast_mean, &lowest);
+    slow.evict(f.time_s, 2.0);
+    if (f.action_valid) slow.push(f.time_s, f.angle);
+    RC_ASSERT(has == !slow.empty());
+    RC_ASSERT(fast == slow);
+    if (!has) continue;
+    const double slow_lowest = slow.mean(slow_mean);
+    RC_ASSERT(testing::same_bits(fast_mean, slow_mean));
+    RC_ASSERT(lowest == slow_lowest);
+    RC_ASSERT(lowest == *std::min_element(slow_mean.begin(), slow_mean.end()));
+  }
+}
 
 TEST(AngleWindow, MeansTheSamplesOfTheLastWindow) {
   AngleWindow w;

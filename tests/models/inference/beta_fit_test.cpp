@@ -1,9 +1,13 @@
 #include "telos/models/inference/beta_fit.hpp"
 
 #include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
+#include "models/inference/reference_rbii.hpp"
 #include "models/inference/synthetic_log.hpp"
 #include "telos/models/inference/estimator_bank.hpp"
 #include "telos/models/metrics/estimator_metrics.hpp"
@@ -68,6 +72,37 @@ TEST(BetaObjective, EqualsTheRbii2EstimatorsMeanLogLoss) {
       total += *compute_metrics(records, c.delta1, true).log_loss;
     }
     EXPECT_EQ(obj.mean_log_loss(beta), total / 6.0) << "beta " << beta;
+  }
+}
+
+// The objective, which caches everything but β's arithmetic, gives bit for bit the mean
+// log-loss of RBII-2 fused and updated step by step, on random logs (irregular times, idle
+// steps, an emptied window) and random β, κ, Δ and idle weight.
+RC_GTEST_PROP(BetaObjective, EqualsTheStepByStepRbii2BitForBit, ()) {
+  const auto n = *rc::gen::inRange<std::size_t>(1, 7);
+  InferenceConfig config;
+  config.kappa = *rc::gen::element(0.0, 2.0, 37.5);
+  config.idle_action_weight = *rc::gen::element(0.0, 0.5, 1.0);
+  config.delta = *rc::gen::element(0.0, 0.2, 1.0) * (n - 1.0) / n;
+  BetaObjective objective(config, n);
+  std::vector<std::vector<StepFeatures>> features;
+  std::vector<std::vector<std::size_t>> labels;
+  const auto logs = *rc::gen::inRange<std::size_t>(1, 4);
+  for (std::size_t k = 0; k < logs; ++k) {
+    features.push_back(testing::gen_step_features(n, *rc::gen::inRange<std::size_t>(1, 50)));
+    labels.emplace_back();
+    objective.begin_trajectory();
+    for (const StepFeatures& f : features.back()) {
+      labels.back().push_back(*rc::gen::inRange<std::size_t>(0, n));
+      objective.add_step(f, labels.back().back());
+    }
+  }
+  for (const double beta : {0.0, *rc::gen::inRange(0, 20001) / 1000.0}) {
+    InferenceConfig c = config;
+    c.beta = beta;
+    const double expected = testing::reference_mean_log_loss(c, n, features, labels);
+    RC_ASSERT(std::bit_cast<std::uint64_t>(objective.mean_log_loss(beta)) ==
+              std::bit_cast<std::uint64_t>(expected));
   }
 }
 

@@ -1,11 +1,15 @@
 #include "telos/models/inference/parameter_fit.hpp"
 
 #include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <string>
 #include <vector>
 
+#include "models/inference/reference_rbii.hpp"
 #include "models/inference/synthetic_log.hpp"
 #include "telos/core/input_error.hpp"
 #include "telos/models/inference/rbii_estimator.hpp"
@@ -126,6 +130,37 @@ TEST(LogLossObjective, EqualsTheRbii2EstimatorsMeanLogLoss) {
 
 // The median aggregate: the middle log's loss for an odd count, the mean of the two middle
 // ones for an even count; each log's own loss is the estimator's.
+// The objective's RBII-2 loop (minima of the distances and of the window's means cached per
+// step) gives bit for bit the mean log-loss of RBII-2 fused and updated step by step, for random
+// logs and random β, κ, idle weight and window (the cached window and another).
+RC_GTEST_PROP(LogLossObjective, EqualsTheStepByStepRbii2BitForBit, ()) {
+  const auto n = *rc::gen::inRange<std::size_t>(1, 7);
+  InferenceConfig base;
+  base.delta = *rc::gen::element(0.0, 0.2, 1.0) * (n - 1.0) / n;
+  LogLossObjective objective(base, n);
+  std::vector<std::vector<StepFeatures>> features;
+  std::vector<std::vector<std::size_t>> labels;
+  const auto logs = *rc::gen::inRange<std::size_t>(1, 4);
+  std::vector<std::size_t> all;
+  for (std::size_t k = 0; k < logs; ++k) {
+    features.push_back(testing::gen_step_features(n, *rc::gen::inRange<std::size_t>(1, 50)));
+    labels.emplace_back();
+    for (std::size_t i = 0; i < features.back().size(); ++i) {
+      labels.back().push_back(*rc::gen::inRange<std::size_t>(0, n));
+    }
+    objective.add_log(features.back(), labels.back());
+    all.push_back(k);
+  }
+  InferenceConfig c = base;
+  c.beta = *rc::gen::inRange(0, 20001) / 1000.0;
+  c.kappa = *rc::gen::element(0.0, 2.0, 37.5);
+  c.idle_action_weight = *rc::gen::element(0.0, 0.5, 1.0);
+  c.window_s = *rc::gen::element(2.0, 2.0, 0.7);
+  const double expected = testing::reference_mean_log_loss(c, n, features, labels);
+  RC_ASSERT(std::bit_cast<std::uint64_t>(objective.mean_log_loss(c, all)) ==
+            std::bit_cast<std::uint64_t>(expected));
+}
+
 TEST(LogLossObjective, MedianAggregateTakesTheMiddleLogs) {
   const auto data = logs(4, 0, 0, 20);
   LogLossObjective obj = objective_of(data, InferenceConfig{});

@@ -9,8 +9,13 @@
 #include <numeric>
 #include <vector>
 
+#include "models/inference/reference_rbii.hpp"
 #include "telos/core/random_stream.hpp"
+#include "telos/models/inference/action_source.hpp"
 #include "telos/models/inference/belief.hpp"
+#include "telos/models/inference/progress_source.hpp"
+#include "telos/models/inference/proximity_source.hpp"
+#include "telos/models/inference/rbii_estimator.hpp"
 #include "telos/models/inference/transition.hpp"
 
 namespace telos::models {
@@ -235,6 +240,88 @@ RC_GTEST_PROP(Belief, ConfidenceIsInUnitIntervalAndOneExactlyWhenOneGoalHoldsAll
   RC_ASSERT((c == 1.0) == (nonzero == 1));
   for (std::size_t g = 0; g < n; ++g) RC_ASSERT(b.probability(g) <= top);
   for (std::size_t g = 0; g < b.map_index(); ++g) RC_ASSERT(b.probability(g) < top);
+}
+
+// The one-pass update (the prediction, the evidence and their maximum in one loop) gives the
+// bits of the step-by-step form, on every path: the first step, the linear prediction, Δ = 0,
+// one goal, a prediction below the linear form's floor (Δ = 1e-300) and evidence that rules
+// out every goal.
+RC_GTEST_PROP(RbiiUpdate, OnePassEqualsTheStepByStepFormBitForBit, ()) {
+  const std::size_t n = gen_n();
+  const Belief start = gen_belief(n);
+  const bool first = *rc::gen::arbitrary<bool>();
+  const double delta = *rc::gen::weightedOneOf<double>(
+      {{1, rc::gen::just(1e-300)}, {4, rc::gen::just(gen_delta(n))}});
+  std::vector<double> fused = gen_source(n);
+  if (*rc::gen::weightedOneOf<bool>({{1, rc::gen::just(true)}, {5, rc::gen::just(false)}})) {
+    std::fill(fused.begin(), fused.end(), kNegInf);  // rules out every goal
+  }
+  const Belief prior_belief = gen_belief(n);
+  const std::vector<double> prior(prior_belief.log_values().begin(),
+                                  prior_belief.log_values().end());
+  Belief fast = start;
+  Belief slow = start;
+  rbii_update(fused, n == 1 ? 0.0 : delta, prior, first, &fast);
+  testing::reference_rbii_update(fused, n == 1 ? 0.0 : delta, prior, first, &slow);
+  RC_ASSERT(testing::same_bits(fast.log_values(), slow.log_values()));
+  RC_ASSERT(testing::same_bits(fast.probabilities(), slow.probabilities()));
+}
+
+// Every source's one-pass fusion gives the bits of the general one (`log_likelihood`, then
+// `shift_to_zero_max` or `fuse_log_likelihood`), as the first source and as a later one, over a
+// run of random steps (so the action window fills, empties and is read at idle steps).
+RC_GTEST_PROP(ObservationSource, FuseEqualsTheGeneralFusionBitForBit, ()) {
+  const std::size_t n = gen_n();
+  const double kappa = *rc::gen::element(0.0, 2.0, 37.5);
+  const double beta = *rc::gen::element(0.0, 1.0, 4.5, 20.0);
+  const double idle_weight = *rc::gen::element(0.0, 0.5, 1.0);
+  const ProximitySource proximity(kappa);
+  const ActionSource action(beta, 2.0, expected_window_samples(2.0, 10.0), idle_weight);
+  const ProgressSource progress(3.0);
+  const std::vector<const ObservationSource*> sources = {&proximity, &action, &progress};
+  const auto steps = testing::gen_step_features(n, *rc::gen::inRange<std::size_t>(1, 60));
+  const bool first = *rc::gen::arbitrary<bool>();
+  std::vector<SourceState> fast_state(3), slow_state(3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    sources[i]->reset(n, &fast_state[i]);
+    sources[i]->reset(n, &slow_state[i]);
+  }
+  std::vector<double> scratch(n), slow_scratch(n);
+  for (const StepFeatures& f : steps) {
+    const std::vector<double> before = gen_source(n);
+    for (std::size_t i = 0; i < 3; ++i) {
+      std::vector<double> fast_fused = before;
+      std::vector<double> slow_fused = before;
+      const bool a = sources[i]->fuse(f, &fast_state[i], scratch, fast_fused, first);
+      const bool b =
+          sources[i]->ObservationSource::fuse(f, &slow_state[i], slow_scratch, slow_fused, first);
+      RC_ASSERT(a == b);
+      RC_ASSERT(testing::same_bits(fast_fused, slow_fused));
+      RC_ASSERT(fast_state[i] == slow_state[i]);
+    }
+  }
+}
+
+// RBII-2 through its sources' one-pass fusions and the one-pass update gives, step by step, the
+// bits of the step-by-step reference.
+RC_GTEST_PROP(RbiiEstimator, Rbii2EqualsTheStepByStepReferenceBitForBit, ()) {
+  const std::size_t n = gen_n();
+  InferenceConfig c;
+  c.beta = *rc::gen::element(0.0, 1.0, 4.5, 20.0);
+  c.kappa = *rc::gen::element(0.0, 2.0, 37.5);
+  c.idle_action_weight = *rc::gen::element(0.0, 0.5, 1.0);
+  c.delta = n == 1 ? 0.0 : gen_delta(n);
+  const RbiiEstimator rbii2 = make_rbii2(c);
+  testing::ReferenceRbii2 reference(c, n);
+  EstimatorState s;
+  rbii2.reset(n, &s);
+  for (const StepFeatures& f :
+       testing::gen_step_features(n, *rc::gen::inRange<std::size_t>(1, 60))) {
+    rbii2.step(f, &s);
+    reference.step(f);
+    RC_ASSERT(testing::same_bits(s.belief.log_values(), reference.belief().log_values()));
+    RC_ASSERT(testing::same_bits(s.belief.probabilities(), reference.belief().probabilities()));
+  }
 }
 
 TEST(Belief, OneGoalHoldingAllMassHasConfidenceOne) {

@@ -21,11 +21,19 @@ class ActionSource final : public ObservationSource {
   void reset(std::size_t n_goals, SourceState* state) const override;
   [[nodiscard]] bool log_likelihood(const StepFeatures& features, SourceState* state,
                                     std::span<double> out) const override;
+  /// The fusion in two passes (the window's mean, then `fuse_scaled`): the largest of `−w β ā(g)`
+  /// is `−w β min ā`.
+  bool fuse(const StepFeatures& features, SourceState* state, std::span<double> scratch,
+            std::span<double> fused, bool first) const override;
 
-  /// Advances the window by one step and writes ā(g) into `mean_out`; false when the window is
-  /// empty. The β-free half of `log_likelihood`, shared with β fitting.
+  /// Advances the window by one step and writes ā(g) into `mean_out` (and min_g ā(g) into
+  /// `*min_out` when given); false when the window is empty. The β-free half of
+  /// `log_likelihood`, shared with β fitting.
   static bool update_mean(const StepFeatures& features, double window_s, AngleWindow* window,
-                          std::span<double> mean_out);
+                          std::span<double> mean_out, double* min_out = nullptr);
+  /// The scale of `log P(u_h | g) = scale · ā(g)` at a step whose observation has weight `w`
+  /// (1 with a sample of its own, else the idle weight): −β, or −w β when w ≠ 1.
+  static double action_scale(double w, double beta) { return w == 1.0 ? -beta : -w * beta; }
 
  private:
   double beta_;

@@ -29,8 +29,15 @@ class AngleWindow {
   /// Allocates only when the window already holds `capacity` samples (the capacity doubles).
   /// @pre t is not earlier than the newest sample; angles.size() == goal count.
   void push(double t, std::span<const double> angles);
-  /// Writes the mean angle per goal. @pre !empty().
-  void mean(std::span<double> out) const;
+  /// Writes the mean angle per goal and returns the smallest of them. @pre !empty().
+  double mean(std::span<double> out) const;
+  /// One step of the moving average: `evict(t, window_s)`, then `push(t, angles)` unless
+  /// `angles` is empty, then, unless the window is empty, `mean(out)` with the smallest mean in
+  /// `*lowest`. Returns false when the window is empty. The same sums and means as the three
+  /// calls (fixed-point sums are exact in any order), in one pass over the goals when at most
+  /// one sample leaves. @pre as for the three calls; out.size() == goal count.
+  bool advance(double t, double window_s, std::span<const double> angles, std::span<double> out,
+               double* lowest);
 
   [[nodiscard]] bool empty() const { return count_ == 0; }
   [[nodiscard]] std::size_t count() const { return count_; }

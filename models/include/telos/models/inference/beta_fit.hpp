@@ -43,8 +43,9 @@ class BetaObjective {
   std::vector<std::size_t> starts_;  // first step of each trajectory
   AngleWindow window_;               // the current trajectory's moving average
   std::vector<double> mean_scratch_;
-  std::vector<double> proximity_;   // per step, n values: −κ θ^d shifted to max 0
-  std::vector<double> mean_angle_;  // per step, n values: ā(g), when has_action_
+  std::vector<double> proximity_;    // per step, n values: −κ θ^d shifted to max 0
+  std::vector<double> mean_angle_;   // per step, n values: ā(g), when has_action_
+  std::vector<double> lowest_mean_;  // per step: min_g ā(g), when has_action_
   std::vector<char> has_action_;
   std::vector<double> action_weight_;  // per step: the action's weight (1, or the idle weight)
   std::vector<double> step_delta_;     // per step: Δ of the transition into it (0 at a first step)

@@ -1,11 +1,13 @@
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <span>
 #include <string_view>
 
 #include "telos/models/inference/angle_window.hpp"
 #include "telos/models/inference/step_features.hpp"
+#include "telos/models/inference/transition.hpp"
 
 namespace telos::models {
 
@@ -34,6 +36,26 @@ class ObservationSource {
   /// @pre `out.size() == features.size()`; `state` was reset for that many goals.
   [[nodiscard]] virtual bool log_likelihood(const StepFeatures& features, SourceState* state,
                                             std::span<double> out) const = 0;
+  /// One source's part of the fusion of Eq. 4 (`RbiiEstimator`): the log-likelihoods shifted so
+  /// that their largest entry is 0, added to `fused`, or written into it when the source is the
+  /// `first` (a first source without an observation writes zeros). Returns false when the source
+  /// contributes nothing. The default goes through `log_likelihood` (into `scratch`, or into
+  /// `fused` when first) and `fuse_log_likelihood` / `shift_to_zero_max`; a source may override
+  /// it with fewer passes that give the same bits. @pre as for `log_likelihood`, and
+  /// `scratch.size() == fused.size() == features.size()`.
+  virtual bool fuse(const StepFeatures& features, SourceState* state, std::span<double> scratch,
+                    std::span<double> fused, bool first) const {
+    if (first) {
+      if (!log_likelihood(features, state, fused)) {
+        std::fill(fused.begin(), fused.end(), 0.0);
+        return false;
+      }
+      shift_to_zero_max(fused);
+      return true;
+    }
+    if (!log_likelihood(features, state, scratch)) return false;
+    return fuse_log_likelihood(scratch, fused);
+  }
 };
 
 }  // namespace telos::models

@@ -64,11 +64,11 @@ enum class LossAggregate : std::uint8_t {
 
 /// Labelled logs and one estimator's mean log-loss over any subset of them for any
 /// configuration (docs/model.md, `telos fit`: the β fit generalised to several parameters and
-/// to every probabilistic estimator; RBII-2 by default). The β-, κ- and Δ-free features of every step are computed
-/// once. For RBII-2 an evaluation redoes the moving average only when the window differs from
-/// the one the logs were added with; the other estimators are run step by step. An evaluation
-/// gives bit for bit the log-loss the estimator of an `EstimatorBank` with that configuration
-/// gives.
+/// to every probabilistic estimator; RBII-2 by default). The β-, κ- and Δ-free features of every
+/// step are computed once. For RBII-2 an evaluation redoes the moving average only when the window
+/// differs from the one the logs were added with; the other estimators are run step by step. An
+/// evaluation gives bit for bit the log-loss the estimator of an `EstimatorBank` with that
+/// configuration gives.
 class LogLossObjective {
  public:
   /// `base` gives every parameter that is not varied; it must be valid for `n_goals` (throws
@@ -101,7 +101,9 @@ class LogLossObjective {
   struct Log {
     std::vector<StepFeatures> features;
     std::vector<std::size_t> true_goal;
-    std::vector<double> mean_angle;  // per step, n values: ā(g) under the base window
+    std::vector<double> mean_angle;       // per step, n values: ā(g) under the base window
+    std::vector<double> lowest_mean;      // per step: min_g ā(g), when has_action
+    std::vector<double> lowest_distance;  // per step: min_g θ^d(g), NaN if one is not finite
     std::vector<char> has_action;
   };
   [[nodiscard]] double log_loss(const Log& log, const InferenceConfig& config) const;

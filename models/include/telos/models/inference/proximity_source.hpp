@@ -14,6 +14,9 @@ class ProximitySource final : public ObservationSource {
   void reset(std::size_t n_goals, SourceState* state) const override;
   [[nodiscard]] bool log_likelihood(const StepFeatures& features, SourceState* state,
                                     std::span<double> out) const override;
+  /// The fusion in one pass: the largest of `−κ θ^d(g)` is `−κ min θ^d` (`fuse_scaled`).
+  bool fuse(const StepFeatures& features, SourceState* state, std::span<double> scratch,
+            std::span<double> fused, bool first) const override;
 
  private:
   double kappa_;

@@ -1,7 +1,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstddef>
+#include <limits>
 #include <span>
 
 #include "telos/models/inference/belief.hpp"
@@ -31,6 +33,35 @@ void predict_transition(const Belief& belief, double delta, std::span<double> lo
 /// A source whose entries are all `-inf` contributes nothing and the call returns false.
 /// @pre no entry of `source` is NaN or `+inf` (aborts); equal sizes.
 bool fuse_log_likelihood(std::span<const double> source, std::span<double> fused);
+
+/// `fuse_log_likelihood` for a source whose log-likelihoods are `scale · x(g)` with `scale <= 0`
+/// and `x_min = min_g x(g)` known: `fused(g) += scale · x(g) − scale · x_min` (when `first`,
+/// `fused(g) = …` instead, as `shift_to_zero_max` of a first source). Rounding is monotone, so
+/// `scale · x_min` is exactly the largest of the rounded `scale · x(g)`: one pass gives bit for
+/// bit what the general fusion gives. @pre x finite and non-empty, `x_min` its minimum, `scale`
+/// finite and <= 0 (−0 included), `scale · x_min` finite; equal sizes.
+inline void fuse_scaled(std::span<const double> x, double x_min, double scale,
+                        std::span<double> fused, bool first) {
+  const double m = x_min * scale;
+  const std::size_t n = x.size();
+  if (first) {
+    for (std::size_t i = 0; i < n; ++i) fused[i] = x[i] * scale - m;
+  } else {
+    for (std::size_t i = 0; i < n; ++i) fused[i] += x[i] * scale - m;
+  }
+}
+
+/// The smallest of `values` when every one is finite, else NaN (`fuse_scaled` then does not
+/// apply: the general fusion handles `-inf` and rejects NaN). @pre values non-empty.
+inline double lowest_if_finite(std::span<const double> values) {
+  double lowest = std::numeric_limits<double>::infinity();
+  double sum = 0.0;  // not finite when some value is NaN or infinite (or they overflow)
+  for (const double v : values) {
+    lowest = v < lowest ? v : lowest;
+    sum += v;
+  }
+  return std::isfinite(sum) ? lowest : std::numeric_limits<double>::quiet_NaN();
+}
 
 /// `values − max(values)` in place (the fusion of a single source into zeros); all `-inf` are
 /// replaced by 0 (no information). @pre no NaN or `+inf`.
