@@ -22,6 +22,7 @@ void Belief::set_uniform() {
   const double n = static_cast<double>(log_.size());
   std::fill(log_.begin(), log_.end(), -std::log(n));
   std::fill(prob_.begin(), prob_.end(), 1.0 / n);
+  update_decision();
 }
 
 void Belief::normalise() {
@@ -47,10 +48,16 @@ void Belief::normalise_with_max(double max_log) {
   // m first keeps the logs exact near the maximum even when m is large (1e6).
   const double log_s = std::log(s);
   const double inv = 1.0 / s;
-  for (std::size_t i = 0; i < n; ++i) {
+  log_[0] = (log_[0] - m) - log_s;
+  prob_[0] *= inv;
+  DecisionScan scan;
+  scan.top = prob_[0];
+  for (std::size_t i = 1; i < n; ++i) {
     log_[i] = (log_[i] - m) - log_s;
     prob_[i] *= inv;
+    scan.add(i, prob_[i]);
   }
+  decision_ = finish(scan);
 }
 
 void Belief::assign_log(std::span<const double> logs) {
@@ -76,27 +83,21 @@ void Belief::assign_weights(std::span<const double> weights) {
     log_[i] =
         weights[i] > 0.0 ? std::log(weights[i]) - log_s : -std::numeric_limits<double>::infinity();
   }
+  update_decision();
 }
 
-Belief::Decision Belief::decide() const {
-  // One pass: the best so far (ties keep the lower index) and the best of the others.
-  std::size_t best = 0;
-  double top = prob_[0];
-  double second = 0.0;
-  for (std::size_t i = 1; i < prob_.size(); ++i) {
-    const double p = prob_[i];
-    if (p > top) {
-      second = top;
-      top = p;
-      best = i;
-    } else if (p > second) {
-      second = p;
-    }
-  }
+Belief::Decision Belief::finish(const DecisionScan& scan) const {
   if (prob_.size() == 1) return {0, 1.0};
-  const double c = std::clamp(top - second, 0.0, 1.0);
+  const double c = std::clamp(scan.top - scan.second, 0.0, 1.0);
   // 1 only when every other goal has probability 0 exactly (1 − 1e−17 would round to 1).
-  return {best, second > 0.0 ? std::min(c, std::nextafter(1.0, 0.0)) : c};
+  return {scan.best, scan.second > 0.0 ? std::min(c, std::nextafter(1.0, 0.0)) : c};
+}
+
+void Belief::update_decision() {
+  DecisionScan scan;
+  scan.top = prob_[0];
+  for (std::size_t i = 1; i < prob_.size(); ++i) scan.add(i, prob_[i]);
+  decision_ = finish(scan);
 }
 
 std::size_t Belief::map_index() const { return decide().map; }

@@ -149,6 +149,19 @@ double LogLossObjective::log_loss(const Log& log, const InferenceConfig& config)
   Belief belief(n_);
   std::vector<double> fused(n_);
   std::vector<double> action(n_);
+  // Δ is a function of the step's length and whether it has a command: a log's steps mostly
+  // repeat the last step's, so a switch rate's expm1 is taken once per change.
+  double last_dt = std::numeric_limits<double>::quiet_NaN();
+  bool last_commanded = false;
+  double last_delta = 0.0;
+  const auto step_delta = [&](double dt, bool commanded) {
+    if (dt != last_dt || commanded != last_commanded) {
+      last_delta = config.step_delta(n_, dt, commanded);
+      last_dt = dt;
+      last_commanded = commanded;
+    }
+    return last_delta;
+  };
   double loss = 0.0;
   for (std::size_t i = 0; i < log.features.size(); ++i) {
     const StepFeatures& f = log.features[i];
@@ -180,7 +193,7 @@ double LogLossObjective::log_loss(const Log& log, const InferenceConfig& config)
       fuse_log_likelihood(action, fused);
     }
     const double delta =
-        i == 0 ? 0.0 : config.step_delta(n_, f.time_s - log.features[i - 1].time_s, f.action_valid);
+        i == 0 ? 0.0 : step_delta(f.time_s - log.features[i - 1].time_s, f.action_valid);
     rbii_update(fused, delta, log_prior_, i == 0, &belief);
     loss += step_log_loss(belief.probability(log.true_goal[i]));
   }

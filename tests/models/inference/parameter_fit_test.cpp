@@ -132,7 +132,8 @@ TEST(LogLossObjective, EqualsTheRbii2EstimatorsMeanLogLoss) {
 // ones for an even count; each log's own loss is the estimator's.
 // The objective's RBII-2 loop (minima of the distances and of the window's means cached per
 // step) gives bit for bit the mean log-loss of RBII-2 fused and updated step by step, for random
-// logs and random β, κ, idle weight and window (the cached window and another).
+// logs and random β, κ, idle weight, window (the cached window and another) and Δ or switch rate
+// (whose Δ the loop computes once per change of the step's length).
 RC_GTEST_PROP(LogLossObjective, EqualsTheStepByStepRbii2BitForBit, ()) {
   const auto n = *rc::gen::inRange<std::size_t>(1, 7);
   InferenceConfig base;
@@ -156,6 +157,8 @@ RC_GTEST_PROP(LogLossObjective, EqualsTheStepByStepRbii2BitForBit, ()) {
   c.kappa = *rc::gen::element(0.0, 2.0, 37.5);
   c.idle_action_weight = *rc::gen::element(0.0, 0.5, 1.0);
   c.window_s = *rc::gen::element(2.0, 2.0, 0.7);
+  if (*rc::gen::arbitrary<bool>()) c.switch_rate_hz = *rc::gen::element(0.3, 1.9);
+  c.idle_switch_scale = *rc::gen::element(1.0, 0.25);
   const double expected = testing::reference_mean_log_loss(c, n, features, labels);
   RC_ASSERT(std::bit_cast<std::uint64_t>(objective.mean_log_loss(c, all)) ==
             std::bit_cast<std::uint64_t>(expected));

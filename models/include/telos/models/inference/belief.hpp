@@ -55,18 +55,42 @@ class Belief {
   /// other goal has probability 0 (and when there is one goal).
   [[nodiscard]] double confidence() const;
 
-  /// `map_index()` and `confidence()` in one pass.
+  /// `map_index()` and `confidence()` together.
   struct Decision {
     std::size_t map = 0;
     double confidence = 0.0;
+
+    friend bool operator==(const Decision&, const Decision&) = default;
   };
-  [[nodiscard]] Decision decide() const;
+  /// The decision of the current probabilities, kept up to date by every change to them (the
+  /// normalisation finds it in its last pass over the goals).
+  [[nodiscard]] Decision decide() const { return decision_; }
 
   friend bool operator==(const Belief&, const Belief&) = default;
 
  private:
+  // The best entry so far (ties keep the lower index) and the best of the others, for one more
+  // probability p at index i.
+  struct DecisionScan {
+    std::size_t best = 0;
+    double top = 0.0;
+    double second = 0.0;
+    void add(std::size_t i, double p) {
+      if (p > top) {
+        second = top;
+        top = p;
+        best = i;
+      } else if (p > second) {
+        second = p;
+      }
+    }
+  };
+  [[nodiscard]] Decision finish(const DecisionScan& scan) const;
+  void update_decision();
+
   std::vector<double> log_;
   std::vector<double> prob_;
+  Decision decision_;
 };
 
 }  // namespace telos::models
