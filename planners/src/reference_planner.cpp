@@ -10,6 +10,7 @@
 #include "telos/core/check.hpp"
 #include "telos/core/input_error.hpp"
 #include "telos/core/random_stream.hpp"
+#include "telos/models/world/collision_module.hpp"
 #include "telos/planners/joint_space_search.hpp"
 #include "telos/planners/planner_module.hpp"
 
@@ -318,6 +319,9 @@ PlanResult ReferencePlanner::plan(const PlanRequest& request) const {
     problem.planner_seed = seed32(root.split("planner"));
     problem.simplifier_seed = seed32(root.split("simplifier"));
     SearchWorld world(&pw, root.split("sampling"));
+    // The search asks exact collision questions from inside OMPL, which an exception must not
+    // cross (OMPL would leak the states it holds): a missing collision module is reported here.
+    (void)models::CollisionModule::narrowphase();
     // The first plan of the process loads the planner module (OMPL); cached plans never do.
     const JointSearchResult found = PlannerModule::search().search(problem, &world);
     result.iterations = found.iterations;

@@ -1,6 +1,6 @@
 #!/bin/bash
 # The collision module through the real binary (the dynamic loader's own log, LD_DEBUG=files):
-# `--help` and `validate` never map the module or FCL; a run maps both; a run with the module
+# `--help` and `validate` never map the module or FCL; planning maps both; a run with the module
 # mapped from the start (LD_PRELOAD) writes the same bytes as one that loads it on its own; a
 # missing or foreign module is one line on stderr naming the path tried, exit code 2, no crash.
 # Usage: collision_module_cli_test.sh TELOS SOURCE_DIR
@@ -30,15 +30,19 @@ LD_DEBUG=files "$telos" validate "$scenario" > /dev/null 2> "$work/validate.err"
   || fail "validate failed: $(grep -v '^ *[0-9]*:' "$work/validate.err" | tail -n 3)"
 if opened "$work/validate.err" | grep -E "$heavy"; then fail "validate loaded the above"; fi
 
-# A run fills the plan cache first (planning asks exact questions), then one from the cache.
-run plan || fail "planning run failed: $(tail -n 3 "$work/plan.err")"
-LD_DEBUG=files run late || fail "run failed: $(grep -v '^ *[0-9]*:' "$work/late.err" | tail -n 3)"
-opened "$work/late.err" | grep -q 'telos_collision_fcl.so' || fail "a run loaded no module"
-opened "$work/late.err" | grep -q 'libfcl' || fail "a run loaded no FCL"
-module=$(opened "$work/late.err" | grep 'telos_collision_fcl.so' | head -n 1)
+# A run fills the plan cache first: planning asks exact questions, so it maps the module and FCL.
+# Then one from the cache, which loads the module only if a tick needs an exact answer.
+LD_DEBUG=files run plan \
+  || fail "planning run failed: $(grep -v '^ *[0-9]*:' "$work/plan.err" | tail -n 3)"
+opened "$work/plan.err" | grep -q 'telos_collision_fcl.so' || fail "planning loaded no module"
+opened "$work/plan.err" | grep -q 'libfcl' || fail "planning loaded no FCL"
+module=$(opened "$work/plan.err" | grep 'telos_collision_fcl.so' | head -n 1)
+run late || fail "run failed: $(tail -n 3 "$work/late.err")"
 
-# Loading early or late changes no byte.
-LD_PRELOAD="$module" run early || fail "preloaded run failed: $(tail -n 3 "$work/early.err")"
+# Loading early or late changes no byte. A sanitizer build's runtime must stay the first object
+# the loader maps, so it goes ahead of the module in LD_PRELOAD.
+preload=$(ldd "$telos" | awk '/lib(asan|ubsan)\.so/ { printf "%s ", $3 }')"$module"
+LD_PRELOAD="$preload" run early || fail "preloaded run failed: $(tail -n 3 "$work/early.err")"
 cmp "$work/late/trace.csv" "$work/early/trace.csv" || fail "the preloaded run's trace differs"
 cmp "$work/plan/trace.csv" "$work/early/trace.csv" || fail "the cached plans' trace differs"
 

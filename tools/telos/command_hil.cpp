@@ -143,7 +143,10 @@ void write_outputs(const HilArgs& args, const sc::Scenario& scenario, const sc::
 }
 
 void hil(const HilArgs& args, int* exit_code) {
-  telos::models::CollisionModule::preload();  // it will simulate: FCL loads meanwhile
+  // The collision module is loaded before the rig starts, not on the first tick that needs an
+  // exact answer: a load inside the paced loop would stall it, and a missing module must stop
+  // the run before the arm moves.
+  (void)telos::models::CollisionModule::narrowphase();
   {
     hw::HilRigRequest names;
     names.robot = args.robot;

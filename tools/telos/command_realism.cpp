@@ -11,7 +11,6 @@
 #include "telos/command_registry.hpp"
 #include "telos/core/input_error.hpp"
 #include "telos/core/output_set.hpp"
-#include "telos/models/world/collision_module.hpp"
 #include "telos/scenarios/realism_report.hpp"
 #include "telos/seed_option.hpp"
 #include "telos/set_option.hpp"
@@ -29,7 +28,6 @@ struct RealismArgs {
 };
 
 void run_realism_command(const RealismArgs& args) {
-  telos::models::CollisionModule::preload();  // it will simulate: FCL loads meanwhile
   telos::scenarios::RealismRequest request;
   request.goals_file = args.goals;
   for (const auto& log : args.logs) request.logs.emplace_back(log);

@@ -12,7 +12,6 @@
 #include "telos/core/csv_trace_writer.hpp"
 #include "telos/core/input_error.hpp"
 #include "telos/core/output_set.hpp"
-#include "telos/models/world/collision_module.hpp"
 #include "telos/phase_timeline.hpp"
 #include "telos/plan_cache_option.hpp"
 #include "telos/scenarios/device_log_recorder.hpp"
@@ -35,7 +34,6 @@ struct RunArgs {
 };
 
 void run(const RunArgs& args, int* exit_code) {
-  telos::models::CollisionModule::preload();  // it will simulate: FCL loads meanwhile
   telos::cli::PhaseTimeline timeline;
   auto scenario =
       telos::scenarios::load_scenario(args.scenario, telos::cli::parse_set_options(args.sets));

@@ -21,7 +21,6 @@
 #include "telos/plan_cache_option.hpp"
 #include "telos/scenarios/results_database.hpp"
 #include "telos/core/stop_signal.hpp"
-#include "telos/models/world/collision_module.hpp"
 #include "telos/scenarios/study_plan.hpp"
 #include "telos/scenarios/study_robustness.hpp"
 #include "telos/scenarios/study_runner.hpp"
@@ -130,7 +129,6 @@ void report_or_fail(const StudyArgs& args, const fs::path& db, const fs::path& o
 
 void run(const StudyArgs& args, int* exit_code) {
   if (args.out.empty()) throw InputError({"--out"}, "expected an output folder (--out DIR)");
-  telos::models::CollisionModule::preload();  // it will simulate: FCL loads meanwhile
   if (!args.format.empty() && args.format != "png" && args.format != "pdf" &&
       args.format != "svg") {
     throw InputError({"--format"}, "expected png, pdf or svg, got '" + args.format + "'");

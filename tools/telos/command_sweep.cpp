@@ -26,7 +26,6 @@
 #include "telos/plan_cache_option.hpp"
 #include "telos/scenarios/results_database.hpp"
 #include "telos/core/stop_signal.hpp"
-#include "telos/models/world/collision_module.hpp"
 #include "telos/scenarios/sweep_mpi.hpp"
 #include "telos/scenarios/sweep_progress.hpp"
 #include "telos/scenarios/sweep_runner.hpp"
@@ -147,7 +146,6 @@ void run(const SweepArgs& args, int* exit_code) {
 
 void sweep(const SweepArgs& args, int* exit_code, const ts::MpiSession* mpi, bool* in_mpi_sweep) {
   if (mpi != nullptr && mpi->rank() != 0 && !args.summary.empty()) return;
-  telos::models::CollisionModule::preload();  // it will simulate: FCL loads meanwhile
   if (!args.summary.empty()) {
     print_summary(args);
     return;
