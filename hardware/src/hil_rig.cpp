@@ -10,6 +10,7 @@
 #include "telos/hardware/evdev_mapping.hpp"
 #include "telos/hardware/recorded_input.hpp"
 #include "telos/hardware/udp_robot_link.hpp"
+#include "telos/models/world/collision_module.hpp"
 
 namespace telos::hardware {
 namespace {
@@ -39,6 +40,9 @@ HilRig::HilRig(HilRigRequest request) : request_(std::move(request)) {
   } else {
     (void)parse_udp_url(request_.robot);  // checked now, used at connect
   }
+  // The collision module now, not on the first tick that needs an exact answer: a load inside
+  // the paced loop would stall it, and a missing module must stop the run before the arm moves.
+  (void)models::CollisionModule::narrowphase();
   choose_input();
   if (input_kind_ == InputKind::kEvdev) {
     EvdevMapping mapping = EvdevMapping::load(request_.map);

@@ -29,7 +29,6 @@
 #include "telos/hardware/hil_rig.hpp"
 #include "telos/hardware/hil_status_line.hpp"
 #include "telos/hardware/realtime.hpp"
-#include "telos/models/world/collision_module.hpp"
 #include "telos/scenarios/hil_trial.hpp"
 #include "telos/scenarios/scenario.hpp"
 #include "telos/scenarios/simulation.hpp"
@@ -143,10 +142,6 @@ void write_outputs(const HilArgs& args, const sc::Scenario& scenario, const sc::
 }
 
 void hil(const HilArgs& args, int* exit_code) {
-  // The collision module is loaded before the rig starts, not on the first tick that needs an
-  // exact answer: a load inside the paced loop would stall it, and a missing module must stop
-  // the run before the arm moves.
-  (void)telos::models::CollisionModule::narrowphase();
   {
     hw::HilRigRequest names;
     names.robot = args.robot;
