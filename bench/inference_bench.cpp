@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "models/inference/synthetic_log.hpp"
@@ -213,16 +214,29 @@ void BM_Rbii2HandLoop(benchmark::State& st) {
 }
 BENCHMARK(BM_Rbii2HandLoop)->Arg(4)->Arg(1024);
 
-// 20 labelled logs × 3000 steps (5 min each at 10 Hz, a new goal every 10 s), 3 goals, β_true = 3.
+// 20 labelled logs × 3000 steps (5 min each at 10 Hz, a new goal every 10 s), 3 goals, β_true = 3,
+// with the inference configuration they are fitted under. The workload is one from which β is
+// identifiable: the operator's command is Boltzmann-rational about u_r(true goal) (RBII-2's
+// own action model, repulsion of the other goals included), and the configuration is that
+// model's: a window of one step (ā is the step's angle), κ = 0 (the operator does not follow
+// proximity) and Δ = 0.01 per step (a switch every 100 steps). Fitted with the defaults instead
+// (a straight-line operator, a 2 s window lagging each switch, Δ = 0.1) β* comes out at about 2,
+// and at 4.2, 2.0 and 1.3 for β_true = 0.5, 3 and 10: a calibration of that model, not β_true.
+// Here β* is about 2.8 (and 0.6, 8 for β_true = 0.5, 10; tests/models/inference/beta_fit_test.cpp
+// holds the recovery).
 struct FitWorkload {
   std::vector<Goal> goals;
   std::vector<std::vector<testing::SyntheticRow>> logs;
+  InferenceConfig config;
 };
 
 FitWorkload fit_workload() {
   RandomStream rng(9);
   FitWorkload w;
   w.goals = random_goals(3, rng);
+  w.config.window_s = 1.0 / w.config.rate_hz;
+  w.config.kappa = 0.0;
+  w.config.delta = 0.01;
   for (std::size_t k = 0; k < 20; ++k) {
     testing::SyntheticOptions o;
     o.steps = 3000;
@@ -230,6 +244,7 @@ FitWorkload fit_workload() {
     o.beta_true = 3.0;
     o.first_goal = k % 3;
     o.cycle_steps = 100;  // a new goal every 10 s
+    o.follow_field = true;
     w.logs.push_back(testing::synthetic_log(w.goals, o, rng));
   }
   return w;
@@ -241,7 +256,7 @@ void fit_two_parameters(benchmark::State& st, const std::vector<std::string>& ke
   const FitWorkload w = fit_workload();
   CrossValidatedFit fit;
   for (auto _ : st) {
-    const InferenceConfig config;
+    const InferenceConfig& config = w.config;
     LogLossObjective objective(config, w.goals.size());
     for (const auto& log : w.logs) {
       std::vector<StepFeatures> features(log.size());
@@ -256,7 +271,7 @@ void fit_two_parameters(benchmark::State& st, const std::vector<std::string>& ke
     o.keys = keys;
     o.folds = 5;
     fit = fit_parameters_cv(objective, o);
-    benchmark::DoNotOptimize(fit.fit.loss);
+    benchmark::DoNotOptimize(std::as_const(fit.fit.loss));  // see BM_FitBeta
   }
   st.SetLabel(keys[0] + " = " + std::to_string(fit.fit.values[0]) + ", " + keys[1] + " = " +
               std::to_string(fit.fit.values[1]) + ", " + std::to_string(fit.evaluations) +
@@ -281,7 +296,7 @@ void BM_FitBeta(benchmark::State& st) {
   const auto& logs = fw.logs;
   double beta = 0.0;
   for (auto _ : st) {
-    const InferenceConfig config;
+    const InferenceConfig& config = fw.config;
     BetaObjective objective(config, goals.size());
     StepFeatures f;
     for (const auto& log : logs) {
@@ -294,7 +309,9 @@ void BM_FitBeta(benchmark::State& st) {
     RandomStream sa(1);
     const auto fit = fit_beta_annealing(objective, AnnealingOptions{}, sa);
     beta = fit.beta;
-    benchmark::DoNotOptimize(beta);
+    // By const reference: GCC miscompiles the read-write "+m,r" asm of DoNotOptimize(double&)
+    // (libbenchmark 1.7.1; google/benchmark#903), and the label then read β* = 0.
+    benchmark::DoNotOptimize(std::as_const(beta));
   }
   st.SetLabel("beta* = " + std::to_string(beta));
 }

@@ -120,6 +120,50 @@ TEST(BetaFit, AnnealingLandsWithinOneGridStepOfADenseGrid) {
   EXPECT_LT(grid.mean_log_loss, obj.mean_log_loss(0.0));
 }
 
+// Logs drawn from RBII-2's own observation model: the command direction is Boltzmann-rational
+// about u_r(true goal) with density ∝ exp(−β_true a) (follow_field), the window holds one step
+// (ā is that step's angle), κ = 0 (no proximity term, which the operator does not follow) and
+// Δ = 0 (the intent never changes). The belief is then the exact posterior at β = β_true, so the
+// mean log-loss is minimised near β_true: 300 logs × 20 steps from the origin, seed 9.
+BetaObjective own_model_objective(double beta_true, InferenceConfig* config) {
+  config->window_s = 1.0 / config->rate_hz;
+  config->kappa = 0.0;
+  config->delta = 0.0;
+  const auto g = goals();
+  BetaObjective obj(*config, g.size());
+  RandomStream rng(9);
+  StepFeatures f;
+  for (std::size_t k = 0; k < 300; ++k) {
+    testing::SyntheticOptions o;
+    o.steps = 20;
+    o.speed = 0.05;
+    o.beta_true = beta_true;
+    o.first_goal = k % 3;
+    o.follow_field = true;
+    obj.begin_trajectory();
+    for (const auto& r : testing::synthetic_log(g, o, rng)) {
+      compute_step_features(testing::input_of(r, g), config->subspace, &f);
+      obj.add_step(f, r.true_goal);
+    }
+  }
+  return obj;
+}
+
+TEST(BetaFit, RecoversTheBetaOfLogsDrawnFromItsOwnObservationModel) {
+  for (const double beta_true : {0.5, 3.0, 10.0}) {
+    InferenceConfig config;
+    const BetaObjective obj = own_model_objective(beta_true, &config);
+    RandomStream rng(1);
+    const BetaFitResult sa = fit_beta_annealing(obj, AnnealingOptions{}, rng);
+    EXPECT_GT(sa.beta, beta_true / 1.25) << "beta_true " << beta_true;
+    EXPECT_LT(sa.beta, beta_true * 1.25) << "beta_true " << beta_true;
+    // The annealing finds the objective's minimum on a fine grid.
+    const BetaFitResult grid = fit_beta_grid(obj, 0.0, 20.0, 0.02);
+    EXPECT_NEAR(sa.beta, grid.beta, 0.05) << "beta_true " << beta_true;
+    EXPECT_LE(sa.mean_log_loss, grid.mean_log_loss + 1e-6) << "beta_true " << beta_true;
+  }
+}
+
 TEST(BetaFit, SameSeedSameResult) {
   const BetaObjective obj = objective(InferenceConfig{});
   AnnealingOptions o;

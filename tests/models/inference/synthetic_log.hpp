@@ -1,7 +1,9 @@
 #pragma once
 // A point-mass operator for tests and benchmarks: the end effector moves at constant speed
-// toward the current true goal, the command direction is Boltzmann-rational about the straight
-// line (β_true), and the intent may change once.
+// toward the current true goal, the command direction is Boltzmann-rational (β_true) about the
+// straight line or, with `follow_field`, about the autonomy command u_r(true goal) — RBII-2's own
+// action model, which compares u_h with u_r and so also sees the other goals' repulsion — and
+// the intent may change once or cycle.
 
 #include <cstddef>
 #include <string>
@@ -32,6 +34,7 @@ struct SyntheticOptions {
   std::size_t change_step = 0;  // 0: no change of intent
   std::size_t cycle_steps = 0;  // > 0: the goal moves on to the next one every this many steps
   std::size_t idle_every = 0;   // > 0: every this many steps the command is zero (the arm moves on)
+  bool follow_field = false;    // the mean direction is u_r(true goal)'s, not the straight line's
   Vec3 start = Vec3::Zero();
 };
 
@@ -49,7 +52,8 @@ inline std::vector<SyntheticRow> synthetic_log(const std::vector<Goal>& goals,
     r.pose.position = p;
     r.u_r.resize(goals.size());
     potential_field_twists(r.pose, goals, {}, field, r.u_r);
-    const Vec3 to_goal = goals[r.true_goal].pose.position - p;
+    const Vec3 to_goal = o.follow_field ? Vec3(r.u_r[r.true_goal].head<3>())
+                                        : Vec3(goals[r.true_goal].pose.position - p);
     Vec3 dir = to_goal.norm() > 1e-6 ? Vec3(to_goal.normalized()) : Vec3::UnitX();
     if (o.beta_true > 0.0) {
       SmallVec mean(3);
