@@ -5,11 +5,14 @@ a simulated operator's raw signals (with a change of intent), `telos run` with
 — interface modes, user commands, true goals, the arm's trajectory, assistance and every
 estimator's beliefs — except the `operator` column (a replay is `moving`, not `grasping`). Both
 interfaces. Without the log's goal column the scenario's own intent is the truth (here the same
-draw). A log the trial outlives ends with `log-ended` and no user command.
+draw). A log the trial outlives ends with `log-ended` and no user command. A replayed log with
+two presses within one tick, and a press while the button is held, records and replays its mode
+switches too.
 
 usage: device_log_replay_test.py TELOS SOURCE_DIR
 """
 import csv
+import json
 import os
 import subprocess
 import sys
@@ -79,6 +82,40 @@ class DeviceLogReplay(unittest.TestCase):
         a, b, _ = self.record_and_replay("task2-joystick.yaml", "unlabelled", strip_goal=True)
         self.assertEqual([r["true_goal"] for r in a], [r["true_goal"] for r in b])
         self.assertEqual([r["q1"] for r in a], [r["q1"] for r in b])
+
+    def test_several_presses_within_a_tick_record_and_replay(self):
+        # Two presses between ticks 50 and 51 (translation -> wrist -> finger), a press at tick 80
+        # (-> translation), then, the button held, a release and a press again between ticks 80
+        # and 81 (-> wrist), with the joystick pushed forward throughout.
+        log = os.path.join(self.dir, "presses.csv")
+        rows = [(0, 0), (0.2, 0), (0.501, 1), (0.503, 0), (0.505, 1), (0.507, 0), (0.8, 1),
+                (0.803, 0), (0.806, 1), (1.5, 0), (2.5, 0)]  # beyond the 2 s trial
+        with open(log, "w") as f:
+            f.write("t_s,x,y,twist,mode_button,pressure\n")
+            for t, button in rows:
+                f.write("%s,%s,0,0,%d,0\n" % (t, 0 if t == 0 else 1, button))
+        scenario = os.path.join(SRC, "scenarios/paper/task2-joystick.yaml")
+        common = ["--set", "trial.time_limit_s=2", "--set", "operator.model=device-log"]
+        first = os.path.join(self.dir, "presses-first")
+        run([scenario, "--out", first, "--device-log", *common, "--set", "operator.log=" + log])
+        recorded = os.path.join(first, "device_log.csv")
+        second = os.path.join(self.dir, "presses-second")
+        run([scenario, "--out", second, *common, "--set", "operator.log=" + recorded])
+        a = read_csv(os.path.join(first, "trace.csv"))
+        b = read_csv(os.path.join(second, "trace.csv"))
+        modes = [r["mode"] for r in a]
+        self.assertEqual(modes[50], "translation")
+        self.assertEqual(modes[51], "finger", "two presses in one tick: two switches")
+        self.assertEqual(modes[79], "finger")
+        self.assertEqual(modes[80], "translation")
+        self.assertEqual(modes[81], "wrist", "released and pressed again within a tick: a switch")
+        self.assertEqual(len(a), len(b))
+        for k, (ra, rb) in enumerate(zip(a, b)):
+            self.assertEqual(ra, rb, "tick %d" % k)
+        with open(os.path.join(first, "summary.json")) as f1, \
+                open(os.path.join(second, "summary.json")) as f2:
+            switches = [json.load(f)["metrics"]["task.mode_switches"] for f in (f1, f2)]
+        self.assertEqual(switches, [4, 4])
 
     def test_a_log_the_trial_outlives_ends_with_log_ended(self):
         log = os.path.join(self.dir, "short.csv")

@@ -1,9 +1,12 @@
 #include "telos/models/operator/device_log.hpp"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <limits>
+#include <vector>
 
 #include "telos/core/check.hpp"
 #include "telos/core/format_double.hpp"
@@ -190,6 +193,36 @@ void write_device_log_row(std::ostream& out, double t_s, const DeviceSignal& sig
   }
   row += '\n';
   out << row;
+}
+
+bool write_device_log_tick(std::ostream& out, double t_s, const DeviceSignal& signal,
+                           bool previous_button, std::string_view goal) {
+  TELOS_CHECK(signal.presses >= 0, "a tick's press count is >= 0");
+  const bool rising = signal.button && !previous_button;
+  const int presses = std::max(signal.presses, rising ? 1 : 0);
+  // The buttons of the rows before the tick's own: a press (up, then down) for each press the
+  // tick's own row does not make; its own row makes one when it is down after an up row.
+  const int own = signal.button && presses > 0 ? 1 : 0;
+  std::vector<bool> before;
+  bool button = previous_button;
+  for (int i = 0; i < presses - own; ++i) {
+    if (button) before.push_back(false);
+    before.push_back(true);
+    button = true;
+  }
+  if (own == 1 && button) before.push_back(false);
+  // Within half the replay's tolerance after t_s, so every row plays at this tick and not before.
+  const double step =
+      before.empty() ? 0.0 : 0.5 * kTimeTolerance / static_cast<double>(before.size());
+  double t = t_s;
+  DeviceSignal s = signal;
+  for (const bool b : before) {
+    s.button = b;
+    write_device_log_row(out, t, s, goal);
+    t = std::max(std::nextafter(t, std::numeric_limits<double>::infinity()), t + step);
+  }
+  write_device_log_row(out, t, signal, goal);
+  return signal.button;
 }
 
 }  // namespace telos::models

@@ -14,8 +14,8 @@ DeviceLogRecorder::DeviceLogRecorder(const Simulation& simulation, std::ostream&
 void DeviceLogRecorder::record(const Context<SimState>& ctx) {
   TELOS_CHECK(ctx.tick() > 0, "a device log row is recorded after its tick");
   const TeleopSlice& teleop = ctx.state().teleop;
-  models::write_device_log_row(*out_, ctx.clock().time(ctx.tick() - 1), teleop.signal,
-                               goal_names_[teleop.true_goal]);
+  button_ = models::write_device_log_tick(*out_, ctx.clock().time(ctx.tick() - 1), teleop.signal,
+                                          button_, goal_names_[teleop.true_goal]);
 }
 
 }  // namespace telos::scenarios

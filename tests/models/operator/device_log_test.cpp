@@ -6,8 +6,11 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <sstream>
+#include <vector>
 
 #include "telos/core/input_error.hpp"
 
@@ -148,6 +151,51 @@ RC_GTEST_PROP(DeviceLog, TickSelectionIsPureMonotoneAndCountsEveryPress, ()) {
   }
   RC_ASSERT(presses == edges);
   RC_ASSERT(last_row == n - 1);
+}
+
+// A recorded session's ticks written with write_device_log_tick read back tick for tick: each
+// tick plays its own signal, with the presses the joystick interface counts from it (its press
+// count, or one for the button going down), however many presses a tick holds and whether the
+// button was already down; a tick of at most that one press is one row at the tick's time.
+RC_GTEST_PROP(DeviceLog, WrittenTicksReplayTheirSignalsAndEveryPress, ()) {
+  const auto n = *rc::gen::inRange<std::size_t>(1, 30);
+  const auto first_tick = *rc::gen::inRange<std::int64_t>(0, 100000);  // up to 1000 s in
+  std::ostringstream out;
+  write_device_log_header(out, false);
+  std::vector<DeviceSignal> written;
+  std::vector<int> expected;
+  std::vector<bool> one_row;
+  bool button = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    DeviceSignal s;
+    s.axes[0] = *rc::gen::inRange(-100, 101) / 100.0;
+    s.button = *rc::gen::arbitrary<bool>();
+    s.presses = *rc::gen::inRange(0, 4);
+    const int rising = s.button && !button ? 1 : 0;
+    expected.push_back(std::max(s.presses, rising));
+    one_row.push_back(expected.back() == rising);
+    const auto tick = first_tick + static_cast<std::int64_t>(i);
+    button = write_device_log_tick(out, static_cast<double>(tick) * kDt, s, button, "");
+    RC_ASSERT(button == s.button);
+    written.push_back(s);
+  }
+  const DeviceLog log = read(out.str());
+  std::size_t previous_row = DeviceLogTick::kNoRow;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto tick = first_tick + static_cast<std::int64_t>(i);
+    const DeviceLogTick now = log.at_tick(tick, kDt);
+    RC_ASSERT(!now.ended);
+    RC_ASSERT(now.presses == expected[i]);
+    DeviceSignal played = written[i];
+    played.presses = 0;  // a row holds the button; the tick counts the presses
+    RC_ASSERT(now.signal == played);
+    if (one_row[i]) {
+      RC_ASSERT(now.row == previous_row + 1);  // kNoRow + 1 == 0 at the first tick
+      RC_ASSERT(log.rows[now.row].t_s == static_cast<double>(tick) * kDt);
+    }
+    previous_row = now.row;
+  }
+  RC_ASSERT(previous_row == log.rows.size() - 1);
 }
 
 RC_GTEST_PROP(DeviceLog, WrittenRowsReadBackToTheSameBits, ()) {

@@ -74,4 +74,16 @@ void write_device_log_header(std::ostream& out, bool labelled);
 void write_device_log_row(std::ostream& out, double t_s, const DeviceSignal& signal,
                           std::string_view goal);
 
+/// Writes the rows of one tick of a recorded session (time `t_s`, the tick's `signal` and true
+/// `goal`), such that replaying the log (`DeviceLog::at_tick`) gives back the tick's signal and
+/// its mode-button presses: `max(signal.presses, 1 if the button went down since the previous
+/// tick)`, as the joystick interface counts them. A tick with at most that one press is one row
+/// (`write_device_log_row` at `t_s`); a tick with more presses, or a press while the button was
+/// already down, is preceded by rows of button releases and presses within 1e-9 s after `t_s`
+/// (the replay's time tolerance), the tick's own row last. `previous_button` is the button of the
+/// last row written (false before the first); returns the button of the last row now written.
+/// @pre as `write_device_log_row`; `signal.presses >= 0`.
+bool write_device_log_tick(std::ostream& out, double t_s, const DeviceSignal& signal,
+                           bool previous_button, std::string_view goal);
+
 }  // namespace telos::models
