@@ -10,7 +10,7 @@ trap cleanup EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
 # Starts a fake arm on a free port with the given flags, its stdout in $1; sets $port once it
-# listens and $fake_pid.
+# listens (waiting up to 60 s, however loaded the machine) and $fake_pid.
 start_fake_arm() {
   local log=$1
   shift
@@ -18,9 +18,10 @@ start_fake_arm() {
   fake_pid=$!
   pids+=($fake_pid)
   port=""
-  for _ in $(seq 1 50); do
+  for _ in $(seq 1 600); do
     port=$(head -1 "$log" | sed -n 's/.*"event":"listening","port":\([0-9]*\).*/\1/p')
     [ -n "$port" ] && return 0
+    kill -0 "$fake_pid" 2> /dev/null || break
     sleep 0.1
   done
   fail "the fake arm did not start: $(cat "$log")"

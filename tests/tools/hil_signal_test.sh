@@ -24,12 +24,18 @@ for sig in INT TERM HUP; do
     > "$dir/hil.out" 2>&1 &
   hil_pid=$!
   pids+=($hil_pid)
-  # Wait until the trial runs (the trace grows), then signal it mid-trial.
-  for _ in $(seq 1 100); do
+  # Wait until the trial runs (the trace grows past 50 rows: the stop-signal handlers are
+  # installed before the trace is opened), then signal it mid-trial. Start-up takes long on a
+  # loaded machine, so the bound is generous; a signal sent before the handlers would kill the
+  # process instead of testing them, so a run that does not get there fails here.
+  running=0
+  for _ in $(seq 1 1200); do
     tmp=$(compgen -G "$dir/out/trace.csv.tmp*" | head -n 1 || true)
-    [ -n "$tmp" ] && [ "$(wc -l < "$tmp")" -gt 50 ] && break
+    [ -n "$tmp" ] && [ "$(wc -l < "$tmp")" -gt 50 ] && running=1 && break
+    kill -0 $hil_pid 2> /dev/null || break
     sleep 0.05
   done
+  [ $running -eq 1 ] || fail "SIG$sig: the trial did not get 50 ticks in: $(cat "$dir/hil.out")"
   sleep 0.5
   kill -s "$sig" $hil_pid
   timeout 10 tail --pid=$hil_pid -f /dev/null || fail "SIG$sig: telos hil did not end"

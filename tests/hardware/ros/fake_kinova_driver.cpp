@@ -5,6 +5,7 @@
 // 2-tick watchdog like the arm's, and publishes <prefix>/out/joint_state (sensor_msgs/JointState,
 // rad) and <prefix>/out/finger_position at --rate-hz. Faults on request: stop publishing, die,
 // timed from the first command received (so that a slow client start does not matter).
+// --realtime asks for SCHED_FIFO, as the tests do so that other load cannot slow the arm down.
 //
 // stdout: a first line {"event":"ready",...} once its topics are set up, {"event":"commanded"}
 // when the first command arrives, and at exit one JSON line {"event":"exit",...} with its
@@ -28,6 +29,7 @@
 
 #include "telos/hardware/mico_plant.hpp"
 #include "telos/hardware/pacer.hpp"
+#include "telos/hardware/realtime.hpp"
 #include "telos/hardware/ros/message_allocator.hpp"
 
 namespace {
@@ -46,7 +48,8 @@ struct Options {
   double die_after_s = -1;              // after the first command: exit at once with code 3
   double max_s = 60;
   int watchdog_ticks = 2;
-  bool echo = false;  // benchmark: answer each joint command at once, effort[0] = its joint7
+  bool echo = false;      // benchmark: answer each joint command at once, effort[0] = its joint7
+  bool realtime = false;  // SCHED_FIFO and locked memory, as a real driver's control loop has
 };
 
 struct Received {
@@ -251,7 +254,15 @@ int main(int argc, char** argv) {
   app.add_option("--watchdog-ticks", o.watchdog_ticks,
                  "stop after this many ticks without command");
   app.add_flag("--echo", o.echo, "answer each joint command at once (round-trip benchmark)");
+  app.add_flag("--realtime", o.realtime,
+               "ask for SCHED_FIFO and locked memory (best effort), so that a loaded machine does "
+               "not make the 100 Hz arm lose ticks");
   CLI11_PARSE(app, argc, argv);
+  if (o.realtime) {
+    // Before ros::init: the ROS threads inherit the policy.
+    const auto rt = hw::request_realtime();
+    if (!rt.message.empty()) std::fprintf(stderr, "fake kinova driver: %s\n", rt.message.c_str());
+  }
   ros::init(argc, argv, "fake_kinova_driver",
             ros::init_options::AnonymousName | ros::init_options::NoSigintHandler |
                 ros::init_options::NoRosout);

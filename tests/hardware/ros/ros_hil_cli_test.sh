@@ -14,7 +14,8 @@
 #  6. bad input (robot URL, missing joy mapping) is one line and exit code 2.
 # Usage: ros_hil_cli_test.sh CASE TELOS FAKE_DRIVER JOY_REPLAY SOURCE_DIR, CASE one of
 # match silent dead master joy bad (one ctest each, so that each stays within ~15 s).
-# Every child is bounded in time and killed by its PID on every way out.
+# Every child is bounded in time and killed by its PID on every way out. The driver and telos hil
+# ask for SCHED_FIFO (--realtime), so that other load on the machine does not make them lose ticks.
 set -u
 case_name=$1
 telos=$2
@@ -36,15 +37,20 @@ fail() { echo "FAIL: $*"; exit 1; }
     "on 127.0.0.1 (tools/test.sh and .ci/run start it)"
 
 ns="/telos_cli_$$"
-# Starts a fake driver under namespace $1 with the given flags; waits for its "ready" line.
+# Starts a fake driver under namespace $1 with the given flags; waits (up to 60 s, however loaded
+# the machine) for its "ready" line. Like every `telos hil` below it runs with --realtime: paced
+# at 100 Hz, a process at normal priority on a loaded machine loses ticks (telos hil then
+# reports, correctly, an overrun or fell-behind fault; the driver moves the arm less, so the
+# trial takes longer than `telos run`'s).
 start_driver() {
   local prefix=$1 log=$2
   shift 2
-  "$fake" --prefix "$prefix" "$@" > "$log" 2>&1 &
+  "$fake" --prefix "$prefix" --realtime "$@" > "$log" 2>&1 &
   pids+=($!)
   driver_pid=$!
-  for _ in $(seq 1 100); do
+  for _ in $(seq 1 600); do
     grep -q '"event":"ready"' "$log" && return 0
+    kill -0 "$driver_pid" 2> /dev/null || break
     sleep 0.1
   done
   fail "the fake driver did not start: $(cat "$log")"
@@ -70,7 +76,7 @@ local careful=(--set operator.params.beta_true=20 --set operator.params.tremor_s
   fail "telos run"
 start_driver "$ns/a_driver" "$work/fake1.log" --rate-hz 10 --max-s 40
 timeout 40 "$telos" hil "$default_scenario" --robot "ros:$ns/a_driver" --seed 1 "${careful[@]}" \
-  --duration 25 --out "$work/hil" > "$work/hil.out" 2>&1
+  --duration 25 --realtime --out "$work/hil" > "$work/hil.out" 2>&1
 code=$?
 [ $code -eq 0 ] || fail "telos hil exit code $code: $(cat "$work/hil.out")"
 for f in trace.csv summary.json timing.json; do [ -s "$work/hil/$f" ] || fail "hil wrote no $f"; done
@@ -82,8 +88,10 @@ jq -n --argjson run "$(cat "$work/run/summary.json")" --argjson hil "$(cat "$wor
   ($run.metrics["rbii-2.correct_confident_pct"]) as $cr |
   ($hil.metrics["rbii-2.correct_confident_pct"]) as $ch |
   (($th - $tr) | fabs) <= ([1.0, 0.1 * $tr] | max) and (($ch - $cr) | fabs) <= 10' |
-  grep -qx true || fail "metrics out of tolerance: run $(jq -c .metrics "$work/run/summary.json" |
-    head -c 300); hil time $(jq '.metrics["task.time_s"]' "$work/hil/summary.json")"
+  grep -qx true || fail "metrics out of tolerance: task time, rbii-2 correct-confident %: run" \
+    "$(jq -c '.metrics | [.["task.time_s"], .["rbii-2.correct_confident_pct"]]' "$work/run/summary.json")," \
+    "hil $(jq -c '.metrics | [.["task.time_s"], .["rbii-2.correct_confident_pct"]]' "$work/hil/summary.json");" \
+    "hil timing $(jq -c . "$work/hil/timing.json" | head -c 600)"
 jq -e '.ros.joint_states > 0 and .ros.predicted_states > 0' "$work/hil/timing.json" > /dev/null ||
   fail "timing.json has no ros section with predictions: $(cat "$work/hil/timing.json")"
 grep -q "^hil: completed" "$work/hil.out" || fail "no HIL status line: $(cat "$work/hil.out")"
@@ -96,7 +104,7 @@ echo "$exit_line" | jq -e '.last_command_zero == true' > /dev/null ||
 case_silent() {
 start_driver "$ns/b_driver" "$work/fake2.log" --rate-hz 10 --stop-publishing-after-s 1.5 --max-s 30
 timeout 30 "$telos" hil "$scenario" --robot "ros:$ns/b_driver" --seed 1 "${sets[@]}" \
-  --duration 20 --out "$work/silent" > "$work/silent.out" 2>&1
+  --duration 20 --realtime --out "$work/silent" > "$work/silent.out" 2>&1
 code=$?
 [ $code -eq 4 ] || fail "silent driver: exit code $code: $(cat "$work/silent.out")"
 grep -q "^hil: missing-state" "$work/silent.out" || fail "silent status: $(cat "$work/silent.out")"
@@ -110,7 +118,7 @@ echo "$exit_line" | jq -e '.last_command_zero == true' > /dev/null ||
 case_dead() {
 start_driver "$ns/c_driver" "$work/fake3.log" --rate-hz 10 --die-after-s 1.5 --max-s 30
 timeout 30 "$telos" hil "$scenario" --robot "ros:$ns/c_driver" --seed 1 "${sets[@]}" \
-  --duration 20 --out "$work/dead" > "$work/dead.out" 2>&1
+  --duration 20 --realtime --out "$work/dead" > "$work/dead.out" 2>&1
 code=$?
 [ $code -eq 4 ] || fail "dead driver: exit code $code: $(cat "$work/dead.out")"
 grep -q "^hil: driver-unreachable" "$work/dead.out" || fail "dead status: $(cat "$work/dead.out")"
@@ -121,7 +129,11 @@ jq -r .status "$work/dead/summary.json" | grep -q "^failed: hil: driver-unreacha
 
 # 4. The master dies: a private roscore on its own port, killed by its PID 1 s into the run.
 case_master() {
-port=$((20000 + $$ % 20000))
+# A port the kernel has just found free (not one derived from the PID, which may be taken).
+port=$(/usr/bin/python3 -c 'import socket
+s = socket.socket()
+s.bind(("127.0.0.1", 0))
+print(s.getsockname()[1])')
 mkdir -p "$work/roshome"
 (
   export ROS_MASTER_URI="http://127.0.0.1:$port" ROS_HOME="$work/roshome"
@@ -130,17 +142,20 @@ mkdir -p "$work/roshome"
 ) &
 core_pid=$!
 pids+=($core_pid)
-for _ in $(seq 1 100); do
+online=0
+for _ in $(seq 1 300); do
   ROS_MASTER_URI="http://127.0.0.1:$port" /usr/bin/python3 -c \
-    'import rosgraph, sys; sys.exit(0 if rosgraph.is_master_online() else 1)' && break
+    'import rosgraph, sys; sys.exit(0 if rosgraph.is_master_online() else 1)' && online=1 && break
+  kill -0 "$core_pid" 2> /dev/null || break
   sleep 0.1
 done
+[ $online -eq 1 ] || fail "the private roscore did not start on port $port: $(cat "$work/core.log")"
 (
   export ROS_MASTER_URI="http://127.0.0.1:$port" ROS_HOME="$work/roshome"
   start_driver "/m1n6s200_driver" "$work/fake4.log" --rate-hz 10 --max-s 30
   echo "$driver_pid" > "$work/fake4.pid"
   timeout 30 "$telos" hil "$scenario" --robot ros:m1n6s200_driver --seed 1 "${sets[@]}" \
-    --duration 20 --out "$work/nomaster" > "$work/nomaster.out" 2>&1 &
+    --duration 20 --realtime --out "$work/nomaster" > "$work/nomaster.out" 2>&1 &
   hil_pid=$!
   # Once the run drives the arm (however long telos took to start), 1 s more, then the master dies.
   for _ in $(seq 1 300); do
@@ -170,7 +185,7 @@ start_driver "$ns/e_driver" "$work/fake5.log" --rate-hz 10 --max-s 40
 pids+=($!)
 timeout 40 "$telos" hil "$scenario" --robot "ros:$ns/e_driver" --input "ros:$ns/joy" \
   --map "$src/hardware/ros/mappings/gamepad.joy" --seed 1 --set operator.goal=bottle_left \
-  --duration 20 --out "$work/joy" > "$work/joy.out" 2>&1
+  --duration 20 --realtime --out "$work/joy" > "$work/joy.out" 2>&1
 code=$?
 [ $code -eq 0 ] || fail "joy replay: exit code $code: $(cat "$work/joy.out")"
 [ "$(jq -r .status "$work/joy/summary.json")" = goal-reached ] ||
