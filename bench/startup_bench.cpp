@@ -5,7 +5,9 @@
 // initialisers), main → scenario loaded, loaded → plans ready (collision geometry, OMPL
 // reference plans) and plans ready → first tick, and give the best iteration and the whole
 // process's wall time (to its exit, after the last tick and the outputs). The same split in the
-// child's CPU time (`cpu_*`, from its --timing lines) is what to compare on a loaded machine.
+// child's CPU time (`cpu_*`, from its --timing lines) is what to compare on a loaded machine, and
+// so are its page faults (`faults_*`, when the binary prints them): on a virtual machine whose
+// page tables the hypervisor shadows, each costs about as much as thousands of instructions.
 // `TELOS_STARTUP_BINARY=PATH` times the telos at PATH instead of this build's.
 #include <benchmark/benchmark.h>
 #include <fcntl.h>
@@ -81,11 +83,13 @@ std::int64_t parse_ns(const std::string& value) {
 }
 
 struct Stamp {
-  std::int64_t ns = 0;      ///< CLOCK_MONOTONIC
-  std::int64_t cpu_ns = 0;  ///< the child's CPU time so far
+  std::int64_t ns = 0;       ///< CLOCK_MONOTONIC
+  std::int64_t cpu_ns = 0;   ///< the child's CPU time so far
+  std::int64_t faults = -1;  ///< the child's page faults so far (-1: not printed)
 };
 
-// "telos timing: <event> <s>.<ns> s cpu <s>.<ns> s (…)" → event → stamp.
+// "telos timing: <event> <s>.<ns> s cpu <s>.<ns> s [faults <n>] (…)" → event → stamp (older
+// builds print no fault count).
 std::map<std::string, Stamp> parse_timing(const std::string& text) {
   std::map<std::string, Stamp> stamps;
   std::istringstream lines(text);
@@ -97,7 +101,11 @@ std::map<std::string, Stamp> parse_timing(const std::string& text) {
     std::string event, value, unit, cpu, cpu_value;
     fields >> event >> value >> unit >> cpu >> cpu_value;
     if (cpu != "cpu") continue;
-    stamps[event] = {parse_ns(value), parse_ns(cpu_value)};
+    Stamp stamp{parse_ns(value), parse_ns(cpu_value)};
+    std::string faults_word;
+    std::int64_t faults = -1;
+    if (fields >> unit >> faults_word >> faults && faults_word == "faults") stamp.faults = faults;
+    stamps[event] = stamp;
   }
   return stamps;
 }
@@ -153,6 +161,15 @@ void BM_StartupToFirstTick(benchmark::State& state, const char* scenario, bool w
     sums["cpu_loaded_to_plans_ms"] += ms(plans.cpu_ns - loaded.cpu_ns);
     sums["cpu_plans_to_first_tick_ms"] += ms(tick.cpu_ns - plans.cpu_ns);
     sums["cpu_exec_to_first_tick_ms"] += ms(tick.cpu_ns);
+    if (tick.faults >= 0 && stamps.contains("outputs-written")) {
+      const double n_main = static_cast<double>(main.faults);
+      sums["faults_exec_to_main"] += n_main;
+      sums["faults_main_to_loaded"] += static_cast<double>(loaded.faults) - n_main;
+      sums["faults_loaded_to_plans"] += static_cast<double>(plans.faults - loaded.faults);
+      sums["faults_plans_to_first_tick"] += static_cast<double>(tick.faults - plans.faults);
+      sums["faults_exec_to_first_tick"] += static_cast<double>(tick.faults);
+      sums["faults_to_outputs_written"] += static_cast<double>(stamps.at("outputs-written").faults);
+    }
   }
   std::filesystem::remove_all(out_dir);
   const auto n = static_cast<double>(state.iterations());

@@ -1,6 +1,8 @@
 #include "telos/planners/plan_store.hpp"
 
 #include <dlfcn.h>
+#include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -12,7 +14,6 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
-#include <iterator>
 #include <sstream>
 #include <string_view>
 #include <system_error>
@@ -31,7 +32,12 @@ namespace telos::planners {
 namespace {
 
 constexpr std::string_view kMagic = "telosPLN";
-constexpr std::uint64_t kFormat = 1;
+/// 1: the waypoints only (timed and sampled again on every read); 2: also the waypoint times and
+/// every tick's sample, read back as they are.
+constexpr std::uint64_t kFormat = 2;
+/// The doubles of one stored sample: time, q (6), end-effector position (3) and orientation
+/// (x, y, z, w), arc length.
+constexpr std::size_t kSampleDoubles = 15;
 
 /// The telos version and the identity of the binary this code is in and of the planner module
 /// (their sizes and modification times): a rebuilt program or module never reads the plans of an
@@ -64,11 +70,63 @@ std::uint64_t build_identity() {
   return identity;
 }
 
+/// A checksum of `bytes` (it guards against damage, not forgery): four independent lanes take
+/// eight bytes at a time each (multiply, rotate), so a plan file of ~100 kB, mostly its samples,
+/// costs a few instructions per word; the lanes, the tail bytes and the length end in `mix64`.
 std::uint64_t checksum(std::string_view bytes) {
-  std::uint64_t h = 0x51ed27c9a3f4b680ULL;
-  for (const char c : bytes) h = mix64(h ^ static_cast<unsigned char>(c));
+  constexpr std::uint64_t kOdd = 0x9e3779b97f4a7c15ULL;
+  std::uint64_t lane[4] = {0x51ed27c9a3f4b680ULL, 0x2545f4914f6cdd1dULL, 0x9fb21c651e98df25ULL,
+                           0xc2b2ae3d27d4eb4fULL};
+  std::size_t i = 0;
+  for (; i + 32 <= bytes.size(); i += 32) {
+    for (int k = 0; k < 4; ++k) {
+      std::uint64_t word = 0;
+      std::memcpy(&word, bytes.data() + i + 8 * k, 8);
+      lane[k] = std::rotl((lane[k] ^ word) * kOdd, 31);
+    }
+  }
+  std::uint64_t h = mix64(lane[0] ^ mix64(lane[1] ^ mix64(lane[2] ^ mix64(lane[3]))));
+  for (; i < bytes.size(); ++i) h = mix64(h ^ static_cast<unsigned char>(bytes[i]));
   return mix64(h ^ bytes.size());
 }
+
+/// A file mapped read-only for as long as this lives: its pages come straight from the page
+/// cache, nothing is copied into memory of our own to read it.
+class MappedFile {
+ public:
+  /// Maps `path`; `opened()` is false when it cannot be opened (a miss) and `bytes()` is empty
+  /// for an empty file or one that cannot be mapped.
+  explicit MappedFile(const std::filesystem::path& path) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return;
+    opened_ = true;
+    struct stat st {};
+    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+      void* p =
+          ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+      if (p != MAP_FAILED) {
+        data_ = p;
+        size_ = static_cast<std::size_t>(st.st_size);
+      }
+    }
+    ::close(fd);
+  }
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+  ~MappedFile() {
+    if (data_ != nullptr) ::munmap(data_, size_);
+  }
+  [[nodiscard]] bool opened() const { return opened_; }
+  [[nodiscard]] std::string_view bytes() const {
+    return data_ == nullptr ? std::string_view()
+                            : std::string_view(static_cast<const char*>(data_), size_);
+  }
+
+ private:
+  bool opened_ = false;
+  void* data_ = nullptr;
+  std::size_t size_ = 0;
+};
 
 class Writer {
  public:
@@ -110,8 +168,22 @@ class Reader {
   }
   Joints joints() {
     Joints q;
-    for (int i = 0; i < q.size(); ++i) q[i] = f64();
+    f64s(q.data(), 6);
     return q;
+  }
+  /// `n` finite doubles into `out`, with one bounds check for all of them.
+  void f64s(double* out, std::size_t n) {
+    if (pos_ > in_.size() || (in_.size() - pos_) / 8 < n) {
+      fail();
+      return;
+    }
+    bool finite = true;
+    for (std::size_t i = 0; i < n; ++i) {
+      std::memcpy(&out[i], in_.data() + pos_ + 8 * i, 8);
+      finite = finite && std::isfinite(out[i]);
+    }
+    pos_ += 8 * n;
+    if (!finite) fail();
   }
   std::string text() {
     const std::uint64_t n = u64();
@@ -154,8 +226,66 @@ std::string encode_payload(const PlanResult& result) {
     w.u64(trajectory->approach_start());
     w.u64(trajectory->waypoints().size());
     for (const auto& q : trajectory->waypoints()) w.joints(q);
+    for (const double t : trajectory->waypoint_times()) w.f64(t);
+    w.f64(trajectory->dt());
+    w.u64(trajectory->samples().size());
+    for (const TrajectoryPoint& p : trajectory->samples()) {
+      w.f64(p.time_s);
+      w.joints(p.q);
+      for (int i = 0; i < 3; ++i) w.f64(p.end_effector.position[i]);
+      for (int i = 0; i < 4; ++i) w.f64(p.end_effector.orientation.coeffs()[i]);
+      w.f64(p.arc_length_m);
+    }
   }
   return w.bytes();
+}
+
+/// The stored trajectory after its header (approach start and waypoint count, already read), or
+/// null with `why` set. Its dt must be the request's: the key covers it, so anything else is a
+/// damaged file.
+std::shared_ptr<const ReferenceTrajectory> decode_trajectory(Reader& r,
+                                                             std::uint64_t approach_start,
+                                                             std::uint64_t count,
+                                                             const PlanRequest& request,
+                                                             std::string& why) {
+  std::vector<Joints> waypoints(count);
+  for (auto& q : waypoints) q = r.joints();
+  std::vector<double> times(count);
+  r.f64s(times.data(), times.size());
+  const double dt = r.f64();
+  const std::uint64_t samples = r.u64();
+  if (r.failed() || dt != request.timing.dt_s || times.front() != 0.0) {
+    why = "truncated or non-finite waypoints";
+    return nullptr;
+  }
+  for (std::size_t i = 1; i < times.size(); ++i) {
+    if (!(times[i] >= times[i - 1])) {
+      why = "waypoint times decrease";
+      return nullptr;
+    }
+  }
+  const auto ticks = static_cast<std::uint64_t>(std::ceil(times.back() / dt - 1e-9));
+  if (samples != ticks + 1) {
+    why = "bad sample count";
+    return nullptr;
+  }
+  std::vector<TrajectoryPoint> points(samples);
+  double v[kSampleDoubles];
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    r.f64s(v, kSampleDoubles);
+    if (r.failed() || v[0] != std::min(static_cast<double>(k) * dt, times.back())) {
+      why = "truncated, non-finite or mistimed samples";
+      return nullptr;
+    }
+    TrajectoryPoint& p = points[k];
+    p.time_s = v[0];
+    p.q = Eigen::Map<const Joints>(v + 1);
+    p.end_effector.position = Eigen::Map<const Vec3>(v + 7);
+    p.end_effector.orientation.coeffs() = Eigen::Map<const Eigen::Vector4d>(v + 10);
+    p.arc_length_m = v[14];
+  }
+  return std::make_shared<const ReferenceTrajectory>(ReferenceTrajectory::restore(
+      std::move(waypoints), std::move(times), approach_start, dt, std::move(points)));
 }
 
 /// The plan in `payload`, or nothing with `why` set.
@@ -182,14 +312,8 @@ std::optional<PlanResult> decode_payload(std::string_view payload, const PlanReq
       why = "bad waypoint count";
       return std::nullopt;
     }
-    std::vector<Joints> waypoints(count);
-    for (auto& q : waypoints) q = r.joints();
-    if (r.failed()) {
-      why = "truncated or non-finite waypoints";
-      return std::nullopt;
-    }
-    result.trajectory = std::make_shared<const ReferenceTrajectory>(std::move(waypoints),
-                                                                    request.timing, approach_start);
+    result.trajectory = decode_trajectory(r, approach_start, count, request, why);
+    if (!result.trajectory) return std::nullopt;
   }
   if (r.failed() || !r.at_end()) {
     why = "malformed contents";
@@ -240,14 +364,16 @@ std::filesystem::path PlanStore::path(const PlanKey& key) const {
 
 std::optional<PlanResult> PlanStore::load(const PlanKey& key, const PlanRequest& request) const {
   const auto file = path(key);
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return std::nullopt;  // a miss
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const MappedFile mapped(file);
+  if (!mapped.opened()) return std::nullopt;  // a miss
+  const std::string_view bytes = mapped.bytes();
   Reader r(bytes);
-  if (r.raw(kMagic.size()) != kMagic || r.u64() != kFormat) {
-    warn(file, "not a plan file of this format");
+  if (r.raw(kMagic.size()) != kMagic) {
+    warn(file, "not a plan file");
     return std::nullopt;
   }
+  // An older format is an older build's file: stale, like any other build's.
+  if (r.u64() != kFormat) return std::nullopt;
   const std::uint64_t version = r.u64();
   const std::uint64_t scene = r.u64();
   const std::uint64_t digest = r.u64();

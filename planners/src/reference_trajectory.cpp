@@ -81,6 +81,35 @@ ReferenceTrajectory::ReferenceTrajectory(std::vector<Joints> waypoints, const Ti
   }
 }
 
+ReferenceTrajectory ReferenceTrajectory::restore(std::vector<Joints> waypoints,
+                                                 std::vector<double> waypoint_times,
+                                                 std::size_t approach_start, double dt_s,
+                                                 std::vector<TrajectoryPoint> samples) {
+  TELOS_CHECK(!waypoints.empty() && waypoint_times.size() == waypoints.size(),
+              "one time per waypoint");
+  TELOS_CHECK(approach_start < waypoints.size(), "approach start out of range");
+  TELOS_CHECK(std::isfinite(dt_s) && dt_s > 0.0, "dt must be positive");
+  TELOS_CHECK(waypoint_times.front() == 0.0, "the first waypoint is at time 0");
+  for (std::size_t i = 1; i < waypoint_times.size(); ++i) {
+    TELOS_CHECK(std::isfinite(waypoint_times[i]) && waypoint_times[i] >= waypoint_times[i - 1],
+                "waypoint times must not decrease");
+  }
+  const double total = waypoint_times.back();
+  const auto ticks = static_cast<std::size_t>(std::ceil(total / dt_s - 1e-9));
+  TELOS_CHECK(samples.size() == ticks + 1, "one sample per tick");
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    TELOS_CHECK(samples[k].time_s == std::min(static_cast<double>(k) * dt_s, total),
+                "sample k is at time min(k dt, duration)");
+  }
+  ReferenceTrajectory t;
+  t.waypoints_ = std::move(waypoints);
+  t.waypoint_times_ = std::move(waypoint_times);
+  t.approach_start_ = approach_start;
+  t.dt_ = dt_s;
+  t.samples_ = std::move(samples);
+  return t;
+}
+
 const TrajectoryPoint& ReferenceTrajectory::at_tick(std::int64_t tick) const {
   const auto last = static_cast<std::int64_t>(samples_.size()) - 1;
   return samples_[static_cast<std::size_t>(std::clamp<std::int64_t>(tick, 0, last))];

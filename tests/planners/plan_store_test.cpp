@@ -1,6 +1,7 @@
 #include "telos/planners/plan_store.hpp"
 
 #include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include <string>
 
 #include "planners/plan_test_support.hpp"
+#include "telos/core/random_stream.hpp"
 #include "telos/planners/plan_cache.hpp"
 
 namespace telos::planners {
@@ -57,9 +59,17 @@ void expect_same_trajectory(const PlanResult& a, const PlanResult& b) {
   const auto sb = b.trajectory->samples();
   ASSERT_EQ(sa.size(), sb.size());
   EXPECT_EQ(a.trajectory->approach_start(), b.trajectory->approach_start());
+  EXPECT_EQ(a.trajectory->waypoints(), b.trajectory->waypoints());
+  EXPECT_EQ(a.trajectory->waypoint_times(), b.trajectory->waypoint_times());
+  EXPECT_EQ(a.trajectory->dt(), b.trajectory->dt());
   for (std::size_t i = 0; i < sa.size(); ++i) {
     // Bit for bit: the same doubles, not merely close ones.
+    ASSERT_EQ(std::memcmp(&sa[i].time_s, &sb[i].time_s, sizeof(double)), 0) << i;
     ASSERT_EQ(std::memcmp(sa[i].q.data(), sb[i].q.data(), sizeof(double) * 6), 0) << i;
+    ASSERT_EQ(std::memcmp(sa[i].end_effector.orientation.coeffs().data(),
+                          sb[i].end_effector.orientation.coeffs().data(), sizeof(double) * 4),
+              0)
+        << i;
     ASSERT_EQ(std::memcmp(&sa[i].arc_length_m, &sb[i].arc_length_m, sizeof(double)), 0) << i;
     ASSERT_EQ(std::memcmp(sa[i].end_effector.position.data(), sb[i].end_effector.position.data(),
                           sizeof(double) * 3),
@@ -128,6 +138,65 @@ TEST_F(PlanStoreTest, ACorruptOrTruncatedFileIsIgnoredAndReplaced) {
   (void)::testing::internal::GetCapturedStderr();
   EXPECT_EQ(second.plans_computed(), 1U);
   EXPECT_EQ(bytes_of(store->path(key)), good);
+}
+
+TEST_F(PlanStoreTest, EveryTickIsStoredSoAPlanFileHoldsItsSamples) {
+  // A file holds every tick's sample (15 doubles: time, q, position, orientation, arc length),
+  // read back as it is, not sampled again.
+  const auto store = std::make_shared<const PlanStore>(dir_);
+  const auto request = goal_request(planner_.model().scene(), 2, 5);
+  PlanCache cache(store);
+  const auto planned = cache.get(planner_, request);
+  ASSERT_TRUE(planned->trajectory);
+  const std::size_t samples = planned->trajectory->samples().size();
+  ASSERT_GT(samples, 10U);
+  EXPECT_GT(bytes_of(store->path(PlanCache::key(planner_, request))).size(), samples * 15 * 8);
+}
+
+TEST_F(PlanStoreTest, AFileOfAnotherFormatIsStaleAndSilentlyReplaced) {
+  // An older build's file (format 1 held the waypoints only) is never read, and not reported:
+  // it is planned again and replaced like any other build's.
+  const auto store = std::make_shared<const PlanStore>(dir_);
+  const auto request = goal_request(planner_.model().scene(), 1, 3);
+  const PlanKey key = PlanCache::key(planner_, request);
+  fs::create_directories(dir_);
+  std::string older = "telosPLN";
+  older.append("\x01\0\0\0\0\0\0\0", 8);
+  older.append(200, '\0');
+  write(store->path(key), older);
+  ::testing::internal::CaptureStderr();
+  EXPECT_FALSE(store->load(key, request).has_value());
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+  PlanCache cache(store);
+  (void)cache.get(planner_, request);
+  EXPECT_EQ(cache.plans_computed(), 1U);
+  EXPECT_NE(bytes_of(store->path(key)), older);
+}
+
+TEST_F(PlanStoreTest, EveryFlippedBitIsCaughtAndTheFileIgnored) {
+  // The checksum covers every byte before it, the samples included: one bit flipped anywhere in
+  // the file makes it unusable (never a wrong plan), reported in one line.
+  const auto store = std::make_shared<const PlanStore>(dir_);
+  const auto request = goal_request(planner_.model().scene(), 0, 7);
+  const PlanKey key = PlanCache::key(planner_, request);
+  PlanCache cache(store);
+  (void)cache.get(planner_, request);
+  const std::string good = bytes_of(store->path(key));
+  ASSERT_GT(good.size(), 100U);
+  EXPECT_TRUE(rc::check("a flipped bit is never loaded", [&](std::uint64_t seed) {
+    RandomStream rng(seed);
+    std::string bad = good;
+    const std::size_t at = rng.below(good.size());
+    bad[at] = static_cast<char>(bad[at] ^ (1 << rng.below(8)));
+    write(store->path(key), bad);
+    ::testing::internal::CaptureStderr();
+    const bool loaded = store->load(key, request).has_value();
+    const std::string warning = ::testing::internal::GetCapturedStderr();
+    RC_ASSERT(!loaded);
+    // The format word is the only place where a flip makes the file another build's (silent).
+    const bool format_word = at >= 8 && at < 16;
+    RC_ASSERT(format_word || std::count(warning.begin(), warning.end(), '\n') == 1);
+  }));
 }
 
 TEST_F(PlanStoreTest, TheEnvironmentNamesTheFolderOrDisablesTheStore) {

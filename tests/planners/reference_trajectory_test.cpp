@@ -4,6 +4,7 @@
 #include <rapidcheck/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
 
 #include "models/robot/arm_test_support.hpp"
@@ -76,11 +77,17 @@ TEST(ReferenceTrajectory, QueriesClampAndLookAhead) {
   EXPECT_LT(mid.q[0], t.samples()[4].q[0]);
 }
 
+// `least` to `least` + 4 random configurations.
+std::vector<Joints> random_waypoints(RandomStream& rng, int least) {
+  std::vector<Joints> waypoints;
+  const int n = least + static_cast<int>(rng.below(5));
+  for (int i = 0; i < n; ++i) waypoints.push_back(telos::testing::random_configuration(rng));
+  return waypoints;
+}
+
 RC_GTEST_PROP(ReferenceTrajectory, SamplesNeverExceedTheJointSpeedLimits, (std::uint64_t seed)) {
   RandomStream rng(seed);
-  std::vector<Joints> waypoints;
-  const int n = 2 + static_cast<int>(rng.below(5));
-  for (int i = 0; i < n; ++i) waypoints.push_back(telos::testing::random_configuration(rng));
+  const std::vector<Joints> waypoints = random_waypoints(rng, 2);
   TimingOptions timing;
   timing.velocity_scale = rng.uniform(0.1, 1.0);
   const ReferenceTrajectory t(waypoints, timing, waypoints.size() - 1);
@@ -94,6 +101,63 @@ RC_GTEST_PROP(ReferenceTrajectory, SamplesNeverExceedTheJointSpeedLimits, (std::
   }
   RC_ASSERT(s.front().q == models::wrap_joints(waypoints.front()));
   RC_ASSERT(s.back().q == models::wrap_joints(waypoints.back()));
+}
+
+// Bit for bit: the same doubles, not merely close ones.
+bool same_bits(const TrajectoryPoint& a, const TrajectoryPoint& b) {
+  return std::memcmp(&a.time_s, &b.time_s, sizeof(double)) == 0 &&
+         std::memcmp(a.q.data(), b.q.data(), 6 * sizeof(double)) == 0 &&
+         std::memcmp(a.end_effector.position.data(), b.end_effector.position.data(),
+                     3 * sizeof(double)) == 0 &&
+         std::memcmp(a.end_effector.orientation.coeffs().data(),
+                     b.end_effector.orientation.coeffs().data(), 4 * sizeof(double)) == 0 &&
+         std::memcmp(&a.arc_length_m, &b.arc_length_m, sizeof(double)) == 0;
+}
+
+RC_GTEST_PROP(ReferenceTrajectory, ARestoredTrajectoryAnswersEveryQueryBitForBit,
+              (std::uint64_t seed)) {
+  RandomStream rng(seed);
+  const std::vector<Joints> waypoints = random_waypoints(rng, 1);
+  TimingOptions timing;
+  timing.velocity_scale = rng.uniform(0.1, 1.0);
+  timing.dt_s = rng.uniform(0.002, 0.05);
+  const std::size_t approach = rng.below(waypoints.size());
+  const ReferenceTrajectory built(waypoints, timing, approach);
+  const ReferenceTrajectory restored = ReferenceTrajectory::restore(
+      built.waypoints(), built.waypoint_times(), built.approach_start(), built.dt(),
+      {built.samples().begin(), built.samples().end()});
+  RC_ASSERT(restored.waypoints() == built.waypoints());
+  RC_ASSERT(restored.waypoint_times() == built.waypoint_times());
+  RC_ASSERT(restored.approach_start() == built.approach_start());
+  RC_ASSERT(restored.duration() == built.duration());
+  RC_ASSERT(restored.samples().size() == built.samples().size());
+  for (std::size_t k = 0; k < built.samples().size(); ++k) {
+    RC_ASSERT(same_bits(restored.samples()[k], built.samples()[k]));
+  }
+  for (int i = 0; i < 8; ++i) {
+    const double t = rng.uniform(-0.1, built.duration() + 0.1);
+    const double s = rng.uniform(-0.01, built.arc_length() + 0.01);
+    const Joints q = telos::testing::random_configuration(rng);
+    RC_ASSERT(same_bits(restored.at_time(t), built.at_time(t)));
+    RC_ASSERT(same_bits(restored.at_arc_length(s), built.at_arc_length(s)));
+    RC_ASSERT(same_bits(restored.look_ahead(q, s), built.look_ahead(q, s)));
+  }
+}
+
+TEST(ReferenceTrajectory, RestoreRefusesSamplesThatAreNotOnePerTick) {
+  const Joints a = testing::home_configuration();
+  Joints b = a;
+  b[0] += 0.2;
+  const ReferenceTrajectory t({a, b}, TimingOptions{}, 1);
+  std::vector<TrajectoryPoint> fewer(t.samples().begin(), t.samples().end() - 1);
+  EXPECT_DEATH((void)ReferenceTrajectory::restore(t.waypoints(), t.waypoint_times(), 1, t.dt(),
+                                                  std::move(fewer)),
+               "one sample per tick");
+  std::vector<TrajectoryPoint> shifted(t.samples().begin(), t.samples().end());
+  shifted[3].time_s += 1e-6;
+  EXPECT_DEATH((void)ReferenceTrajectory::restore(t.waypoints(), t.waypoint_times(), 1, t.dt(),
+                                                  std::move(shifted)),
+               "min\\(k dt, duration\\)");
 }
 
 }  // namespace

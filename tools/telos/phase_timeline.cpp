@@ -1,5 +1,6 @@
 #include "telos/phase_timeline.hpp"
 
+#include <sys/resource.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -15,6 +16,7 @@ namespace {
 
 std::int64_t main_entered_ns = 0;
 std::int64_t main_entered_cpu_ns = 0;
+std::int64_t main_entered_faults = 0;
 
 std::int64_t clock_ns(clockid_t clock) {
   timespec ts{};
@@ -43,12 +45,12 @@ std::optional<std::int64_t> process_start_ns() {
 }
 
 void print_line(std::FILE* out, std::string_view event, std::int64_t ns, std::int64_t cpu_ns,
-                const char* note) {
+                std::int64_t faults, const char* note) {
   std::fprintf(
-      out, "telos timing: %.*s %lld.%09lld s cpu %lld.%09lld s (%s)\n",
+      out, "telos timing: %.*s %lld.%09lld s cpu %lld.%09lld s faults %lld (%s)\n",
       static_cast<int>(event.size()), event.data(), static_cast<long long>(ns / 1'000'000'000),
       static_cast<long long>(ns % 1'000'000'000), static_cast<long long>(cpu_ns / 1'000'000'000),
-      static_cast<long long>(cpu_ns % 1'000'000'000), note);
+      static_cast<long long>(cpu_ns % 1'000'000'000), static_cast<long long>(faults), note);
 }
 
 }  // namespace
@@ -57,13 +59,21 @@ std::int64_t monotonic_ns() { return clock_ns(CLOCK_MONOTONIC); }
 
 std::int64_t process_cpu_ns() { return clock_ns(CLOCK_PROCESS_CPUTIME_ID); }
 
+std::int64_t process_page_faults() {
+  rusage usage{};
+  if (::getrusage(RUSAGE_SELF, &usage) != 0) return 0;
+  return static_cast<std::int64_t>(usage.ru_minflt) + static_cast<std::int64_t>(usage.ru_majflt);
+}
+
 void mark_main_entered() {
   main_entered_ns = monotonic_ns();
   main_entered_cpu_ns = process_cpu_ns();
+  main_entered_faults = process_page_faults();
 }
 
-void PhaseTimeline::mark_at(std::string_view event, std::int64_t ns, std::int64_t cpu_ns) {
-  marks_.push_back({event, ns, cpu_ns});
+void PhaseTimeline::mark_at(std::string_view event, std::int64_t ns, std::int64_t cpu_ns,
+                            std::int64_t faults) {
+  marks_.push_back({event, ns, cpu_ns, faults});
 }
 
 void PhaseTimeline::print(std::FILE* out) const {
@@ -71,13 +81,14 @@ void PhaseTimeline::print(std::FILE* out) const {
     const long hz = sysconf(_SC_CLK_TCK);
     const std::string note =
         "from /proc/self/stat, in steps of " + std::to_string(1000 / hz) + " ms";
-    print_line(out, "exec", *start, 0, note.c_str());
+    print_line(out, "exec", *start, 0, 0, note.c_str());
   }
-  print_line(out, "main", main_entered_ns, main_entered_cpu_ns, "entry of main");
+  print_line(out, "main", main_entered_ns, main_entered_cpu_ns, main_entered_faults,
+             "entry of main");
   for (const auto& m : marks_) {
     const std::string note =
         "+" + std::to_string(static_cast<double>(m.ns - main_entered_ns) / 1e6) + " ms after main";
-    print_line(out, m.event, m.ns, m.cpu_ns, note.c_str());
+    print_line(out, m.event, m.ns, m.cpu_ns, m.faults, note.c_str());
   }
   std::fflush(out);
 }

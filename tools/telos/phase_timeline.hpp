@@ -23,6 +23,11 @@ namespace telos::cli {
 /// processes hold the cores.
 [[nodiscard]] std::int64_t process_cpu_ns();
 
+/// The page faults this process has taken so far (minor and major, `getrusage`). On a virtual
+/// machine whose page tables the hypervisor shadows, each costs about as much as thousands of
+/// instructions: the count says where start-up time goes when the wall clock is too noisy to.
+[[nodiscard]] std::int64_t process_page_faults();
+
 /// Records the moment `main` was entered; `main` calls it before anything else. Everything
 /// before it (the dynamic loader, relocations, static initialisers) is the time from `exec`.
 void mark_main_entered();
@@ -31,17 +36,21 @@ void mark_main_entered();
 class PhaseTimeline {
  public:
   /// Stamps `event` (a short name without spaces that outlives the timeline, e.g. a literal).
-  void mark(std::string_view event) { mark_at(event, monotonic_ns(), process_cpu_ns()); }
-  /// Records `event` at `ns` and `cpu_ns` (`monotonic_ns()`, `process_cpu_ns()` taken earlier).
-  void mark_at(std::string_view event, std::int64_t ns, std::int64_t cpu_ns);
+  void mark(std::string_view event) {
+    mark_at(event, monotonic_ns(), process_cpu_ns(), process_page_faults());
+  }
+  /// Records `event` at `ns`, `cpu_ns` and `faults` (`monotonic_ns()`, `process_cpu_ns()`,
+  /// `process_page_faults()` taken earlier).
+  void mark_at(std::string_view event, std::int64_t ns, std::int64_t cpu_ns, std::int64_t faults);
 
   /// Writes one line per stamp to `out`, first the process's start as the kernel recorded it
   /// (`/proc/self/stat` field 22, in steps of 1/CLK_TCK s, usually 10 ms; CPU time 0) and the
   /// entry of `main`, then every `mark` in order:
   ///
-  ///     telos timing: <event> <CLOCK_MONOTONIC, s> s cpu <process CPU time, s> s (<note>)
+  ///     telos timing: <event> <monotonic, s> s cpu <CPU time, s> s faults <n> (<note>)
   ///
-  /// with 9 decimals; the note says how far after `main` the stamp is.
+  /// with CLOCK_MONOTONIC and the process's CPU time in seconds with 9 decimals, and the page
+  /// faults taken so far; the note says how far after `main` the stamp is.
   void print(std::FILE* out) const;
 
  private:
@@ -49,6 +58,7 @@ class PhaseTimeline {
     std::string_view event;
     std::int64_t ns;
     std::int64_t cpu_ns;
+    std::int64_t faults;
   };
   std::vector<Mark> marks_;
 };

@@ -18,9 +18,11 @@ struct PlanKey;
 /// holding this code and of the planner module it would plan with, `planner_module.hpp`, so a
 /// rebuilt planner never reads an older build's plans) and a checksum of
 /// its contents; a file whose key, build or checksum does not match is never used (it is reported
-/// on stderr in one line and replaced by the next save). A plan read back rebuilds the very
-/// trajectory that was planned: the stored waypoints are timed again with the request's timing
-/// options, which is how the planner made it.
+/// on stderr in one line and replaced by the next save). A plan read back is the very
+/// trajectory that was planned: the file holds its waypoints, their times and every tick's
+/// sample (configuration, end-effector pose, arc length) as the planner computed them, read back
+/// bit for bit (`ReferenceTrajectory::restore`) with no forward kinematics. The file is mapped
+/// read-only, so reading it copies nothing but the samples.
 ///
 /// Where: `$TELOS_PLAN_CACHE` when set (the value `off` disables the store), else
 /// `$XDG_CACHE_HOME/telos/plans`, else `$HOME/.cache/telos/plans`; nothing when none is set.

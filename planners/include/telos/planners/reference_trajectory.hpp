@@ -42,6 +42,18 @@ class ReferenceTrajectory {
   ReferenceTrajectory(std::vector<Joints> waypoints, const TimingOptions& timing,
                       std::size_t approach_start);
 
+  /// The trajectory whose `waypoints()`, `waypoint_times()`, `approach_start()`, `dt()` and
+  /// `samples()` were these, as the constructor above computed them (a plan read back from the
+  /// on-disk plan cache): nothing is timed or sampled again, so it is the same trajectory bit for
+  /// bit without the forward kinematics of every sample.
+  /// @pre one time per waypoint, the first 0 and none decreasing; one sample per tick, sample k
+  /// at time min(k dt, duration()); `approach_start` a waypoint index (aborts otherwise); every
+  /// value finite (not checked here: the caller checks what it read).
+  [[nodiscard]] static ReferenceTrajectory restore(std::vector<Joints> waypoints,
+                                                   std::vector<double> waypoint_times,
+                                                   std::size_t approach_start, double dt_s,
+                                                   std::vector<TrajectoryPoint> samples);
+
   /// The waypoints the trajectory passes through, first to last.
   [[nodiscard]] const std::vector<Joints>& waypoints() const { return waypoints_; }
   /// The time (s) at which each waypoint is reached.
@@ -78,6 +90,7 @@ class ReferenceTrajectory {
   [[nodiscard]] TrajectoryPoint look_ahead(const Vec3& position, double distance_m) const;
 
  private:
+  ReferenceTrajectory() = default;
   TrajectoryPoint interpolate(std::size_t i, double fraction) const;
 
   std::vector<Joints> waypoints_;
