@@ -18,6 +18,7 @@ target_link_libraries(telos PRIVATE telos::scenarios telos::hardware telos::plan
 # Only the shared libraries a symbol of the program is taken from are recorded as needed, so that
 # the dynamic loader maps and relocates nothing a run does not use (docs/performance.md).
 target_link_options(telos PRIVATE LINKER:--as-needed)
+telos_program_link_options(telos STATIC_CXX_RUNTIME)
 target_compile_definitions(telos PRIVATE TELOS_VERSION="${PROJECT_VERSION}")
 telos_warnings(telos)
 # The OMPL planner module is opened at run time on a plan-cache miss (docs/robot.md), the
@@ -44,6 +45,8 @@ if(_telos_have_mpi)
   target_link_libraries(telos-mpi-sweep PRIVATE telos::sweep_mpi telos::scenarios CLI11::CLI11
                                                 nlohmann_json::nlohmann_json)
   target_link_options(telos-mpi-sweep PRIVATE LINKER:--as-needed)
+  # Started by mpirun, whose own start-up dwarfs it: the shared C++ runtime stays.
+  telos_program_link_options(telos-mpi-sweep)
   target_compile_definitions(telos-mpi-sweep PRIVATE TELOS_VERSION="${PROJECT_VERSION}"
                                                      TELOS_SWEEP_MPI_IN_PROCESS=1)
   telos_warnings(telos-mpi-sweep)

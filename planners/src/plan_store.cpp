@@ -2,12 +2,12 @@
 
 #include <dlfcn.h>
 #include <fcntl.h>
-#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <bit>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -90,43 +90,31 @@ std::uint64_t checksum(std::string_view bytes) {
   return mix64(h ^ bytes.size());
 }
 
-/// A file mapped read-only for as long as this lives: its pages come straight from the page
-/// cache, nothing is copied into memory of our own to read it.
-class MappedFile {
- public:
-  /// Maps `path`; `opened()` is false when it cannot be opened (a miss) and `bytes()` is empty
-  /// for an empty file or one that cannot be mapped.
-  explicit MappedFile(const std::filesystem::path& path) {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) return;
-    opened_ = true;
-    struct stat st {};
-    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
-      void* p =
-          ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
-      if (p != MAP_FAILED) {
-        data_ = p;
-        size_ = static_cast<std::size_t>(st.st_size);
-      }
+/// The whole file at `path`, read with one `read` per call into a string of its size (a plan file
+/// is ~100 kB: no stream buffer, no growing copies, and on a virtual machine a `mmap`/`munmap`
+/// pair costs more than the copy); nothing when it cannot be opened (a miss) or read.
+std::optional<std::string> read_whole_file(const std::filesystem::path& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return std::nullopt;
+  struct stat st {};
+  std::optional<std::string> bytes;
+  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
+    // A plan is ~100 kB; anything past 64 MiB is not one (and reads as empty: not a plan file).
+    constexpr std::size_t kMaxPlanFileBytes = std::size_t{64} << 20;
+    const auto size = static_cast<std::size_t>(st.st_size);
+    bytes.emplace(size <= kMaxPlanFileBytes ? size : 0, '\0');
+    std::size_t done = 0;
+    while (done < bytes->size()) {
+      const ssize_t n = ::read(fd, bytes->data() + done, bytes->size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) break;
+      done += static_cast<std::size_t>(n);
     }
-    ::close(fd);
+    bytes->resize(done);  // a file cut short meanwhile reads as truncated
   }
-  MappedFile(const MappedFile&) = delete;
-  MappedFile& operator=(const MappedFile&) = delete;
-  ~MappedFile() {
-    if (data_ != nullptr) ::munmap(data_, size_);
-  }
-  [[nodiscard]] bool opened() const { return opened_; }
-  [[nodiscard]] std::string_view bytes() const {
-    return data_ == nullptr ? std::string_view()
-                            : std::string_view(static_cast<const char*>(data_), size_);
-  }
-
- private:
-  bool opened_ = false;
-  void* data_ = nullptr;
-  std::size_t size_ = 0;
-};
+  ::close(fd);
+  return bytes;
+}
 
 class Writer {
  public:
@@ -364,9 +352,9 @@ std::filesystem::path PlanStore::path(const PlanKey& key) const {
 
 std::optional<PlanResult> PlanStore::load(const PlanKey& key, const PlanRequest& request) const {
   const auto file = path(key);
-  const MappedFile mapped(file);
-  if (!mapped.opened()) return std::nullopt;  // a miss
-  const std::string_view bytes = mapped.bytes();
+  const std::optional<std::string> read = read_whole_file(file);
+  if (!read) return std::nullopt;  // a miss
+  const std::string_view bytes = *read;
   Reader r(bytes);
   if (r.raw(kMagic.size()) != kMagic) {
     warn(file, "not a plan file");

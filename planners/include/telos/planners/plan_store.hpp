@@ -21,8 +21,7 @@ struct PlanKey;
 /// on stderr in one line and replaced by the next save). A plan read back is the very
 /// trajectory that was planned: the file holds its waypoints, their times and every tick's
 /// sample (configuration, end-effector pose, arc length) as the planner computed them, read back
-/// bit for bit (`ReferenceTrajectory::restore`) with no forward kinematics. The file is mapped
-/// read-only, so reading it copies nothing but the samples.
+/// bit for bit (`ReferenceTrajectory::restore`) with no forward kinematics.
 ///
 /// Where: `$TELOS_PLAN_CACHE` when set (the value `off` disables the store), else
 /// `$XDG_CACHE_HOME/telos/plans`, else `$HOME/.cache/telos/plans`; nothing when none is set.
