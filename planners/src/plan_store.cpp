@@ -90,30 +90,30 @@ std::uint64_t checksum(std::string_view bytes) {
   return mix64(h ^ bytes.size());
 }
 
-/// The whole file at `path`, read with one `read` per call into a string of its size (a plan file
-/// is ~100 kB: no stream buffer, no growing copies, and on a virtual machine a `mmap`/`munmap`
-/// pair costs more than the copy); nothing when it cannot be opened (a miss) or read.
-std::optional<std::string> read_whole_file(const std::filesystem::path& path) {
+/// Reads the whole file at `path` into `bytes` with one `read` per call (a plan file is ~100 kB:
+/// no stream buffer, no growing copies; on a virtual machine a `mmap`/`munmap` pair costs more
+/// than the copy). False when it cannot be opened (a miss).
+bool read_whole_file(const std::filesystem::path& path, std::string& bytes) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return std::nullopt;
+  if (fd < 0) return false;
   struct stat st {};
-  std::optional<std::string> bytes;
+  bytes.clear();
   if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
     // A plan is ~100 kB; anything past 64 MiB is not one (and reads as empty: not a plan file).
     constexpr std::size_t kMaxPlanFileBytes = std::size_t{64} << 20;
     const auto size = static_cast<std::size_t>(st.st_size);
-    bytes.emplace(size <= kMaxPlanFileBytes ? size : 0, '\0');
+    bytes.resize(size <= kMaxPlanFileBytes ? size : 0);
     std::size_t done = 0;
-    while (done < bytes->size()) {
-      const ssize_t n = ::read(fd, bytes->data() + done, bytes->size() - done);
+    while (done < bytes.size()) {
+      const ssize_t n = ::read(fd, bytes.data() + done, bytes.size() - done);
       if (n < 0 && errno == EINTR) continue;
       if (n <= 0) break;
       done += static_cast<std::size_t>(n);
     }
-    bytes->resize(done);  // a file cut short meanwhile reads as truncated
+    bytes.resize(done);  // a file cut short meanwhile reads as truncated
   }
   ::close(fd);
-  return bytes;
+  return true;
 }
 
 class Writer {
@@ -352,9 +352,9 @@ std::filesystem::path PlanStore::path(const PlanKey& key) const {
 
 std::optional<PlanResult> PlanStore::load(const PlanKey& key, const PlanRequest& request) const {
   const auto file = path(key);
-  const std::optional<std::string> read = read_whole_file(file);
-  if (!read) return std::nullopt;  // a miss
-  const std::string_view bytes = *read;
+  std::string buffer;
+  if (!read_whole_file(file, buffer)) return std::nullopt;  // a miss
+  const std::string_view bytes = buffer;
   Reader r(bytes);
   if (r.raw(kMagic.size()) != kMagic) {
     warn(file, "not a plan file");
