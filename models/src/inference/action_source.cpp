@@ -49,20 +49,16 @@ bool ActionSource::log_likelihood(const StepFeatures& features, SourceState* sta
   return true;
 }
 
-bool ActionSource::fuse(const StepFeatures& features, SourceState* state, std::span<double> scratch,
-                        std::span<double> fused, bool first) const {
-  TELOS_CHECK(scratch.size() == features.size() && fused.size() == features.size(),
-              "one output per goal");
+ScaledObservation ActionSource::observe_scaled(const StepFeatures& features, SourceState* state,
+                                               std::span<double> scratch, ScaledTerm* term) const {
+  TELOS_CHECK(scratch.size() == features.size(), "one output per goal");
   double lowest = 0.0;
   const bool has = update_mean(features, window_s_, &state->window, scratch, &lowest);
   const double w = features.action_valid ? 1.0 : idle_weight_;
-  if (!has || w == 0.0) {
-    if (first) std::fill(fused.begin(), fused.end(), 0.0);
-    return false;
-  }
+  if (!has || w == 0.0) return ScaledObservation::kNone;
   // The means are finite and in [0, π], the scale finite and <= 0 (β >= 0).
-  fuse_scaled(scratch, lowest, action_scale(w, beta_), fused, first);
-  return true;
+  *term = ScaledTerm{scratch, lowest, action_scale(w, beta_)};
+  return ScaledObservation::kScaled;
 }
 
 }  // namespace telos::models

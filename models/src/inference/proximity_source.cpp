@@ -20,17 +20,18 @@ bool ProximitySource::log_likelihood(const StepFeatures& features, SourceState* 
   return true;
 }
 
-bool ProximitySource::fuse(const StepFeatures& features, SourceState* state,
-                           std::span<double> scratch, std::span<double> fused, bool first) const {
-  TELOS_CHECK(fused.size() == features.size(), "one output per goal");
+ScaledObservation ProximitySource::observe_scaled(const StepFeatures& features,
+                                                  SourceState* /*state*/,
+                                                  std::span<double> /*scratch*/,
+                                                  ScaledTerm* term) const {
   const std::span<const double> d = features.distance;
   const double lowest = lowest_if_finite(d);
   const double scale = -kappa_;
-  if (!std::isfinite(lowest * scale)) {
-    return ObservationSource::fuse(features, state, scratch, fused, first);  // checks and -inf
-  }
-  fuse_scaled(d, lowest, scale, fused, first);
-  return true;
+  // A NaN or infinite distance (or −κ min θ^d overflowing) takes the general form, which
+  // checks and handles −inf.
+  if (!std::isfinite(lowest * scale)) return ScaledObservation::kGeneral;
+  *term = ScaledTerm{d, lowest, scale};
+  return ScaledObservation::kScaled;
 }
 
 }  // namespace telos::models

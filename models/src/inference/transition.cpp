@@ -72,6 +72,29 @@ bool fuse_log_likelihood(std::span<const double> source, std::span<double> fused
   return true;
 }
 
+void fuse_scaled_terms(std::span<const ScaledTerm> terms, std::span<double> fused) {
+  TELOS_CHECK(terms.size() <= 2, "at most two scaled terms");
+  const std::size_t n = fused.size();
+  if (terms.empty()) {
+    std::fill(fused.begin(), fused.end(), 0.0);
+    return;
+  }
+  TELOS_CHECK(terms[0].x.size() == n && terms.back().x.size() == n, "one value per goal");
+  const double* x0 = terms[0].x.data();
+  const double s0 = terms[0].scale;
+  const double m0 = terms[0].x_min * s0;  // as fuse_scaled: the largest of the scaled values
+  double* out = fused.data();
+  if (terms.size() == 1) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = x0[i] * s0 - m0;
+    return;
+  }
+  const double* x1 = terms[1].x.data();
+  const double s1 = terms[1].scale;
+  const double m1 = terms[1].x_min * s1;
+  // fuse_scaled of the first term, then `+=` of the second's: (x0 s0 − m0) + (x1 s1 − m1).
+  for (std::size_t i = 0; i < n; ++i) out[i] = (x0[i] * s0 - m0) + (x1[i] * s1 - m1);
+}
+
 void shift_to_zero_max(std::span<double> values) {
   double m = kNegInf;
   for (const double v : values) {

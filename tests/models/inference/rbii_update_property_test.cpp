@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numeric>
+#include <span>
 #include <vector>
 
 #include "models/inference/reference_rbii.hpp"
@@ -293,8 +295,7 @@ RC_GTEST_PROP(ObservationSource, FuseEqualsTheGeneralFusionBitForBit, ()) {
       std::vector<double> fast_fused = before;
       std::vector<double> slow_fused = before;
       const bool a = sources[i]->fuse(f, &fast_state[i], scratch, fast_fused, first);
-      const bool b =
-          sources[i]->ObservationSource::fuse(f, &slow_state[i], slow_scratch, slow_fused, first);
+      const bool b = sources[i]->fuse_general(f, &slow_state[i], slow_scratch, slow_fused, first);
       RC_ASSERT(a == b);
       RC_ASSERT(testing::same_bits(fast_fused, slow_fused));
       RC_ASSERT(fast_state[i] == slow_state[i]);
@@ -321,6 +322,91 @@ RC_GTEST_PROP(RbiiEstimator, Rbii2EqualsTheStepByStepReferenceBitForBit, ()) {
     reference.step(f);
     RC_ASSERT(testing::same_bits(s.belief.log_values(), reference.belief().log_values()));
     RC_ASSERT(testing::same_bits(s.belief.probabilities(), reference.belief().probabilities()));
+  }
+}
+
+// Two scaled terms fused in one pass give the bits of `fuse_scaled` of the first (as first)
+// and then of the second, also when the second term's values are `fused` itself.
+RC_GTEST_PROP(Transition, FuseScaledTermsEqualsOneFuseScaledPerTerm, ()) {
+  const std::size_t n = gen_n();
+  const auto gen_values = [n] {
+    return *rc::gen::container<std::vector<double>>(
+        n, rc::gen::map(rc::gen::inRange(0, 3001), [](int k) { return k / 1000.0; }));
+  };
+  const std::vector<double> x0 = gen_values();
+  std::vector<double> x1 = gen_values();
+  const double s0 = -*rc::gen::element(0.0, 2.0, 37.5);
+  const double s1 = -*rc::gen::element(0.0, 1.0, 4.5, 20.0);
+  const double min0 = *std::min_element(x0.begin(), x0.end());
+  const double min1 = *std::min_element(x1.begin(), x1.end());
+  const std::size_t count = *rc::gen::inRange<std::size_t>(0, 3);
+  std::vector<double> slow(n, 0.0);
+  if (count >= 1) fuse_scaled(x0, min0, s0, slow, true);
+  if (count == 2) fuse_scaled(x1, min1, s1, slow, false);
+  std::vector<double> fast = *rc::gen::container<std::vector<double>>(n, gen_log_likelihood());
+  const bool in_place = count == 2 && *rc::gen::arbitrary<bool>();
+  if (in_place) fast = x1;
+  const std::vector<ScaledTerm> terms = {ScaledTerm{x0, min0, s0},
+                                         ScaledTerm{in_place ? fast : x1, min1, s1}};
+  fuse_scaled_terms(std::span<const ScaledTerm>(terms.data(), count), fast);
+  RC_ASSERT(testing::same_bits(fast, slow));
+}
+
+// An RBII estimator over any sources in any order (none, the paper's two, the progress source as
+// a third, the action first, a source repeated), with distances that are sometimes infinite (so
+// the proximity takes its general form), gives step by step the bits of each source fused in
+// turn through `log_likelihood` and the step-by-step update.
+RC_GTEST_PROP(RbiiEstimator, AnySourcesEqualTheGeneralFusionBitForBit, ()) {
+  const std::size_t n = gen_n();
+  InferenceConfig c;
+  c.delta = n == 1 ? 0.0 : gen_delta(n);
+  const double kappa = *rc::gen::element(0.0, 2.0, 37.5);
+  const double beta = *rc::gen::element(0.0, 1.0, 4.5, 20.0);
+  const double idle_weight = *rc::gen::element(0.0, 0.5, 1.0);
+  const auto kinds = *rc::gen::container<std::vector<int>>(*rc::gen::inRange<std::size_t>(0, 4),
+                                                           rc::gen::inRange(0, 3));
+  std::vector<std::unique_ptr<const ObservationSource>> sources;
+  std::vector<std::unique_ptr<const ObservationSource>> twins;  // the same, for the reference
+  for (const int k : kinds) {
+    for (auto* list : {&sources, &twins}) {
+      if (k == 0) list->push_back(std::make_unique<ProximitySource>(kappa));
+      if (k == 1) {
+        list->push_back(std::make_unique<ActionSource>(
+            beta, 2.0, expected_window_samples(2.0, 10.0), idle_weight));
+      }
+      if (k == 2) list->push_back(std::make_unique<ProgressSource>(3.0));
+    }
+  }
+  const RbiiEstimator rbii("rbii", c, std::move(sources));
+  EstimatorState s;
+  rbii.reset(n, &s);
+  std::vector<SourceState> states(twins.size());
+  for (std::size_t i = 0; i < twins.size(); ++i) twins[i]->reset(n, &states[i]);
+  Belief reference(n);
+  std::vector<double> prior(n), fused(n), scratch(n);
+  log_prior(c, prior);
+  reference.assign_log(prior);
+  bool started = false;
+  double last_time_s = 0.0;
+  auto steps = testing::gen_step_features(n, *rc::gen::inRange<std::size_t>(1, 40));
+  for (StepFeatures& f : steps) {
+    // −κ · ∞ is −inf for κ > 0 (at κ = 0 it is NaN, which both reject).
+    if (kappa > 0.0 &&
+        *rc::gen::weightedOneOf<bool>({{1, rc::gen::just(true)}, {9, rc::gen::just(false)}})) {
+      f.distance[*rc::gen::inRange<std::size_t>(0, n)] = std::numeric_limits<double>::infinity();
+    }
+    rbii.step(f, &s);
+    std::fill(fused.begin(), fused.end(), 0.0);
+    for (std::size_t i = 0; i < twins.size(); ++i) {
+      (void)twins[i]->fuse_general(f, &states[i], scratch, fused, i == 0);
+    }
+    const double delta = started ? c.step_delta(n, f.time_s - last_time_s, f.action_valid) : 0.0;
+    testing::reference_rbii_update(fused, delta, prior, !started, &reference);
+    started = true;
+    last_time_s = f.time_s;
+    RC_ASSERT(testing::same_bits(s.belief.log_values(), reference.log_values()));
+    RC_ASSERT(testing::same_bits(s.belief.probabilities(), reference.probabilities()));
+    RC_ASSERT(s.belief.decide() == reference.decide());
   }
 }
 

@@ -21,10 +21,11 @@ class ActionSource final : public ObservationSource {
   void reset(std::size_t n_goals, SourceState* state) const override;
   [[nodiscard]] bool log_likelihood(const StepFeatures& features, SourceState* state,
                                     std::span<double> out) const override;
-  /// The fusion in two passes (the window's mean, then `fuse_scaled`): the largest of `−w β ā(g)`
-  /// is `−w β min ā`.
-  bool fuse(const StepFeatures& features, SourceState* state, std::span<double> scratch,
-            std::span<double> fused, bool first) const override;
+  /// `−w β ā(g)` as the scaled term (−w β, ā) with ā in `scratch`, or `kNone` (an empty
+  /// window, or w = 0); never `kGeneral`.
+  [[nodiscard]] ScaledObservation observe_scaled(const StepFeatures& features, SourceState* state,
+                                                 std::span<double> scratch,
+                                                 ScaledTerm* term) const override;
 
   /// Advances the window by one step and writes ā(g) into `mean_out` (and min_g ā(g) into
   /// `*min_out` when given); false when the window is empty. The β-free half of

@@ -14,9 +14,10 @@ class ProximitySource final : public ObservationSource {
   void reset(std::size_t n_goals, SourceState* state) const override;
   [[nodiscard]] bool log_likelihood(const StepFeatures& features, SourceState* state,
                                     std::span<double> out) const override;
-  /// The fusion in one pass: the largest of `−κ θ^d(g)` is `−κ min θ^d` (`fuse_scaled`).
-  bool fuse(const StepFeatures& features, SourceState* state, std::span<double> scratch,
-            std::span<double> fused, bool first) const override;
+  /// `−κ θ^d(g)` as the scaled term (−κ, θ^d) when every distance is finite (`kGeneral` else).
+  [[nodiscard]] ScaledObservation observe_scaled(const StepFeatures& features, SourceState* state,
+                                                 std::span<double> scratch,
+                                                 ScaledTerm* term) const override;
 
  private:
   double kappa_;

@@ -9,6 +9,9 @@
 
 namespace telos::models {
 
+class ActionSource;
+class ProximitySource;
+
 /// Recursive Bayesian intent inference (Algorithm 1, docs/model.md) over any number of observation
 /// sources fused by product. `make_rbii1` and `make_rbii2` build the paper's two variants.
 /// A step without an action sample runs the transition at `InferenceConfig::idle_switch_scale`.
@@ -27,9 +30,18 @@ class RbiiEstimator final : public Estimator {
   [[nodiscard]] const ObservationSource& source(std::size_t i) const { return *sources_[i]; }
 
  private:
+  // The step of the paper's RBII-2 (proximity, then action, nothing else): the same bits as the
+  // general step, without its loop over sources. False, with nothing changed, when the
+  // proximity is not in scaled form at this step (the general step then runs).
+  bool step_proximity_action(const StepFeatures& features, double delta,
+                             EstimatorState* state) const;
+
   std::string name_;
   InferenceConfig config_;
   std::vector<std::unique_ptr<const ObservationSource>> sources_;
+  // Set when the sources are exactly a proximity and then an action source.
+  const ProximitySource* proximity_ = nullptr;
+  const ActionSource* action_ = nullptr;
 };
 
 /// RBII-1: proximity only (κ from `config`).

@@ -51,6 +51,20 @@ inline void fuse_scaled(std::span<const double> x, double x_min, double scale,
   }
 }
 
+/// One source's log-likelihoods at a step in the scaled form of `fuse_scaled`: `scale · x(g)`,
+/// with `x_min = min_g x(g)`, under the same preconditions.
+struct ScaledTerm {
+  std::span<const double> x;  ///< the source's values, one per goal
+  double x_min = 0.0;         ///< their minimum
+  double scale = 0.0;         ///< finite and <= 0
+};
+
+/// `fused(g) = Σ_k (x_k(g) · scale_k − x_min_k · scale_k)` over `terms` (0 when there is none),
+/// added left to right: what `fuse_scaled` of each term into a zeroed `fused` (the first with
+/// `first`) gives, bit for bit. Element by element, so a term may read `fused` itself.
+/// @pre at most two terms, each as for `fuse_scaled`, all of `fused`'s size.
+void fuse_scaled_terms(std::span<const ScaledTerm> terms, std::span<double> fused);
+
 /// The smallest of `values` when every one is finite, else NaN (`fuse_scaled` then does not
 /// apply: the general fusion handles `-inf` and rejects NaN). @pre values non-empty.
 inline double lowest_if_finite(std::span<const double> values) {
