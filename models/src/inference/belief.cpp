@@ -19,6 +19,7 @@ void Belief::resize(std::size_t n_goals) {
 }
 
 void Belief::set_uniform() {
+  logs_pending_ = false;
   const double n = static_cast<double>(log_.size());
   std::fill(log_.begin(), log_.end(), -std::log(n));
   std::fill(prob_.begin(), prob_.end(), 1.0 / n);
@@ -26,12 +27,14 @@ void Belief::set_uniform() {
 }
 
 void Belief::normalise() {
+  if (logs_pending_) compute_pending_logs();
   double m = -std::numeric_limits<double>::infinity();
   for (const double v : log_) m = v > m ? v : m;  // a NaN never wins; the sum below finds it
   normalise_with_max(m);
 }
 
 void Belief::normalise_with_max(double max_log) {
+  TELOS_CHECK(!logs_pending_, "the log buffer was written through mutable_log_values");
   const std::size_t n = log_.size();
   const double m = max_log;
   TELOS_CHECK(m != std::numeric_limits<double>::infinity(), "belief logs must not be NaN or +inf");
@@ -62,6 +65,7 @@ void Belief::normalise_with_max(double max_log) {
 
 void Belief::assign_log(std::span<const double> logs) {
   TELOS_CHECK(logs.size() == log_.size(), "one log value per goal");
+  logs_pending_ = false;
   std::copy(logs.begin(), logs.end(), log_.begin());
   normalise();
 }
@@ -77,13 +81,20 @@ void Belief::assign_weights(std::span<const double> weights) {
     set_uniform();
     return;
   }
-  const double log_s = std::log(s);
+  pending_weight_sum_ = s;
   for (std::size_t i = 0; i < log_.size(); ++i) {
     prob_[i] = weights[i] / s;
-    log_[i] =
-        weights[i] > 0.0 ? std::log(weights[i]) - log_s : -std::numeric_limits<double>::infinity();
+    log_[i] = weights[i];
   }
+  logs_pending_ = true;
   update_decision();
+}
+
+void Belief::compute_pending_logs() const {
+  const double log_s = std::log(pending_weight_sum_);
+  for (double& l : log_)
+    l = l > 0.0 ? std::log(l) - log_s : -std::numeric_limits<double>::infinity();
+  logs_pending_ = false;
 }
 
 Belief::Decision Belief::finish(const DecisionScan& scan) const {

@@ -410,6 +410,34 @@ RC_GTEST_PROP(RbiiEstimator, AnySourcesEqualTheGeneralFusionBitForBit, ()) {
   }
 }
 
+// A belief set from weights computes its logs on the first read: log w(g) − log Σw bit for bit
+// (−inf for a zero weight), and a copy taken before that read equals it.
+RC_GTEST_PROP(Belief, LogsOfWeightsAreComputedOnTheFirstReadBitForBit, ()) {
+  const std::size_t n = gen_n();
+  auto w = *rc::gen::container<std::vector<double>>(
+      n, rc::gen::weightedOneOf<double>(
+             {{1, rc::gen::just(0.0)},
+              {4, rc::gen::map(rc::gen::inRange(1, 100001), [](int k) { return k / 1e5; })}}));
+  w[*rc::gen::inRange<std::size_t>(0, n)] = 0.25;  // Σw > 0
+  double s = 0.0;
+  for (const double v : w) s += v;
+  std::vector<double> logs(n), probs(n);
+  for (std::size_t g = 0; g < n; ++g) {
+    probs[g] = w[g] / s;
+    logs[g] = w[g] > 0.0 ? std::log(w[g]) - std::log(s) : kNegInf;
+  }
+  Belief b(n);
+  b.assign_weights(w);
+  const Belief unread = b;
+  RC_ASSERT(testing::same_bits(b.probabilities(), probs));
+  RC_ASSERT(testing::same_bits(b.log_values(), logs));
+  RC_ASSERT(unread == b);
+  RC_ASSERT(testing::same_bits(unread.log_values(), logs));
+  // An update that writes in place starts from the same logs.
+  Belief c = unread;
+  RC_ASSERT(testing::same_bits(c.mutable_log_values(), logs));
+}
+
 TEST(Belief, OneGoalHoldingAllMassHasConfidenceOne) {
   Belief b(4);
   b.assign_log(std::vector<double>{kNegInf, 2.0, kNegInf, kNegInf});

@@ -18,6 +18,8 @@ class AmnesicEstimator final : public Estimator {
 
  private:
   double max_distance_;
+  // 1/D when D is a power of two (then θ/D and θ · (1/D) are the same double), else 0.
+  double exact_inverse_ = 0.0;
 };
 
 }  // namespace telos::models

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -25,16 +26,24 @@ class Belief {
   /// Sets the belief uniform without changing its size.
   void set_uniform();
 
-  [[nodiscard]] std::size_t size() const { return log_.size(); }
-  /// The normalised log-probabilities, one per goal.
-  [[nodiscard]] std::span<const double> log_values() const { return log_; }
+  [[nodiscard]] std::size_t size() const { return prob_.size(); }
+  /// The normalised log-probabilities, one per goal. After `assign_weights` they are computed
+  /// on the first read (so a belief nobody reads in log space costs no logs): that read writes
+  /// the belief's storage, so two threads must not make it at once on the same belief.
+  [[nodiscard]] std::span<const double> log_values() const {
+    if (logs_pending_) compute_pending_logs();
+    return log_;
+  }
   /// The probabilities, one per goal: finite, in [0, 1], summing to 1 within n·1e-16.
   [[nodiscard]] std::span<const double> probabilities() const { return prob_; }
   [[nodiscard]] double probability(std::size_t goal) const { return prob_[goal]; }
 
   /// The log buffer, for an update that writes unnormalised logs in place; call `normalise`
   /// afterwards. Entries must not be NaN or `+inf`, and at least one must be finite.
-  [[nodiscard]] std::span<double> mutable_log_values() { return log_; }
+  [[nodiscard]] std::span<double> mutable_log_values() {
+    if (logs_pending_) compute_pending_logs();
+    return log_;
+  }
   /// Normalises the log buffer with log-sum-exp and recomputes the probabilities.
   /// @pre the buffer holds no NaN or `+inf` and some finite entry (aborts otherwise).
   void normalise();
@@ -46,7 +55,9 @@ class Belief {
   /// Sets the belief from unnormalised logs. @pre as for `normalise`; `logs.size() == size()`.
   void assign_log(std::span<const double> logs);
   /// Sets the belief proportional to non-negative `weights`, or uniform when they sum to 0
-  /// (the amnesic rule of docs/model.md). @pre finite non-negative weights, one per goal.
+  /// (the amnesic rule of docs/model.md): `b(g) = w(g) / Σw`, and, when first read,
+  /// `l(g) = log w(g) − log Σw` (−inf for a zero weight). @pre finite non-negative weights, one
+  /// per goal.
   void assign_weights(std::span<const double> weights);
 
   /// The MAP goal (Eq. 5): the highest probability, ties to the lowest index.
@@ -66,7 +77,11 @@ class Belief {
   /// normalisation finds it in its last pass over the goals).
   [[nodiscard]] Decision decide() const { return decision_; }
 
-  friend bool operator==(const Belief&, const Belief&) = default;
+  /// Equal probabilities, logs (computed if pending) and decisions.
+  friend bool operator==(const Belief& a, const Belief& b) {
+    return a.prob_ == b.prob_ && a.decision_ == b.decision_ &&
+           std::ranges::equal(a.log_values(), b.log_values());
+  }
 
  private:
   // The best entry so far (ties keep the lower index) and the best of the others, for one more
@@ -87,8 +102,14 @@ class Belief {
   };
   [[nodiscard]] Decision finish(const DecisionScan& scan) const;
   void update_decision();
+  // Turns the weights held in `log_` (see `assign_weights`) into their normalised logs.
+  void compute_pending_logs() const;
 
-  std::vector<double> log_;
+  // While `logs_pending_`, `log_` holds the weights of the last `assign_weights` and
+  // `pending_weight_sum_` their sum.
+  mutable std::vector<double> log_;
+  mutable bool logs_pending_ = false;
+  double pending_weight_sum_ = 0.0;
   std::vector<double> prob_;
   Decision decision_;
 };
