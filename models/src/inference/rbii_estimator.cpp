@@ -33,12 +33,13 @@ void RbiiEstimator::reset(std::size_t n_goals, EstimatorState* state) const {
   for (std::size_t i = 0; i < sources_.size(); ++i) sources_[i]->reset(n_goals, &state->sources[i]);
   state->fused.assign(n_goals, 0.0);
   state->source_out.assign(n_goals, 0.0);
+  state->transition = TransitionCoefficients{};
   state->record_decision();
   state->started = false;
   state->last_time_s = 0.0;
 }
 
-bool RbiiEstimator::step_proximity_action(const StepFeatures& features, double delta,
+bool RbiiEstimator::step_proximity_action(const StepFeatures& features,
                                           EstimatorState* state) const {
   std::array<ScaledTerm, 2> terms;
   if (proximity_->observe_scaled(features, &state->sources[0], state->fused, &terms[0]) !=
@@ -48,7 +49,7 @@ bool RbiiEstimator::step_proximity_action(const StepFeatures& features, double d
   const bool act = action_->observe_scaled(features, &state->sources[1], state->source_out,
                                            &terms[1]) == ScaledObservation::kScaled;
   fuse_scaled_terms(std::span<const ScaledTerm>(terms.data(), act ? 2 : 1), state->fused);
-  rbii_update(state->fused, delta, state->log_prior, !state->started, &state->belief);
+  rbii_update(state->fused, state->transition, state->log_prior, !state->started, &state->belief);
   return true;
 }
 
@@ -60,13 +61,14 @@ void RbiiEstimator::step(const StepFeatures& features, EstimatorState* state) co
   const double delta = state->started ? config_.step_delta(n, features.time_s - state->last_time_s,
                                                            features.action_valid)
                                       : 0.0;
-  if (action_ == nullptr || !step_proximity_action(features, delta, state)) {
+  state->transition.update(delta, n);
+  if (action_ == nullptr || !step_proximity_action(features, state)) {
     // Every source fuses into `fused` in turn; the first writes it (0 + x is x).
     if (sources_.empty()) std::fill(state->fused.begin(), state->fused.end(), 0.0);
     for (std::size_t i = 0; i < sources_.size(); ++i) {
       sources_[i]->fuse(features, &state->sources[i], state->source_out, state->fused, i == 0);
     }
-    rbii_update(state->fused, delta, state->log_prior, !state->started, &state->belief);
+    rbii_update(state->fused, state->transition, state->log_prior, !state->started, &state->belief);
   }
   state->started = true;
   state->last_time_s = features.time_s;

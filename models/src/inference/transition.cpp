@@ -109,13 +109,33 @@ void shift_to_zero_max(std::span<double> values) {
   for (double& v : values) v -= m;
 }
 
+void TransitionCoefficients::update(double d, std::size_t n_goals) {
+  if (valid && d == delta && n_goals == n) return;
+  TELOS_CHECK(n_goals >= 1, "at least one goal");
+  valid = true;
+  delta = d;
+  n = n_goals;
+  const double nd = static_cast<double>(n_goals);
+  c = n_goals > 1 ? d / (nd - 1.0) : 0.0;
+  a = n_goals > 1 ? std::max(0.0, 1.0 - d * nd / (nd - 1.0)) : 0.0;
+  in_range = n_goals == 1 || d <= (nd - 1.0) / nd * (1.0 + 1e-15);
+}
+
 void rbii_update(std::span<const double> fused, double delta, std::span<const double> log_prior,
                  bool first, Belief* belief) {
+  TransitionCoefficients k;
+  k.update(delta, belief->size());
+  rbii_update(fused, k, log_prior, first, belief);
+}
+
+void rbii_update(std::span<const double> fused, const TransitionCoefficients& k,
+                 std::span<const double> log_prior, bool first, Belief* belief) {
   const std::size_t n = belief->size();
-  TELOS_CHECK(fused.size() == n && log_prior.size() == n, "one entry per goal");
+  TELOS_CHECK(fused.size() == n && log_prior.size() == n && k.valid && k.n == n,
+              "one entry per goal, and coefficients for this goal count");
   const auto l = belief->mutable_log_values();
-  const double nd = static_cast<double>(n);
-  const double c = n > 1 ? delta / (nd - 1.0) : 0.0;
+  const double delta = k.delta;
+  const double c = k.c;
   // The usual steps in one pass: the prediction (or the prior) plus the evidence, and their
   // maximum. The same arithmetic, element by element, as predict_transition and the sum below;
   // the probabilities it reads are not changed before `normalise_with_max`.
@@ -128,8 +148,8 @@ void rbii_update(std::span<const double> fused, double delta, std::span<const do
         m = v > m ? v : m;
       }
     } else {
-      TELOS_CHECK(delta <= (nd - 1.0) / nd * (1.0 + 1e-15), "delta out of range");
-      const double a = std::max(0.0, 1.0 - delta * nd / (nd - 1.0));
+      TELOS_CHECK(k.in_range, "delta out of range");
+      const double a = k.a;
       const auto probs = belief->probabilities();
       for (std::size_t i = 0; i < n; ++i) {
         const double v = std::log(a * probs[i] + c) + fused[i];

@@ -8,6 +8,7 @@
 #include "telos/models/inference/belief.hpp"
 #include "telos/models/inference/observation_source.hpp"
 #include "telos/models/inference/step_features.hpp"
+#include "telos/models/inference/transition.hpp"
 
 namespace telos::models {
 
@@ -24,21 +25,22 @@ struct PathMemory {
 /// Everything an estimator changes while it runs; copyable, so it can live in a kernel context.
 /// Each estimator uses the parts it needs. Sized by `Estimator::reset`; a step never allocates.
 struct EstimatorState {
-  Belief belief;                     ///< the estimate after the last step
-  std::size_t map = 0;               ///< `belief.map_index()` after the last step
-  double confidence = 0.0;           ///< `belief.confidence()` after the last step
-  bool started = false;              ///< false until the first step (Algorithm 1's initialisation)
-  double last_time_s = 0.0;          ///< the time of the last step (s), for a step's own Δt
-  std::vector<double> log_prior;     ///< log P(g_0)
-  std::vector<SourceState> sources;  ///< one per observation source (RBII)
-  std::vector<double> fused;         ///< scratch: the fused log-likelihoods of a step
-  std::vector<double> source_out;    ///< scratch: one source's log-likelihoods
-  PathMemory memory;                 ///< memory-based only
-  std::vector<double> joint;         ///< rbii-2-adaptive: log P(g, β_k), goal-major (n × K)
-  std::vector<double> joint_prob;    ///< rbii-2-adaptive: P(g, β_k), the same in linear space
-  std::vector<double> beta_mass;     ///< rbii-2-adaptive scratch: log P(β_k), one per grid point
-  int action_dims = 0;               ///< rbii-2-adaptive: dimension of the last action sample
-  double beta_mean = 0.0;            ///< rbii-2-adaptive: posterior mean of β (1/rad)
+  Belief belief;                      ///< the estimate after the last step
+  std::size_t map = 0;                ///< `belief.map_index()` after the last step
+  double confidence = 0.0;            ///< `belief.confidence()` after the last step
+  bool started = false;               ///< false until the first step (Algorithm 1's initialisation)
+  double last_time_s = 0.0;           ///< the time of the last step (s), for a step's own Δt
+  std::vector<double> log_prior;      ///< log P(g_0)
+  std::vector<SourceState> sources;   ///< one per observation source (RBII)
+  std::vector<double> fused;          ///< scratch: the fused log-likelihoods of a step
+  std::vector<double> source_out;     ///< scratch: one source's log-likelihoods
+  TransitionCoefficients transition;  ///< RBII: the prediction's coefficients for the last Δ
+  PathMemory memory;                  ///< memory-based only
+  std::vector<double> joint;          ///< rbii-2-adaptive: log P(g, β_k), goal-major (n × K)
+  std::vector<double> joint_prob;     ///< rbii-2-adaptive: P(g, β_k), the same in linear space
+  std::vector<double> beta_mass;      ///< rbii-2-adaptive scratch: log P(β_k), one per grid point
+  int action_dims = 0;                ///< rbii-2-adaptive: dimension of the last action sample
+  double beta_mean = 0.0;             ///< rbii-2-adaptive: posterior mean of β (1/rad)
 
   friend bool operator==(const EstimatorState&, const EstimatorState&) = default;
 

@@ -81,6 +81,25 @@ inline double lowest_if_finite(std::span<const double> values) {
 /// replaced by 0 (no information). @pre no NaN or `+inf`.
 void shift_to_zero_max(std::span<double> values);
 
+/// The coefficients of the closed-form prediction (Eq. 10) for one Δ and goal count:
+/// `b̄ = a b + c` with `a = max(0, 1 − Δ n/(n−1))` and `c = Δ/(n−1)` (both 0 for one goal).
+/// Three divisions, so an estimator keeps them in its state and recomputes them only when Δ or
+/// n change (`update`).
+struct TransitionCoefficients {
+  bool valid = false;    ///< false until the first `update`
+  double delta = 0.0;    ///< the Δ they are for
+  std::size_t n = 0;     ///< the goal count they are for
+  double a = 0.0;        ///< 1 − Δ n/(n−1), at least 0
+  double c = 0.0;        ///< Δ/(n−1)
+  bool in_range = true;  ///< Δ <= (n−1)/n · (1 + 1e−15)
+
+  /// Sets the coefficients for Δ = `delta` and `n_goals` goals unless they are already set for
+  /// them. @pre n_goals >= 1.
+  void update(double delta, std::size_t n_goals);
+
+  friend bool operator==(const TransitionCoefficients&, const TransitionCoefficients&) = default;
+};
+
 /// One step of Algorithm 1 (docs/model.md, "Recursive Bayesian intent inference") on `belief`:
 /// * first step: `l(g) = fused(g) + log P(g_0)`;
 /// * later steps: `l(g) = fused(g) + log b̄(g)` with the transition of Eq. 10;
@@ -90,5 +109,9 @@ void shift_to_zero_max(std::span<double> values);
 /// @pre equal sizes; `fused` has no NaN or `+inf`; `log_prior` is normalised when `first`.
 void rbii_update(std::span<const double> fused, double delta, std::span<const double> log_prior,
                  bool first, Belief* belief);
+/// `rbii_update` with the prediction's coefficients already computed for its Δ and goal count.
+/// @pre `k` was updated for this step's Δ and `belief->size()` goals.
+void rbii_update(std::span<const double> fused, const TransitionCoefficients& k,
+                 std::span<const double> log_prior, bool first, Belief* belief);
 
 }  // namespace telos::models
