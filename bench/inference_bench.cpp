@@ -103,9 +103,10 @@ void BM_StepFeatures(benchmark::State& st) {
 BENCHMARK(BM_StepFeatures)->ArgName("goals")->RangeMultiplier(4)->Range(1, 4096);
 
 // The libm calls the paper's four estimators cannot avoid per step without changing their
-// results in the last bit: n acos (the action angles), 3n log (the amnesic weights' logs and
-// the RBII-1 and RBII-2 predictions) and 3n exp (the memory, RBII-1 and RBII-2
-// normalisations), on values of the same ranges. A floor for BM_BankStepPaperFour.
+// results in the last bit: n acos (the action angles), 2n log (the RBII-1 and RBII-2
+// predictions; the amnesic weights' logs are computed only when read, and no output reads
+// them) and 3n exp (the memory, RBII-1 and RBII-2 normalisations), on values of the same
+// ranges. A floor for BM_BankStepPaperFour.
 void BM_TranscendentalFloor(benchmark::State& st) {
   const auto n = static_cast<std::size_t>(st.range(0));
   std::vector<double> x(n), y(n), z(n);
@@ -115,12 +116,14 @@ void BM_TranscendentalFloor(benchmark::State& st) {
     for (std::size_t g = 0; g < n; ++g) y[g] = std::acos(x[g]);
     double s = 0.0;
     for (int rep = 0; rep < 3; ++rep) {
-      for (std::size_t g = 0; g < n; ++g) z[g] = std::log(0.5 * y[g] + 1e-3);
+      if (rep < 2) {
+        for (std::size_t g = 0; g < n; ++g) z[g] = std::log(0.5 * y[g] + 1e-3);
+      }
       for (std::size_t g = 0; g < n; ++g) s += std::exp(z[g] - 1.0);
     }
     benchmark::DoNotOptimize(s);
   }
-  st.SetLabel("n acos + 3n log + 3n exp");
+  st.SetLabel("n acos + 2n log + 3n exp");
 }
 BENCHMARK(BM_TranscendentalFloor)->ArgName("goals")->RangeMultiplier(4)->Range(1, 4096);
 

@@ -359,7 +359,7 @@ def inference_section(inference, out_dir, fmt_args):
               "RBII-2, rbii-2-adaptive on 16 β values) steps once with N goals, features "
               "included; `BM_BankStepPaperFour`: the same without rbii-2-adaptive; "
               "`BM_StepFeatures`: the shared features alone (a distance and an action angle "
-              "per goal); `BM_TranscendentalFloor`: only the N acos, 3N log and 3N exp that "
+              "per goal); `BM_TranscendentalFloor`: only the N acos, 2N log and 3N exp that "
               "the paper's four estimators evaluate per step, the floor below which they "
               "cannot go without changing their results in the last bit.", "",
               "| goals | " + " | ".join(f"{INFERENCE_FAMILIES[k]} (µs)" for k in names) + " |",
