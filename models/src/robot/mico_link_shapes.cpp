@@ -132,33 +132,35 @@ MicoLinkShapes::MicoLinkShapes() {
 }
 
 void MicoLinkShapes::poses(const LinkFrames& frames, double gripper, ArmBodyPoses* out) const {
-  ArmBodyPoses& p = *out;
-  for (int i = 0; i < kFinger1Proximal; ++i) {
-    const auto ui = static_cast<std::size_t>(i);
-    p[ui] = frames[static_cast<std::size_t>(frame_[ui])] * local_[ui];
-  }
+  for (int i = 0; i < kArmBodyCount; ++i)
+    (*out)[static_cast<std::size_t>(i)] = pose(frames, gripper, i);
+}
+
+Eigen::Isometry3d MicoLinkShapes::pose(const LinkFrames& frames, double gripper, int body) const {
+  TELOS_CHECK(body >= 0 && body < kArmBodyCount, "body out of range");
+  const auto ui = static_cast<std::size_t>(body);
+  if (body < kFinger1Proximal) return frames[static_cast<std::size_t>(frame_[ui])] * local_[ui];
   const double c = std::clamp(gripper, 0.0, 1.0);
   const double tilt = kFingerOpen + c * (kFingerClosed - kFingerOpen);
   const Eigen::Isometry3d& hand_frame = frames[6];
-  for (int finger = 0; finger < 2; ++finger) {
-    // Finger 1 on +y6, finger 2 on -y6; both close toward the hand axis.
-    const double side = finger == 0 ? 1.0 : -1.0;
-    const Vec3 knuckle(0.0, side * kFingerBaseY, -K::kD6 + kHandLength);
-    // Rx(side * angle) turns z to (0, -side sin angle, cos angle): inward for both fingers.
-    const Mat3 r1 = Eigen::AngleAxisd(side * tilt, Vec3::UnitX()).toRotationMatrix();
-    const Mat3 r2 =
-        Eigen::AngleAxisd(side * (tilt + kDistalBend), Vec3::UnitX()).toRotationMatrix();
-    const Vec3 joint = knuckle + kProximalLength * r1.col(2);
-    Eigen::Isometry3d proximal_local = Eigen::Isometry3d::Identity();
-    proximal_local.linear() = r1;
-    proximal_local.translation() = knuckle + 0.5 * kProximalLength * r1.col(2);
-    Eigen::Isometry3d distal_local = Eigen::Isometry3d::Identity();
-    distal_local.linear() = r2;
-    distal_local.translation() = joint + 0.5 * kDistalLength * r2.col(2);
-    const auto proximal = static_cast<std::size_t>(kFinger1Proximal + 2 * finger);
-    p[proximal] = hand_frame * proximal_local;
-    p[proximal + 1] = hand_frame * distal_local;
+  // Finger 1 on +y6, finger 2 on -y6; both close toward the hand axis.
+  const int finger = (body - kFinger1Proximal) / 2;
+  const bool distal = (body - kFinger1Proximal) % 2 == 1;
+  const double side = finger == 0 ? 1.0 : -1.0;
+  const Vec3 knuckle(0.0, side * kFingerBaseY, -K::kD6 + kHandLength);
+  // Rx(side * angle) turns z to (0, -side sin angle, cos angle): inward for both fingers.
+  const Mat3 r1 = Eigen::AngleAxisd(side * tilt, Vec3::UnitX()).toRotationMatrix();
+  Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
+  if (!distal) {
+    local.linear() = r1;
+    local.translation() = knuckle + 0.5 * kProximalLength * r1.col(2);
+    return hand_frame * local;
   }
+  const Mat3 r2 = Eigen::AngleAxisd(side * (tilt + kDistalBend), Vec3::UnitX()).toRotationMatrix();
+  const Vec3 joint = knuckle + kProximalLength * r1.col(2);
+  local.linear() = r2;
+  local.translation() = joint + 0.5 * kDistalLength * r2.col(2);
+  return hand_frame * local;
 }
 
 bool MicoLinkShapes::adjacent(int a, int b) const {

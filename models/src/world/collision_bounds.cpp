@@ -100,6 +100,8 @@ CollisionBounds::CollisionBounds(std::size_t pairs)
       closing_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(pairs))) {}
 
 void CollisionBounds::advance_to(const ArmState& state, const PairLevers& levers) {
+  // The same state again (a tick starting where the last one ended): nothing can close.
+  if (has_reference_ && state.q == at_.q && state.gripper == at_.gripper) return;
   if (has_reference_) {
     measure(state, levers);
     lower_ -= closing_;
@@ -117,6 +119,11 @@ void CollisionBounds::measure(const ArmState& state, const PairLevers& levers) {
 void CollisionBounds::commit(const ArmState& state) {
   lower_ -= closing_;
   at_ = state;
+}
+
+void CollisionBounds::split_closing(int parts) {
+  TELOS_CHECK(parts >= 1, "a segment splits into one part or more");
+  if (parts > 1) closing_ /= static_cast<double>(parts);
 }
 
 void CollisionBounds::clear() {

@@ -12,6 +12,8 @@ namespace telos::models {
 
 namespace {
 
+static_assert(kArmBodyCount <= 16, "one bit per arm body in CollisionWorld::posed_");
+
 // A bound above this (m) shows a pair free for FCL's collision test (`provably_apart`).
 constexpr double kBoundMargin = 1e-3;
 
@@ -143,6 +145,7 @@ CollisionWorld::CollisionWorld(std::shared_ptr<const CollisionModel> model)
   TELOS_CHECK(model_ != nullptr, "collision world needs a model");
   bodies_ = model_->arm_bodies();
   bounds_ = CollisionBounds(model_->pairs().size());
+  directions_.assign(model_->pairs().size(), Vec3::Zero());
   set_state(ArmState{});
 }
 
@@ -157,20 +160,43 @@ CollisionWorld& CollisionWorld::operator=(CollisionWorld&& other) noexcept = def
 
 void CollisionWorld::set_state(const ArmState& state) {
   TELOS_CHECK(state.q.allFinite() && std::isfinite(state.gripper), "arm state must be finite");
-  state_ = state;
-  synced_ = false;
+  move_to(state, nullptr);
   sync();
 }
 
+void CollisionWorld::set_state(const ArmState& state, const LinkFrames& frames) {
+  TELOS_CHECK(state.q.allFinite() && std::isfinite(state.gripper), "arm state must be finite");
+  move_to(state, &frames);
+  sync();
+}
+
+void CollisionWorld::move_to(const ArmState& state, const LinkFrames* frames) {
+  state_ = state;
+  posed_ = 0;
+  frames_synced_ = frames != nullptr;
+  if (frames != nullptr) frames_ = *frames;
+}
+
 void CollisionWorld::sync() const {
-  if (synced_) return;
-  model_->kinematics().link_frames(state_.q, &frames_);
-  model_->arm().poses(frames_, state_.gripper, &poses_);
-  for (std::size_t i = 0; i < poses_.size(); ++i) {
-    bodies_[i].pose = poses_[i];
-    boxes_[i] = box_of(bodies_[i]);
-  }
-  synced_ = true;
+  for (int i = 0; i < kArmBodyCount; ++i) sync_body(i);
+}
+
+void CollisionWorld::sync_body(int body) const {
+  const auto bit = static_cast<std::uint16_t>(1u << body);
+  if ((posed_ & bit) != 0) return;
+  if (!frames_synced_) model_->kinematics().link_frames(state_.q, &frames_);
+  frames_synced_ = true;
+  const auto i = static_cast<std::size_t>(body);
+  poses_[i] = model_->arm().pose(frames_, state_.gripper, body);
+  bodies_[i].pose = poses_[i];
+  boxes_[i] = box_of(bodies_[i]);
+  posed_ = static_cast<std::uint16_t>(posed_ | bit);
+}
+
+void CollisionWorld::sync_pair(std::size_t p) const {
+  const TrackedPair& t = model_->pairs().pairs()[p];
+  sync_body(t.arm);
+  if (t.self) sync_body(t.other);
 }
 
 BodyPair CollisionWorld::make_pair(BodyRef a, BodyRef b) const {
@@ -195,6 +221,7 @@ double CollisionWorld::box_gap(std::size_t p) const {
 }
 
 bool CollisionWorld::pair_collides(std::size_t p) const {
+  sync_pair(p);
   const TrackedPair& t = model_->pairs().pairs()[p];
   return narrowphase().collide(bodies_[static_cast<std::size_t>(t.arm)], far_body(t));
 }
@@ -280,7 +307,7 @@ MotionCheckResult CollisionWorld::check_motion(const ArmState& from, const ArmSt
   const int steps = std::max(1, static_cast<int>(std::ceil(sweep / options.resolution_m)));
   return options.method == MotionCheckMethod::kExhaustive
              ? exhaustive_motion(from, dq, to, steps, options.request)
-             : bounded_motion(from, dq, to, steps, options.request);
+             : bounded_motion(from, dq, to, steps, options.request, options.to_frames);
 }
 
 namespace {
@@ -317,7 +344,8 @@ MotionCheckResult CollisionWorld::exhaustive_motion(const ArmState& from, const 
 
 MotionCheckResult CollisionWorld::bounded_motion(const ArmState& from, const Joints& dq,
                                                  const ArmState& to, int steps,
-                                                 const CollisionRequest& request) {
+                                                 const CollisionRequest& request,
+                                                 const LinkFrames* end_frames) {
   const CollisionModel& m = *model_;
   const auto& pairs = m.pairs().pairs();
   const PairLevers& levers = m.pairs().levers();
@@ -333,21 +361,22 @@ MotionCheckResult CollisionWorld::bounded_motion(const ArmState& from, const Joi
   MotionCheckResult result;
   if (clear) {
     bounds_.commit(to);
-    state_ = to;
-    synced_ = false;
+    move_to(to, end_frames);
     result.samples = steps;
     return result;
   }
+  // The samples split the segment just measured into `steps` equal parts (the same |Δq_j| and
+  // |Δc| each), so each part closes every pair by a `steps`-th of the whole.
+  bounds_.split_closing(steps);
   for (int k = 1; k <= steps; ++k) {
     const ArmState s = motion_sample(from, dq, to, k, steps);
-    bounds_.advance_to(s, levers);
-    state_ = s;
-    synced_ = false;
+    bounds_.commit(s);
+    move_to(s, k == steps ? end_frames : nullptr);
     ++result.samples;
     bool near = false;
     for (std::size_t p = 0; p < pairs.size(); ++p) {
       if (provably_apart(bounds_.lower(p)) || !requested(request, p)) continue;
-      sync();
+      sync_pair(p);
       bounds_.set(p, pair_lower_bound(p));
       near = near || !provably_apart(bounds_.lower(p));
     }
@@ -364,23 +393,23 @@ MotionCheckResult CollisionWorld::bounded_motion(const ArmState& from, const Joi
   return result;
 }
 
-double CollisionWorld::pair_lower_bound(std::size_t p) const {
+double CollisionWorld::pair_lower_bound(std::size_t p) {
   const TrackedPair& t = model_->pairs().pairs()[p];
   const ConvexBody& a = bodies_[static_cast<std::size_t>(t.arm)];
   const ConvexBody& b = far_body(t);
-  const CollisionNarrowphase* n = CollisionModule::ready();
-  if (n == nullptr) {
-    // The module is still loading: a bound without FCL serves when it shows the pair apart
-    // (a looser one, so later ticks may ask again; no answer changes).
-    const double bound = separation_lower_bound(a, b, Vec3::Zero());
-    if (provably_apart(bound)) return bound;
-    n = &CollisionModule::narrowphase();
-  }
+  // A certificate without FCL first: the bodies' separation along the direction of the pair's
+  // last exact query (and the axes `separation_lower_bound` always tries). While the pair is
+  // more than the margin apart this is all a tick pays; FCL is asked only when it cannot show
+  // that, so no answer changes, and what FCL was asked before only changes the cost.
+  Vec3& direction = directions_[p];
+  const double quick = separation_lower_bound(a, b, direction);
+  if (provably_apart(quick)) return quick;
   // FCL's GJK distance can be centimetres too large (box against box) but its nearest points
   // still point the right way: the bound is the bodies' separation along that direction (and
   // a few others), exact for the true direction and never more than the distance.
-  const NarrowphaseDistance d = n->separation_hint(a, b);
-  return separation_lower_bound(a, b, d.point_b - d.point_a);
+  const NarrowphaseDistance d = narrowphase().separation_hint(a, b);
+  direction = d.point_b - d.point_a;
+  return separation_lower_bound(a, b, direction);
 }
 
 std::optional<CollisionEvent> CollisionWorld::check_tick(const ArmState& from, const ArmState& to,

@@ -18,14 +18,15 @@ UpdateStatus MeasuredArmPlant::sense(const PlantTick&, PlantState& plant) const 
   for (int j = 0; j < 6; ++j) arm.q[j] = state->joint_angle[static_cast<std::size_t>(j)];
   arm.gripper = state->gripper;
   plant.set_arm(arm, kinematics_);
-  plant.world.set_state(plant.arm);
+  plant.world.set_state(plant.arm, plant.arm_frames);
   return UpdateStatus::ok();
 }
 
 UpdateStatus MeasuredArmPlant::actuate(const PlantTick& tick, const Actuation& actuation,
                                        PlantState& plant) const {
   plant.applied = actuation.command;
-  if (!guard_.check(tick, actuation, plant)) plant.applied.qdot.setZero();
+  models::LinkFrames to_frames;
+  if (!guard_.check(tick, actuation, plant, &to_frames)) plant.applied.qdot.setZero();
   return UpdateStatus::ok();
 }
 

@@ -9,8 +9,8 @@ MotionGuard::MotionGuard(const models::ResolvedRateController& controller,
     : controller_(controller), collision_(std::move(collision)) {}
 
 std::optional<models::ArmState> MotionGuard::check(const PlantTick& tick,
-                                                   const Actuation& actuation,
-                                                   PlantState& plant) const {
+                                                   const Actuation& actuation, PlantState& plant,
+                                                   models::LinkFrames* to_frames) const {
   const models::Scene& scene = collision_->scene();
   if (actuation.true_goal != plant.goal) {
     plant.released_object = scene.goal_object(plant.goal);
@@ -18,19 +18,25 @@ std::optional<models::ArmState> MotionGuard::check(const PlantTick& tick,
   }
   const models::ArmState from = plant.arm;
   const models::ArmState to = controller_.integrate(from, actuation.command, tick.dt_s);
+  // The frames of `to`, computed once: the check needs them near the scene, the arm after a free
+  // motion always.
+  controller_.kinematics().link_frames(to.q, to_frames);
   const auto goal_object = scene.goal_object(actuation.true_goal);
   models::MotionCheckOptions options;
   options.request.ignore_object = plant.released_object ? plant.released_object : goal_object;
+  options.to_frames = to_frames;
   const auto event = plant.world.check_tick(from, to, tick.tick, options);
   if (plant.released_object && !event) {
     models::CollisionRequest clear;
     clear.ignore_object = goal_object;
-    if (!plant.world.collide(to, clear).in_collision) plant.released_object.reset();
+    plant.world.set_state(to, *to_frames);
+    if (!plant.world.collide(clear).in_collision) plant.released_object.reset();
   }
   if (!event) return to;
   ++plant.collisions;
   plant.last_collision = *event;
-  plant.world.set_state(from);  // the motion is rejected: the bodies go back with the arm
+  // The motion is rejected: the bodies go back with the arm.
+  plant.world.set_state(from, plant.arm_frames);
   return std::nullopt;
 }
 

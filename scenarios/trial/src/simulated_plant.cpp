@@ -6,7 +6,7 @@ namespace telos::scenarios {
 
 SimulatedPlant::SimulatedPlant(const models::ResolvedRateController& controller,
                                std::shared_ptr<const models::CollisionModel> collision)
-    : kinematics_(controller.kinematics()), guard_(controller, std::move(collision)) {}
+    : guard_(controller, std::move(collision)) {}
 
 UpdateStatus SimulatedPlant::sense(const PlantTick&, PlantState&) const {
   return UpdateStatus::ok();  // the arm is what the last actuation left
@@ -15,8 +15,10 @@ UpdateStatus SimulatedPlant::sense(const PlantTick&, PlantState&) const {
 UpdateStatus SimulatedPlant::actuate(const PlantTick& tick, const Actuation& actuation,
                                      PlantState& plant) const {
   plant.applied = actuation.command;
-  if (const auto to = guard_.check(tick, actuation, plant)) {
-    plant.set_arm(*to, kinematics_);
+  models::LinkFrames to_frames;
+  if (const auto to = guard_.check(tick, actuation, plant, &to_frames)) {
+    plant.arm = *to;
+    plant.arm_frames = to_frames;  // `set_arm(*to)`'s frames, computed once by the guard
   } else {
     plant.applied.qdot.setZero();
   }

@@ -386,7 +386,7 @@ Context<SimState> Simulation::make_context(std::uint64_t seed) const {
   SimState state{models::CollisionWorld(p.collision)};
   state.plant.set_arm({scenario_.start, scenario_.start_gripper}, p.controller.kinematics());
   state.plant.sensed = state.plant.arm;
-  state.plant.world.set_state(state.plant.arm);
+  state.plant.world.set_state(state.plant.arm, state.plant.arm_frames);
   state.tick.autonomy.assign(p.goals.size(), Twist::Zero());
   state.estimation.bank = p.bank.make_state(p.goals.size());
   for (auto& r : state.estimation.records) r.reserve(static_cast<std::size_t>(p.max_steps));

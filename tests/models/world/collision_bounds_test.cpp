@@ -11,6 +11,7 @@
 #include "models/robot/arm_test_support.hpp"
 #include "models/world/scene_test_support.hpp"
 #include "telos/models/robot/joint_limits.hpp"
+#include "telos/models/world/collision_module.hpp"
 #include "telos/models/world/collision_world.hpp"
 
 namespace telos::models {
@@ -141,6 +142,7 @@ SideBySide run_side_by_side(std::uint64_t seed) {
   CollisionWorld exhaustive(model);
   CollisionWorld bounded(model);
   const JointLimits limits;
+  const MicoKinematics kinematics;
   const std::size_t objects = model->scene().objects().size();
   const auto free_start = [&] {
     for (int attempt = 0; attempt < 1000; ++attempt) {
@@ -172,6 +174,10 @@ SideBySide run_side_by_side(std::uint64_t seed) {
     if (rng.uniform() < 0.01) arm = free_start();
     ArmState to{wrap_joints(arm.q + 0.01 * rate),
                 std::clamp(arm.gripper + 0.01 * gripper_rate, 0.0, 1.0)};
+    // Half of the ticks hand the bounded check the end's link frames, as the simulation does.
+    LinkFrames to_frames;
+    kinematics.link_frames(to.q, &to_frames);
+    bo.to_frames = (tick / 20) % 2 == 0 ? &to_frames : nullptr;
     const MotionCheckResult e = exhaustive.check_motion(arm, to, ex);
     const MotionCheckResult b = bounded.check_motion(arm, to, bo);
     RC_ASSERT(e.in_collision == b.in_collision);
@@ -180,6 +186,9 @@ SideBySide run_side_by_side(std::uint64_t seed) {
     RC_ASSERT(e.pair.a == b.pair.a);
     RC_ASSERT(e.pair.b == b.pair.b);
     RC_ASSERT(exhaustive.state().q == bounded.state().q);
+    for (std::size_t i = 0; i < exhaustive.body_poses().size(); ++i) {
+      RC_ASSERT(exhaustive.body_poses()[i].matrix() == bounded.body_poses()[i].matrix());
+    }
     ++out.ticks;
     if (e.in_collision) {
       ++out.collisions;
@@ -210,6 +219,125 @@ TEST(CollisionBounds, SideBySideTrialsDoCollide) {
   }
   EXPECT_EQ(ticks, 20 * 400);
   EXPECT_GT(collisions, 50);
+}
+
+// The two bodies of pair `p` of `w`'s model at `w`'s state: the arm body, then the other.
+std::pair<ConvexBody, ConvexBody> bodies_of(const CollisionWorld& w, std::size_t p) {
+  const CollisionModel& m = w.model();
+  const TrackedPair& t = m.pairs().pairs()[p];
+  ConvexBody a = m.arm_bodies()[static_cast<std::size_t>(t.arm)];
+  a.pose = w.body_poses()[static_cast<std::size_t>(t.arm)];
+  ConvexBody b;
+  if (t.self) {
+    b = m.arm_bodies()[static_cast<std::size_t>(t.other)];
+    b.pose = w.body_poses()[static_cast<std::size_t>(t.other)];
+  } else {
+    b = m.scene_bodies()[static_cast<std::size_t>(t.other)];
+  }
+  return {a, b};
+}
+
+struct CertificateCount {
+  int near = 0;       // pairs FCL found within the margin (or touching)
+  int certified = 0;  // pairs a certificate showed apart
+
+  CertificateCount& operator+=(const CertificateCount& o) {
+    near += o.near;
+    certified += o.certified;
+    return *this;
+  }
+};
+
+// The certificate a bounded check tries before FCL (`separation_lower_bound` along a pair's last
+// direction) never claims separation for a pair FCL finds within the margin, whatever the
+// direction it is given: none, a random one, or FCL's own from a nearby configuration (as a
+// bounded check keeps it from tick to tick). Configurations are random and, half of them,
+// bisected to contact and then moved by up to a few millimetres, so that many pairs are near.
+CertificateCount check_certificates(std::uint64_t seed) {
+  RandomStream rng(seed);
+  const auto model = CollisionModel::make(random_scene(rng));
+  CollisionWorld w(model);
+  const CollisionNarrowphase& fcl = CollisionModule::narrowphase();
+  CertificateCount count;
+  for (int trial = 0; trial < 6; ++trial) {
+    ArmState s{telos::testing::random_configuration(rng), rng.uniform()};
+    if (rng.uniform() < 0.5) {
+      // To contact along the straight path to another configuration, then a little off it.
+      ArmState free = s;
+      ArmState hit{telos::testing::random_configuration(rng), rng.uniform()};
+      if (!w.collide(free).in_collision && w.collide(hit).in_collision) {
+        for (int i = 0; i < 40; ++i) {
+          const ArmState mid{interpolate_joints(free.q, hit.q, 0.5),
+                             0.5 * (free.gripper + hit.gripper)};
+          (w.collide(mid).in_collision ? hit : free) = mid;
+        }
+        s = free;
+        for (int j = 0; j < 6; ++j) s.q[j] += rng.uniform(-0.01, 0.01);
+        s.q = wrap_joints(s.q);
+      }
+    }
+    // A nearby configuration whose FCL directions serve as the hints.
+    ArmState before = s;
+    for (int j = 0; j < 6; ++j) before.q[j] += rng.uniform(-0.02, 0.02);
+    before.q = wrap_joints(before.q);
+    w.set_state(before);
+    std::vector<Vec3> last(model->pairs().size());
+    for (std::size_t p = 0; p < last.size(); ++p) {
+      const auto [a, b] = bodies_of(w, p);
+      const NarrowphaseDistance d = fcl.separation_hint(a, b);
+      last[p] = d.point_b - d.point_a;
+    }
+    w.set_state(s);
+    for (std::size_t p = 0; p < last.size(); ++p) {
+      const auto [a, b] = bodies_of(w, p);
+      const double distance = fcl.distance(a, b).distance;
+      const bool touching = fcl.collide(a, b);
+      const bool near = touching || !(distance > 1e-3);
+      count.near += near ? 1 : 0;
+      const Vec3 random_axis(rng.normal(), rng.normal(), rng.normal());
+      for (const Vec3& hint : {Vec3(Vec3::Zero()), random_axis, last[p]}) {
+        const double bound = separation_lower_bound(a, b, hint);
+        RC_ASSERT(!(near && provably_apart(bound)));
+        // A lower bound: never above FCL's distance (a distance between points of the bodies).
+        if (!touching && distance >= 0.0) RC_ASSERT(bound <= distance + 1e-9);
+        count.certified += provably_apart(bound) ? 1 : 0;
+      }
+    }
+  }
+  return count;
+}
+
+RC_GTEST_PROP(SeparationLowerBound, NeverCertifiesAPairFclFindsWithinTheMargin,
+              (std::uint64_t seed)) {
+  RC_CLASSIFY(check_certificates(seed).near > 0, "with pairs within the margin");
+}
+
+// The property above is not vacuous: its configurations put many pairs within the margin, and
+// the certificate shows most of the others apart without FCL.
+TEST(SeparationLowerBound, CertificateTrialsReachContact) {
+  CertificateCount total;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) total += check_certificates(seed);
+  EXPECT_GT(total.near, 50);
+  EXPECT_GT(total.certified, 1000);
+}
+// Two unit boxes 0.5 m apart along x: every axis the bound tries is exact along x (0.5 m); a hint
+// along the centres' offset gives the same, a hint across it nothing better.
+TEST(SeparationLowerBound, BoxesApartAlongAnAxisGiveTheirGap) {
+  ConvexBody a;
+  a.kind = ShapeKind::kBox;
+  a.half = Vec3(0.5, 0.5, 0.5);
+  ConvexBody b = a;
+  b.pose.translation() = Vec3(1.5, 0.0, 0.0);
+  EXPECT_NEAR(separation_lower_bound(a, b, Vec3::Zero()), 0.5, 1e-15);
+  EXPECT_NEAR(separation_lower_bound(a, b, Vec3(0.0, 1.0, 0.0)), 0.5, 1e-15);
+  // An upright capsule (radius 0.1, half length 0.2) centred 1 m above a's centre: its lowest
+  // point is 1.0 − 0.2 − 0.1 = 0.7 m up, 0.2 m above a's top face.
+  ConvexBody c;
+  c.kind = ShapeKind::kCapsule;
+  c.radius = 0.1;
+  c.half_length = 0.2;
+  c.pose.translation() = Vec3(0.0, 0.0, 1.0);
+  EXPECT_NEAR(separation_lower_bound(a, c, Vec3(0.0, 0.0, 1.0)), 0.2, 1e-15);
 }
 
 // After a free tick the bounded world has not moved its FCL bodies, yet every query sees the

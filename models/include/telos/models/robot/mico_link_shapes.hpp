@@ -67,6 +67,9 @@ class MicoLinkShapes {
   /// Every body's pose for link frames `frames` and gripper closure `gripper` in [0, 1]
   /// (0 open, 1 closed; clamped). Allocation-free.
   void poses(const LinkFrames& frames, double gripper, ArmBodyPoses* out) const;
+  /// The pose of body `body` alone, bit for bit `poses`' entry for it. @pre `body` in
+  /// [0, kArmBodyCount).
+  [[nodiscard]] Eigen::Isometry3d pose(const LinkFrames& frames, double gripper, int body) const;
 
   /// True when bodies `a` and `b` are never checked against each other for self-collision: they
   /// are at most two bodies apart in the kinematic tree (the 60° wrist's short links make

@@ -91,8 +91,12 @@ class CollisionBounds {
   /// The closings of the last `measure`.
   [[nodiscard]] const Eigen::VectorXd& closing() const { return closing_; }
   /// Moves the reference to `state`, lowering every bound by the last `measure` (which must have
-  /// measured the segment to this same `state`).
+  /// measured the segment to this same `state`), or by its part after `split_closing`.
   void commit(const ArmState& state);
+  /// Divides the closings of the last `measure` by `parts`: what each of `parts` equal parts of
+  /// the segment closes (the same |Δq_j| and |Δc| each), for committing one part at a time.
+  /// @pre `parts >= 1`.
+  void split_closing(int parts);
 
   /// Sets pair `p`'s bound to an exact distance (m) at the reference state.
   void set(std::size_t p, double distance) { lower_[static_cast<Eigen::Index>(p)] = distance; }

@@ -87,6 +87,10 @@ struct MotionCheckOptions {
   double resolution_m = 0.005;
   CollisionRequest request;
   MotionCheckMethod method = MotionCheckMethod::kBounded;
+  /// The link frames of the motion's end, `MicoKinematics::link_frames(to.q)`, when the caller
+  /// has computed them (e.g. for its own use of `to`): a bounded check then takes them instead of
+  /// computing them again. Null: the check computes what it needs. Must outlive the call.
+  const LinkFrames* to_frames = nullptr;
 };
 
 /// The answer of `CollisionWorld::check_motion`.
@@ -176,8 +180,8 @@ class CollisionModel {
 /// the world was asked before changes which pairs are skipped, never an answer.
 ///
 /// Threads: a world is mutable (its arm poses) and must be used by one thread at a time; make
-/// one per trial or thread. Copying is cheap (no allocation beyond the bounds) and gives an
-/// independent world over the same shared model.
+/// one per trial or thread. Copying is cheap (no allocation beyond the bounds and the pairs'
+/// directions) and gives an independent world over the same shared model.
 class CollisionWorld {
  public:
   /// A world over `model`, with the arm at q = 0, gripper open. @pre `model` is not null.
@@ -196,6 +200,10 @@ class CollisionWorld {
   /// Moves the arm bodies to `state` (forward kinematics, then pose updates).
   /// @pre `state` is finite (aborts otherwise).
   void set_state(const ArmState& state);
+  /// `set_state(state)` with the link frames of `state.q` already computed
+  /// (`MicoKinematics::link_frames`), which it takes instead of computing them again.
+  /// @pre `state` is finite (aborts otherwise); `frames` are those of `state.q`.
+  void set_state(const ArmState& state, const LinkFrames& frames);
   /// The arm state the bodies are at.
   [[nodiscard]] const ArmState& state() const { return state_; }
   /// The arm bodies' poses for the current state.
@@ -237,8 +245,14 @@ class CollisionWorld {
 
  private:
   BodyPair make_pair(BodyRef a, BodyRef b) const;
+  // Sets `state_` (with its link frames when given) and leaves the poses to `sync`.
+  void move_to(const ArmState& state, const LinkFrames* frames);
   // Brings the poses to `state_` when a bounded check moved it without them.
   void sync() const;
+  // Brings one body's pose (and its box) to `state_`, the link frames first if need be.
+  void sync_body(int body) const;
+  // Brings the arm bodies of pair `p` to `state_`.
+  void sync_pair(std::size_t p) const;
   [[nodiscard]] bool requested(const CollisionRequest& request, std::size_t p) const;
   // The pair's second body at the synced state.
   [[nodiscard]] const ConvexBody& far_body(const TrackedPair& t) const;
@@ -251,10 +265,11 @@ class CollisionWorld {
                                                     const CollisionRequest& request);
   [[nodiscard]] MotionCheckResult bounded_motion(const ArmState& from, const Joints& dq,
                                                  const ArmState& to, int steps,
-                                                 const CollisionRequest& request);
-  // A lower bound on the distance of pair `p` of the model's pairs at the synced state (m),
-  // from an FCL distance query's direction.
-  [[nodiscard]] double pair_lower_bound(std::size_t p) const;
+                                                 const CollisionRequest& request,
+                                                 const LinkFrames* end_frames);
+  // A lower bound on the distance of pair `p` of the model's pairs at the synced state (m): its
+  // separation along the pair's last direction, else along an FCL distance query's direction.
+  [[nodiscard]] double pair_lower_bound(std::size_t p);
 
   std::shared_ptr<const CollisionModel> model_;
   ArmState state_;
@@ -263,8 +278,14 @@ class CollisionWorld {
   mutable ArmBodyPoses poses_;
   mutable std::array<ConvexBody, kArmBodyCount> bodies_;
   mutable std::array<BodyBox, kArmBodyCount> boxes_;
-  mutable bool synced_ = false;
+  mutable bool frames_synced_ = false;  // `frames_` are those of `state_` (the poses may not be)
+  // Bit i set: body i's pose, body and box are those of `state_`.
+  mutable std::uint16_t posed_ = 0;
   CollisionBounds bounds_;
+  // Per pair, the direction between the nearest points of its last FCL distance query (zero
+  // before the first): the first axis a new bound tries (`pair_lower_bound`). A hint only: it
+  // changes which pairs need FCL, never an answer.
+  std::vector<Vec3> directions_;
 };
 
 }  // namespace telos::models

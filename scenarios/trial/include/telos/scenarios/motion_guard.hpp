@@ -29,10 +29,11 @@ class MotionGuard {
   /// The arm after holding `actuation.command` for the tick from `plant.arm`, or nothing when
   /// that motion collides: then `plant.collisions` counts it, `plant.last_collision` records it
   /// and `plant.world` is back at `plant.arm`. Keeps `plant.goal` and `plant.released_object` up
-  /// to date with y_t. Allocates nothing for a free motion.
+  /// to date with y_t. `to_frames` receives the link frames of the motion's end (the arm
+  /// returned, when free). Allocates nothing for a free motion.
   [[nodiscard]] std::optional<models::ArmState> check(const PlantTick& tick,
-                                                      const Actuation& actuation,
-                                                      PlantState& plant) const;
+                                                      const Actuation& actuation, PlantState& plant,
+                                                      models::LinkFrames* to_frames) const;
 
   /// Appends the three collision columns.
   void declare_columns(std::vector<TraceColumn>* columns) const;

@@ -28,7 +28,6 @@ class SimulatedPlant final : public Plant {
   void record(const PlantTick& tick, const PlantState& plant, TraceRow& row) const override;
 
  private:
-  const models::MicoKinematics& kinematics_;
   MotionGuard guard_;
 };
 
