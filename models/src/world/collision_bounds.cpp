@@ -45,13 +45,28 @@ double gap(const ConvexBody& a, const ConvexBody& b, const Vec3& axis) {
 
 }  // namespace
 
-double separation_lower_bound(const ConvexBody& a, const ConvexBody& b, const Vec3& hint) {
-  double best = std::max(gap(a, b, hint), gap(a, b, b.pose.translation() - a.pose.translation()));
+double separation_along(const ConvexBody& a, const ConvexBody& b, const Vec3& axis) {
+  return gap(a, b, axis);
+}
+
+double separation_lower_bound(const ConvexBody& a, const ConvexBody& b, const Vec3& hint,
+                              Vec3* best_axis) {
+  double best = kUnknown;
+  const auto consider = [&](const Vec3& axis) {
+    const double g = gap(a, b, axis);
+    if (g > best) {
+      best = g;
+      if (best_axis != nullptr) *best_axis = axis;
+    }
+  };
+  consider(hint);
+  consider(b.pose.translation() - a.pose.translation());
   const Mat3& ra = a.pose.linear();
   const Mat3& rb = b.pose.linear();
   for (int i = 0; i < 3; ++i) {
-    best = std::max({best, gap(a, b, ra.col(i)), gap(a, b, rb.col(i))});
-    for (int j = 0; j < 3; ++j) best = std::max(best, gap(a, b, ra.col(i).cross(rb.col(j))));
+    consider(ra.col(i));
+    consider(rb.col(i));
+    for (int j = 0; j < 3; ++j) consider(ra.col(i).cross(rb.col(j)));
   }
   return best;
 }

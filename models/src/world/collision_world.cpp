@@ -397,19 +397,21 @@ double CollisionWorld::pair_lower_bound(std::size_t p) {
   const TrackedPair& t = model_->pairs().pairs()[p];
   const ConvexBody& a = bodies_[static_cast<std::size_t>(t.arm)];
   const ConvexBody& b = far_body(t);
-  // A certificate without FCL first: the bodies' separation along the direction of the pair's
-  // last exact query (and the axes `separation_lower_bound` always tries). While the pair is
-  // more than the margin apart this is all a tick pays; FCL is asked only when it cannot show
-  // that, so no answer changes, and what FCL was asked before only changes the cost.
+  // Certificates without FCL first: the bodies' separation along the axis that gave the pair's
+  // last bound alone, then along every axis `separation_lower_bound` tries. While the pair is
+  // more than the margin apart that is all a tick pays; FCL is asked only when neither can show
+  // it, so no answer changes, and the axis kept from before changes only the cost.
   Vec3& direction = directions_[p];
-  const double quick = separation_lower_bound(a, b, direction);
+  const double along = separation_along(a, b, direction);
+  if (provably_apart(along)) return along;
+  const double quick = separation_lower_bound(a, b, direction, &direction);
   if (provably_apart(quick)) return quick;
   // FCL's GJK distance can be centimetres too large (box against box) but its nearest points
   // still point the right way: the bound is the bodies' separation along that direction (and
   // a few others), exact for the true direction and never more than the distance.
   const NarrowphaseDistance d = narrowphase().separation_hint(a, b);
   direction = d.point_b - d.point_a;
-  return separation_lower_bound(a, b, direction);
+  return separation_lower_bound(a, b, direction, &direction);
 }
 
 std::optional<CollisionEvent> CollisionWorld::check_tick(const ArmState& from, const ArmState& to,

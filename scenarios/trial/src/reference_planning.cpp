@@ -28,18 +28,32 @@ class PlannedReference final : public models::OperatorReference {
                                      double look_ahead_m) const override {
     constexpr double kSearchM = 0.25;
     const auto samples = trajectory_->samples();
-    const auto first = std::lower_bound(
-        samples.begin(), samples.end(), progress_hint_m,
-        [](const planners::TrajectoryPoint& p, double s) { return p.arc_length_m < s; });
+    const auto before = [](const planners::TrajectoryPoint& p, double s) {
+      return p.arc_length_m < s;
+    };
+    const auto first = std::lower_bound(samples.begin(), samples.end(), progress_hint_m, before);
+    // The first nearest sample in the window. Arc length is the end effector's path length, so
+    // a sample s metres of arc after another lies within s of it, and no nearer the end effector
+    // than that one's distance less s: samples that cannot come nearer than the best so far
+    // (with a nanometre to spare for rounding) are skipped unread, which changes no answer.
+    constexpr double kSlackM = 1e-9;
     double best = std::numeric_limits<double>::infinity();
+    double best_m = best;
     double progress = progress_hint_m;
-    for (auto it = first; it != samples.end() && it->arc_length_m <= progress_hint_m + kSearchM;
-         ++it) {
+    // The window: arc lengths from the hint to kSearchM beyond it (they never decrease).
+    const auto end = std::upper_bound(
+        first, samples.end(), progress_hint_m + kSearchM,
+        [](double s, const planners::TrajectoryPoint& p) { return s < p.arc_length_m; });
+    for (auto it = first; it != end;) {
       const double d = (it->end_effector.position - ee_position).squaredNorm();
+      const double distance = std::sqrt(d);
       if (d < best) {
         best = d;
+        best_m = distance;
         progress = it->arc_length_m;
       }
+      const double skip_below = it->arc_length_m + (distance - best_m) - kSlackM;
+      it = std::lower_bound(it + 1, end, skip_below, before);
     }
     progress = std::clamp(std::max(progress, progress_hint_m), 0.0, length_m());
     const double target = std::min(progress + look_ahead_m, length_m());

@@ -248,11 +248,12 @@ struct CertificateCount {
   }
 };
 
-// The certificate a bounded check tries before FCL (`separation_lower_bound` along a pair's last
-// direction) never claims separation for a pair FCL finds within the margin, whatever the
-// direction it is given: none, a random one, or FCL's own from a nearby configuration (as a
-// bounded check keeps it from tick to tick). Configurations are random and, half of them,
-// bisected to contact and then moved by up to a few millimetres, so that many pairs are near.
+// The certificates a bounded check tries before FCL (`separation_along` a pair's last axis, then
+// `separation_lower_bound` with it as the hint) never claim separation for a pair FCL finds
+// within the margin, whatever the direction they are given: none, a random one, or FCL's own from
+// a nearby configuration (as a bounded check keeps it from tick to tick). Configurations are
+// random and, half of them, bisected to contact and then moved by up to a few millimetres, so
+// that many pairs are near.
 CertificateCount check_certificates(std::uint64_t seed) {
   RandomStream rng(seed);
   const auto model = CollisionModel::make(random_scene(rng));
@@ -296,8 +297,13 @@ CertificateCount check_certificates(std::uint64_t seed) {
       count.near += near ? 1 : 0;
       const Vec3 random_axis(rng.normal(), rng.normal(), rng.normal());
       for (const Vec3& hint : {Vec3(Vec3::Zero()), random_axis, last[p]}) {
-        const double bound = separation_lower_bound(a, b, hint);
+        Vec3 axis = Vec3::Zero();
+        const double bound = separation_lower_bound(a, b, hint, &axis);
         RC_ASSERT(!(near && provably_apart(bound)));
+        // The axis that gave it gives it again alone, and no single axis says more.
+        if (!axis.isZero()) RC_ASSERT(separation_along(a, b, axis) == bound);
+        RC_ASSERT(!(near && provably_apart(separation_along(a, b, hint))));
+        RC_ASSERT(!(separation_along(a, b, hint) > bound));
         // A lower bound: never above FCL's distance (a distance between points of the bodies).
         if (!touching && distance >= 0.0) RC_ASSERT(bound <= distance + 1e-9);
         count.certified += provably_apart(bound) ? 1 : 0;

@@ -65,8 +65,15 @@ struct ConvexBody {
 /// between the nearest points a distance solver found; ignored when zero), the centres'
 /// direction, both bodies' local axes and their nine cross products. Exact up to rounding when
 /// `hint` is the true closest direction, whatever the solver's own distance says.
+/// `best_axis`, when given, receives the axis that gave the bound (unchanged when none had a
+/// direction).
 [[nodiscard]] double separation_lower_bound(const ConvexBody& a, const ConvexBody& b,
-                                            const Vec3& hint);
+                                            const Vec3& hint, Vec3* best_axis = nullptr);
+
+/// The lower bound (m) on the distance between `a` and `b` along one axis (any length): the gap
+/// between their projections, as `separation_lower_bound` computes it for each axis it tries; −∞
+/// when `axis` is too short to have a direction.
+[[nodiscard]] double separation_along(const ConvexBody& a, const ConvexBody& b, const Vec3& axis);
 
 /// Lower bounds on the distances of a world's `CollisionPairs`, valid at one arm state (mutable
 /// per-world data, for conservative advancement). A bound comes from an exact distance query

@@ -282,9 +282,9 @@ class CollisionWorld {
   // Bit i set: body i's pose, body and box are those of `state_`.
   mutable std::uint16_t posed_ = 0;
   CollisionBounds bounds_;
-  // Per pair, the direction between the nearest points of its last FCL distance query (zero
-  // before the first): the first axis a new bound tries (`pair_lower_bound`). A hint only: it
-  // changes which pairs need FCL, never an answer.
+  // Per pair, the axis that gave its last bound (zero before the first): the first axis a new
+  // bound tries (`pair_lower_bound`). A hint only: it changes which pairs need FCL, never an
+  // answer.
   std::vector<Vec3> directions_;
 };
 
