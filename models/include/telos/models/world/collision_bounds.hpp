@@ -65,8 +65,15 @@ struct ConvexBody {
 /// between the nearest points a distance solver found; ignored when zero), the centres'
 /// direction, both bodies' local axes and their nine cross products. Exact up to rounding when
 /// `hint` is the true closest direction, whatever the solver's own distance says.
+/// `best_axis`, when given, receives the axis that gave the bound (unchanged when none had a
+/// direction).
 [[nodiscard]] double separation_lower_bound(const ConvexBody& a, const ConvexBody& b,
-                                            const Vec3& hint);
+                                            const Vec3& hint, Vec3* best_axis = nullptr);
+
+/// The lower bound (m) on the distance between `a` and `b` along one axis (any length): the gap
+/// between their projections, as `separation_lower_bound` computes it for each axis it tries; −∞
+/// when `axis` is too short to have a direction.
+[[nodiscard]] double separation_along(const ConvexBody& a, const ConvexBody& b, const Vec3& axis);
 
 /// Lower bounds on the distances of a world's `CollisionPairs`, valid at one arm state (mutable
 /// per-world data, for conservative advancement). A bound comes from an exact distance query
@@ -91,8 +98,12 @@ class CollisionBounds {
   /// The closings of the last `measure`.
   [[nodiscard]] const Eigen::VectorXd& closing() const { return closing_; }
   /// Moves the reference to `state`, lowering every bound by the last `measure` (which must have
-  /// measured the segment to this same `state`).
+  /// measured the segment to this same `state`), or by its part after `split_closing`.
   void commit(const ArmState& state);
+  /// Divides the closings of the last `measure` by `parts`: what each of `parts` equal parts of
+  /// the segment closes (the same |Δq_j| and |Δc| each), for committing one part at a time.
+  /// @pre `parts >= 1`.
+  void split_closing(int parts);
 
   /// Sets pair `p`'s bound to an exact distance (m) at the reference state.
   void set(std::size_t p, double distance) { lower_[static_cast<Eigen::Index>(p)] = distance; }
