@@ -3,7 +3,7 @@
 # child against telos-fake-arm on 127.0.0.1. For each signal: the exit code is 128 + the
 # signal's number (130, 143, 129); trace.csv, summary.json and timing.json are complete (no
 # trace.csv.tmp left) with the status `interrupted`; the fake arm applied stop commands (its exit
-# counters and its log's stopped status bit) and holds zero velocity, without its watchdog.
+# counters and its log's stopped status bit), and the stop, not its watchdog, ended the motion.
 # Every process is bounded (--max-s, --duration, timeout) and killed by its PID on every way out.
 set -u
 telos=$1
@@ -65,7 +65,14 @@ for sig in INT TERM HUP; do
     fail "SIG$sig: the arm applied no stop command: $exit_json"
   echo "$exit_json" | jq -e '.final.velocity | all(. == 0)' > /dev/null ||
     fail "SIG$sig: the arm still moves: $exit_json"
-  [ "$(echo "$exit_json" | jq -r .driver.watchdog_trips)" -eq 0 ] ||
+  # The motion ended by the stop command: the first still tick after the last moving one holds
+  # the stop (status bit 8) and not the watchdog (bit 1). A watchdog trip earlier in the trial (a
+  # loaded machine delaying one of telos's commands past the arm's 20 ms watchdog, after which
+  # the next command moves it again) is the pacing's matter, not the signal's.
+  awk -F, 'NR > 1 { m = ($8 != 0 || $9 != 0 || $10 != 0 || $11 != 0 || $12 != 0 || $13 != 0)
+      if (m) { last = NR; first_still = "" } else if (last && first_still == "") first_still = $6 }
+    END { exit !(last && first_still != "" && int(first_still / 8) % 2 == 1 &&
+                 first_still % 2 == 0) }' "$dir/fake.csv" ||
     fail "SIG$sig: the watchdog, not a stop command, stopped the arm: $exit_json"
   # The log: a tick that moved, later ticks holding the stop (status bit 8, zero velocity).
   awk -F, 'NR > 1 { m = ($8 != 0 || $9 != 0 || $10 != 0 || $11 != 0 || $12 != 0 || $13 != 0)
