@@ -11,6 +11,7 @@
 #include "telos/core/input_error.hpp"
 #include "telos/core/random_stream.hpp"
 #include "telos/models/inference/beta_fit.hpp"
+#include "telos/models/inference/range_ends.hpp"
 #include "telos/models/inference/teleop_log.hpp"
 #include "telos/scenarios/action_evidence.hpp"
 #include "telos/scenarios/inference_section.hpp"
@@ -53,6 +54,14 @@ void run_fit_beta(const FitOptions& o) {
       objective.step_count());
   std::printf("beta  = %s  mean log-loss %s  (the configured beta, for comparison)\n",
               format_double(gf.config.beta).c_str(), format_double(at_default).c_str());
+  const models::RangeEnds ends =
+      models::range_ends(fit.beta, annealing.beta_min, annealing.beta_max);
+  if (ends.at_lower || ends.at_upper) {
+    std::printf(
+        "beta* is at the %s end of the search range (within 1%% of its width): the range, "
+        "not the logs, bounds it\n",
+        ends.at_lower ? "lower" : "upper");
+  }
 }
 
 void add_fit_beta(CLI::App& app, int* /*exit_code*/) {

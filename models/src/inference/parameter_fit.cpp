@@ -11,6 +11,7 @@
 #include "telos/models/inference/action_source.hpp"
 #include "telos/models/inference/belief.hpp"
 #include "telos/models/inference/progress_source.hpp"
+#include "telos/models/inference/range_ends.hpp"
 #include "telos/models/inference/transition.hpp"
 #include "telos/models/metrics/estimator_metrics.hpp"
 
@@ -353,10 +354,10 @@ ParameterDiagnosis diagnose(const LogLossObjective& objective, std::span<const s
                             std::span<const std::size_t> all) {
   const FitParameter p = *find_fit_parameter(keys[which]);
   const double v = values[which];
-  const double width = p.hi - p.lo;
+  const RangeEnds ends = range_ends(v, p.lo, p.hi);
   ParameterDiagnosis d;
-  d.at_lower_bound = v - p.lo <= 0.01 * width;
-  d.at_upper_bound = p.hi - v <= 0.01 * width;
+  d.at_lower_bound = ends.at_lower;
+  d.at_upper_bound = ends.at_upper;
   // A profile of the objective along this parameter's range, the others held at their values.
   constexpr std::size_t kProfilePoints = 9;
   std::vector<double> x(values.begin(), values.end());

@@ -118,6 +118,25 @@ TEST_F(InferCli, FitBetaPrintsBetaStarAndTheDefaultsLoss) {
   EXPECT_EQ(run("fit-beta --goals goals.yaml log.csv log.csv --seed 3").output, r.output);
 }
 
+// Commands straight at B in a log labelled A: the more rational the operator, the less likely
+// the log, so β* sits near 0, the lower end of the search, and fit-beta says the range bounds it.
+// Commands at the labelled goal are not at an end and get no such line.
+TEST_F(InferCli, FitBetaSaysWhenBetaStarIsAtAnEndOfItsRange) {
+  write("away.csv",
+        "t,x,y,z,vx,vy,vz,mode,goal\n"
+        "0.0,0,0,0,0.4,-0.3,0,translation,A\n"
+        "0.1,0.04,-0.03,0,0.4,-0.3,0,translation,A\n"
+        "0.2,0.08,-0.06,0,0.4,-0.3,0,translation,A\n"
+        "0.3,0.12,-0.09,0,0.4,-0.3,0,translation,A\n");
+  const Result away = run("fit-beta --goals goals.yaml away.csv away.csv --seed 3");
+  ASSERT_EQ(away.exit_code, 0) << away.output;
+  EXPECT_THAT(away.output, HasSubstr("beta* is at the lower end of the search range"));
+  EXPECT_THAT(away.output, Not(HasSubstr("upper end")));
+  const Result r = run("fit-beta --goals goals.yaml log.csv log.csv --seed 3");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, Not(HasSubstr("end of the search range"))) << r.output;
+}
+
 TEST_F(InferCli, FitBetaNeedsLabels) {
   write("bad.csv", "t,x,y,z,vx,vy,vz\n0,0,0,0,1,0,0\n");
   const Result r = run("fit-beta --goals goals.yaml bad.csv");

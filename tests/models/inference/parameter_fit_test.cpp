@@ -12,11 +12,27 @@
 #include "models/inference/reference_rbii.hpp"
 #include "models/inference/synthetic_log.hpp"
 #include "telos/core/input_error.hpp"
+#include "telos/models/inference/range_ends.hpp"
 #include "telos/models/inference/rbii_estimator.hpp"
 #include "telos/models/metrics/estimator_metrics.hpp"
 
 namespace telos::models {
 namespace {
+
+// [0, 20]: 1 % of the width is 0.2, so 0.2 and 19.8 are at the ends, 0.2001 and 19.7999 inside.
+TEST(RangeEnds, WithinOnePercentOfTheWidthOfAnEnd) {
+  EXPECT_TRUE(range_ends(0.0, 0.0, 20.0).at_lower);
+  EXPECT_TRUE(range_ends(0.2, 0.0, 20.0).at_lower);
+  EXPECT_FALSE(range_ends(0.2001, 0.0, 20.0).at_lower);
+  EXPECT_FALSE(range_ends(0.2, 0.0, 20.0).at_upper);
+  EXPECT_TRUE(range_ends(19.8, 0.0, 20.0).at_upper);
+  EXPECT_FALSE(range_ends(19.7999, 0.0, 20.0).at_upper);
+  EXPECT_FALSE(range_ends(10.0, 0.0, 20.0).at_lower);
+  EXPECT_FALSE(range_ends(10.0, 0.0, 20.0).at_upper);
+  // [0.05, 20]: 1 % of 19.95 is 0.1995.
+  EXPECT_TRUE(range_ends(0.2495, 0.05, 20.0).at_lower);
+  EXPECT_FALSE(range_ends(0.25, 0.05, 20.0).at_lower);
+}
 
 struct FitLog {  // one log as a fit reads it
   std::vector<StepFeatures> features;
