@@ -108,10 +108,11 @@ void AdaptiveRbiiEstimator::predict(double delta, EstimatorState* state) const {
   // a = 1 − Δ n/(n−1) and c = Δ/(n−1) (Eq. 10 applied to the joint).
   const std::size_t n = state->belief.size();
   const std::size_t k = beta_.size();
-  const double nd = static_cast<double>(n);
-  const double a = std::max(0.0, 1.0 - delta * nd / (nd - 1.0));
+  TransitionCoefficients coefficients;
+  coefficients.update(delta, n);
+  const double a = coefficients.a;
   const double log_a = a > 0.0 ? std::log(a) : kNegInf;
-  const double c = delta / (nd - 1.0);
+  const double c = coefficients.c;
   const double log_c = std::log(c);
   std::array<double, kMaxGridPoints> c_mass{};  // c P(k)
   for (std::size_t j = 0; j < k; ++j) c_mass[j] = c * std::exp(state->beta_mass[j]);

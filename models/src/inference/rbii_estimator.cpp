@@ -20,7 +20,10 @@ RbiiEstimator::RbiiEstimator(std::string name, const InferenceConfig& config,
   if (sources_.size() == 2) {
     proximity_ = dynamic_cast<const ProximitySource*>(sources_[0].get());
     action_ = dynamic_cast<const ActionSource*>(sources_[1].get());
-    if (proximity_ == nullptr || action_ == nullptr) proximity_ = nullptr, action_ = nullptr;
+    if (proximity_ == nullptr || action_ == nullptr) {
+      proximity_ = nullptr;
+      action_ = nullptr;
+    }
   }
 }
 

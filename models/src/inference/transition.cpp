@@ -23,11 +23,12 @@ void predict_transition(const Belief& belief, double delta, std::span<double> lo
     if (log_out.data() != logs.data()) std::copy(logs.begin(), logs.end(), log_out.begin());
     return;
   }
-  const double nd = static_cast<double>(n);
-  TELOS_CHECK(delta > 0.0 && delta <= (nd - 1.0) / nd * (1.0 + 1e-15), "delta out of range");
+  TransitionCoefficients k;
+  k.update(delta, n);
+  TELOS_CHECK(delta > 0.0 && k.in_range, "delta out of range");
   // b̄ = (1 − Δ) b + Δ/(n−1) (1 − b) = a b + c with a = 1 − Δ n/(n−1) >= 0, c = Δ/(n−1) > 0.
-  const double c = delta / (nd - 1.0);
-  const double a = std::max(0.0, 1.0 - delta * nd / (nd - 1.0));
+  const double c = k.c;
+  const double a = k.a;
   const auto probs = belief.probabilities();
   if (c >= kSmallestLinearFloor) {
     // c dominates whenever b underflows, so log(a b + c) stays exact to rounding.
