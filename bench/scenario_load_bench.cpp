@@ -5,8 +5,10 @@
 #include <benchmark/benchmark.h>
 
 #include <string>
+#include <vector>
 
 #include "telos/scenarios/scenario.hpp"
+#include "telos/scenarios/scenario_file.hpp"
 #include "telos/scenarios/study_spec.hpp"
 #include "telos/scenarios/yaml_node.hpp"
 
@@ -29,6 +31,41 @@ void BM_LoadScenario(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_LoadScenario)->DenseRange(0, 1)->Unit(benchmark::kMicrosecond);
+
+// A study trial's overrides (tools/telos study): its goal, assistance, the subject's operator
+// keys and fitted beta.
+const std::vector<telos::scenarios::Override> kTrialOverrides = {
+    {"assistance.estimator", "rbii-2"},
+    {"operator.intent.change_probability", "0"},
+    {"operator.model", "correlated"},
+    {"operator.params.beta_true", "3.7"},
+    {"operator.params.tremor_sd", "0.021"},
+    {"operator.params.reaction_delay_s", "0.19"},
+    {"operator.params.correlation_time_s", "0.8"},
+    {"inference.beta", "2.5"},
+};
+
+/// A study trial's scenario the way it was made before: `load_scenario` with its overrides.
+void BM_TrialScenarioLoaded(benchmark::State& state) {
+  const std::string path = paper(kFiles[state.range(0)]);
+  state.SetLabel(kFiles[state.range(0)]);
+  for (auto _ : state) {
+    auto scenario = telos::scenarios::load_scenario(path, kTrialOverrides);
+    benchmark::DoNotOptimize(scenario.name.data());
+  }
+}
+BENCHMARK(BM_TrialScenarioLoaded)->DenseRange(0, 1)->Unit(benchmark::kMicrosecond);
+
+/// The same scenario from the file read and parsed once (`ScenarioFile`), as a study makes it.
+void BM_TrialScenarioFromParsedFile(benchmark::State& state) {
+  const telos::scenarios::ScenarioFile file(paper(kFiles[state.range(0)]));
+  state.SetLabel(kFiles[state.range(0)]);
+  for (auto _ : state) {
+    auto scenario = file.scenario(kTrialOverrides);
+    benchmark::DoNotOptimize(scenario.name.data());
+  }
+}
+BENCHMARK(BM_TrialScenarioFromParsedFile)->DenseRange(0, 1)->Unit(benchmark::kMicrosecond);
 
 /// The file read and parsed by yaml-cpp, with the duplicate-key check, nothing more.
 void BM_ParseScenarioYaml(benchmark::State& state) {

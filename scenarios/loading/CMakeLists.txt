@@ -6,6 +6,7 @@ telos_library(scenarios_loading
     src/inference_section.cpp
     src/name_rule.cpp
     src/scenario.cpp
+    src/scenario_file.cpp
     src/yaml_node.cpp
   DEPS
     telos::models telos::core yaml-cpp

@@ -43,6 +43,14 @@ void add_value(GridAxis* axis, const std::string& value) {
 
 }  // namespace
 
+Scenario load_study_scenario(ScenarioFiles& files, const std::filesystem::path& path,
+                             const std::vector<Override>& overrides) {
+  const std::string key = path.string();
+  auto file = files.find(key);
+  if (!file) file = files.insert(key, std::make_shared<const ScenarioFile>(path));
+  return file->scenario(overrides);
+}
+
 std::string StudyTrial::stage_name() const {
   switch (stage) {
     case StudyStage::kTraining:
@@ -96,9 +104,16 @@ std::vector<Override> StudyPlan::scenario_overrides(std::size_t index,
   return out;
 }
 
-StudyPlan plan_study(const StudySpec& spec) {
+Scenario StudyPlan::scenario(std::size_t trial, std::optional<double> beta_star,
+                             const FittedValues& fitted) const {
+  return load_study_scenario(*files, spec.directory / trials.at(trial).scenario,
+                             scenario_overrides(trial, beta_star, fitted));
+}
+
+StudyPlan plan_study(const StudySpec& spec, std::shared_ptr<ScenarioFiles> files) {
   StudyPlan plan;
   plan.spec = spec;
+  if (files) plan.files = std::move(files);
   plan.subjects = draw_population(spec);
   // A drawn value the operator model cannot take is the study file's error, named by subject.
   for (const auto& subject : plan.subjects) {
@@ -116,7 +131,8 @@ StudyPlan plan_study(const StudySpec& spec) {
     std::vector<std::string> patterns = {spec.training.scenario};
     for (const auto& t : spec.tasks) patterns.push_back(t.scenario);
     for (const auto& pattern : patterns) {
-      const Scenario sc = load_scenario(spec.scenario_path(pattern, spec.interfaces[i]));
+      const Scenario sc =
+          load_study_scenario(*plan.files, spec.scenario_path(pattern, spec.interfaces[i]));
       const bool joystick = sc.interface == models::InterfaceKind::kJoystick;
       if ((spec.interfaces[i] == "joystick") != joystick) {
         throw InputError(InputLocation(sc.source),

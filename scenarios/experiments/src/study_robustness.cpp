@@ -85,7 +85,8 @@ std::optional<double> common_value(const StudyPlan& plan, Read read) {
     std::vector<std::string> patterns = {spec.training.scenario};
     for (const auto& t : spec.tasks) patterns.push_back(t.scenario);
     for (const auto& pattern : patterns) {
-      const double v = read(load_scenario(spec.scenario_path(pattern, interface)));
+      const double v =
+          read(load_study_scenario(*plan.files, spec.scenario_path(pattern, interface)));
       if (common && *common != v) return std::nullopt;
       common = v;
     }
@@ -215,12 +216,12 @@ StudySpec variant_spec(const StudySpec& base, const StudyVariant& variant) {
 void check_robustness(const StudyPlan& plan) {
   for (const auto& v : robustness_variants(plan)) {
     try {
-      const StudyPlan p = plan_study(variant_spec(plan.spec, v));
+      const StudyPlan p = plan_study(variant_spec(plan.spec, v), plan.files);
       // Each scenario file once, with its first trial's keys: the run's own keys load.
       std::set<std::string> loaded;
       for (std::size_t c = 0; c < p.trials.size(); ++c) {
         if (!loaded.insert(p.trials[c].scenario).second) continue;
-        (void)load_scenario(p.spec.directory / p.trials[c].scenario, p.scenario_overrides(c, 1.0));
+        (void)p.scenario(c, 1.0);
       }
     } catch (const InputError& e) {
       throw InputError({plan.spec.source}, "robustness run " + v.name + ": " + e.what());
@@ -255,7 +256,7 @@ RobustnessReport run_robustness(const StudyPlan& plan, const std::filesystem::pa
   }
   for (std::size_t k = 0; k < variants.size(); ++k) {
     const StudyVariant& v = variants[k];
-    const StudyPlan variant_plan = plan_study(variant_spec(plan.spec, v));
+    const StudyPlan variant_plan = plan_study(variant_spec(plan.spec, v), plan.files);
     const std::filesystem::path dir = out / "robustness" / v.name;
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);

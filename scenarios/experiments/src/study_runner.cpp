@@ -43,9 +43,8 @@ TrialRecord record_of(std::size_t cell, const StudyTrial& t, const TrialResult& 
 
 // The scenario of `trial` with the subject's fitted values applied (none: the file's).
 Scenario scenario_of(const StudyPlan& plan, std::size_t trial, const SubjectFit* fit) {
-  return load_scenario(plan.spec.directory / plan.trials[trial].scenario,
-                       fit ? plan.scenario_overrides(trial, fit->beta_star, fit->parameters)
-                           : plan.scenario_overrides(trial, std::nullopt));
+  return fit ? plan.scenario(trial, fit->beta_star, fit->parameters)
+             : plan.scenario(trial, std::nullopt);
 }
 
 void add_trajectory(const CapturedTrial& c, models::BetaObjective* objective) {

@@ -5,6 +5,8 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <stdexcept>
+#include <unordered_map>
 #include <utility>
 
 #include "telos/core/input_file.hpp"
@@ -152,6 +154,54 @@ Override parse_override(std::string_view text, std::string_view source) {
   return {std::string(text.substr(0, eq)), std::string(text.substr(eq + 1))};
 }
 
+// Named, not anonymous: YamlNode::Reusable holds a MarkTable.
+namespace marks {
+
+// Where a node of a parsed file stands, and where its key does (a map's value).
+struct NodeMarks {
+  YAML::Mark node;
+  YAML::Mark key = YAML::Mark::null_mark();
+};
+using MarkTable = std::unordered_map<std::string, NodeMarks>;
+
+// Records the marks of `node` at `path` and of everything under it. Returns false when a
+// tree copy could not stand for a new parse: a mark met twice (an alias shares its anchor's node,
+// which an override through it would change in both places; a null may share the next token's
+// mark, a harmless false alarm) or two nodes with one path ("a.b" as one key and as two).
+bool record_marks(const YAML::Node& node, const std::string& path, YAML::Mark key, MarkTable* table,
+                  std::set<std::pair<int, int>>* seen) {
+  if (!seen->insert({node.Mark().line, node.Mark().column}).second) return false;
+  if (!table->emplace(path, NodeMarks{node.Mark(), key}).second) return false;
+  if (node.IsSequence()) {
+    std::size_t i = 0;
+    for (const auto& item : node) {
+      if (!record_marks(item, path + "[" + std::to_string(i++) + "]", YAML::Mark::null_mark(),
+                        table, seen)) {
+        return false;
+      }
+    }
+  } else if (node.IsMap()) {
+    for (const auto& kv : node) {
+      if (!seen->insert({kv.first.Mark().line, kv.first.Mark().column}).second) return false;
+      const std::string& k = kv.first.IsScalar() ? kv.first.Scalar() : std::string();
+      if (!record_marks(kv.second, path.empty() ? k : path + "." + k, kv.first.Mark(), table,
+                        seen)) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace marks
+
+struct YamlNode::Reusable {
+  std::string text;  // parsed again for each document when `copyable` is false
+  YAML::Node root;   // read only, by any number of threads
+  bool copyable = false;
+  marks::MarkTable marks;  // by path ("" the root), as `child_path` and `at(i)` spell them
+};
+
 YamlNode::YamlNode(std::shared_ptr<const Document> doc, YAML::Node node, std::string path,
                    YAML::Mark mark)
     : doc_(std::move(doc)), node_(std::move(node)), path_(std::move(path)), mark_(mark) {}
@@ -182,6 +232,47 @@ YamlNode YamlNode::load_string(const std::string& text, const std::string& sourc
   }
   const YAML::Mark mark = root.Mark();
   return YamlNode(std::move(doc), root, "", mark);
+}
+
+YamlNode YamlNode::load_reusable(const std::filesystem::path& path) {
+  auto reusable = std::make_shared<Reusable>();
+  reusable->text = read_input_file(path, kMaxConfigFileBytes);
+  const YamlNode parsed = load_string(reusable->text, path.string());
+  reusable->root = parsed.node_;
+  std::set<std::pair<int, int>> seen;
+  reusable->copyable =
+      marks::record_marks(reusable->root, "", YAML::Mark::null_mark(), &reusable->marks, &seen);
+  if (!reusable->copyable) reusable->marks.clear();
+  auto doc = std::make_shared<Document>();
+  doc->file = path.string();
+  doc->reused = std::move(reusable);
+  return YamlNode(std::move(doc), parsed.node_, "", parsed.mark_);
+}
+
+YamlNode YamlNode::with_overrides(const std::vector<Override>& overrides) const {
+  if (!doc_->reused || !path_.empty() || !doc_->overridden.empty()) {
+    throw std::logic_error("YamlNode::with_overrides: not a root from load_reusable");
+  }
+  const Reusable& reused = *doc_->reused;
+  if (!reused.copyable) return load_string(reused.text, doc_->file, overrides);
+  // A deep copy, which the overrides then change exactly as a fresh parse would be changed; its
+  // nodes carry no marks of their own, so `mark_at` reads the parse's by path.
+  YAML::Node root = YAML::Clone(reused.root);
+  auto doc = std::make_shared<Document>();
+  doc->file = doc_->file;
+  doc->reused = doc_->reused;
+  for (const auto& o : overrides) {
+    apply_override(root, o);
+    doc->overridden.push_back(o.path);
+  }
+  return YamlNode(std::move(doc), root, "", mark_);
+}
+
+YAML::Mark YamlNode::mark_at(const std::string& path, const YAML::Node& own, bool key) const {
+  if (!doc_->reused || !doc_->reused->copyable) return own.Mark();
+  const auto it = doc_->reused->marks.find(path);
+  if (it == doc_->reused->marks.end()) return YAML::Mark::null_mark();  // an override made it
+  return key ? it->second.key : it->second.node;
 }
 
 const std::string& YamlNode::file() const { return doc_->file; }
@@ -247,8 +338,10 @@ std::optional<YamlNode> YamlNode::find(std::string_view key) const {
     fail("expected a map with key '" + std::string(key) + "', got " + describe_scalar());
   for (const auto& kv : node_) {
     if (kv.first.Scalar() == key) {
-      const YAML::Mark mark = kv.second.IsNull() ? kv.first.Mark() : kv.second.Mark();
-      return YamlNode(doc_, kv.second, child_path(key), mark);
+      std::string path = child_path(key);
+      const bool null = kv.second.IsNull();
+      const YAML::Mark mark = mark_at(path, null ? kv.first : kv.second, null);
+      return YamlNode(doc_, kv.second, std::move(path), mark);
     }
   }
   return std::nullopt;
@@ -268,7 +361,9 @@ std::size_t YamlNode::size() const {
 YamlNode YamlNode::at(std::size_t i) const {
   if (i >= size()) fail("expected at least " + std::to_string(i + 1) + " elements");
   const YAML::Node child = node_[i];
-  return YamlNode(doc_, child, path_ + "[" + std::to_string(i) + "]", child.Mark());
+  std::string path = path_ + "[" + std::to_string(i) + "]";
+  const YAML::Mark mark = mark_at(path, child, false);
+  return YamlNode(doc_, child, std::move(path), mark);
 }
 
 std::vector<YamlNode> YamlNode::elements() const {
@@ -291,7 +386,8 @@ void YamlNode::expect_keys(std::initializer_list<std::string_view> allowed) cons
   for (const auto& kv : node_) {
     const std::string key = kv.first.Scalar();
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-      YamlNode(doc_, kv.second, child_path(key), kv.first.Mark())
+      const std::string path = child_path(key);
+      YamlNode(doc_, kv.second, path, mark_at(path, kv.first, true))
           .fail("unknown key; expected one of: " + join(allowed));
     }
   }

@@ -2,17 +2,31 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "telos/core/shared_cache.hpp"
+#include "telos/scenarios/scenario.hpp"
+#include "telos/scenarios/scenario_file.hpp"
 #include "telos/scenarios/study_spec.hpp"
 #include "telos/scenarios/subject_population.hpp"
 #include "telos/scenarios/sweep_spec.hpp"
 #include "telos/scenarios/yaml_node.hpp"
 
 namespace telos::scenarios {
+
+/// The scenario files a study reads, each read and parsed once, by path; thread-safe.
+using ScenarioFiles = SharedCache<ScenarioFile>;
+
+/// `load_scenario(path, overrides)`, with the file read and parsed once per `files`. Throws
+/// `telos::InputError` as `load_scenario` does (a file that does not load is read again at its
+/// next use, and fails again).
+[[nodiscard]] Scenario load_study_scenario(ScenarioFiles& files, const std::filesystem::path& path,
+                                           const std::vector<Override>& overrides = {});
 
 /// The values fitted to a subject besides β* (`training.fit`), by key below `inference.`.
 using FittedValues = std::map<std::string, double>;
@@ -61,6 +75,9 @@ struct StudyPlan {
   /// scenario's content hash, a grid of the design keys (subject, group, interface, stage,
   /// task, scenario, assistance, goal, change of intent, repetition) and the seed.
   SweepSpec sweep;
+  /// The scenario files the plan and its runs read, each once; shared by the plans of the
+  /// study's robustness runs (`plan_study`'s `files`).
+  std::shared_ptr<ScenarioFiles> files = std::make_shared<ScenarioFiles>();
 
   /// The overrides cell `trial` records and runs with: the design keys, then the subject's
   /// operator keys, then (except for training) `inference.beta` = the subject's β* and
@@ -72,11 +89,16 @@ struct StudyPlan {
   [[nodiscard]] std::vector<Override> scenario_overrides(std::size_t trial,
                                                          std::optional<double> beta_star,
                                                          const FittedValues& fitted = {}) const;
+  /// The scenario of cell `trial`: its file with `scenario_overrides(trial, beta_star, fitted)`.
+  [[nodiscard]] Scenario scenario(std::size_t trial, std::optional<double> beta_star,
+                                  const FittedValues& fitted = {}) const;
 };
 
 /// Draws the population and lists every trial of `spec`, reading each scenario file it names
 /// (goal names and content hashes; nothing is planned). Throws `telos::InputError` for a
 /// scenario file that does not load, or one whose interface is not the one it is listed for.
-[[nodiscard]] StudyPlan plan_study(const StudySpec& spec);
+/// The plan reads its scenario files through `files` (a new set when null).
+[[nodiscard]] StudyPlan plan_study(const StudySpec& spec,
+                                   std::shared_ptr<ScenarioFiles> files = nullptr);
 
 }  // namespace telos::scenarios

@@ -40,6 +40,15 @@ class YamlNode {
   /// As `load_file`, for text that claims to come from `source_name`.
   [[nodiscard]] static YamlNode load_string(const std::string& text, const std::string& source_name,
                                             const std::vector<Override>& overrides = {});
+  /// As `load_file` without overrides, kept so that `with_overrides` can make documents with
+  /// overrides from it without reading or parsing the file again. Throws what `load_file` throws.
+  [[nodiscard]] static YamlNode load_reusable(const std::filesystem::path& path);
+  /// The document `load_file(file(), overrides)` gives, made from this one: the same content, the
+  /// same content hash and the same location in every message, without reading or parsing the
+  /// file. Several threads may make documents from one reusable document at once. Throws what
+  /// `load_file` throws for a bad override. @pre this is a root from `load_reusable` (else throws
+  /// `std::logic_error`).
+  [[nodiscard]] YamlNode with_overrides(const std::vector<Override>& overrides) const;
 
   [[nodiscard]] bool is_map() const { return node_.IsMap(); }
   [[nodiscard]] bool is_sequence() const { return node_.IsSequence(); }
@@ -101,13 +110,19 @@ class YamlNode {
   [[noreturn]] void fail(const std::string& what) const;
 
  private:
+  struct Reusable;  // a parsed file kept for `with_overrides`: its tree, its text, its marks
   struct Document {
     std::string file;
-    std::vector<std::string> overridden;  // paths set by --set
+    std::vector<std::string> overridden;     // paths set by --set
+    std::shared_ptr<const Reusable> reused;  // set for documents of `load_reusable`
   };
   YamlNode(std::shared_ptr<const Document> doc, YAML::Node node, std::string path, YAML::Mark mark);
   [[nodiscard]] std::string child_path(std::string_view key) const;
   [[nodiscard]] std::string describe_scalar() const;
+  // Where the node (or, with `key`, the key) at `path` stands: `own`'s mark, or in a document of
+  // `load_reusable` the mark of the same node in the file as parsed (none for one an override
+  // made).
+  [[nodiscard]] YAML::Mark mark_at(const std::string& path, const YAML::Node& own, bool key) const;
 
   std::shared_ptr<const Document> doc_;
   YAML::Node node_;
