@@ -4,6 +4,7 @@ telos_test(telos_scenarios_tests
     inference_section_test.cpp
     name_rule_test.cpp
     realism_test.cpp
+    scenario_file_test.cpp
     scenario_test.cpp
     shared_references_test.cpp
     simulation_test.cpp

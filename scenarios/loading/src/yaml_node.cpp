@@ -9,6 +9,8 @@
 #include <unordered_map>
 #include <utility>
 
+#include <yaml-cpp/eventhandler.h>
+
 #include "telos/core/input_file.hpp"
 #include "telos/core/random_stream.hpp"
 
@@ -164,33 +166,56 @@ struct NodeMarks {
 };
 using MarkTable = std::unordered_map<std::string, NodeMarks>;
 
-// Records the marks of `node` at `path` and of everything under it. Returns false when a
-// tree copy could not stand for a new parse: a mark met twice (an alias shares its anchor's node,
-// which an override through it would change in both places; a null may share the next token's
-// mark, a harmless false alarm) or two nodes with one path ("a.b" as one key and as two).
-bool record_marks(const YAML::Node& node, const std::string& path, YAML::Mark key, MarkTable* table,
-                  std::set<std::pair<int, int>>* seen) {
-  if (!seen->insert({node.Mark().line, node.Mark().column}).second) return false;
+// Records the marks of `node` at `path` and of everything under it. Returns false when two
+// nodes have one path ("a.b" as one key and as two), which the table cannot tell apart.
+// @pre the tree has no alias (`has_alias`), so each node is met once.
+bool record_marks(const YAML::Node& node, const std::string& path, YAML::Mark key,
+                  MarkTable* table) {
   if (!table->emplace(path, NodeMarks{node.Mark(), key}).second) return false;
   if (node.IsSequence()) {
     std::size_t i = 0;
     for (const auto& item : node) {
-      if (!record_marks(item, path + "[" + std::to_string(i++) + "]", YAML::Mark::null_mark(),
-                        table, seen)) {
-        return false;
-      }
+      const std::string at = path + "[" + std::to_string(i++) + "]";
+      if (!record_marks(item, at, YAML::Mark::null_mark(), table)) return false;
     }
   } else if (node.IsMap()) {
     for (const auto& kv : node) {
-      if (!seen->insert({kv.first.Mark().line, kv.first.Mark().column}).second) return false;
-      const std::string& k = kv.first.IsScalar() ? kv.first.Scalar() : std::string();
-      if (!record_marks(kv.second, path.empty() ? k : path + "." + k, kv.first.Mark(), table,
-                        seen)) {
+      const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : std::string();
+      if (!record_marks(kv.second, path.empty() ? k : path + "." + k, kv.first.Mark(), table)) {
         return false;
       }
     }
   }
   return true;
+}
+
+// Notes whether a document has an alias: an aliased node is one node in two places, which an
+// override through one of them changes in both, and a copy of the tree would not keep so.
+class AliasFinder : public YAML::EventHandler {
+ public:
+  bool found = false;
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override { found = true; }
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+// True when `text` (valid YAML) has an alias anywhere.
+bool has_alias(const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  AliasFinder finder;
+  while (!finder.found && parser.HandleNextDocument(finder)) {
+  }
+  return finder.found;
 }
 
 }  // namespace marks
@@ -239,9 +264,9 @@ YamlNode YamlNode::load_reusable(const std::filesystem::path& path) {
   reusable->text = read_input_file(path, kMaxConfigFileBytes);
   const YamlNode parsed = load_string(reusable->text, path.string());
   reusable->root = parsed.node_;
-  std::set<std::pair<int, int>> seen;
   reusable->copyable =
-      marks::record_marks(reusable->root, "", YAML::Mark::null_mark(), &reusable->marks, &seen);
+      !marks::has_alias(reusable->text) &&
+      marks::record_marks(reusable->root, "", YAML::Mark::null_mark(), &reusable->marks);
   if (!reusable->copyable) reusable->marks.clear();
   auto doc = std::make_shared<Document>();
   doc->file = path.string();
