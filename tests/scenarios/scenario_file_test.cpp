@@ -178,9 +178,12 @@ void expect_as_load_scenario(const ScenarioFile& file, const std::vector<Overrid
 TEST(ScenarioFile, WithoutOverridesIsTheLoadedScenario) {
   for (const char* name : {"task2-joystick.yaml", "training-sip-n-puff.yaml"}) {
     const ScenarioFile file(paper_scenario(name));
+    EXPECT_TRUE(file.copies_parsed_file()) << name;  // not parsed again per scenario
     expect_as_load_scenario(file, {});
   }
-  expect_as_load_scenario(ScenarioFile(write_scenario_file("plain.yaml", kFileText)), {});
+  const ScenarioFile plain(write_scenario_file("plain.yaml", kFileText));
+  EXPECT_TRUE(plain.copies_parsed_file());
+  expect_as_load_scenario(plain, {});
 }
 
 RC_GTEST_PROP(ScenarioFile, EqualsLoadScenarioForAnyOverrides, ()) {
@@ -260,6 +263,7 @@ TEST(ScenarioFile, AnAliasedFileIsParsedAgainAndStillAgrees) {
   std::string text = kFileText;
   text += "planner: &p {seed: 4}\n";
   const ScenarioFile file(write_scenario_file("alias.yaml", text + "description: *p\n"));
+  EXPECT_FALSE(file.copies_parsed_file());
   expect_as_load_scenario(file, {{"planner.seed", "5"}});
   expect_as_load_scenario(file, {});
 }

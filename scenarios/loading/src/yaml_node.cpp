@@ -293,6 +293,8 @@ YamlNode YamlNode::with_overrides(const std::vector<Override>& overrides) const 
   return YamlNode(std::move(doc), root, "", mark_);
 }
 
+bool YamlNode::copies_parsed_tree() const { return doc_->reused && doc_->reused->copyable; }
+
 YAML::Mark YamlNode::mark_at(const std::string& path, const YAML::Node& own, bool key) const {
   if (!doc_->reused || !doc_->reused->copyable) return own.Mark();
   const auto it = doc_->reused->marks.find(path);

@@ -23,6 +23,10 @@ class ScenarioFile {
   /// `load_scenario(path(), overrides)`: throws `telos::InputError` as it does.
   [[nodiscard]] Scenario scenario(const std::vector<Override>& overrides = {}) const;
 
+  /// True when each scenario is made from a copy of the parsed file; false when the file is
+  /// parsed again for each (a file with an alias: an override through it changes both places).
+  [[nodiscard]] bool copies_parsed_file() const { return document_.copies_parsed_tree(); }
+
   /// The file, as given to the constructor (each `Scenario::source` reads so).
   [[nodiscard]] const std::filesystem::path& path() const { return path_; }
 

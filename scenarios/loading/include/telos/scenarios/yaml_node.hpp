@@ -49,6 +49,9 @@ class YamlNode {
   /// `load_file` throws for a bad override. @pre this is a root from `load_reusable` (else throws
   /// `std::logic_error`).
   [[nodiscard]] YamlNode with_overrides(const std::vector<Override>& overrides) const;
+  /// True when `with_overrides` copies this document's parsed tree; false when it parses the
+  /// file's text again (a file with an alias, or not a root from `load_reusable`).
+  [[nodiscard]] bool copies_parsed_tree() const;
 
   [[nodiscard]] bool is_map() const { return node_.IsMap(); }
   [[nodiscard]] bool is_sequence() const { return node_.IsSequence(); }
