@@ -60,6 +60,38 @@ void BM_CheckTick(benchmark::State& state) {
 }
 BENCHMARK(BM_CheckTick);
 
+// A trial's ticks: the arm moves on at a third of its joint speed limits, turning now and then
+// and backing off what it would hit, so that each tick starts where the last one ended and the
+// distance bounds of one tick serve the next (the hand passes near the table and the objects).
+void BM_CheckTickSequence(benchmark::State& state) {
+  CollisionWorld w(telos::testing::tabletop_scene(6));
+  CollisionWorld probe = w;
+  const JointLimits l;
+  RandomStream rng(7);
+  std::vector<std::pair<ArmState, ArmState>> ticks;
+  ArmState arm = free_states(probe, 1).front();
+  Joints rate = Joints::Zero();
+  while (ticks.size() < 4096) {
+    if (ticks.size() % 200 == 0) {
+      for (int j = 0; j < 6; ++j) rate[j] = rng.uniform(-1.0, 1.0) * l.max_speed[j] / 3.0;
+    }
+    const ArmState to{wrap_joints(arm.q + 0.01 * rate), arm.gripper};
+    ticks.emplace_back(arm, to);
+    if (probe.check_motion(arm, to).in_collision) {
+      rate = -rate;
+    } else {
+      arm = to;
+    }
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto& [from, to] = ticks[i++ & 4095];
+    auto e = w.check_tick(from, to, 0);
+    benchmark::DoNotOptimize(e);
+  }
+}
+BENCHMARK(BM_CheckTickSequence);
+
 void BM_CopyWorld(benchmark::State& state) {
   const CollisionWorld w(telos::testing::tabletop_scene(6));
   for (auto _ : state) {

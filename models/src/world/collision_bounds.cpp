@@ -108,31 +108,59 @@ CollisionPairs::CollisionPairs(const MicoLinkShapes& arm, bool table, std::size_
   }
   levers_.resize(static_cast<Eigen::Index>(rows.size()), 7);
   for (std::size_t p = 0; p < rows.size(); ++p) levers_.row(static_cast<Eigen::Index>(p)) = rows[p];
+  group_by_clock(rows);
 }
 
-CollisionBounds::CollisionBounds(std::size_t pairs)
-    : lower_(Eigen::VectorXd::Constant(static_cast<Eigen::Index>(pairs), kUnknown)),
-      closing_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(pairs))) {}
+void CollisionPairs::group_by_clock(const std::vector<Eigen::Matrix<double, 1, 7>>& rows) {
+  std::vector<Eigen::Matrix<double, 1, 7>> clocks;
+  clock_of_.resize(rows.size());
+  for (std::size_t p = 0; p < rows.size(); ++p) {
+    const auto same = std::find(clocks.begin(), clocks.end(), rows[p]);
+    clock_of_[p] = static_cast<std::size_t>(same - clocks.begin());
+    if (same == clocks.end()) clocks.push_back(rows[p]);
+  }
+  clock_levers_.resize(static_cast<Eigen::Index>(clocks.size()), 7);
+  for (std::size_t c = 0; c < clocks.size(); ++c) {
+    clock_levers_.row(static_cast<Eigen::Index>(c)) = clocks[c];
+  }
+  clock_start_.assign(clocks.size() + 1, 0);
+  for (const std::size_t c : clock_of_) ++clock_start_[c + 1];
+  for (std::size_t c = 0; c < clocks.size(); ++c) clock_start_[c + 1] += clock_start_[c];
+  clock_pairs_.resize(rows.size());
+  std::vector<std::size_t> next(clock_start_.begin(), clock_start_.end() - 1);
+  for (std::size_t p = 0; p < rows.size(); ++p) clock_pairs_[next[clock_of_[p]]++] = p;
+}
 
-void CollisionBounds::advance_to(const ArmState& state, const PairLevers& levers) {
+CollisionBounds::CollisionBounds(const CollisionPairs& pairs)
+    : pairs_(&pairs),
+      clock_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(pairs.clock_count()))),
+      closing_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(pairs.clock_count()))),
+      zero_(Eigen::VectorXd::Constant(static_cast<Eigen::Index>(pairs.size()), kUnknown)),
+      least_(Eigen::VectorXd::Constant(static_cast<Eigen::Index>(pairs.clock_count()), kUnknown)),
+      watched_(pairs.size(), 1),
+      stale_(pairs.clock_count(), 1) {
+  within_.reserve(pairs.size());
+}
+
+void CollisionBounds::advance_to(const ArmState& state) {
   // The same state again (a tick starting where the last one ended): nothing can close.
   if (has_reference_ && state.q == at_.q && state.gripper == at_.gripper) return;
   if (has_reference_) {
-    measure(state, levers);
-    lower_ -= closing_;
+    measure(state);
+    clock_ += closing_;
   }
   at_ = state;
   has_reference_ = true;
 }
 
-void CollisionBounds::measure(const ArmState& state, const PairLevers& levers) {
-  TELOS_CHECK(levers.rows() == lower_.size(), "levers for these bounds");
+void CollisionBounds::measure(const ArmState& state) {
+  TELOS_CHECK(pairs_ != nullptr, "bounds over a set of pairs");
   TELOS_CHECK(has_reference_, "a reference state to measure from");
-  closing_.noalias() = levers * segment_size(at_, state);
+  closing_.noalias() = pairs_->clock_levers() * segment_size(at_, state);
 }
 
 void CollisionBounds::commit(const ArmState& state) {
-  lower_ -= closing_;
+  clock_ += closing_;
   at_ = state;
 }
 
@@ -141,8 +169,70 @@ void CollisionBounds::split_closing(int parts) {
   if (parts > 1) closing_ /= static_cast<double>(parts);
 }
 
+void CollisionBounds::set(std::size_t p, double distance) {
+  const Eigen::Index c = clock_index(p);
+  const double zero = clock_[c] + distance;
+  zero_[static_cast<Eigen::Index>(p)] = zero;
+  // A lower z_p can only lower the least; a higher one may have been it.
+  if (watched_[p] != 0 && stale_[static_cast<std::size_t>(c)] == 0) {
+    if (zero < least_[c]) {
+      least_[c] = zero;
+    } else {
+      stale_[static_cast<std::size_t>(c)] = 1;
+    }
+  }
+}
+
+void CollisionBounds::watch(std::size_t p, bool watched) {
+  const std::uint8_t w = watched ? 1 : 0;
+  if (watched_[p] == w) return;
+  watched_[p] = w;
+  stale_[pairs_->clock_of(p)] = 1;
+}
+
+double CollisionBounds::least_zero(std::size_t c) {
+  const auto i = static_cast<Eigen::Index>(c);
+  if (stale_[c] != 0) {
+    double least = std::numeric_limits<double>::infinity();
+    for (const std::size_t* p = pairs_->clock_pairs_begin(c); p != pairs_->clock_pairs_end(c);
+         ++p) {
+      if (watched_[*p] != 0) least = std::min(least, zero_[static_cast<Eigen::Index>(*p)]);
+    }
+    least_[i] = least;
+    stale_[c] = 0;
+  }
+  return least_[i];
+}
+
+double CollisionBounds::least_after_closing() {
+  double least = std::numeric_limits<double>::infinity();
+  for (std::size_t c = 0; c < pairs_->clock_count(); ++c) {
+    const auto i = static_cast<Eigen::Index>(c);
+    least = std::min(least, least_zero(c) - (clock_[i] + closing_[i]));
+  }
+  return least;
+}
+
+const std::vector<std::size_t>& CollisionBounds::pairs_within(double margin) {
+  within_.clear();
+  for (std::size_t c = 0; c < pairs_->clock_count(); ++c) {
+    const double t = clock_[static_cast<Eigen::Index>(c)];
+    // Every watched pair of the clock is above the margin: none to look at.
+    if (least_zero(c) - t > margin) continue;
+    for (const std::size_t* p = pairs_->clock_pairs_begin(c); p != pairs_->clock_pairs_end(c);
+         ++p) {
+      if (watched_[*p] != 0 && !(zero_[static_cast<Eigen::Index>(*p)] - t > margin)) {
+        within_.push_back(*p);
+      }
+    }
+  }
+  return within_;
+}
+
 void CollisionBounds::clear() {
-  lower_.setConstant(kUnknown);
+  clock_.setZero();
+  zero_.setConstant(kUnknown);
+  std::fill(stale_.begin(), stale_.end(), std::uint8_t{1});
   has_reference_ = false;
 }
 

@@ -14,9 +14,6 @@ namespace {
 
 static_assert(kArmBodyCount <= 16, "one bit per arm body in CollisionWorld::posed_");
 
-// A bound above this (m) shows a pair free for FCL's collision test (`provably_apart`).
-constexpr double kBoundMargin = 1e-3;
-
 const CollisionNarrowphase& narrowphase() { return CollisionModule::narrowphase(); }
 
 ConvexBody convex(ShapeKind kind, double radius, double length, const Vec3& box,
@@ -86,8 +83,6 @@ bool reported_before(BodyRef a, BodyRef b, BodyRef other_a, BodyRef other_b) {
 
 }  // namespace
 
-bool provably_apart(double bound) { return bound > kBoundMargin; }
-
 CollisionModel::CollisionModel(Scene scene)
     : scene_(std::move(scene)), pairs_(arm_, scene_.table().has_value(), scene_.objects().size()) {
   for (int i = 0; i < kArmBodyCount; ++i) {
@@ -144,8 +139,8 @@ CollisionWorld::CollisionWorld(std::shared_ptr<const CollisionModel> model)
     : model_(std::move(model)) {
   TELOS_CHECK(model_ != nullptr, "collision world needs a model");
   bodies_ = model_->arm_bodies();
-  bounds_ = CollisionBounds(model_->pairs().size());
-  directions_.assign(model_->pairs().size(), Vec3::Zero());
+  bounds_ = CollisionBounds(model_->pairs());
+  hints_.assign(model_->pairs().size(), PairHint{});
   set_state(ArmState{});
 }
 
@@ -173,12 +168,19 @@ void CollisionWorld::set_state(const ArmState& state, const LinkFrames& frames) 
 void CollisionWorld::move_to(const ArmState& state, const LinkFrames* frames) {
   state_ = state;
   posed_ = 0;
+  boxed_ = 0;
   frames_synced_ = frames != nullptr;
   if (frames != nullptr) frames_ = *frames;
 }
 
 void CollisionWorld::sync() const {
-  for (int i = 0; i < kArmBodyCount; ++i) sync_body(i);
+  for (int i = 0; i < kArmBodyCount; ++i) {
+    sync_body(i);
+    const auto bit = static_cast<std::uint16_t>(1u << i);
+    if ((boxed_ & bit) != 0) continue;
+    boxes_[static_cast<std::size_t>(i)] = box_of(bodies_[static_cast<std::size_t>(i)]);
+    boxed_ = static_cast<std::uint16_t>(boxed_ | bit);
+  }
 }
 
 void CollisionWorld::sync_body(int body) const {
@@ -189,7 +191,6 @@ void CollisionWorld::sync_body(int body) const {
   const auto i = static_cast<std::size_t>(body);
   poses_[i] = model_->arm().pose(frames_, state_.gripper, body);
   bodies_[i].pose = poses_[i];
-  boxes_[i] = box_of(bodies_[i]);
   posed_ = static_cast<std::uint16_t>(posed_ | bit);
 }
 
@@ -348,18 +349,13 @@ MotionCheckResult CollisionWorld::bounded_motion(const ArmState& from, const Joi
                                                  const LinkFrames* end_frames) {
   const CollisionModel& m = *model_;
   const auto& pairs = m.pairs().pairs();
-  const PairLevers& levers = m.pairs().levers();
-  bounds_.advance_to(from, levers);
+  watch(request);
+  bounds_.advance_to(from);
   // The whole motion at once: when no requested pair can close to contact over it, no sample
   // can collide.
-  bounds_.measure(to, levers);
-  bool clear = true;
-  for (std::size_t p = 0; p < pairs.size() && clear; ++p) {
-    clear = provably_apart(bounds_.lower(p) - bounds_.closing()[static_cast<Eigen::Index>(p)]) ||
-            !requested(request, p);
-  }
+  bounds_.measure(to);
   MotionCheckResult result;
-  if (clear) {
+  if (provably_apart(bounds_.least_after_closing())) {
     bounds_.commit(to);
     move_to(to, end_frames);
     result.samples = steps;
@@ -368,14 +364,20 @@ MotionCheckResult CollisionWorld::bounded_motion(const ArmState& from, const Joi
   // The samples split the segment just measured into `steps` equal parts (the same |Δq_j| and
   // |Δc| each), so each part closes every pair by a `steps`-th of the whole.
   bounds_.split_closing(steps);
+  ++motion_;
   for (int k = 1; k <= steps; ++k) {
     const ArmState s = motion_sample(from, dq, to, k, steps);
     bounds_.commit(s);
     move_to(s, k == steps ? end_frames : nullptr);
     ++result.samples;
     bool near = false;
-    for (std::size_t p = 0; p < pairs.size(); ++p) {
-      if (provably_apart(bounds_.lower(p)) || !requested(request, p)) continue;
+    for (const std::size_t p : bounds_.pairs_within(kApartMargin)) {
+      // The distance at this sample is at least the pair's distance at the motion's end less
+      // what it can close over the samples left: when that shows it apart, no exact query here.
+      if (end_frames != nullptr && end_shows_apart(p, to, *end_frames, steps - k)) {
+        if (k == steps) bounds_.set(p, hints_[p].end_bound);
+        continue;
+      }
       sync_pair(p);
       bounds_.set(p, pair_lower_bound(p));
       near = near || !provably_apart(bounds_.lower(p));
@@ -384,13 +386,45 @@ MotionCheckResult CollisionWorld::bounded_motion(const ArmState& from, const Joi
     // FCL's collision test of every pair still within the margin, in the order `collide` asks
     // it: the pairs it skips are provably apart, so the first colliding pair is `collide`'s.
     for (const std::size_t p : m.report_order()) {
-      if (provably_apart(bounds_.lower(p)) || !requested(request, p) || !pair_collides(p)) continue;
+      if (provably_apart(bounds_.lower(p)) || !bounds_.watched(p)) continue;
+      hints_[p].touching = pair_collides(p);
+      if (!hints_[p].touching) continue;
       const TrackedPair& t = pairs[p];
       CollisionResult c{true, make_pair({BodyRef::Kind::kArm, t.arm}, m.other(t))};
       return collided(result, c, k, steps);
     }
   }
   return result;
+}
+
+bool CollisionWorld::end_shows_apart(std::size_t p, const ArmState& to, const LinkFrames& frames,
+                                     int parts_left) {
+  PairHint& hint = hints_[p];
+  if (hint.end_motion != motion_) {
+    // The pair's bodies at the motion's end, from its link frames: separating axes only (the
+    // axis of the pair's last bound first), no FCL.
+    const TrackedPair& t = model_->pairs().pairs()[p];
+    const MicoLinkShapes& arm = model_->arm();
+    ConvexBody a = model_->arm_bodies()[static_cast<std::size_t>(t.arm)];
+    a.pose = arm.pose(frames, to.gripper, t.arm);
+    ConvexBody b;
+    if (t.self) {
+      b = model_->arm_bodies()[static_cast<std::size_t>(t.other)];
+      b.pose = arm.pose(frames, to.gripper, t.other);
+    }
+    const ConvexBody& far = t.self ? b : model_->scene_bodies()[static_cast<std::size_t>(t.other)];
+    hint.end_bound = separation_along(a, far, hint.axis);
+    if (!provably_apart(hint.end_bound)) hint.end_bound = separation_lower_bound(a, far, hint.axis);
+    hint.end_motion = motion_;
+  }
+  const double part = bounds_.closing()[static_cast<Eigen::Index>(model_->pairs().clock_of(p))];
+  return provably_apart(hint.end_bound - parts_left * part);
+}
+
+void CollisionWorld::watch(const CollisionRequest& request) {
+  if (watching_ && *watching_ == request) return;
+  for (std::size_t p = 0; p < bounds_.size(); ++p) bounds_.watch(p, requested(request, p));
+  watching_ = request;
 }
 
 double CollisionWorld::pair_lower_bound(std::size_t p) {
@@ -401,11 +435,13 @@ double CollisionWorld::pair_lower_bound(std::size_t p) {
   // last bound alone, then along every axis `separation_lower_bound` tries. While the pair is
   // more than the margin apart that is all a tick pays; FCL is asked only when neither can show
   // it, so no answer changes, and the axis kept from before changes only the cost.
-  Vec3& direction = directions_[p];
+  Vec3& direction = hints_[p].axis;
   const double along = separation_along(a, b, direction);
   if (provably_apart(along)) return along;
   const double quick = separation_lower_bound(a, b, direction, &direction);
-  if (provably_apart(quick)) return quick;
+  // A pair FCL found touching last time and no axis shows apart now is most likely touching
+  // still: FCL's collision test decides it without a distance query first.
+  if (provably_apart(quick) || hints_[p].touching) return quick;
   // FCL's GJK distance can be centimetres too large (box against box) but its nearest points
   // still point the right way: the bound is the bodies' separation along that direction (and
   // a few others), exact for the true direction and never more than the distance.

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,35 @@ TEST(CollisionPairs, SelfPairsIgnoreTheJointsThatMoveBothBodies) {
     for (int b = a + 1; b < kArmBodyCount; ++b) self += arm.adjacent(a, b) ? 0 : 1;
   }
   EXPECT_EQ(pairs.size(), 10 + 2 * 11 + self);
+}
+
+// Every pair's clock closes exactly as the pair's own levers do, and a clock's pairs are the
+// pairs that name it, each once, by increasing index.
+TEST(CollisionPairs, PairsShareAClockExactlyWhenTheirLeversAreEqual) {
+  const CollisionPairs pairs(MicoLinkShapes(), true, 6);
+  std::vector<int> seen(pairs.size(), 0);
+  for (std::size_t c = 0; c < pairs.clock_count(); ++c) {
+    const std::size_t* begin = pairs.clock_pairs_begin(c);
+    const std::size_t* end = pairs.clock_pairs_end(c);
+    ASSERT_LT(begin, end);
+    EXPECT_TRUE(std::is_sorted(begin, end));
+    for (const std::size_t* p = begin; p != end; ++p) {
+      ++seen[*p];
+      EXPECT_EQ(pairs.clock_of(*p), c);
+    }
+  }
+  EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), static_cast<long>(pairs.size()));
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    const auto row = pairs.levers().row(static_cast<Eigen::Index>(p));
+    EXPECT_EQ(row, pairs.clock_levers().row(static_cast<Eigen::Index>(pairs.clock_of(p))));
+    for (std::size_t q = 0; q < pairs.size(); ++q) {
+      const bool same = row == pairs.levers().row(static_cast<Eigen::Index>(q));
+      EXPECT_EQ(same, pairs.clock_of(p) == pairs.clock_of(q));
+    }
+  }
+  // The 11 arm bodies' scene pairs share one clock each (the base's only with the objects);
+  // fewer clocks than pairs in all.
+  EXPECT_LT(pairs.clock_count(), pairs.size() / 2);
 }
 
 // A random point inside body `body`'s shape, in the shape's local frame.
@@ -221,6 +251,91 @@ TEST(CollisionBounds, SideBySideTrialsDoCollide) {
   EXPECT_GT(collisions, 50);
 }
 
+// The bounds the clocks keep are those of subtracting every segment's closing from every pair
+// (what the bounds did before clocks), up to rounding, through random sequences of moves, splits,
+// exact bounds and changes of the watched pairs; and the least bound and the pairs within a
+// margin are those of the pairs one by one.
+RC_GTEST_PROP(CollisionBounds, ClocksBoundEveryPairAsSubtractingEachClosing, (std::uint64_t seed)) {
+  RandomStream rng(seed);
+  const CollisionPairs pairs(MicoLinkShapes(), rng.uniform() < 0.8, rng.below(7));
+  const auto n = pairs.size();
+  CollisionBounds bounds(pairs);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::vector<double> naive(n, -kInf);
+  std::vector<bool> watched(n, true);
+  ArmState ref{telos::testing::random_configuration(rng), rng.uniform()};
+  bounds.advance_to(ref);
+  // The closing of pair p over the segment a → b, from its own levers.
+  const auto closing = [&](std::size_t p, const ArmState& a, const ArmState& b) {
+    Eigen::Matrix<double, 7, 1> m;
+    m.head<6>() = joint_difference(b.q, a.q).cwiseAbs();
+    m[6] = std::abs(b.gripper - a.gripper);
+    return pairs.levers().row(static_cast<Eigen::Index>(p)).dot(m);
+  };
+  const auto near_equal = [](double x, double y) {
+    return x == y || std::abs(x - y) <= 1e-9 * std::max(1.0, std::abs(y));
+  };
+  for (int step = 0; step < 60; ++step) {
+    ArmState to = ref;
+    const double scale = rng.uniform() < 0.2 ? 3.0 : 0.02;
+    for (int j = 0; j < 6; ++j) to.q[j] += scale * rng.uniform(-1.0, 1.0);
+    to.q = wrap_joints(to.q);
+    to.gripper = std::clamp(to.gripper + rng.uniform(-0.1, 0.1), 0.0, 1.0);
+    if (rng.uniform() < 0.2) {
+      bounds.advance_to(to);
+      for (std::size_t p = 0; p < n; ++p) naive[p] -= closing(p, ref, to);
+      ref = to;
+    } else {
+      bounds.measure(to);
+      // The least bound once the segment is committed, against the pairs one by one.
+      double least = kInf;
+      for (std::size_t p = 0; p < n; ++p) {
+        if (watched[p]) least = std::min(least, naive[p] - closing(p, ref, to));
+      }
+      RC_ASSERT(near_equal(bounds.least_after_closing(), least));
+      const int parts = 1 + static_cast<int>(rng.below(4));
+      bounds.split_closing(parts);
+      const Joints dq = joint_difference(to.q, ref.q);
+      for (int k = 1; k <= parts; ++k) {
+        const double f = static_cast<double>(k) / parts;
+        const ArmState s{wrap_joints(ref.q + f * dq), ref.gripper + f * (to.gripper - ref.gripper)};
+        bounds.commit(s);
+      }
+      for (std::size_t p = 0; p < n; ++p) naive[p] -= closing(p, ref, to);
+      ref = bounds.reference();
+    }
+    for (int i = 0; i < 5; ++i) {
+      const std::size_t p = rng.below(n);
+      const double d = rng.uniform(-0.01, 0.3);
+      bounds.set(p, d);
+      naive[p] = d;
+    }
+    if (rng.uniform() < 0.3) {
+      const std::size_t p = rng.below(n);
+      watched[p] = !watched[p];
+      bounds.watch(p, watched[p]);
+    }
+    for (std::size_t p = 0; p < n; ++p) {
+      RC_ASSERT(near_equal(bounds.lower(p), naive[p]));
+      RC_ASSERT(bounds.watched(p) == watched[p]);
+    }
+    const double margin = rng.uniform(0.0, 0.2);
+    const std::vector<std::size_t>& within = bounds.pairs_within(margin);
+    std::vector<int> count(n, 0);
+    for (const std::size_t p : within) {
+      ++count[p];
+      RC_ASSERT(watched[p]);
+      RC_ASSERT(naive[p] <= margin + 1e-9);
+    }
+    for (std::size_t p = 0; p < n; ++p) {
+      RC_ASSERT(count[p] <= 1);
+      if (watched[p] && naive[p] < margin - 1e-9) RC_ASSERT(count[p] == 1);
+    }
+  }
+  bounds.clear();
+  for (std::size_t p = 0; p < n; ++p) RC_ASSERT(bounds.lower(p) == -kInf);
+}
+
 // The two bodies of pair `p` of `w`'s model at `w`'s state: the arm body, then the other.
 std::pair<ConvexBody, ConvexBody> bodies_of(const CollisionWorld& w, std::size_t p) {
   const CollisionModel& m = w.model();
@@ -235,6 +350,80 @@ std::pair<ConvexBody, ConvexBody> bodies_of(const CollisionWorld& w, std::size_t
     b = m.scene_bodies()[static_cast<std::size_t>(t.other)];
   }
   return {a, b};
+}
+
+struct SkipCount {
+  int skipped = 0;  // (tick, pair) a bounded check skipped without a look, its bound under 5 cm
+  int close = 0;    // of them, with FCL's distance under 2 cm at the tick's end
+};
+
+// On random trials that reach contact, a pair a bounded check skips over a whole tick (its bound
+// at the tick's start less its clock's closing over the tick still above the margin) is more
+// than the margin apart, and free for FCL's collision test, at every point of the tick checked:
+// the tick's end and two points on the way. (Pairs whose bound says 5 cm or more are left out:
+// FCL is slow, and that the clocks bound every pair as its own closings do is the property
+// above.) The arm follows random joint velocities, keeps its place when a tick collides, and
+// jumps now and then.
+SkipCount check_skipped_pairs(std::uint64_t seed) {
+  RandomStream rng(seed);
+  const auto model = CollisionModel::make(random_scene(rng));
+  CollisionWorld bounded(model);
+  CollisionWorld probe(model);
+  const CollisionNarrowphase& fcl = CollisionModule::narrowphase();
+  const CollisionPairs& pairs = model->pairs();
+  const JointLimits limits;
+  const auto free_start = [&] {
+    for (int attempt = 0; attempt < 1000; ++attempt) {
+      const ArmState s{telos::testing::random_configuration(rng), rng.uniform()};
+      if (!probe.collide(s).in_collision) return s;
+    }
+    return ArmState{telos::testing::random_configuration(rng), 0.0};
+  };
+  const auto segment = [](const ArmState& a, const ArmState& b) {
+    Eigen::Matrix<double, 7, 1> m;
+    m.head<6>() = joint_difference(b.q, a.q).cwiseAbs();
+    m[6] = std::abs(b.gripper - a.gripper);
+    return m;
+  };
+  ArmState arm = free_start();
+  Joints rate = Joints::Zero();
+  SkipCount count;
+  std::vector<double> before(pairs.size());
+  for (int tick = 0; tick < 200; ++tick) {
+    if (tick % 40 == 0) {
+      for (int j = 0; j < 6; ++j) rate[j] = rng.uniform(-1.0, 1.0) * limits.max_speed[j];
+    }
+    if (rng.uniform() < 0.01) arm = free_start();
+    const ArmState to{wrap_joints(arm.q + 0.01 * rate), arm.gripper};
+    // Each pair's bound at the tick's end if nothing were looked at: its bound now, less its
+    // closing from the bounds' reference to `arm` and over the tick.
+    const CollisionBounds& b = bounded.bounds();
+    for (std::size_t p = 0; p < pairs.size(); ++p) {
+      const auto l = pairs.levers().row(static_cast<Eigen::Index>(p));
+      const double back = b.has_reference() ? l.dot(segment(b.reference(), arm)) : 0.0;
+      before[p] = b.lower(p) - back - l.dot(segment(arm, to));
+    }
+    const MotionCheckResult m = bounded.check_motion(arm, to);
+    for (std::size_t p = 0; p < pairs.size(); ++p) {
+      if (!provably_apart(before[p]) || !(before[p] < 0.05)) continue;
+      ++count.skipped;
+      for (const double f : {1.0 / 3.0, 2.0 / 3.0, 1.0}) {
+        probe.set_state({f == 1.0 ? to.q : wrap_joints(arm.q + f * joint_difference(to.q, arm.q)),
+                         arm.gripper});
+        const auto [x, y] = bodies_of(probe, p);
+        RC_ASSERT(!fcl.collide(x, y));
+        const double distance = fcl.distance(x, y).distance;
+        RC_ASSERT(distance > 1e-3 - 1e-6);
+        RC_ASSERT(distance >= before[p] - 1e-6);
+        if (f == 1.0 && distance < 0.02) ++count.close;
+      }
+    }
+    if (!m.in_collision)
+      arm = to;
+    else if (rng.uniform() < 0.2)
+      rate = -rate;
+  }
+  return count;
 }
 
 struct CertificateCount {
@@ -326,6 +515,23 @@ TEST(SeparationLowerBound, CertificateTrialsReachContact) {
   EXPECT_GT(total.near, 50);
   EXPECT_GT(total.certified, 1000);
 }
+RC_GTEST_PROP(CollisionBounds, APairSkippedOverATickIsNeverWithinTheMarginOnIt,
+              (std::uint64_t seed)) {
+  RC_CLASSIFY(check_skipped_pairs(seed).close > 0, "with skipped pairs under 2 cm");
+}
+
+// The property above is not vacuous: its trials skip many pairs, some of them within 2 cm.
+TEST(CollisionBounds, SkippedPairTrialsComeClose) {
+  SkipCount total;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const SkipCount c = check_skipped_pairs(seed);
+    total.skipped += c.skipped;
+    total.close += c.close;
+  }
+  EXPECT_GT(total.skipped, 10000);
+  EXPECT_GT(total.close, 40);
+}
+
 // Two unit boxes 0.5 m apart along x: every axis the bound tries is exact along x (0.5 m); a hint
 // along the centres' offset gives the same, a hint across it nothing better.
 TEST(SeparationLowerBound, BoxesApartAlongAnAxisGiveTheirGap) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "telos/core/eigen.hpp"
@@ -32,6 +33,10 @@ using PairLevers = Eigen::Matrix<double, Eigen::Dynamic, 7, Eigen::RowMajor>;
 /// pair's distance does not change when a joint moves both bodies together, so only the joints
 /// between them count: those after the frame of the body nearer the base, with the lever of the
 /// body farther out, plus both bodies' gripper levers.
+///
+/// Pairs with the same levers close alike over every motion: they share a *clock*, one row of
+/// `clock_levers()` (every arm body's pairs with the scene share one; self pairs share one per
+/// outer body and inner frame). Bounds kept per clock cost a product per clock, not per pair.
 class CollisionPairs {
  public:
   /// The pairs of the MICO's bodies `arm` in a scene with a table (or not) and `objects`
@@ -42,9 +47,32 @@ class CollisionPairs {
   [[nodiscard]] const PairLevers& levers() const { return levers_; }
   [[nodiscard]] std::size_t size() const { return pairs_.size(); }
 
+  /// The distinct rows of `levers()`, one per clock, in the order their first pair comes.
+  [[nodiscard]] const PairLevers& clock_levers() const { return clock_levers_; }
+  [[nodiscard]] std::size_t clock_count() const {
+    return static_cast<std::size_t>(clock_levers_.rows());
+  }
+  /// Pair `p`'s clock: the row of `clock_levers()` equal to its row of `levers()`.
+  [[nodiscard]] std::size_t clock_of(std::size_t p) const { return clock_of_[p]; }
+  /// The pairs of clock `c`, by increasing index.
+  [[nodiscard]] const std::size_t* clock_pairs_begin(std::size_t c) const {
+    return clock_pairs_.data() + clock_start_[c];
+  }
+  [[nodiscard]] const std::size_t* clock_pairs_end(std::size_t c) const {
+    return clock_pairs_.data() + clock_start_[c + 1];
+  }
+
  private:
+  // Fills the clocks from the pairs' lever rows.
+  void group_by_clock(const std::vector<Eigen::Matrix<double, 1, 7>>& rows);
+
   std::vector<TrackedPair> pairs_;
   PairLevers levers_;
+  PairLevers clock_levers_;
+  std::vector<std::size_t> clock_of_;
+  // The pairs grouped by clock: clock c's are clock_pairs_[clock_start_[c] … clock_start_[c+1]).
+  std::vector<std::size_t> clock_start_;
+  std::vector<std::size_t> clock_pairs_;
 };
 
 /// A convex body as distance bounds see it: a box (half extents `half`), or a cylinder or capsule
@@ -82,20 +110,32 @@ struct ConvexBody {
 /// distances at `b` depend only on `b`, and no point moves farther between the two states than
 /// along that segment, so the bounds stay valid whatever path the arm really took. Unknown
 /// bounds are −∞.
+///
+/// Nothing is paid per pair for a motion. Each clock `c` of the pairs accumulates the closing
+/// of its levers over every segment the reference has moved along, `t_c` (m, never
+/// decreasing); a pair keeps only `z_p`, the value of its clock's `t_c` at which its bound
+/// reaches zero (`t_c` at its last exact query plus the distance then). Its bound is
+/// `z_p − t_c`: the distance of the query less everything its levers allow it to have closed
+/// since, the same as subtracting each segment's closing from the pair in turn. Per clock the
+/// bounds keep the least `z_p` of the *watched* pairs, so the least bound of a clock's watched
+/// pairs is one subtraction, and a motion that leaves every clock's least bound above a margin
+/// is shown free in one product and one comparison per clock. (Floating-point subtraction is
+/// monotone, so the least `z_p − t` is `min z_p − t` exactly.)
 class CollisionBounds {
  public:
   CollisionBounds() = default;
-  /// Unknown bounds for `pairs` pairs.
-  explicit CollisionBounds(std::size_t pairs);
+  /// Unknown bounds for the pairs of `pairs`, every pair watched, no reference yet.
+  /// @pre `pairs` outlives these bounds and every copy of them (a `CollisionModel` holds it).
+  explicit CollisionBounds(const CollisionPairs& pairs);
 
   /// Moves the reference to `state`: every bound drops by its pair's closing over the segment
   /// from the current reference (`levers` · (|Δq|, |Δc|)). The first call only sets the
   /// reference. Allocation-free.
-  void advance_to(const ArmState& state, const PairLevers& levers);
-  /// The closing of every pair over the straight segment from the reference to `state` into
-  /// `closing_` (see `closing()`), without moving the reference.
-  void measure(const ArmState& state, const PairLevers& levers);
-  /// The closings of the last `measure`.
+  void advance_to(const ArmState& state);
+  /// The closing of every clock over the straight segment from the reference to `state` into
+  /// `closing()`, without moving the reference.
+  void measure(const ArmState& state);
+  /// The closings of the last `measure`, per clock (m).
   [[nodiscard]] const Eigen::VectorXd& closing() const { return closing_; }
   /// Moves the reference to `state`, lowering every bound by the last `measure` (which must have
   /// measured the segment to this same `state`), or by its part after `split_closing`.
@@ -106,18 +146,42 @@ class CollisionBounds {
   void split_closing(int parts);
 
   /// Sets pair `p`'s bound to an exact distance (m) at the reference state.
-  void set(std::size_t p, double distance) { lower_[static_cast<Eigen::Index>(p)] = distance; }
+  void set(std::size_t p, double distance);
   /// The lower bound (m) of pair `p` at the reference state (−∞ when unknown).
-  [[nodiscard]] double lower(std::size_t p) const { return lower_[static_cast<Eigen::Index>(p)]; }
-  /// Forgets every bound.
+  [[nodiscard]] double lower(std::size_t p) const {
+    return zero_[static_cast<Eigen::Index>(p)] - clock_[clock_index(p)];
+  }
+  /// Whether pair `p` counts for `least_after_closing` and `pairs_within` (all do at first).
+  void watch(std::size_t p, bool watched);
+  [[nodiscard]] bool watched(std::size_t p) const { return watched_[p] != 0; }
+  /// The least bound over the watched pairs once the last `measure`'s closing is committed
+  /// (+∞ when no pair is watched): bigger than a margin exactly when every watched pair's
+  /// `lower(p) − closing` of its clock is.
+  [[nodiscard]] double least_after_closing();
+  /// The watched pairs whose bound is not above `margin` (m), by clock and within one by
+  /// increasing index; the view is valid until the next call. Allocation-free.
+  [[nodiscard]] const std::vector<std::size_t>& pairs_within(double margin);
+  /// Forgets every bound and the reference (the watched pairs stay).
   void clear();
   [[nodiscard]] const ArmState& reference() const { return at_; }
   [[nodiscard]] bool has_reference() const { return has_reference_; }
-  [[nodiscard]] std::size_t size() const { return static_cast<std::size_t>(lower_.size()); }
+  [[nodiscard]] std::size_t size() const { return static_cast<std::size_t>(zero_.size()); }
 
  private:
-  Eigen::VectorXd lower_;
-  Eigen::VectorXd closing_;
+  [[nodiscard]] Eigen::Index clock_index(std::size_t p) const {
+    return static_cast<Eigen::Index>(pairs_->clock_of(p));
+  }
+  // The least z_p of clock c's watched pairs, brought up to date first if a pair of it changed.
+  double least_zero(std::size_t c);
+
+  const CollisionPairs* pairs_ = nullptr;
+  Eigen::VectorXd clock_;    // t_c per clock (m)
+  Eigen::VectorXd closing_;  // per clock, of the last measure (m)
+  Eigen::VectorXd zero_;     // z_p per pair (m; −∞ when unknown)
+  Eigen::VectorXd least_;    // per clock, the least z_p of its watched pairs (+∞ when none)
+  std::vector<std::uint8_t> watched_;  // per pair
+  std::vector<std::uint8_t> stale_;    // per clock: `least_` needs computing again
+  std::vector<std::size_t> within_;    // the answer of `pairs_within`
   ArmState at_;
   bool has_reference_ = false;
 };

@@ -41,6 +41,8 @@ struct CollisionRequest {
   bool self = true;   ///< arm against itself (non-adjacent bodies only)
   /// A scene object left out (e.g. the one being grasped), by index into `Scene::objects()`.
   std::optional<std::size_t> ignore_object;
+
+  friend bool operator==(const CollisionRequest&, const CollisionRequest&) = default;
 };
 
 /// The answer of `CollisionWorld::collide`.
@@ -113,11 +115,14 @@ struct BodyBox {
   Vec3 hi = Vec3::Zero();
 };
 
+/// The margin (m) of `provably_apart`.
+inline constexpr double kApartMargin = 1e-3;
+
 /// Whether a pair whose distance is bounded below by `bound` (m) is provably apart for FCL's
 /// collision test. The margin, 1 mm, is a thousand times FCL's own contact tolerance (its GJK
 /// and EPA tolerances, 1e−6 m) and far above the rounding of the bounds, so a pair skipped here
 /// is one FCL's test would find free: skipping it changes no verdict.
-[[nodiscard]] bool provably_apart(double bound);
+[[nodiscard]] inline bool provably_apart(double bound) { return bound > kApartMargin; }
 
 /// The immutable part of a collision world: the scene, the arm's shapes, the bodies as the
 /// narrowphase and the distance bounds see them, and the order in which colliding pairs are
@@ -181,7 +186,7 @@ class CollisionModel {
 ///
 /// Threads: a world is mutable (its arm poses) and must be used by one thread at a time; make
 /// one per trial or thread. Copying is cheap (no allocation beyond the bounds and the pairs'
-/// directions) and gives an independent world over the same shared model.
+/// hints) and gives an independent world over the same shared model.
 class CollisionWorld {
  public:
   /// A world over `model`, with the arm at q = 0, gripper open. @pre `model` is not null.
@@ -247,9 +252,9 @@ class CollisionWorld {
   BodyPair make_pair(BodyRef a, BodyRef b) const;
   // Sets `state_` (with its link frames when given) and leaves the poses to `sync`.
   void move_to(const ArmState& state, const LinkFrames* frames);
-  // Brings the poses to `state_` when a bounded check moved it without them.
+  // Brings the poses and the boxes to `state_` when a bounded check moved it without them.
   void sync() const;
-  // Brings one body's pose (and its box) to `state_`, the link frames first if need be.
+  // Brings one body's pose to `state_`, the link frames first if need be.
   void sync_body(int body) const;
   // Brings the arm bodies of pair `p` to `state_`.
   void sync_pair(std::size_t p) const;
@@ -267,6 +272,14 @@ class CollisionWorld {
                                                  const ArmState& to, int steps,
                                                  const CollisionRequest& request,
                                                  const LinkFrames* end_frames);
+  // Whether pair `p`'s distance at the end of the current bounded motion (`to`, with link
+  // frames `frames`), less what it can close over `parts_left` parts of it, shows it apart; the
+  // bound at the end is worked out once per motion (`PairHint::end_bound`).
+  [[nodiscard]] bool end_shows_apart(std::size_t p, const ArmState& to, const LinkFrames& frames,
+                                     int parts_left);
+  // Makes the bounds watch exactly the pairs `request` looks at (a pass over the pairs only when
+  // the request changed).
+  void watch(const CollisionRequest& request);
   // A lower bound on the distance of pair `p` of the model's pairs at the synced state (m): its
   // separation along the pair's last direction, else along an FCL distance query's direction.
   [[nodiscard]] double pair_lower_bound(std::size_t p);
@@ -279,13 +292,30 @@ class CollisionWorld {
   mutable std::array<ConvexBody, kArmBodyCount> bodies_;
   mutable std::array<BodyBox, kArmBodyCount> boxes_;
   mutable bool frames_synced_ = false;  // `frames_` are those of `state_` (the poses may not be)
-  // Bit i set: body i's pose, body and box are those of `state_`.
+  // Bit i set: body i's pose and body are those of `state_`.
   mutable std::uint16_t posed_ = 0;
+  // Bit i set: body i's box is that of `state_` (the queries that read boxes set them).
+  mutable std::uint16_t boxed_ = 0;
   CollisionBounds bounds_;
-  // Per pair, the axis that gave its last bound (zero before the first): the first axis a new
-  // bound tries (`pair_lower_bound`). A hint only: it changes which pairs need FCL, never an
-  // answer.
-  std::vector<Vec3> directions_;
+  // The request `bounds_` watches the pairs of (none yet when empty).
+  std::optional<CollisionRequest> watching_;
+  // Per pair, what a bounded check learnt of it (`pair_lower_bound`): hints only, which change
+  // which pairs need FCL and which FCL query, never an answer.
+  struct PairHint {
+    // The axis that gave its last bound (zero before the first): the first axis a new bound
+    // tries.
+    Vec3 axis = Vec3::Zero();
+    // FCL's collision test found it touching the last time a bounded check asked: a pair pushed
+    // against something stays so from tick to tick, and FCL's distance query would give no
+    // certificate.
+    bool touching = false;
+    // A lower bound (m) on its distance at the end of the bounded motion numbered `end_motion`.
+    double end_bound = 0.0;
+    std::uint64_t end_motion = 0;
+  };
+  std::vector<PairHint> hints_;
+  // The number of bounded motions that needed samples, which `PairHint::end_motion` names.
+  std::uint64_t motion_ = 0;
 };
 
 }  // namespace telos::models
