@@ -414,7 +414,9 @@ bool CollisionWorld::end_shows_apart(std::size_t p, const ArmState& to, const Li
     }
     const ConvexBody& far = t.self ? b : model_->scene_bodies()[static_cast<std::size_t>(t.other)];
     hint.end_bound = separation_along(a, far, hint.axis);
-    if (!provably_apart(hint.end_bound)) hint.end_bound = separation_lower_bound(a, far, hint.axis);
+    if (!provably_apart(hint.end_bound)) {
+      hint.end_bound = separation_lower_bound(a, far, hint.axis, &hint.axis);
+    }
     hint.end_motion = motion_;
   }
   const double part = bounds_.closing()[static_cast<Eigen::Index>(model_->pairs().clock_of(p))];
