@@ -80,6 +80,11 @@ double RandomStream::normal() {
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
 }
 
+void RandomStream::skip_normal() {
+  (void)next_u64();  // the two uniforms `normal` draws
+  (void)next_u64();
+}
+
 double RandomStream::normal(double mean, double sd) { return mean + sd * normal(); }
 
 double RandomStream::exponential(double lambda) {

@@ -113,6 +113,19 @@ RC_GTEST_PROP(RandomStreamProps, SameSeedSameSequence, (std::uint64_t seed)) {
   for (int i = 0; i < 32; ++i) RC_ASSERT(a.next_u64() == b.next_u64());
 }
 
+RC_GTEST_PROP(RandomStreamProps, SkippingANormalLeavesTheStreamWhereDrawingOneDoes,
+              (std::uint64_t seed)) {
+  RandomStream drawn(seed);
+  RandomStream skipped(seed);
+  const auto draws = *rc::gen::inRange(1, 20);
+  for (int i = 0; i < draws; ++i) {
+    (void)drawn.normal();
+    skipped.skip_normal();
+  }
+  RC_ASSERT(drawn == skipped);
+  RC_ASSERT(drawn.normal() == skipped.normal());
+}
+
 RC_GTEST_PROP(RandomStreamProps, UniformRangeRespected, (std::uint64_t seed)) {
   RandomStream s(seed);
   for (int i = 0; i < 64; ++i) {

@@ -10,6 +10,8 @@
 
 #include "support/source_tree.hpp"
 #include "telos/core/memory_trace_sink.hpp"
+#include "telos/core/same_bits.hpp"
+#include "telos/models/assist/potential_field.hpp"
 #include "telos/scenarios/device_log_recorder.hpp"
 #include "telos/scenarios/measured_arm_plant.hpp"
 #include "telos/scenarios/trial_summary.hpp"
@@ -310,6 +312,32 @@ TEST(SimulationPlant, AMeasuredArmPlantLeavesTheArmToTheRobotAndKeepsTheRestOfTh
   EXPECT_TRUE(b.state().plant.arm.q.isApprox(scenario.start));
   EXPECT_FALSE(a.state().plant.arm.q.isApprox(scenario.start));  // the simulated arm moved
   EXPECT_GT(b.state().plant.applied.qdot.norm(), 0.0);           // the command is there to send
+}
+
+// u_r(g) is kept while the end-effector pose keeps its bits: after every tick of a Sip-N-Puff trial
+// (whose arm holds still through every mode switch) it is, bit for bit, the potential field at
+// that tick's pose, and the arm did hold still for some ticks (the plant kept its frames then).
+TEST(SimulationAutonomy, KeptTwistsAreTheFieldAtTheTicksPose) {
+  const Scenario scenario = load_scenario(paper_scenario("task1-sip-n-puff.yaml"));
+  const Simulation sim(scenario);
+  const auto goals = scenario.scene.goal_list();
+  models::PotentialFieldConfig field;
+  field.v_max = scenario.assistance.max_linear.value_or(scenario.speeds.max_linear);
+  field.w_max = scenario.speeds.max_angular;
+  std::vector<Twist> fresh(goals.size());
+  auto ctx = sim.make_context(4);
+  int still = 0;
+  for (int i = 0; i < 600; ++i) {
+    const Joints before = ctx.state().plant.arm.q;
+    ASSERT_TRUE(sim.kernel().step(ctx).running());
+    const TickOutputs& tick = ctx.state().tick;
+    models::potential_field_twists(tick.ee_pose, goals, {}, field, fresh);
+    for (std::size_t g = 0; g < goals.size(); ++g) {
+      ASSERT_TRUE(same_bits(fresh[g], tick.autonomy[g])) << "tick " << i << " goal " << g;
+    }
+    still += same_bits(before, ctx.state().plant.arm.q) ? 1 : 0;
+  }
+  EXPECT_GT(still, 50);
 }
 
 // The plant's link frames are a derived output computed once per configuration: after every

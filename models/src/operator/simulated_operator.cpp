@@ -10,6 +10,7 @@
 #include "telos/core/boltzmann_direction.hpp"
 #include "telos/core/check.hpp"
 #include "telos/core/input_error.hpp"
+#include "telos/core/same_bits.hpp"
 #include "telos/models/assist/potential_field.hpp"
 
 namespace telos::models {
@@ -138,7 +139,17 @@ OperatorOutput SimulatedOperator::step(const OperatorInput& input,
   state->last_tick = input.tick;
   state->seen.push(input.ee_pose);
   if (p.tremor_sd > 0.0) {
-    for (double& x : state->tremor) x = tremor_decay_ * x + tremor_drive_ * rng.normal();
+    // The joystick's axes take channels 0-2, a pressure signal channel 3 (below): the channels
+    // this interface never reads are left as they are, their draws skipped rather than computed,
+    // so that every later draw is the same.
+    const bool axes = interface.kind() == InterfaceKind::kJoystick;
+    for (std::size_t i = 0; i < state->tremor.size(); ++i) {
+      if ((i < 3) == axes) {
+        state->tremor[i] = tremor_decay_ * state->tremor[i] + tremor_drive_ * rng.normal();
+      } else {
+        rng.skip_normal();
+      }
+    }
   }
   if (config_.model == OperatorModel::kCorrelated) {
     correlated_.advance(&state->model.direction_error, rng);
@@ -159,6 +170,7 @@ OperatorOutput SimulatedOperator::step(const OperatorInput& input,
     state->goal = goal;
     state->plan_status = result.status;
     state->reference = result.status == ReplanStatus::kOk ? std::move(result.reference) : nullptr;
+    state->look_ahead.reset();
     state->progress_m = 0.0;
     state->pulse_accumulator = 0.0;
     SubmovementGenerator::reset(&state->model);
@@ -191,8 +203,7 @@ OperatorOutput SimulatedOperator::step(const OperatorInput& input,
   ControlMode wanted_mode = active;
   Twist want = Twist::Zero();
   if (state->presses_left == 0 && state->phase == OperatorPhase::kReach && state->reference) {
-    const ReferenceTarget target =
-        state->reference->look_ahead(seen.position, state->progress_m, p.look_ahead_m);
+    const ReferenceTarget target = look_ahead(seen.position, state);
     state->progress_m = target.progress_m;
     const bool near = to_goal.norm() <= p.align_radius_m;
     Vec3 v = near ? to_goal : Vec3(target.pose.position - seen.position);
@@ -263,6 +274,17 @@ OperatorOutput SimulatedOperator::step(const OperatorInput& input,
   signal.pressure = std::clamp(signal.pressure, -1.0, 1.0);
   out.signal = signal;
   return out;
+}
+
+ReferenceTarget SimulatedOperator::look_ahead(const Vec3& seen, OperatorState* state) const {
+  std::optional<LookAheadMemo>& memo = state->look_ahead;
+  if (!memo || !same_bits(memo->position, seen) ||
+      !same_bits(memo->progress_hint_m, state->progress_m)) {
+    memo = LookAheadMemo{
+        seen, state->progress_m,
+        state->reference->look_ahead(seen, state->progress_m, config_.params.look_ahead_m)};
+  }
+  return memo->target;
 }
 
 DeviceSignal SimulatedOperator::move(const ControlInterface& interface, ControlMode active,

@@ -31,6 +31,9 @@ bool JointLimits::within(const Joints& q) const {
 }
 
 double wrap_angle(double angle) {
+  // fmod is exact, and an angle already in [0, 2π) is its own remainder: the same bits without
+  // the division (the common case: a joint that moved a little within its turn).
+  if (angle >= 0.0 && angle < kTwoPi) return angle;
   double w = std::fmod(angle, kTwoPi);
   if (w < 0.0) w += kTwoPi;
   // fmod of a tiny negative number plus 2π rounds to 2π itself.
@@ -39,7 +42,9 @@ double wrap_angle(double angle) {
 }
 
 double wrap_difference(double angle) {
-  double w = std::fmod(angle + std::numbers::pi, kTwoPi);
+  const double shifted = angle + std::numbers::pi;
+  if (shifted >= 0.0 && shifted < kTwoPi) return shifted - std::numbers::pi;  // as in wrap_angle
+  double w = std::fmod(shifted, kTwoPi);
   if (w < 0.0) w += kTwoPi;
   if (w >= kTwoPi) w = 0.0;
   return w - std::numbers::pi;

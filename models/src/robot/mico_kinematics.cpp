@@ -45,9 +45,33 @@ void MicoKinematics::link_frames(const Joints& q, LinkFrames* frames) const {
   for (int i = 0; i < 6; ++i) {
     const DhRow& row = dh_[static_cast<std::size_t>(i)];
     const auto ui = static_cast<std::size_t>(i);
-    f[ui + 1] =
-        f[ui] * dh_transform(row, cos_alpha_[ui], sin_alpha_[ui], row.sign * q[i] + row.offset);
+    compose(f[ui], dh_transform(row, cos_alpha_[ui], sin_alpha_[ui], row.sign * q[i] + row.offset),
+            &f[ui + 1]);
   }
+}
+
+void MicoKinematics::compose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b,
+                             Eigen::Isometry3d* out) {
+  // Column-major 4×4 storage: l[r + 4c] is a(r, c). Eigen sums rows 0 and 1 as packets,
+  // (l0 r0 + l1 r1) + l2 r2, and the last row as a reduction, l0 r0 + (l1 r1 + l2 r2).
+  const double* l = a.matrix().data();
+  const double* r = b.matrix().data();
+  Eigen::Matrix4d m;  // `out` may be `a` or `b`
+  double* o = m.data();
+  for (int c = 0; c < 4; ++c) {
+    const double r0 = r[4 * c];
+    const double r1 = r[4 * c + 1];
+    const double r2 = r[4 * c + 2];
+    o[4 * c] = (l[0] * r0 + l[4] * r1) + l[8] * r2;
+    o[4 * c + 1] = (l[1] * r0 + l[5] * r1) + l[9] * r2;
+    o[4 * c + 2] = l[2] * r0 + (l[6] * r1 + l[10] * r2);
+    o[4 * c + 3] = 0.0;
+  }
+  o[12] += l[12];
+  o[13] += l[13];
+  o[14] += l[14];
+  o[15] = 1.0;
+  out->matrix() = m;
 }
 
 LinkFrames MicoKinematics::link_frames(const Joints& q) const {

@@ -139,7 +139,11 @@ void MicoLinkShapes::poses(const LinkFrames& frames, double gripper, ArmBodyPose
 Eigen::Isometry3d MicoLinkShapes::pose(const LinkFrames& frames, double gripper, int body) const {
   TELOS_CHECK(body >= 0 && body < kArmBodyCount, "body out of range");
   const auto ui = static_cast<std::size_t>(body);
-  if (body < kFinger1Proximal) return frames[static_cast<std::size_t>(frame_[ui])] * local_[ui];
+  Eigen::Isometry3d out;  // frame * local, by MicoKinematics::compose (Eigen's product's bits)
+  if (body < kFinger1Proximal) {
+    MicoKinematics::compose(frames[static_cast<std::size_t>(frame_[ui])], local_[ui], &out);
+    return out;
+  }
   const double c = std::clamp(gripper, 0.0, 1.0);
   const double tilt = kFingerOpen + c * (kFingerClosed - kFingerOpen);
   const Eigen::Isometry3d& hand_frame = frames[6];
@@ -154,13 +158,15 @@ Eigen::Isometry3d MicoLinkShapes::pose(const LinkFrames& frames, double gripper,
   if (!distal) {
     local.linear() = r1;
     local.translation() = knuckle + 0.5 * kProximalLength * r1.col(2);
-    return hand_frame * local;
+    MicoKinematics::compose(hand_frame, local, &out);
+    return out;
   }
   const Mat3 r2 = Eigen::AngleAxisd(side * (tilt + kDistalBend), Vec3::UnitX()).toRotationMatrix();
   const Vec3 joint = knuckle + kProximalLength * r1.col(2);
   local.linear() = r2;
   local.translation() = joint + 0.5 * kDistalLength * r2.col(2);
-  return hand_frame * local;
+  MicoKinematics::compose(hand_frame, local, &out);
+  return out;
 }
 
 bool MicoLinkShapes::adjacent(int a, int b) const {

@@ -27,6 +27,14 @@ double joint_speed_scale(const Joints& qdot, const Joints& max_speed, double cap
   return s;
 }
 
+using Matrix6 = Eigen::Matrix<double, 6, 6>;
+
+// The LDLT factorisation of J Jᵀ + λ² I, the damped least squares' normal matrix.
+Eigen::LDLT<Matrix6> normal_factor(const Jacobian& j, double lambda) {
+  const Matrix6 a = j * j.transpose() + (lambda * lambda) * Matrix6::Identity();
+  return a.ldlt();
+}
+
 }  // namespace
 
 ResolvedRateController::ResolvedRateController(ResolvedRateOptions options)
@@ -44,6 +52,15 @@ ResolvedRateController::ResolvedRateController(ResolvedRateOptions options)
                      "expected positive finite speed limits, damping >= 0, a positive "
                      "manipulability threshold and j2/j3 min < max");
   }
+}
+
+bool ResolvedRateController::pivots_show_manipulability(const Joints& pivots, double w0) {
+  // det(J Jᵀ) = (det J)² is the product of the pivots, rounded in another order than the LU's
+  // determinant: the 4× margin on (det J)² covers both roundings many times over, and the floor
+  // keeps J's smallest singular value far above rounding whatever w₀ is.
+  double det = 1.0;
+  for (int i = 0; i < 6; ++i) det *= pivots[i];
+  return std::isfinite(det) && det >= std::max(4.0 * w0 * w0, 1e-8);
 }
 
 JointCommand ResolvedRateController::command(const ArmState& state, const ArmCommand& command,
@@ -65,8 +82,6 @@ JointCommand ResolvedRateController::command(const ArmState& state, const LinkFr
     throw InputError(command_location(tick), os.str());
   }
 
-  const Jacobian j = kinematics_.jacobian(frames);
-
   // Solve for a unit-size copy of the twist and scale afterwards: the solve is linear, and this
   // keeps huge commands from overflowing.
   const double magnitude = command.twist.cwiseAbs().maxCoeff();
@@ -75,15 +90,22 @@ JointCommand ResolvedRateController::command(const ArmState& state, const LinkFr
     out = finish(state, Joints::Zero(), 0.0, command.gripper_rate, dt_s);
     return out;
   }
+  const Jacobian j = kinematics_.jacobian(frames);
   const Twist u = command.twist / magnitude;
   double cap = magnitude;
   const double linear = u.head<3>().norm();
   if (linear > 0.0) cap = std::min(cap, options_.max_linear_speed / linear);
 
-  const double w = std::abs(j.partialPivLu().determinant());
+  // λ from the manipulability w = |det J| (LU with partial pivoting). The undamped factor is the
+  // first pass's whenever λ comes out 0, and most configurations show w ≥ w₀ by its pivots alone.
   const double w0 = options_.manipulability_threshold;
   double lambda = 0.0;
-  if (w < w0) lambda = options_.max_damping * (1.0 - w / w0);
+  Eigen::LDLT<Matrix6> factor = normal_factor(j, lambda);
+  if (factor.info() != Eigen::Success || !pivots_show_manipulability(factor.vectorD(), w0)) {
+    const double w = std::abs(j.partialPivLu().determinant());
+    if (w < w0) lambda = options_.max_damping * (1.0 - w / w0);
+    if (lambda != 0.0) factor = normal_factor(j, lambda);
+  }
   // A bounded joint resting at a limit that the solution pushes it through is locked (its
   // column removed) and the twist solved again with the others, so that they make up for it as
   // well as they can instead of moving as if it still turned.
@@ -92,9 +114,8 @@ JointCommand ResolvedRateController::command(const ArmState& state, const LinkFr
   bool any_locked = false;
   const JointLimits& limits = options_.limits;
   for (int pass = 0; pass < 3; ++pass) {
-    const Eigen::Matrix<double, 6, 6> a =
-        jl * jl.transpose() + (lambda * lambda) * Eigen::Matrix<double, 6, 6>::Identity();
-    direction = jl.transpose() * a.ldlt().solve(u);
+    if (pass > 0) factor = normal_factor(jl, lambda);
+    direction = jl.transpose() * factor.solve(u);
     bool locked = false;
     for (int i = 1; i <= 2; ++i) {
       const double reach = limits.max_speed[i] * dt_s;  // one tick at full speed

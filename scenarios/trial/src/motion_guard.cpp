@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "telos/core/same_bits.hpp"
+
 namespace telos::scenarios {
 
 MotionGuard::MotionGuard(const models::ResolvedRateController& controller,
@@ -19,8 +21,12 @@ std::optional<models::ArmState> MotionGuard::check(const PlantTick& tick,
   const models::ArmState from = plant.arm;
   const models::ArmState to = controller_.integrate(from, actuation.command, tick.dt_s);
   // The frames of `to`, computed once: the check needs them near the scene, the arm after a free
-  // motion always.
-  controller_.kinematics().link_frames(to.q, to_frames);
+  // motion always. An arm that holds still (the same joint bits) keeps the frames it has.
+  if (same_bits(to.q, from.q)) {
+    *to_frames = plant.arm_frames;
+  } else {
+    controller_.kinematics().link_frames(to.q, to_frames);
+  }
   const auto goal_object = scene.goal_object(actuation.true_goal);
   models::MotionCheckOptions options;
   options.request.ignore_object = plant.released_object ? plant.released_object : goal_object;

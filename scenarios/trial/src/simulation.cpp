@@ -5,6 +5,7 @@
 
 #include "telos/core/check.hpp"
 #include "telos/core/input_error.hpp"
+#include "telos/core/same_bits.hpp"
 #include "telos/models/assist/blending.hpp"
 #include "telos/models/assist/potential_field.hpp"
 #include "telos/models/operator/joystick_interface.hpp"
@@ -158,7 +159,13 @@ class Autonomy final : public Component<SimState> {
  public:
   explicit Autonomy(const Parts& parts) : Component("autonomy", Phase::kAutonomy), p_(parts) {}
   UpdateStatus update(const Context<SimState>&, SimState& state, RandomStream&) const override {
-    models::potential_field_twists(state.tick.ee_pose, p_.goals, {}, p_.field, state.tick.autonomy);
+    TickOutputs& tick = state.tick;
+    // The goals and the field are the trial's constants: an arm that held still keeps u_r.
+    if (tick.autonomy_pose && same_bits(*tick.autonomy_pose, tick.ee_pose)) {
+      return UpdateStatus::ok();
+    }
+    models::potential_field_twists(tick.ee_pose, p_.goals, {}, p_.field, tick.autonomy);
+    tick.autonomy_pose = tick.ee_pose;
     return UpdateStatus::ok();
   }
 

@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <optional>
 
 #include "models/operator/kinematic_harness.hpp"
+#include "telos/core/same_bits.hpp"
 #include "telos/models/operator/joystick_interface.hpp"
 #include "telos/models/operator/sip_n_puff_interface.hpp"
 #include "telos/models/operator/straight_line_reference.hpp"
@@ -121,6 +123,48 @@ TEST(SimulatedOperator, ReactsToWhatItSawOneReactionDelayAgo) {
   EXPECT_EQ(first_sip(0.0), 50);
   EXPECT_EQ(first_sip(0.2), 70);
   EXPECT_EQ(first_sip(0.5), 100);
+}
+
+// The operator keeps its last look-ahead while the pose it sees and its progress keep their bits:
+// after every tick of closed-loop trials (Sip-N-Puff pulses and mode switches leave the arm
+// still for many ticks) the kept answer is, bit for bit, the reference's answer to the kept
+// query, and it was reused at least once.
+TEST(SimulatedOperator, AKeptLookAheadIsTheReferencesAnswerToItsQuery) {
+  auto config = base_config();
+  config.params = OperatorParams::end_user();
+  const SimulatedOperator op(config);
+  const SipNPuffInterface snp;
+  const StraightLineProvider lines;
+  const auto same = [](const ReferenceTarget& a, const ReferenceTarget& b) {
+    return same_bits(a.pose, b.pose) && same_bits(a.progress_m, b.progress_m) &&
+           a.at_end == b.at_end;
+  };
+  int reused = 0;
+  for (std::uint64_t seed = 0; seed < 3; ++seed) {
+    RandomStream rng = RandomStream::derive(seed, "operator", 0);
+    TeleopState state = make_teleop_state(op, snp, rng);
+    testing::KinematicArm arm{testing::scene_start(), 0.0};
+    std::optional<LookAheadMemo> last;
+    for (std::int64_t tick = 0; tick < 1500; ++tick) {
+      OperatorInput in;
+      in.tick = tick;
+      in.ee_pose = arm.pose;
+      in.gripper_closure = arm.gripper_closure;
+      const TeleopOutput out = teleop_step(op, snp, lines, in, &state, rng);
+      arm.integrate(out.interface, op.clock().dt());
+      const auto& memo = state.op.look_ahead;
+      if (!memo) continue;
+      const ReferenceTarget fresh = state.op.reference->look_ahead(
+          memo->position, memo->progress_hint_m, config.params.look_ahead_m);
+      ASSERT_TRUE(same(memo->target, fresh)) << "seed " << seed << " tick " << tick;
+      if (last && !out.op.replanned && same_bits(last->position, memo->position) &&
+          same_bits(last->progress_hint_m, memo->progress_hint_m)) {
+        ++reused;
+      }
+      last = memo;
+    }
+  }
+  EXPECT_GT(reused, 0);
 }
 
 }  // namespace

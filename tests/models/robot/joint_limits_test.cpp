@@ -4,6 +4,8 @@
 #include <rapidcheck/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <iterator>
 #include <numbers>
 
 #include "telos/core/random_stream.hpp"
@@ -59,6 +61,38 @@ RC_GTEST_PROP(JointLimits, WrappedJointsStayInRangeAndKeepTheirAngle, (std::uint
             std::abs(std::cos(w) - std::cos(a)) < 1e-9);
   const double d = wrap_difference(a);
   RC_ASSERT(d >= -pi && d < pi);
+}
+
+// wrap_angle and wrap_difference answer an angle already in range without fmod: the same bits as
+// the remainder they are defined by (fmod, then one turn added to a negative remainder, 2π
+// itself read as 0), for angles in range, at its ends, just outside it and far away.
+RC_GTEST_PROP(JointLimits, WrappingIsTheRemainderBitForBit, (std::uint64_t seed)) {
+  RandomStream rng(seed);
+  constexpr double kTurn = 2.0 * pi;
+  const double pick[] = {rng.uniform(0.0, kTurn),
+                         rng.uniform(-0.01, 0.01),
+                         kTurn + rng.uniform(-0.01, 0.01),
+                         rng.uniform(-1e4, 1e4),
+                         0.0,
+                         -0.0,
+                         std::nextafter(kTurn, 0.0),
+                         kTurn,
+                         -pi,
+                         std::nextafter(pi, 0.0),
+                         pi};
+  const double a = pick[rng.below(std::size(pick))];
+  const auto remainder = [&](double x) {
+    double w = std::fmod(x, kTurn);
+    if (w < 0.0) w += kTurn;
+    if (w >= kTurn) w = 0.0;
+    return w;
+  };
+  const double w = wrap_angle(a);
+  const double expected_w = remainder(a);
+  RC_ASSERT(std::memcmp(&w, &expected_w, sizeof(double)) == 0);
+  const double d = wrap_difference(a);
+  const double expected_d = remainder(a + pi) - pi;
+  RC_ASSERT(std::memcmp(&d, &expected_d, sizeof(double)) == 0);
 }
 
 }  // namespace

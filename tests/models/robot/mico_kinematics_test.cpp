@@ -4,6 +4,7 @@
 #include <rapidcheck/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
 
 #include "models/robot/arm_test_support.hpp"
@@ -90,6 +91,45 @@ RC_GTEST_PROP(MicoKinematics, EndEffectorNeverFartherThan75CentimetresFromTheSho
   for (int i = 0; i < 6; ++i) q[i] = rng.uniform(-10.0, 10.0);
   const Vec3 p = MicoKinematics().end_effector(q).translation();
   RC_ASSERT((p - MicoKinematics::shoulder()).norm() <= 0.75);
+}
+
+// The forward kinematics composes its frames with `compose`: Eigen's isometry product, bit for
+// bit, on random poses, on link frames of random configurations, and on axis-aligned rotations
+// (exact zeros and ones, both signs of zero), in place too.
+RC_GTEST_PROP(MicoKinematics, ComposeIsEigensProductBitForBit, (std::uint64_t seed)) {
+  RandomStream rng(seed);
+  const auto random_pose = [&] {
+    const int kind = static_cast<int>(rng.below(3));
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    if (kind == 0) {
+      Quat q(rng.normal(), rng.normal(), rng.normal(), rng.normal());
+      t.linear() = q.normalized().toRotationMatrix();
+    } else if (kind == 1) {
+      const auto frames = MicoKinematics().link_frames(telos::testing::random_configuration(rng));
+      return frames[rng.below(frames.size())];
+    } else {
+      const double quarter = std::numbers::pi / 2.0 * static_cast<double>(rng.below(4));
+      t.linear() = Eigen::AngleAxisd(quarter, Vec3::Unit(static_cast<Eigen::Index>(rng.below(3))))
+                       .toRotationMatrix();
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) {
+          if (t(r, c) == 0.0 && rng.bernoulli(0.5)) t(r, c) = -0.0;
+        }
+      }
+    }
+    for (int i = 0; i < 3; ++i) t.translation()[i] = rng.bernoulli(0.2) ? 0.0 : rng.normal();
+    return t;
+  };
+  const Eigen::Isometry3d a = random_pose();
+  const Eigen::Isometry3d b = random_pose();
+  const Eigen::Isometry3d expected = a * b;
+  Eigen::Isometry3d out;
+  MicoKinematics::compose(a, b, &out);
+  RC_ASSERT(std::memcmp(out.matrix().data(), expected.matrix().data(), sizeof(double) * 16) == 0);
+  Eigen::Isometry3d in_place = a;
+  MicoKinematics::compose(in_place, b, &in_place);
+  RC_ASSERT(std::memcmp(in_place.matrix().data(), expected.matrix().data(), sizeof(double) * 16) ==
+            0);
 }
 
 }  // namespace

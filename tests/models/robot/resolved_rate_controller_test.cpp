@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <cmath>
 #include <limits>
@@ -191,6 +192,44 @@ RC_GTEST_PROP(ResolvedRateController, AchievedTwistMatchesCommandAwayFromSingula
   RC_PRE(cmd.scale == 1.0 && !cmd.stopped_at_limit);  // a limit is meant to change the twist
   const Twist achieved = c.kinematics().jacobian(q) * cmd.qdot;
   RC_ASSERT((achieved - t).norm() <= 0.01 * t.norm());
+}
+
+// `command` skips the LU determinant when the pivots of J Jᵀ show |det J| >= w0: they must never
+// do so for a configuration whose LU determinant is below w0 (the damping would differ). Random
+// configurations, some pulled toward the stretched elbow (q3 = π) by up to twelve orders of
+// magnitude, against thresholds from a tenth to ten times their own manipulability.
+RC_GTEST_PROP(ResolvedRateController, PivotsNeverVouchForAConfigurationTheLuFindsBelowTheThreshold,
+              (std::uint64_t seed)) {
+  RandomStream rng(seed);
+  Joints q = telos::testing::random_configuration(rng);
+  if (rng.bernoulli(0.5)) q[2] = pi + std::pow(10.0, rng.uniform(-12.0, 0.0)) * (q[2] - pi);
+  const Jacobian j = MicoKinematics().jacobian(q);
+  const double w = std::abs(j.partialPivLu().determinant());
+  const double w0 = rng.bernoulli(0.2) ? std::pow(10.0, rng.uniform(-9.0, -1.0))
+                                       : w * std::pow(10.0, rng.uniform(-1.0, 1.0));
+  RC_PRE(w0 > 0.0);
+  const Eigen::Matrix<double, 6, 6> a = j * j.transpose();
+  const auto factor = a.ldlt();
+  const bool vouched = factor.info() == Eigen::Success &&
+                       ResolvedRateController::pivots_show_manipulability(factor.vectorD(), w0);
+  RC_CLASSIFY(vouched);
+  if (vouched) RC_ASSERT(w >= w0);
+}
+
+// The controller's damping is the LU's: 0 at or above w0, λ_max (1 − w/w0) below it, whichever
+// way `command` found w.
+RC_GTEST_PROP(ResolvedRateController, DampingFollowsTheLuManipulability, (std::uint64_t seed)) {
+  RandomStream rng(seed);
+  const ResolvedRateController c;
+  Joints q = telos::testing::random_configuration(rng);
+  if (rng.bernoulli(0.5)) q[2] = pi + std::pow(10.0, rng.uniform(-12.0, 0.0)) * (q[2] - pi);
+  Twist t;
+  for (int i = 0; i < 6; ++i) t[i] = rng.uniform(-0.05, 0.05);
+  const JointCommand cmd = c.command({q, 0.0}, {t, 0.0}, kDt);
+  const double w = manipulability(q);
+  const double w0 = c.options().manipulability_threshold;
+  const double expected = w < w0 ? c.options().max_damping * (1.0 - w / w0) : 0.0;
+  RC_ASSERT(cmd.damping == expected);
 }
 
 RC_GTEST_PROP(ResolvedRateController, LimitsHoldForAnyFiniteCommand, (std::uint64_t seed)) {

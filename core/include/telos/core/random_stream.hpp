@@ -36,6 +36,9 @@ class RandomStream {
   /// Standard normal (Box–Muller on two uniforms; the second value is discarded so that the
   /// stream's state is only the engine's).
   double normal();
+  /// Advances the stream exactly as `normal()` does, without computing the value: for a draw
+  /// whose value nobody reads, so that the draws after it stay the same.
+  void skip_normal();
   /// Normal with mean `mean` and standard deviation `sd` (sd >= 0).
   double normal(double mean, double sd);
   /// Exponential with rate `lambda` > 0.

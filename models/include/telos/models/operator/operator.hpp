@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string_view>
 
 #include "telos/core/eigen.hpp"
@@ -55,6 +56,15 @@ struct OperatorOutput {
 /// The pursuit phase of a simulated operator.
 enum class OperatorPhase : std::uint8_t { kReach, kGrasp, kDone };
 
+/// The last look-ahead along an operator's reference: the query (the end-effector position the
+/// operator saw and its progress hint) and the answer. A reference is immutable, so a query with
+/// the same bits (an arm that held still) has the same answer.
+struct LookAheadMemo {
+  Vec3 position = Vec3::Zero();  ///< the end-effector position looked from (m)
+  double progress_hint_m = 0.0;  ///< the progress hint (m)
+  ReferenceTarget target;        ///< `OperatorReference::look_ahead` of the two
+};
+
 /// Every mutable thing of an operator: a copyable value, sized once (the reference is shared and
 /// immutable, so copying the state copies a pointer).
 struct OperatorState {
@@ -65,6 +75,8 @@ struct OperatorState {
   std::int64_t last_tick = -1;
   std::size_t goal = kNoGoal;  ///< the goal the current reference leads to
   std::shared_ptr<const OperatorReference> reference;
+  /// The last look-ahead along `reference` (none since it was planned).
+  std::optional<LookAheadMemo> look_ahead;
   ReplanStatus plan_status = ReplanStatus::kOk;
   double progress_m = 0.0;
   OperatorPhase phase = OperatorPhase::kReach;
@@ -74,7 +86,8 @@ struct OperatorState {
   std::int64_t press_tick = 0;  ///< ticks into the current press
   // Pulsed on/off input: accumulated duty.
   double pulse_accumulator = 0.0;
-  // Band-limited tremor on axes x, y, twist and on pressure.
+  // Band-limited tremor on axes x, y, twist and on pressure; only the channels of the interface
+  // in use move on from their stationary start (the others are never read).
   std::array<double, 4> tremor{};
   DelayLine<Pose, kDelayCapacity> seen;  ///< observed end-effector poses, one per tick
   CommandModelState model;               ///< the command model's own memory

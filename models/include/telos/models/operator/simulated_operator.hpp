@@ -75,6 +75,8 @@ class SimulatedOperator final : public Operator {
   // moved at >= half full linear speed within that angle of `want`'s translation.
   [[nodiscard]] bool lets_go(const ControlInterface& interface, const Twist& want,
                              const OperatorState& state) const;
+  // `state->reference`'s look-ahead from `seen` at `state->progress_m`, through the state's memo.
+  ReferenceTarget look_ahead(const Vec3& seen, OperatorState* state) const;
   // The boltzmann and correlated models' command, as fractions of full speed.
   DeviceSignal drawn_command(const ControlInterface& interface, ControlMode active,
                              const Twist& want, OperatorState* state, RandomStream& rng) const;

@@ -61,6 +61,12 @@ class MicoKinematics {
   /// The geometric Jacobian at `q` (rad).
   [[nodiscard]] Jacobian jacobian(const Joints& q) const;
 
+  /// `a * b` for two isometries, the same floating-point operations in the same order as Eigen's
+  /// product (rows 0 and 1 summed left to right, row 2 as a0 + (a1 + a2), then the translation),
+  /// so the same bits, written out for the forward kinematics' six products per configuration.
+  static void compose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b,
+                      Eigen::Isometry3d* out);
+
   /// The shoulder point (origin of frame 1, on joint 2's axis) in the base frame (m).
   [[nodiscard]] static Vec3 shoulder() { return {0.0, 0.0, kD1}; }
 

@@ -68,6 +68,12 @@ class ResolvedRateController {
                                      const ArmCommand& command, double dt_s,
                                      std::optional<std::int64_t> tick = std::nullopt) const;
 
+  /// Whether the pivots `D` of the LDLT factorisation of J Jᵀ (undamped) show the manipulability
+  /// |det J| at least `w0` (m³) beyond doubt: then the LU determinant `command` would otherwise ask
+  /// for is at least `w0` too, so the damping is 0. False says nothing (the caller asks the LU).
+  /// Their product is (det J)²; it must reach max(4 w0², 1e-8).
+  [[nodiscard]] static bool pivots_show_manipulability(const Joints& pivots, double w0);
+
   /// Applies the joint limits to raw joint velocities (rad/s) and a gripper rate, as `command`
   /// does after its solve: for callers that command joints directly (a fake arm driver).
   /// Throws `telos::InputError` (naming `tick`) on NaN or infinite input.

@@ -95,12 +95,15 @@ struct EstimationState {
 /// Per-tick outputs: each written by one phase and read by later phases of the same tick (and by
 /// the trace); the next tick overwrites them.
 struct TickOutputs {
-  Pose ee_pose;                   ///< perception: the end-effector pose of `PlantState::sensed`
-  models::InterfaceOutput user;   ///< operator: this tick's mode, u_h and gripper rate
-  std::vector<Twist> autonomy;    ///< autonomy: u_r(g), one per goal (sized once)
-  double alpha = 0.0;             ///< arbitration: the blending weight
-  std::size_t assist_goal = 0;    ///< arbitration: the goal assistance pulls toward
-  Twist blended = Twist::Zero();  ///< arbitration: u_blend
+  Pose ee_pose;                  ///< perception: the end-effector pose of `PlantState::sensed`
+  models::InterfaceOutput user;  ///< operator: this tick's mode, u_h and gripper rate
+  std::vector<Twist> autonomy;   ///< autonomy: u_r(g), one per goal (sized once)
+  /// autonomy: the end-effector pose `autonomy` was computed at. The field depends on nothing
+  /// else that changes during a trial, so a tick whose pose has the same bits keeps `autonomy`.
+  std::optional<Pose> autonomy_pose;
+  double alpha = 0.0;                  ///< arbitration: the blending weight
+  std::size_t assist_goal = 0;         ///< arbitration: the goal assistance pulls toward
+  Twist blended = Twist::Zero();       ///< arbitration: u_blend
   models::JointCommand joint_command;  ///< controller: what the plant is told to do
 };
 
