@@ -8,6 +8,7 @@ add_executable(telos
   telos/phase_timeline.cpp
   telos/seed_option.cpp
   telos/set_option.cpp
+  telos/startup_heap.cpp
 )
 foreach(command version infer fit_beta fit run validate sweep hil study merge replay import realism)
   include(telos/command_${command}.cmake)
@@ -40,6 +41,7 @@ if(_telos_have_mpi)
     telos/register_sweep.cpp
     telos/seed_option.cpp
     telos/set_option.cpp
+    telos/startup_heap.cpp
   )
   target_include_directories(telos-mpi-sweep PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(telos-mpi-sweep PRIVATE telos::sweep_mpi telos::scenarios CLI11::CLI11

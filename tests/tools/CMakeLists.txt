@@ -174,3 +174,11 @@ add_test(NAME cli.device_log_replay
                  $<TARGET_FILE:telos> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.device_log_replay PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1"
                                                       TIMEOUT 120)
+# A trial process's heap on one transparent huge page (tools/telos/startup_heap.hpp), checked in
+# a process of its own, whose heap at `main` is as fresh as the tool's.
+add_executable(telos_startup_heap_check startup_heap_check.cpp
+                                        ${PROJECT_SOURCE_DIR}/tools/telos/startup_heap.cpp)
+target_include_directories(telos_startup_heap_check PRIVATE ${PROJECT_SOURCE_DIR}/tools)
+telos_warnings(telos_startup_heap_check)
+add_test(NAME cli.startup_heap_on_huge_page COMMAND telos_startup_heap_check)
+set_tests_properties(cli.startup_heap_on_huge_page PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 30)

@@ -13,6 +13,7 @@ if(TARGET telos_hardware_ros)
     ${CMAKE_CURRENT_LIST_DIR}/ros_rig_registration.cpp
     ${CMAKE_CURRENT_LIST_DIR}/seed_option.cpp
     ${CMAKE_CURRENT_LIST_DIR}/set_option.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/startup_heap.cpp
   )
   target_include_directories(telos-ros PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(telos-ros PRIVATE telos::hardware_ros telos::scenarios telos::hardware

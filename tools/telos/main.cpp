@@ -8,6 +8,7 @@
 #include "telos/command_registry.hpp"
 #include "telos/core/input_error.hpp"
 #include "telos/phase_timeline.hpp"
+#include "telos/startup_heap.hpp"
 
 namespace {
 
@@ -56,6 +57,10 @@ int usage_error(CLI::App& app, const CLI::ParseError& e) {
 
 int main(int argc, char** argv) {
   telos::cli::mark_main_entered();  // first: `telos run --timing` measures from here
+  // A trial process: what it allocates before its first tick goes on one huge page.
+  if (argc >= 2 && std::string_view(argv[1]) == "run") {
+    static_cast<void>(telos::cli::place_heap_on_huge_page());
+  }
   CLI::App app{"telos: shared-autonomy intent inference for a Kinova MICO arm"};
   app.require_subcommand(1);
   app.set_version_flag("--version", TELOS_VERSION);

@@ -42,6 +42,7 @@ add_executable(telos_sweep_cli
   ${PROJECT_SOURCE_DIR}/tools/telos/command_sweep.cpp
   ${PROJECT_SOURCE_DIR}/tools/telos/seed_option.cpp
   ${PROJECT_SOURCE_DIR}/tools/telos/set_option.cpp
+  ${PROJECT_SOURCE_DIR}/tools/telos/startup_heap.cpp
   toy_sweep_command.cpp
 )
 target_include_directories(telos_sweep_cli PRIVATE ${PROJECT_SOURCE_DIR}/tools
