@@ -115,8 +115,8 @@ endfunction()
 # shorten a program's start-up (docs/performance.md, start-up): `-O1` (optimised hash tables of
 # the symbols it exports), `-z pack-relative-relocs` (its relative relocations as a compact DT_RELR
 # bitmap, when the linker knows it) and, with STATIC_CXX_RUNTIME, the C++ runtime linked into the
-# program (`-static-libstdc++`): the dynamic loader then maps and relocates one shared object fewer and
-# binds about 1,700 fewer symbols at start-up. STATIC_CXX_RUNTIME is for a program that links no
+# program (`-static-libstdc++`): the dynamic loader then maps and relocates one shared object fewer
+# and binds about 1,700 fewer symbols at start-up. STATIC_CXX_RUNTIME is for a program that links no
 # shared C++ library: the modules it opens later with dlopen bring the shared runtime along for
 # their own code, and nothing C++ is shared between the two but what the modules' header-only,
 # virtual interfaces pass (std::string, std::vector, std::unique_ptr, all allocated through
