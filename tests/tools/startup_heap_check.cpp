@@ -52,25 +52,30 @@ int fail(const char* what) {
 
 int main() {
   // Static initialisers have allocated and freed before `main` in the real program: so here.
+  // Every other block freed, none of them next to another free one or large enough for a block
+  // below: what follows must come from the top of the heap.
   std::vector<std::string> before;
+  before.reserve(200);
   for (int i = 0; i < 200; ++i) before.push_back(std::string(static_cast<std::size_t>(i) * 7, 'x'));
   for (std::size_t i = 0; i < before.size(); i += 2) {
     before[i].clear();
     before[i].shrink_to_fit();
   }
 
+  constexpr std::size_t kBlock = 4000;
+  constexpr int kBlocks = 384;  // 1.5 MB: one page fault each on 4 KiB pages
+  std::vector<char*> blocks;
+  blocks.reserve(kBlocks);
+  // Read before the heap is laid out: reading a file allocates.
+  const bool possible = huge_pages_possible();
+  const long fallbacks = vmstat("thp_fault_fallback");
+
   const auto outcome = telos::cli::place_heap_on_huge_page();
-  if (outcome == telos::cli::HugeHeapOutcome::kUnsupported) return kSkip;
-  if (!huge_pages_possible()) return kSkip;
+  if (outcome == telos::cli::HugeHeapOutcome::kUnsupported || !possible) return kSkip;
   if (outcome == telos::cli::HugeHeapOutcome::kRefused) return kSkip;
   if (outcome != telos::cli::HugeHeapOutcome::kPlaced) return fail("the heap was not laid out");
 
-  constexpr std::size_t kBlock = 4000;
-  constexpr int kBlocks = 384;  // 1.5 MB: one page fault each on 4 KiB pages
-  const long fallbacks = vmstat("thp_fault_fallback");
   const long faults = minor_faults();
-  std::vector<char*> blocks;
-  blocks.reserve(kBlocks);  // before counting: the vector's own block is among the 384
   for (int i = 0; i < kBlocks; ++i) {
     auto* block = static_cast<char*>(std::malloc(kBlock));
     std::memset(block, 1, kBlock);
@@ -80,7 +85,9 @@ int main() {
   const auto first = reinterpret_cast<std::uintptr_t>(blocks.front());
   const auto last = reinterpret_cast<std::uintptr_t>(blocks.back());
   constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
-  // The vector's block came first, from the boundary on; every block after it lies in the range.
+  // The first block starts on the boundary (16 bytes past it: its chunk's header), and every
+  // block after it lies in the same 2 MiB range.
+  if (first % kHuge != 16) return fail("the first block is not on a 2 MiB boundary");
   if ((first & ~(kHuge - 1)) != (last & ~(kHuge - 1))) return fail("the blocks leave the range");
   if (vmstat("thp_fault_fallback") != fallbacks) return kSkip;  // no free huge page just now
   if (taken > 16) {
