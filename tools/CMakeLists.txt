@@ -8,6 +8,7 @@ add_executable(telos
   telos/phase_timeline.cpp
   telos/seed_option.cpp
   telos/set_option.cpp
+  telos/startup_heap.cpp
 )
 foreach(command version infer fit_beta fit run validate sweep hil study merge replay import realism)
   include(telos/command_${command}.cmake)
@@ -18,7 +19,7 @@ target_link_libraries(telos PRIVATE telos::scenarios telos::hardware telos::plan
 # Only the shared libraries a symbol of the program is taken from are recorded as needed, so that
 # the dynamic loader maps and relocates nothing a run does not use (docs/performance.md).
 target_link_options(telos PRIVATE LINKER:--as-needed)
-telos_program_link_options(telos STATIC_CXX_RUNTIME)
+telos_program_link_options(telos STATIC_CXX_RUNTIME FIXED_ADDRESS)
 target_compile_definitions(telos PRIVATE TELOS_VERSION="${PROJECT_VERSION}")
 telos_warnings(telos)
 # The OMPL planner module is opened at run time on a plan-cache miss (docs/robot.md), the
@@ -40,6 +41,7 @@ if(_telos_have_mpi)
     telos/register_sweep.cpp
     telos/seed_option.cpp
     telos/set_option.cpp
+    telos/startup_heap.cpp
   )
   target_include_directories(telos-mpi-sweep PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(telos-mpi-sweep PRIVATE telos::sweep_mpi telos::scenarios CLI11::CLI11
