@@ -111,35 +111,27 @@ function(telos_benchmark name)
   telos_warnings(${name})
 endfunction()
 
-# telos_program_link_options(target [STATIC_CXX_RUNTIME] [FIXED_ADDRESS]): link options that
-# shorten a program's start-up (docs/performance.md, start-up): `-O1` (optimised hash tables of
-# the symbols it exports), `-z pack-relative-relocs` (its relative relocations as a compact DT_RELR
-# bitmap, when the linker knows it) and, with STATIC_CXX_RUNTIME, the C++ runtime linked into the
-# program (`-static-libstdc++`): the dynamic loader then maps and relocates one shared object fewer
-# and binds about 1,700 fewer symbols at start-up. STATIC_CXX_RUNTIME is for a program that links no
+# telos_program_link_options(target [STATIC_CXX_RUNTIME]): link options that shorten a program's
+# start-up (docs/performance.md, start-up): `-O1` (optimised hash tables of the symbols it
+# exports), `-z pack-relative-relocs` (its relative relocations as a compact DT_RELR bitmap,
+# when the linker knows it) and, with STATIC_CXX_RUNTIME, the C++ runtime linked into the program
+# (`-static-libstdc++`): the dynamic loader then maps and relocates one shared object fewer and
+# binds about 1,700 fewer symbols at start-up. STATIC_CXX_RUNTIME is for a program that links no
 # shared C++ library: the modules it opens later with dlopen bring the shared runtime along for
 # their own code, and nothing C++ is shared between the two but what the modules' header-only,
 # virtual interfaces pass (std::string, std::vector, std::unique_ptr, all allocated through
 # malloc). The unwinder stays shared (libgcc_s), so an exception crosses a module's frames with
 # one unwinder. Sanitizer builds keep the shared runtime: their runtime intercepts its entry
-# points. With FIXED_ADDRESS the program is linked as a position-dependent executable
-# (`-no-pie`): its code and data sit where the linker put them, so the dynamic loader has no
-# relative relocation of its own to apply and the kernel no relocated page (vtables, typeinfo,
-# function pointer tables) to copy before `main` — about 17 page faults fewer — at the price of
-# address-space randomisation for the program's own code and data (the shared objects, the stack
-# and the heap stay randomised).
+# points.
 include(CheckLinkerFlag)
 check_linker_flag(CXX "LINKER:-z,pack-relative-relocs" TELOS_HAVE_PACK_RELATIVE_RELOCS)
 function(telos_program_link_options target)
-  cmake_parse_arguments(ARG "STATIC_CXX_RUNTIME;FIXED_ADDRESS" "" "" ${ARGN})
+  cmake_parse_arguments(ARG "STATIC_CXX_RUNTIME" "" "" ${ARGN})
   target_link_options(${target} PRIVATE LINKER:-O1)
   if(TELOS_HAVE_PACK_RELATIVE_RELOCS)
     target_link_options(${target} PRIVATE LINKER:-z,pack-relative-relocs)
   endif()
   if(ARG_STATIC_CXX_RUNTIME AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
     target_link_options(${target} PRIVATE -static-libstdc++)
-  endif()
-  if(ARG_FIXED_ADDRESS)
-    target_link_options(${target} PRIVATE -no-pie)
   endif()
 endfunction()

@@ -19,7 +19,7 @@ target_link_libraries(telos PRIVATE telos::scenarios telos::hardware telos::plan
 # Only the shared libraries a symbol of the program is taken from are recorded as needed, so that
 # the dynamic loader maps and relocates nothing a run does not use (docs/performance.md).
 target_link_options(telos PRIVATE LINKER:--as-needed)
-telos_program_link_options(telos STATIC_CXX_RUNTIME FIXED_ADDRESS)
+telos_program_link_options(telos STATIC_CXX_RUNTIME)
 target_compile_definitions(telos PRIVATE TELOS_VERSION="${PROJECT_VERSION}")
 telos_warnings(telos)
 # The OMPL planner module is opened at run time on a plan-cache miss (docs/robot.md), the
