@@ -28,16 +28,6 @@ void ActionSource::reset(std::size_t n_goals, SourceState* state) const {
   state->window.reset(n_goals, expected_samples_);
 }
 
-bool ActionSource::update_mean(const StepFeatures& features, double window_s, AngleWindow* window,
-                               std::span<double> mean_out, double* min_out) {
-  double lowest = 0.0;
-  const std::span<const double> sample =
-      features.action_valid ? std::span<const double>(features.angle) : std::span<const double>();
-  if (!window->advance(features.time_s, window_s, sample, mean_out, &lowest)) return false;
-  if (min_out != nullptr) *min_out = lowest;
-  return true;
-}
-
 bool ActionSource::log_likelihood(const StepFeatures& features, SourceState* state,
                                   std::span<double> out) const {
   TELOS_CHECK(out.size() == features.size(), "one output per goal");
@@ -47,18 +37,6 @@ bool ActionSource::log_likelihood(const StepFeatures& features, SourceState* sta
   const double scale = action_scale(w, beta_);
   for (double& v : out) v *= scale;
   return true;
-}
-
-ScaledObservation ActionSource::observe_scaled(const StepFeatures& features, SourceState* state,
-                                               std::span<double> scratch, ScaledTerm* term) const {
-  TELOS_CHECK(scratch.size() == features.size(), "one output per goal");
-  double lowest = 0.0;
-  const bool has = update_mean(features, window_s_, &state->window, scratch, &lowest);
-  const double w = features.action_valid ? 1.0 : idle_weight_;
-  if (!has || w == 0.0) return ScaledObservation::kNone;
-  // The means are finite and in [0, π], the scale finite and <= 0 (β >= 0).
-  *term = ScaledTerm{scratch, lowest, action_scale(w, beta_)};
-  return ScaledObservation::kScaled;
 }
 
 }  // namespace telos::models

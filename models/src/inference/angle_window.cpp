@@ -10,7 +10,7 @@
 namespace telos::models {
 
 namespace {
-constexpr double kScale = 1099511627776.0;  // 2^40 fixed-point steps per radian
+constexpr double kScale = AngleWindow::kScale;
 constexpr double kInvScale = 1.0 / kScale;
 // Sums stay below 2^63 for this many samples of at most π each (π · 2^40 · 2^21 < 2^63).
 constexpr std::size_t kMaxSamples = std::size_t{1} << 21;
@@ -71,44 +71,12 @@ void AngleWindow::push(double t, std::span<const double> angles) {
   ++count_;
 }
 
-bool AngleWindow::advance(double t, double window_s, std::span<const double> angles,
-                          std::span<double> out, double* lowest) {
-  const std::size_t n = sums_.size();
-  const std::size_t cap = times_.size();
-  const double leave_age = window_s - kWindowToleranceS;  // as in evict
-  const bool one_leaves = count_ > 0 && t - times_[head_] >= leave_age;
-  const std::size_t next = head_ + 1 == cap ? 0 : head_ + 1;
-  const bool at_most_one = !one_leaves || count_ == 1 || t - times_[next] < leave_age;
-  const std::size_t kept = one_leaves ? count_ - 1 : count_;
-  if (angles.empty() || !at_most_one || kept == cap) {
-    evict(t, window_s);
-    if (!angles.empty()) push(t, angles);
-    if (empty()) return false;
-    *lowest = mean(out);
-    return true;
-  }
-  TELOS_CHECK(angles.size() == n && out.size() == n, "one angle and one mean per goal");
-  // The leaving sample's row (when one leaves) and the new sample's row; they are the same row
-  // when the ring is full, so each goal's old value is read before the new one is written.
-  const std::int64_t* old_row = one_leaves ? &samples_[head_ * n] : nullptr;
-  if (one_leaves) head_ = next;
-  count_ = kept;
-  const std::size_t slot = head_ + count_ < cap ? head_ + count_ : head_ + count_ - cap;
-  times_[slot] = t;
-  std::int64_t* row = &samples_[slot * n];
-  ++count_;
-  const double inv = kInvScale / static_cast<double>(count_);
-  double low = std::numeric_limits<double>::infinity();
-  for (std::size_t g = 0; g < n; ++g) {
-    const double a = std::clamp(angles[g], 0.0, std::numbers::pi);
-    const std::int64_t sample = static_cast<std::int64_t>(a * kScale + 0.5);  // as in push
-    const std::int64_t sum = sums_[g] - (old_row != nullptr ? old_row[g] : 0) + sample;
-    row[g] = sample;
-    sums_[g] = sum;
-    out[g] = static_cast<double>(sum) * inv;
-    low = out[g] < low ? out[g] : low;
-  }
-  *lowest = low;
+bool AngleWindow::advance_general(double t, double window_s, std::span<const double> angles,
+                                  std::span<double> out, double* lowest) {
+  evict(t, window_s);
+  if (!angles.empty()) push(t, angles);
+  if (empty()) return false;
+  *lowest = mean(out);
   return true;
 }
 

@@ -39,10 +39,13 @@ void Belief::normalise_with_max(double max_log) {
   const double m = max_log;
   TELOS_CHECK(m != std::numeric_limits<double>::infinity(), "belief logs must not be NaN or +inf");
   TELOS_CHECK(std::isfinite(m), "a belief needs one goal of non-zero probability");
+  // Raw pointers: the vectors' data would otherwise be reloaded after every libm call.
+  double* const logs = log_.data();
+  double* const probs = prob_.data();
   double s = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    prob_[i] = std::exp(log_[i] - m);
-    s += prob_[i];
+    probs[i] = std::exp(logs[i] - m);
+    s += probs[i];
   }
   // With m finite, exp(v − m) is NaN only for a NaN log, and a NaN term makes the sum NaN:
   // one check here instead of one per entry.
@@ -51,14 +54,14 @@ void Belief::normalise_with_max(double max_log) {
   // m first keeps the logs exact near the maximum even when m is large (1e6).
   const double log_s = std::log(s);
   const double inv = 1.0 / s;
-  log_[0] = (log_[0] - m) - log_s;
-  prob_[0] *= inv;
+  logs[0] = (logs[0] - m) - log_s;
+  probs[0] *= inv;
   DecisionScan scan;
-  scan.top = prob_[0];
+  scan.top = probs[0];
   for (std::size_t i = 1; i < n; ++i) {
-    log_[i] = (log_[i] - m) - log_s;
-    prob_[i] *= inv;
-    scan.add(i, prob_[i]);
+    logs[i] = (logs[i] - m) - log_s;
+    probs[i] *= inv;
+    scan.add(i, probs[i]);
   }
   decision_ = finish(scan);
 }
@@ -95,13 +98,6 @@ void Belief::compute_pending_logs() const {
   for (double& l : log_)
     l = l > 0.0 ? std::log(l) - log_s : -std::numeric_limits<double>::infinity();
   logs_pending_ = false;
-}
-
-Belief::Decision Belief::finish(const DecisionScan& scan) const {
-  if (prob_.size() == 1) return {0, 1.0};
-  const double c = std::clamp(scan.top - scan.second, 0.0, 1.0);
-  // 1 only when every other goal has probability 0 exactly (1 − 1e−17 would round to 1).
-  return {scan.best, scan.second > 0.0 ? std::min(c, std::nextafter(1.0, 0.0)) : c};
 }
 
 void Belief::update_decision() {

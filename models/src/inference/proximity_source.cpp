@@ -20,18 +20,4 @@ bool ProximitySource::log_likelihood(const StepFeatures& features, SourceState* 
   return true;
 }
 
-ScaledObservation ProximitySource::observe_scaled(const StepFeatures& features,
-                                                  SourceState* /*state*/,
-                                                  std::span<double> /*scratch*/,
-                                                  ScaledTerm* term) const {
-  const std::span<const double> d = features.distance;
-  const double lowest = lowest_if_finite(d);
-  const double scale = -kappa_;
-  // A NaN or infinite distance (or −κ min θ^d overflowing) takes the general form, which
-  // checks and handles −inf.
-  if (!std::isfinite(lowest * scale)) return ScaledObservation::kGeneral;
-  *term = ScaledTerm{d, lowest, scale};
-  return ScaledObservation::kScaled;
-}
-
 }  // namespace telos::models

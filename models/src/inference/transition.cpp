@@ -73,29 +73,6 @@ bool fuse_log_likelihood(std::span<const double> source, std::span<double> fused
   return true;
 }
 
-void fuse_scaled_terms(std::span<const ScaledTerm> terms, std::span<double> fused) {
-  TELOS_CHECK(terms.size() <= 2, "at most two scaled terms");
-  const std::size_t n = fused.size();
-  if (terms.empty()) {
-    std::fill(fused.begin(), fused.end(), 0.0);
-    return;
-  }
-  TELOS_CHECK(terms[0].x.size() == n && terms.back().x.size() == n, "one value per goal");
-  const double* x0 = terms[0].x.data();
-  const double s0 = terms[0].scale;
-  const double m0 = terms[0].x_min * s0;  // as fuse_scaled: the largest of the scaled values
-  double* out = fused.data();
-  if (terms.size() == 1) {
-    for (std::size_t i = 0; i < n; ++i) out[i] = x0[i] * s0 - m0;
-    return;
-  }
-  const double* x1 = terms[1].x.data();
-  const double s1 = terms[1].scale;
-  const double m1 = terms[1].x_min * s1;
-  // fuse_scaled of the first term, then `+=` of the second's: (x0 s0 − m0) + (x1 s1 − m1).
-  for (std::size_t i = 0; i < n; ++i) out[i] = (x0[i] * s0 - m0) + (x1[i] * s1 - m1);
-}
-
 void shift_to_zero_max(std::span<double> values) {
   double m = kNegInf;
   for (const double v : values) {
@@ -110,8 +87,7 @@ void shift_to_zero_max(std::span<double> values) {
   for (double& v : values) v -= m;
 }
 
-void TransitionCoefficients::update(double d, std::size_t n_goals) {
-  if (valid && d == delta && n_goals == n) return;
+void TransitionCoefficients::recompute(double d, std::size_t n_goals) {
   TELOS_CHECK(n_goals >= 1, "at least one goal");
   valid = true;
   delta = d;
@@ -151,10 +127,13 @@ void rbii_update(std::span<const double> fused, const TransitionCoefficients& k,
     } else {
       TELOS_CHECK(k.in_range, "delta out of range");
       const double a = k.a;
-      const auto probs = belief->probabilities();
+      // Raw pointers, so nothing is reloaded after each libm call.
+      const double* const probs = belief->probabilities().data();
+      const double* const f = fused.data();
+      double* const out = l.data();
       for (std::size_t i = 0; i < n; ++i) {
-        const double v = std::log(a * probs[i] + c) + fused[i];
-        l[i] = v;
+        const double v = std::log(a * probs[i] + c) + f[i];
+        out[i] = v;
         m = v > m ? v : m;
       }
     }

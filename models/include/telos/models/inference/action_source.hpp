@@ -31,7 +31,14 @@ class ActionSource final : public ObservationSource {
   /// `*min_out` when given); false when the window is empty. The β-free half of
   /// `log_likelihood`, shared with β fitting.
   static bool update_mean(const StepFeatures& features, double window_s, AngleWindow* window,
-                          std::span<double> mean_out, double* min_out = nullptr);
+                          std::span<double> mean_out, double* min_out = nullptr) {
+    double lowest = 0.0;
+    const std::span<const double> sample =
+        features.action_valid ? std::span<const double>(features.angle) : std::span<const double>();
+    if (!window->advance(features.time_s, window_s, sample, mean_out, &lowest)) return false;
+    if (min_out != nullptr) *min_out = lowest;
+    return true;
+  }
   /// The scale of `log P(u_h | g) = scale · ā(g)` at a step whose observation has weight `w`
   /// (1 with a sample of its own, else the idle weight): −β, or −w β when w ≠ 1.
   static double action_scale(double w, double beta) { return w == 1.0 ? -beta : -w * beta; }
@@ -45,5 +52,19 @@ class ActionSource final : public ObservationSource {
 
 /// The window capacity that covers `window_s` at `rate_hz` without growing.
 [[nodiscard]] std::size_t expected_window_samples(double window_s, double rate_hz);
+
+// Inline: RBII-2's step calls it through a pointer to this final class, on its hot path.
+inline ScaledObservation ActionSource::observe_scaled(const StepFeatures& features,
+                                                      SourceState* state, std::span<double> scratch,
+                                                      ScaledTerm* term) const {
+  TELOS_CHECK(scratch.size() == features.size(), "one output per goal");
+  double lowest = 0.0;
+  const bool has = update_mean(features, window_s_, &state->window, scratch, &lowest);
+  const double w = features.action_valid ? 1.0 : idle_weight_;
+  if (!has || w == 0.0) return ScaledObservation::kNone;
+  // The means are finite and in [0, π], the scale finite and <= 0 (β >= 0).
+  *term = ScaledTerm{scratch, lowest, action_scale(w, beta_)};
+  return ScaledObservation::kScaled;
+}
 
 }  // namespace telos::models

@@ -1,7 +1,10 @@
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
+#include <numbers>
 #include <span>
 #include <vector>
 
@@ -36,6 +39,8 @@ class AngleWindow {
   /// `*lowest`. Returns false when the window is empty. The same sums and means as the three
   /// calls (fixed-point sums are exact in any order), in one pass over the goals when at most
   /// one sample leaves. @pre as for the three calls; out.size() == goal count.
+  /// The common step (a sample in, at most one out, no growth) is inline; the rest is
+  /// `advance_general`.
   bool advance(double t, double window_s, std::span<const double> angles, std::span<double> out,
                double* lowest);
 
@@ -46,7 +51,13 @@ class AngleWindow {
 
   friend bool operator==(const AngleWindow&, const AngleWindow&) = default;
 
+  /// 2^40 fixed-point steps per radian: a sample `a` is held as `round(a · kScale)`.
+  static constexpr double kScale = 1099511627776.0;
+
  private:
+  // `advance` as evict, push and mean (any number of samples leaving, growth, no sample).
+  bool advance_general(double t, double window_s, std::span<const double> angles,
+                       std::span<double> out, double* lowest);
   void grow();
 
   std::vector<double> times_;          // ring of sample times
@@ -55,5 +66,43 @@ class AngleWindow {
   std::size_t head_ = 0;               // index of the oldest sample
   std::size_t count_ = 0;
 };
+
+inline bool AngleWindow::advance(double t, double window_s, std::span<const double> angles,
+                                 std::span<double> out, double* lowest) {
+  const std::size_t n = sums_.size();
+  const std::size_t cap = times_.size();
+  const double leave_age = window_s - kWindowToleranceS;  // as in evict
+  // The oldest sample leaves (when there is one); a second one leaving takes the general path.
+  const bool one_leaves = count_ > 0 && t - times_[head_] >= leave_age;
+  const std::size_t next = head_ + 1 == cap ? 0 : head_ + 1;
+  const std::size_t kept = one_leaves ? count_ - 1 : count_;
+  if (angles.size() != n || out.size() != n || kept == cap ||
+      (one_leaves && kept > 0 && t - times_[next] >= leave_age)) [[unlikely]] {
+    return advance_general(t, window_s, angles, out, lowest);
+  }
+  // The leaving sample's row (when one leaves) and the new sample's row; they are the same row
+  // when the ring is full, so each goal's old value is read before the new one is written.
+  const std::int64_t* old_row = one_leaves ? &samples_[head_ * n] : nullptr;
+  if (one_leaves) head_ = next;
+  const std::size_t slot = head_ + kept < cap ? head_ + kept : head_ + kept - cap;
+  times_[slot] = t;
+  std::int64_t* row = &samples_[slot * n];
+  count_ = kept + 1;
+  const double inv = (1.0 / kScale) / static_cast<double>(count_);
+  std::int64_t* sums = sums_.data();
+  double low = std::numeric_limits<double>::infinity();
+  for (std::size_t g = 0; g < n; ++g) {
+    const double a = std::clamp(angles[g], 0.0, std::numbers::pi);
+    const std::int64_t sample = static_cast<std::int64_t>(a * kScale + 0.5);  // as in push
+    const std::int64_t sum = sums[g] - (old_row != nullptr ? old_row[g] : 0) + sample;
+    row[g] = sample;
+    sums[g] = sum;
+    const double mean = static_cast<double>(sum) * inv;
+    out[g] = mean;
+    low = mean < low ? mean : low;
+  }
+  *lowest = low;
+  return true;
+}
 
 }  // namespace telos::models

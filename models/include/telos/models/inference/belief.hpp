@@ -1,6 +1,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -100,7 +101,12 @@ class Belief {
       }
     }
   };
-  [[nodiscard]] Decision finish(const DecisionScan& scan) const;
+  [[nodiscard]] Decision finish(const DecisionScan& scan) const {
+    if (prob_.size() == 1) return {0, 1.0};
+    const double c = std::clamp(scan.top - scan.second, 0.0, 1.0);
+    // 1 only when every other goal has probability 0 exactly (1 − 1e−17 would round to 1).
+    return {scan.best, scan.second > 0.0 ? std::min(c, std::nextafter(1.0, 0.0)) : c};
+  }
   void update_decision();
   // Turns the weights held in `log_` (see `assign_weights`) into their normalised logs.
   void compute_pending_logs() const;

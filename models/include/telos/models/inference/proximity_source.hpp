@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cmath>
+
 #include "telos/models/inference/observation_source.hpp"
 
 namespace telos::models {
@@ -22,5 +24,20 @@ class ProximitySource final : public ObservationSource {
  private:
   double kappa_;
 };
+
+// Inline: RBII-2's step calls it through a pointer to this final class, on its hot path.
+inline ScaledObservation ProximitySource::observe_scaled(const StepFeatures& features,
+                                                         SourceState* /*state*/,
+                                                         std::span<double> /*scratch*/,
+                                                         ScaledTerm* term) const {
+  const std::span<const double> d = features.distance;
+  const double lowest = lowest_if_finite(d);
+  const double scale = -kappa_;
+  // A NaN or infinite distance (or −κ min θ^d overflowing) takes the general form, which
+  // checks and handles −inf.
+  if (!std::isfinite(lowest * scale)) return ScaledObservation::kGeneral;
+  *term = ScaledTerm{d, lowest, scale};
+  return ScaledObservation::kScaled;
+}
 
 }  // namespace telos::models

@@ -1,11 +1,13 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
 #include <span>
 
+#include "telos/core/check.hpp"
 #include "telos/models/inference/belief.hpp"
 
 namespace telos::models {
@@ -63,7 +65,28 @@ struct ScaledTerm {
 /// added left to right: what `fuse_scaled` of each term into a zeroed `fused` (the first with
 /// `first`) gives, bit for bit. Element by element, so a term may read `fused` itself.
 /// @pre at most two terms, each as for `fuse_scaled`, all of `fused`'s size.
-void fuse_scaled_terms(std::span<const ScaledTerm> terms, std::span<double> fused);
+inline void fuse_scaled_terms(std::span<const ScaledTerm> terms, std::span<double> fused) {
+  TELOS_CHECK(terms.size() <= 2, "at most two scaled terms");
+  const std::size_t n = fused.size();
+  if (terms.empty()) {
+    std::fill(fused.begin(), fused.end(), 0.0);
+    return;
+  }
+  TELOS_CHECK(terms[0].x.size() == n && terms.back().x.size() == n, "one value per goal");
+  const double* x0 = terms[0].x.data();
+  const double s0 = terms[0].scale;
+  const double m0 = terms[0].x_min * s0;  // as fuse_scaled: the largest of the scaled values
+  double* out = fused.data();
+  if (terms.size() == 1) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = x0[i] * s0 - m0;
+    return;
+  }
+  const double* x1 = terms[1].x.data();
+  const double s1 = terms[1].scale;
+  const double m1 = terms[1].x_min * s1;
+  // fuse_scaled of the first term, then `+=` of the second's: (x0 s0 − m0) + (x1 s1 − m1).
+  for (std::size_t i = 0; i < n; ++i) out[i] = (x0[i] * s0 - m0) + (x1[i] * s1 - m1);
+}
 
 /// The smallest of `values` when every one is finite, else NaN (`fuse_scaled` then does not
 /// apply: the general fusion handles `-inf` and rejects NaN). @pre values non-empty.
@@ -95,7 +118,13 @@ struct TransitionCoefficients {
 
   /// Sets the coefficients for Δ = `delta` and `n_goals` goals unless they are already set for
   /// them. @pre n_goals >= 1.
-  void update(double delta, std::size_t n_goals);
+  void update(double d, std::size_t n_goals) {
+    if (valid && d == delta && n_goals == n) return;
+    recompute(d, n_goals);
+  }
+  /// Sets the coefficients for Δ = `d` and `n_goals` goals (the three divisions `update` saves
+  /// when nothing changed). @pre n_goals >= 1.
+  void recompute(double d, std::size_t n_goals);
 
   friend bool operator==(const TransitionCoefficients&, const TransitionCoefficients&) = default;
 };
