@@ -42,8 +42,8 @@ void RbiiEstimator::reset(std::size_t n_goals, EstimatorState* state) const {
   state->last_time_s = 0.0;
 }
 
-bool RbiiEstimator::step_proximity_action(const StepFeatures& features,
-                                          EstimatorState* state) const {
+inline bool RbiiEstimator::step_proximity_action(const StepFeatures& features,
+                                                 EstimatorState* state) const {
   std::array<ScaledTerm, 2> terms;
   if (proximity_->observe_scaled(features, &state->sources[0], state->fused, &terms[0]) !=
       ScaledObservation::kScaled) {

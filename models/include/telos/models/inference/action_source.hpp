@@ -30,8 +30,9 @@ class ActionSource final : public ObservationSource {
   /// Advances the window by one step and writes ā(g) into `mean_out` (and min_g ā(g) into
   /// `*min_out` when given); false when the window is empty. The β-free half of
   /// `log_likelihood`, shared with β fitting.
-  static bool update_mean(const StepFeatures& features, double window_s, AngleWindow* window,
-                          std::span<double> mean_out, double* min_out = nullptr) {
+  [[gnu::always_inline]] static bool update_mean(const StepFeatures& features, double window_s,
+                                                 AngleWindow* window, std::span<double> mean_out,
+                                                 double* min_out = nullptr) {
     double lowest = 0.0;
     const std::span<const double> sample =
         features.action_valid ? std::span<const double>(features.angle) : std::span<const double>();
@@ -54,9 +55,9 @@ class ActionSource final : public ObservationSource {
 [[nodiscard]] std::size_t expected_window_samples(double window_s, double rate_hz);
 
 // Inline: RBII-2's step calls it through a pointer to this final class, on its hot path.
-inline ScaledObservation ActionSource::observe_scaled(const StepFeatures& features,
-                                                      SourceState* state, std::span<double> scratch,
-                                                      ScaledTerm* term) const {
+[[gnu::always_inline]] inline ScaledObservation ActionSource::observe_scaled(
+    const StepFeatures& features, SourceState* state, std::span<double> scratch,
+    ScaledTerm* term) const {
   TELOS_CHECK(scratch.size() == features.size(), "one output per goal");
   double lowest = 0.0;
   const bool has = update_mean(features, window_s_, &state->window, scratch, &lowest);

@@ -67,8 +67,9 @@ class AngleWindow {
   std::size_t count_ = 0;
 };
 
-inline bool AngleWindow::advance(double t, double window_s, std::span<const double> angles,
-                                 std::span<double> out, double* lowest) {
+[[gnu::always_inline]] inline bool AngleWindow::advance(double t, double window_s,
+                                                        std::span<const double> angles,
+                                                        std::span<double> out, double* lowest) {
   const std::size_t n = sums_.size();
   const std::size_t cap = times_.size();
   const double leave_age = window_s - kWindowToleranceS;  // as in evict

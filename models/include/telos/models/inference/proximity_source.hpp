@@ -26,10 +26,9 @@ class ProximitySource final : public ObservationSource {
 };
 
 // Inline: RBII-2's step calls it through a pointer to this final class, on its hot path.
-inline ScaledObservation ProximitySource::observe_scaled(const StepFeatures& features,
-                                                         SourceState* /*state*/,
-                                                         std::span<double> /*scratch*/,
-                                                         ScaledTerm* term) const {
+[[gnu::always_inline]] inline ScaledObservation ProximitySource::observe_scaled(
+    const StepFeatures& features, SourceState* /*state*/, std::span<double> /*scratch*/,
+    ScaledTerm* term) const {
   const std::span<const double> d = features.distance;
   const double lowest = lowest_if_finite(d);
   const double scale = -kappa_;

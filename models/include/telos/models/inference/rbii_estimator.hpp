@@ -33,7 +33,8 @@ class RbiiEstimator final : public Estimator {
   // The step of the paper's RBII-2 (proximity, then action, nothing else): the same bits as the
   // general step, without its loop over sources. False, with nothing changed, when the
   // proximity is not in scaled form at this step (the general step then runs).
-  bool step_proximity_action(const StepFeatures& features, EstimatorState* state) const;
+  [[gnu::always_inline]] bool step_proximity_action(const StepFeatures& features,
+                                                    EstimatorState* state) const;
 
   std::string name_;
   InferenceConfig config_;
