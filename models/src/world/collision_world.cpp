@@ -387,7 +387,8 @@ MotionCheckResult CollisionWorld::bounded_motion(const ArmState& from, const Joi
     // it: the pairs it skips are provably apart, so the first colliding pair is `collide`'s.
     for (const std::size_t p : m.report_order()) {
       if (provably_apart(bounds_.lower(p)) || !bounds_.watched(p)) continue;
-      if (!pair_collides(p)) continue;
+      hints_[p].touching = pair_collides(p);
+      if (!hints_[p].touching) continue;
       const TrackedPair& t = pairs[p];
       CollisionResult c{true, make_pair({BodyRef::Kind::kArm, t.arm}, m.other(t))};
       return collided(result, c, k, steps);
@@ -440,7 +441,9 @@ double CollisionWorld::pair_lower_bound(std::size_t p) {
   const double along = separation_along(a, b, direction);
   if (provably_apart(along)) return along;
   const double quick = separation_lower_bound(a, b, direction, &direction);
-  if (provably_apart(quick)) return quick;
+  // A pair FCL found touching last time and no axis shows apart now is most likely touching
+  // still: FCL's collision test decides it without a distance query first.
+  if (provably_apart(quick) || hints_[p].touching) return quick;
   // FCL's GJK distance can be centimetres too large (box against box) but its nearest points
   // still point the right way: the bound is the bodies' separation along that direction (and
   // a few others), exact for the true direction and never more than the distance.

@@ -305,6 +305,10 @@ class CollisionWorld {
     // The axis that gave its last bound (zero before the first): the first axis a new bound
     // tries.
     Vec3 axis = Vec3::Zero();
+    // FCL's collision test found it touching the last time a bounded check asked: a pair pushed
+    // against something stays so from tick to tick, and FCL's distance query would give no
+    // certificate.
+    bool touching = false;
     // A lower bound (m) on its distance at the end of the bounded motion numbered `end_motion`.
     double end_bound = 0.0;
     std::uint64_t end_motion = 0;
