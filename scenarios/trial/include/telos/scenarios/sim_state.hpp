@@ -93,7 +93,8 @@ struct EstimationState {
 };
 
 /// Per-tick outputs: each written by one phase and read by later phases of the same tick (and by
-/// the trace); the next tick overwrites them.
+/// the trace); the next tick overwrites them, except `autonomy`, which autonomy keeps (with the
+/// pose it was computed at, `autonomy_pose`) while the end-effector pose keeps its bits.
 struct TickOutputs {
   Pose ee_pose;                  ///< perception: the end-effector pose of `PlantState::sensed`
   models::InterfaceOutput user;  ///< operator: this tick's mode, u_h and gripper rate
